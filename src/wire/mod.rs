@@ -1,0 +1,108 @@
+//! The boards' wire formats (`shared/protocol.md`): binary frames and ASCII
+//! lines, a streaming decoder that turns bytes in any chunking into blocks of
+//! samples with per-stream health counters, and encoders for both formats.
+
+pub mod ascii;
+pub mod binary;
+mod codec;
+mod counters;
+
+pub use codec::{BoardDecoder, read_blocks};
+pub use counters::{Continuity, StreamCounters};
+
+use serde::{Deserialize, Serialize};
+
+/// Which of the two wire formats a board speaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WireFormat {
+    Binary,
+    Ascii,
+}
+
+impl WireFormat {
+    /// File extension of a capture in this format (fixture layout).
+    pub fn capture_extension(self) -> &'static str {
+        match self {
+            WireFormat::Binary => "bin",
+            WireFormat::Ascii => "txt",
+        }
+    }
+}
+
+impl std::fmt::Display for WireFormat {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            WireFormat::Binary => "binary",
+            WireFormat::Ascii => "ascii",
+        })
+    }
+}
+
+/// One decoded unit of a board's stream: a binary frame or an ASCII line,
+/// with what the decoder learnt about its continuity with the one before.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Block {
+    pub record: Record,
+    pub continuity: Continuity,
+}
+
+/// The decoded content of a block, by wire format.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Record {
+    Frame(binary::Frame),
+    Line(ascii::Line),
+}
+
+impl Block {
+    /// Index of the block's first sample (samples per channel since power-up).
+    pub fn first_index(&self) -> u64 {
+        match &self.record {
+            Record::Frame(f) => f.header.first_index,
+            Record::Line(l) => l.sample_index,
+        }
+    }
+
+    /// Number of channels.
+    pub fn channels(&self) -> usize {
+        match &self.record {
+            Record::Frame(f) => f.header.channels as usize,
+            Record::Line(l) => l.values.len(),
+        }
+    }
+
+    /// Samples in counts, sample-major (s0c0 s0c1 ... s1c0 ...).
+    pub fn samples(&self) -> &[f64] {
+        match &self.record {
+            Record::Frame(f) => &f.samples,
+            Record::Line(l) => &l.values,
+        }
+    }
+
+    /// Samples per channel.
+    pub fn len(&self) -> usize {
+        match &self.record {
+            Record::Frame(f) => f.header.samples_per_channel as usize,
+            Record::Line(_) => 1,
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The frame header, for binary blocks.
+    pub fn header(&self) -> Option<&binary::FrameHeader> {
+        match &self.record {
+            Record::Frame(f) => Some(&f.header),
+            Record::Line(_) => None,
+        }
+    }
+
+    /// Board time of the first sample, when the board says its clock is valid.
+    pub fn time_ns(&self) -> Option<i64> {
+        self.header()
+            .filter(|h| h.flags.time_valid())
+            .map(|h| h.time_ns)
+    }
+}
