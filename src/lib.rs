@@ -3,4 +3,5 @@
 //! Data flow one way: board streams ([`wire`]) -> captures and fixtures ->
 //! alignment -> Welch segments -> spectra -> noise estimates -> outputs.
 
+pub mod config;
 pub mod wire;

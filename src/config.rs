@@ -1,0 +1,546 @@
+//! The huddle-test config (one TOML file): sensors, sample rate, alignment,
+//! spectral settings and outputs. Parsing keeps every value's position so a
+//! mistake is reported with file, line, key and what is allowed.
+
+use std::fmt;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::{Deserialize, Serialize};
+use toml::Spanned;
+
+use crate::wire::WireFormat;
+
+/// A validated config. Serializes back to a TOML file that parses to the same.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Config {
+    /// A short name for the test, shown in outputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub sample_rate_hz: f64,
+    pub align: Align,
+    pub sensor: Vec<SensorConfig>,
+    pub spectra: SpectraConfig,
+    pub output: OutputConfig,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SensorConfig {
+    pub name: String,
+    /// Channel names in frame order.
+    pub channels: Vec<String>,
+    /// Counts per physical unit, one per channel (a single number in the
+    /// file is expanded to every channel).
+    pub counts_per_unit: Vec<f64>,
+    pub unit: String,
+    pub format: WireFormat,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub port: Option<String>,
+    pub baud: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpectraConfig {
+    pub segment_len: usize,
+    pub overlap: f64,
+    pub window: Window,
+    pub detrend: Detrend,
+    pub average_segments: usize,
+    pub update_every_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OutputConfig {
+    pub dir: PathBuf,
+    pub bands_hz: Vec<[f64; 2]>,
+}
+
+/// How the boards' streams are put side by side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Align {
+    /// By the boards' time stamps (GPS/PPS-locked clocks).
+    #[default]
+    Time,
+    /// By sample index (boards sampling on one shared clock).
+    Index,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Window {
+    #[default]
+    Hann,
+    Hamming,
+    Rectangular,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Detrend {
+    #[default]
+    Mean,
+    Linear,
+    None,
+}
+
+pub const DEFAULT_BAUD: u32 = 921_600;
+pub const MAX_CHANNELS: usize = 16;
+pub const MIN_SEGMENT_LEN: usize = 16;
+pub const MAX_SEGMENT_LEN: usize = 1 << 22;
+
+impl Default for SpectraConfig {
+    fn default() -> Self {
+        Self {
+            segment_len: 4096,
+            overlap: 0.5,
+            window: Window::Hann,
+            detrend: Detrend::Mean,
+            average_segments: 180,
+            update_every_s: 60.0,
+        }
+    }
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        Self {
+            dir: PathBuf::from("/var/lib/huddle"),
+            bands_hz: vec![[0.1, 1.0], [1.0, 10.0]],
+        }
+    }
+}
+
+impl Config {
+    /// Reads and validates a config file.
+    pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+            path: path.to_owned(),
+            line: None,
+            key: None,
+            message: format!("cannot read the config: {e}"),
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses and validates config text; `path` is only for messages.
+    pub fn parse(text: &str, path: &Path) -> Result<Config, ConfigError> {
+        let at = Locator { text, path };
+        let raw: RawConfig = toml::from_str(text).map_err(|e| ConfigError {
+            path: path.to_owned(),
+            line: e.span().map(|s| at.line(s.start)),
+            key: None,
+            message: e.message().trim().to_string(),
+        })?;
+        raw.validate(&at)
+    }
+
+    /// The TOML text of this config (as written into fixtures).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("a config always serializes")
+    }
+
+    pub fn nyquist_hz(&self) -> f64 {
+        self.sample_rate_hz / 2.0
+    }
+
+    /// Every channel as `<sensor>.<channel>`, sensor by sensor.
+    pub fn channel_ids(&self) -> Vec<String> {
+        self.sensor
+            .iter()
+            .flat_map(|s| s.channels.iter().map(move |c| format!("{}.{c}", s.name)))
+            .collect()
+    }
+}
+
+/// A config mistake: where it is and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConfigError {
+    pub path: PathBuf,
+    pub line: Option<usize>,
+    pub key: Option<String>,
+    pub message: String,
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.path.display())?;
+        if let Some(line) = self.line {
+            write!(f, ":{line}")?;
+        }
+        if let Some(key) = &self.key {
+            write!(f, ": key `{key}`")?;
+        }
+        write!(f, ": {}", self.message)
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+/// Turns byte offsets into line numbers for messages.
+struct Locator<'a> {
+    text: &'a str,
+    path: &'a Path,
+}
+
+impl Locator<'_> {
+    fn line(&self, offset: usize) -> usize {
+        let end = offset.min(self.text.len());
+        self.text.as_bytes()[..end]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+            + 1
+    }
+
+    fn error(&self, span: Option<Range<usize>>, key: &str, message: String) -> ConfigError {
+        ConfigError {
+            path: self.path.to_owned(),
+            line: span.map(|s| self.line(s.start)),
+            key: Some(key.to_string()),
+            message,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawConfig {
+    name: Option<String>,
+    sample_rate_hz: Spanned<f64>,
+    #[serde(default)]
+    align: Align,
+    sensor: Spanned<Vec<Spanned<RawSensor>>>,
+    #[serde(default)]
+    spectra: RawSpectra,
+    #[serde(default)]
+    output: RawOutput,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSensor {
+    name: Spanned<String>,
+    channels: Spanned<Vec<Spanned<String>>>,
+    counts_per_unit: Option<Spanned<OneOrMany>>,
+    unit: Option<Spanned<String>>,
+    format: WireFormat,
+    port: Option<Spanned<String>>,
+    baud: Option<Spanned<u32>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawSpectra {
+    segment_len: Option<Spanned<usize>>,
+    overlap: Option<Spanned<f64>>,
+    window: Option<Window>,
+    detrend: Option<Detrend>,
+    average_segments: Option<Spanned<usize>>,
+    update_every_s: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawOutput {
+    dir: Option<Spanned<PathBuf>>,
+    bands_hz: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
+}
+
+/// A number, or one number per channel.
+struct OneOrMany(Vec<f64>);
+
+impl<'de> Deserialize<'de> for OneOrMany {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = OneOrMany;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number or an array of numbers, one per channel")
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany(vec![v]))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany(vec![v as f64]))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany(vec![v as f64]))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<OneOrMany, A::Error> {
+                let mut out = Vec::new();
+                while let Some(v) = seq.next_element::<f64>()? {
+                    out.push(v);
+                }
+                Ok(OneOrMany(out))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// Sensor and channel names become file names and column names
+/// (`<sensor>.<channel>`), so they are kept to a safe alphabet.
+fn check_name(at: &Locator, what: &str, name: &Spanned<String>) -> Result<(), ConfigError> {
+    let ok = !name.get_ref().is_empty()
+        && name
+            .get_ref()
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-');
+    if ok {
+        Ok(())
+    } else {
+        Err(at.error(
+            Some(name.span()),
+            what,
+            format!(
+                "{:?} is not allowed; use letters, digits, '_' and '-' (no dots: names form `<sensor>.<channel>` columns)",
+                name.get_ref()
+            ),
+        ))
+    }
+}
+
+fn positive(at: &Locator, key: &str, v: &Spanned<f64>) -> Result<f64, ConfigError> {
+    let x = *v.get_ref();
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(at.error(
+            Some(v.span()),
+            key,
+            format!("{x} is out of range; allowed: a finite number > 0"),
+        ))
+    }
+}
+
+impl RawConfig {
+    fn validate(self, at: &Locator) -> Result<Config, ConfigError> {
+        let sample_rate_hz = positive(at, "sample_rate_hz", &self.sample_rate_hz)?;
+        let sensors = self.sensor.get_ref();
+        if sensors.len() < 3 {
+            return Err(at.error(
+                Some(self.sensor.span()),
+                "sensor",
+                format!(
+                    "{} sensor table(s); a huddle test needs at least three [[sensor]] tables",
+                    sensors.len()
+                ),
+            ));
+        }
+        let mut sensor = Vec::with_capacity(sensors.len());
+        for (i, raw) in sensors.iter().enumerate() {
+            let s = raw.get_ref();
+            let key = |k: &str| format!("sensor[{i}].{k}");
+            check_name(at, &key("name"), &s.name)?;
+            if let Some(first) = sensors[..i]
+                .iter()
+                .position(|o| o.get_ref().name.get_ref() == s.name.get_ref())
+            {
+                return Err(at.error(
+                    Some(s.name.span()),
+                    &key("name"),
+                    format!(
+                        "duplicate sensor name {:?} (also sensor[{first}]); names must be unique",
+                        s.name.get_ref()
+                    ),
+                ));
+            }
+            let channels = s.channels.get_ref();
+            if channels.is_empty() || channels.len() > MAX_CHANNELS {
+                return Err(at.error(
+                    Some(s.channels.span()),
+                    &key("channels"),
+                    format!(
+                        "{} channels; allowed: 1 to {MAX_CHANNELS} names, in frame order",
+                        channels.len()
+                    ),
+                ));
+            }
+            for (c, ch) in channels.iter().enumerate() {
+                check_name(at, &key("channels"), ch)?;
+                if channels[..c].iter().any(|o| o.get_ref() == ch.get_ref()) {
+                    return Err(at.error(
+                        Some(ch.span()),
+                        &key("channels"),
+                        format!("duplicate channel name {:?}", ch.get_ref()),
+                    ));
+                }
+            }
+            let counts_per_unit = match &s.counts_per_unit {
+                None => vec![1.0; channels.len()],
+                Some(v) => {
+                    let list = &v.get_ref().0;
+                    let expanded = match list.len() {
+                        1 => vec![list[0]; channels.len()],
+                        n if n == channels.len() => list.clone(),
+                        n => {
+                            return Err(at.error(
+                                Some(v.span()),
+                                &key("counts_per_unit"),
+                                format!(
+                                    "{n} numbers for {} channels; give one number for all, or one per channel",
+                                    channels.len()
+                                ),
+                            ));
+                        }
+                    };
+                    if let Some(bad) = expanded.iter().find(|x| !(x.is_finite() && **x != 0.0)) {
+                        return Err(at.error(
+                            Some(v.span()),
+                            &key("counts_per_unit"),
+                            format!("{bad} is out of range; allowed: finite and non-zero"),
+                        ));
+                    }
+                    expanded
+                }
+            };
+            let unit = match &s.unit {
+                None => "counts".to_string(),
+                Some(u) if u.get_ref().trim().is_empty() => {
+                    return Err(at.error(
+                        Some(u.span()),
+                        &key("unit"),
+                        "empty; give the physical unit, e.g. \"m/s^2\"".into(),
+                    ));
+                }
+                Some(u) => u.get_ref().clone(),
+            };
+            let port = match &s.port {
+                Some(p) if p.get_ref().is_empty() => {
+                    return Err(at.error(
+                        Some(p.span()),
+                        &key("port"),
+                        "empty; give the serial device path, e.g. \"/dev/ttyUSB0\"".into(),
+                    ));
+                }
+                p => p.as_ref().map(|p| p.get_ref().clone()),
+            };
+            let baud = match &s.baud {
+                Some(b) if *b.get_ref() == 0 => {
+                    return Err(at.error(
+                        Some(b.span()),
+                        &key("baud"),
+                        "0 is out of range; allowed: the line rate in bit/s, e.g. 921600".into(),
+                    ));
+                }
+                Some(b) => *b.get_ref(),
+                None => DEFAULT_BAUD,
+            };
+            sensor.push(SensorConfig {
+                name: s.name.get_ref().clone(),
+                channels: channels.iter().map(|c| c.get_ref().clone()).collect(),
+                counts_per_unit,
+                unit,
+                format: s.format,
+                port,
+                baud,
+            });
+        }
+        let spectra = self.spectra.validate(at)?;
+        let output = self.output.validate(at, sample_rate_hz / 2.0)?;
+        Ok(Config {
+            name: self.name,
+            sample_rate_hz,
+            align: self.align,
+            sensor,
+            spectra,
+            output,
+        })
+    }
+}
+
+impl RawSpectra {
+    fn validate(self, at: &Locator) -> Result<SpectraConfig, ConfigError> {
+        let mut out = SpectraConfig::default();
+        if let Some(v) = self.segment_len {
+            let n = *v.get_ref();
+            if !(MIN_SEGMENT_LEN..=MAX_SEGMENT_LEN).contains(&n) {
+                return Err(at.error(
+                    Some(v.span()),
+                    "spectra.segment_len",
+                    format!(
+                        "{n} is out of range; allowed: {MIN_SEGMENT_LEN} to {MAX_SEGMENT_LEN} samples (a power of two is fastest)"
+                    ),
+                ));
+            }
+            out.segment_len = n;
+        }
+        if let Some(v) = self.overlap {
+            let x = *v.get_ref();
+            if !(0.0..1.0).contains(&x) {
+                return Err(at.error(
+                    Some(v.span()),
+                    "spectra.overlap",
+                    format!("{x} is out of range; allowed: 0 <= overlap < 1 (0.5 is usual)"),
+                ));
+            }
+            out.overlap = x;
+        }
+        out.window = self.window.unwrap_or_default();
+        out.detrend = self.detrend.unwrap_or_default();
+        if let Some(v) = self.average_segments {
+            if *v.get_ref() == 0 {
+                return Err(at.error(
+                    Some(v.span()),
+                    "spectra.average_segments",
+                    "0 is out of range; allowed: 1 or more segments".into(),
+                ));
+            }
+            out.average_segments = *v.get_ref();
+        }
+        if let Some(v) = self.update_every_s {
+            out.update_every_s = positive(at, "spectra.update_every_s", &v)?;
+        }
+        Ok(out)
+    }
+}
+
+impl RawOutput {
+    fn validate(self, at: &Locator, nyquist: f64) -> Result<OutputConfig, ConfigError> {
+        let mut out = OutputConfig::default();
+        if let Some(dir) = self.dir {
+            if dir.get_ref().as_os_str().is_empty() {
+                return Err(at.error(
+                    Some(dir.span()),
+                    "output.dir",
+                    "empty; give the directory for estimates and spectra".into(),
+                ));
+            }
+            out.dir = dir.into_inner();
+        }
+        let span = self.bands_hz.as_ref().map(|b| b.span());
+        if let Some(bands) = self.bands_hz {
+            out.bands_hz.clear();
+            for band in bands.get_ref() {
+                match band.get_ref()[..] {
+                    [lo, hi] => out.bands_hz.push([lo, hi]),
+                    _ => {
+                        return Err(at.error(
+                            Some(band.span()),
+                            "output.bands_hz",
+                            format!(
+                                "{:?} is not a band; each band is [low_hz, high_hz]",
+                                band.get_ref()
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        for [lo, hi] in &out.bands_hz {
+            if !(lo.is_finite() && hi.is_finite() && 0.0 <= *lo && lo < hi && *hi <= nyquist) {
+                return Err(at.error(
+                    span.clone(),
+                    "output.bands_hz",
+                    format!(
+                        "band [{lo}, {hi}] is out of range; allowed: 0 <= low < high <= Nyquist ({nyquist} Hz){}",
+                        if span.is_none() { " (this is the default: set bands_hz)" } else { "" }
+                    ),
+                ));
+            }
+        }
+        Ok(out)
+    }
+}

@@ -1,0 +1,211 @@
+//! Config parsing: the documented example is valid, and every class of
+//! mistake is refused with the file, line, key and what is allowed.
+
+use std::path::Path;
+
+use huddle::config::{Align, Config, ConfigError, Detrend, Window};
+use huddle::wire::WireFormat;
+
+const EXAMPLE: &str = include_str!("../config/huddle.toml");
+
+fn parse(text: &str) -> Result<Config, ConfigError> {
+    Config::parse(text, Path::new("test.toml"))
+}
+
+fn error_of(text: &str) -> ConfigError {
+    parse(text).expect_err("the config must be refused")
+}
+
+/// 1-based number of the first line that starts with `prefix`.
+fn line_of(text: &str, prefix: &str) -> usize {
+    text.lines().position(|l| l.starts_with(prefix)).unwrap() + 1
+}
+
+/// A minimal valid config, sensors given as TOML tables.
+fn minimal(extra: &str, sensors: &[&str]) -> String {
+    let mut s = format!("sample_rate_hz = 100.0\n{extra}\n");
+    for body in sensors {
+        s.push_str("[[sensor]]\n");
+        s.push_str(body);
+        s.push('\n');
+    }
+    s
+}
+
+const S1: &str = "name = \"a\"\nchannels = [\"x\", \"y\"]\nformat = \"binary\"";
+const S2: &str = "name = \"b\"\nchannels = [\"x\", \"y\"]\nformat = \"binary\"";
+const S3: &str = "name = \"c\"\nchannels = [\"x\", \"y\"]\nformat = \"ascii\"";
+
+#[test]
+fn documented_example_is_valid_and_complete() {
+    let c = parse(EXAMPLE).unwrap();
+    assert_eq!(c.sample_rate_hz, 200.0);
+    assert_eq!(c.align, Align::Time);
+    assert_eq!(c.sensor.len(), 3);
+    assert_eq!(c.sensor[0].counts_per_unit, vec![1.0e7; 3]);
+    assert_eq!(c.sensor[1].counts_per_unit, vec![1.0e7; 3], "one number expands");
+    assert_eq!(c.sensor[2].format, WireFormat::Ascii);
+    assert_eq!(c.spectra.window, Window::Hann);
+    assert_eq!(c.spectra.detrend, Detrend::Mean);
+    assert_eq!(c.output.bands_hz, vec![[0.1, 1.0], [1.0, 10.0]]);
+    assert_eq!(c.channel_ids()[4], "s2.y");
+}
+
+#[test]
+fn serialized_config_parses_back_to_the_same() {
+    let c = parse(EXAMPLE).unwrap();
+    assert_eq!(parse(&c.to_toml()).unwrap(), c);
+}
+
+#[test]
+fn minimal_config_takes_documented_defaults() {
+    let c = parse(&minimal("", &[S1, S2, S3])).unwrap();
+    assert_eq!(c.spectra.segment_len, 4096);
+    assert_eq!(c.spectra.overlap, 0.5);
+    assert_eq!(c.spectra.average_segments, 180);
+    assert_eq!(c.sensor[0].baud, 921_600);
+    assert_eq!(c.sensor[0].unit, "counts");
+    assert_eq!(c.sensor[0].port, None);
+}
+
+#[test]
+fn unknown_key_names_line_and_allowed_keys() {
+    let text = EXAMPLE.replace("overlap = 0.5", "overlapp = 0.5");
+    let e = error_of(&text);
+    let line = line_of(&text, "overlapp");
+    assert_eq!(e.line, Some(line));
+    let msg = e.to_string();
+    assert!(msg.starts_with(&format!("test.toml:{line}:")), "{msg}");
+    assert!(msg.contains("unknown field `overlapp`"), "{msg}");
+    assert!(msg.contains("overlap"), "lists what is allowed: {msg}");
+}
+
+#[test]
+fn unknown_key_in_a_sensor_table() {
+    let text = minimal("", &[S1, S2, &format!("{S3}\ngian = 2.0")]);
+    let e = error_of(&text);
+    assert!(e.message.contains("unknown field `gian`"), "{e}");
+    assert_eq!(e.line, Some(line_of(&text, "gian")));
+}
+
+#[test]
+fn wrong_type_is_refused() {
+    let text = EXAMPLE.replace("segment_len = 4096", "segment_len = \"4096\"");
+    let e = error_of(&text);
+    assert!(e.message.contains("invalid type"), "{e}");
+    let line = line_of(&text, "segment_len");
+    assert_eq!(e.line, Some(line));
+}
+
+#[test]
+fn unknown_enum_value_lists_the_choices() {
+    let e = error_of(&EXAMPLE.replace("window = \"hann\"", "window = \"kaiser\""));
+    assert!(e.message.contains("kaiser"), "{e}");
+    assert!(e.message.contains("hamming"), "{e}");
+    let e = error_of(&EXAMPLE.replace("align = \"time\"", "align = \"gps\""));
+    assert!(e.message.contains("`time`") && e.message.contains("`index`"), "{e}");
+}
+
+#[test]
+fn fewer_than_three_sensors() {
+    let e = error_of(&minimal("", &[S1, S2]));
+    assert_eq!(e.key.as_deref(), Some("sensor"));
+    assert!(e.message.contains("at least three"), "{e}");
+}
+
+#[test]
+fn missing_required_key() {
+    let e = error_of(&minimal("", &[S1, S2, "name = \"c\"\nformat = \"ascii\""]));
+    assert!(e.message.contains("missing field `channels`"), "{e}");
+    let e = error_of(
+        &minimal("", &[S1, S2, S3]).replace("sample_rate_hz = 100.0", ""),
+    );
+    assert!(e.message.contains("sample_rate_hz"), "{e}");
+}
+
+#[test]
+fn sensor_without_channels() {
+    let text = minimal(
+        "",
+        &[S1, S2, "name = \"c\"\nchannels = []\nformat = \"ascii\""],
+    );
+    let e = error_of(&text);
+    assert_eq!(e.key.as_deref(), Some("sensor[2].channels"));
+    assert!(e.message.contains("1 to 16"), "{e}");
+    assert_eq!(e.line, Some(line_of(&text, "channels = []")));
+}
+
+#[test]
+fn duplicate_names() {
+    let e = error_of(&minimal("", &[S1, S2, &S3.replace("\"c\"", "\"a\"")]));
+    assert_eq!(e.key.as_deref(), Some("sensor[2].name"));
+    assert!(e.message.contains("duplicate sensor name \"a\""), "{e}");
+    let e = error_of(&minimal("", &[S1, S2, &S3.replace("\"y\"", "\"x\"")]));
+    assert!(e.message.contains("duplicate channel name \"x\""), "{e}");
+}
+
+#[test]
+fn names_that_would_break_columns_or_paths() {
+    for bad in ["\"s.1\"", "\"../s1\"", "\"\""] {
+        let e = error_of(&minimal("", &[S1, S2, &S3.replace("\"c\"", bad)]));
+        assert_eq!(e.key.as_deref(), Some("sensor[2].name"), "{bad}");
+        assert!(e.message.contains("letters, digits"), "{e}");
+    }
+}
+
+#[test]
+fn overlap_of_one_or_more() {
+    let e = error_of(&EXAMPLE.replace("overlap = 0.5", "overlap = 1.0"));
+    assert_eq!(e.key.as_deref(), Some("spectra.overlap"));
+    assert!(e.message.contains("0 <= overlap < 1"), "{e}");
+    assert!(e.line.is_some());
+}
+
+#[test]
+fn segment_shorter_than_16() {
+    let e = error_of(&EXAMPLE.replace("segment_len = 4096", "segment_len = 8"));
+    assert_eq!(e.key.as_deref(), Some("spectra.segment_len"));
+    assert!(e.message.contains("16 to"), "{e}");
+}
+
+#[test]
+fn counts_per_unit_count_and_value() {
+    let e = error_of(&EXAMPLE.replace("[1.0e7, 1.0e7, 1.0e7]", "[1.0e7, 1.0e7]"));
+    assert_eq!(e.key.as_deref(), Some("sensor[0].counts_per_unit"));
+    assert!(e.message.contains("2 numbers for 3 channels"), "{e}");
+    let e = error_of(&EXAMPLE.replace("counts_per_unit = 1.0e7", "counts_per_unit = 0"));
+    assert!(e.message.contains("non-zero"), "{e}");
+}
+
+#[test]
+fn non_positive_rates() {
+    let e = error_of(&EXAMPLE.replace("sample_rate_hz = 200.0", "sample_rate_hz = -5.0"));
+    assert_eq!(e.key.as_deref(), Some("sample_rate_hz"));
+    assert!(e.message.contains("> 0"), "{e}");
+    let e = error_of(&EXAMPLE.replace("update_every_s = 60.0", "update_every_s = 0.0"));
+    assert_eq!(e.key.as_deref(), Some("spectra.update_every_s"));
+    let e = error_of(&EXAMPLE.replace("average_segments = 180", "average_segments = 0"));
+    assert_eq!(e.key.as_deref(), Some("spectra.average_segments"));
+    let e = error_of(&EXAMPLE.replace("baud = 115200", "baud = 0"));
+    assert_eq!(e.key.as_deref(), Some("sensor[2].baud"));
+}
+
+#[test]
+fn bands_beyond_nyquist_or_reversed() {
+    let e = error_of(&EXAMPLE.replace("[1.0, 10.0]]", "[1.0, 150.0]]"));
+    assert_eq!(e.key.as_deref(), Some("output.bands_hz"));
+    assert!(e.message.contains("Nyquist (100 Hz)"), "{e}");
+    let e = error_of(&EXAMPLE.replace("[0.1, 1.0],", "[1.0, 0.1],"));
+    assert!(e.message.contains("low < high"), "{e}");
+    let e = error_of(&EXAMPLE.replace("[0.1, 1.0],", "[0.1, 1.0, 2.0],"));
+    assert!(e.message.contains("[low_hz, high_hz]"), "{e}");
+    // The default bands do not fit a 10 Hz config: said so.
+    let e = error_of(&minimal("", &[S1, S2, S3]).replace("100.0", "10.0"));
+    assert!(e.message.contains("default"), "{e}");
+}
+
+#[test]
+fn unreadable_file_names_the_path() {
+    let e = Config::from_file(Path::new("/nonexistent/huddle.toml")).unwrap_err();
+    assert!(e.to_string().starts_with("/nonexistent/huddle.toml: cannot read"), "{e}");
+}
