@@ -249,7 +249,19 @@ struct RawOutput {
 }
 
 /// A number, or one number per channel.
-struct OneOrMany(Vec<f64>);
+#[derive(Debug, Clone, PartialEq)]
+pub struct OneOrMany(pub Vec<f64>);
+
+impl OneOrMany {
+    /// One value per channel: a single number is repeated.
+    pub fn per_channel(&self, channels: usize) -> Option<Vec<f64>> {
+        match self.0.len() {
+            1 => Some(vec![self.0[0]; channels]),
+            n if n == channels => Some(self.0.clone()),
+            _ => None,
+        }
+    }
+}
 
 impl<'de> Deserialize<'de> for OneOrMany {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
@@ -371,20 +383,16 @@ impl RawConfig {
             let counts_per_unit = match &s.counts_per_unit {
                 None => vec![1.0; channels.len()],
                 Some(v) => {
-                    let list = &v.get_ref().0;
-                    let expanded = match list.len() {
-                        1 => vec![list[0]; channels.len()],
-                        n if n == channels.len() => list.clone(),
-                        n => {
-                            return Err(at.error(
-                                Some(v.span()),
-                                &key("counts_per_unit"),
-                                format!(
-                                    "{n} numbers for {} channels; give one number for all, or one per channel",
-                                    channels.len()
-                                ),
-                            ));
-                        }
+                    let Some(expanded) = v.get_ref().per_channel(channels.len()) else {
+                        return Err(at.error(
+                            Some(v.span()),
+                            &key("counts_per_unit"),
+                            format!(
+                                "{} numbers for {} channels; give one number for all, or one per channel",
+                                v.get_ref().0.len(),
+                                channels.len()
+                            ),
+                        ));
                     };
                     if let Some(bad) = expanded.iter().find(|x| !(x.is_finite() && **x != 0.0)) {
                         return Err(at.error(

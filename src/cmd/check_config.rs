@@ -1,0 +1,42 @@
+use std::path::Path;
+
+use huddle::config::Config;
+use huddle::error::Result;
+
+pub fn run(path: &Path) -> Result<()> {
+    let c = Config::from_file(path)?;
+    let s = &c.spectra;
+    println!("{}: ok", path.display());
+    println!(
+        "  {} sensors at {} Hz, aligned by {:?}",
+        c.sensor.len(),
+        c.sample_rate_hz,
+        c.align
+    );
+    for sensor in &c.sensor {
+        println!(
+            "  {:<10} {} [{}] in {} ({}, {})",
+            sensor.name,
+            sensor.format,
+            sensor.channels.join(", "),
+            sensor.unit,
+            sensor.port.as_deref().unwrap_or("no port"),
+            sensor.baud
+        );
+    }
+    println!(
+        "  segments of {} samples ({:.4} Hz bins), overlap {}, {:?} window, {:?} detrend",
+        s.segment_len,
+        c.sample_rate_hz / s.segment_len as f64,
+        s.overlap,
+        s.window,
+        s.detrend
+    );
+    println!(
+        "  rolling window {} segments, an update every {} s, outputs in {}",
+        s.average_segments,
+        s.update_every_s,
+        c.output.dir.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,5 @@
+//! The subcommands' glue: parse nothing, print results, map errors.
+
+pub mod check_config;
+pub mod inspect;
+pub mod simulate;

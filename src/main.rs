@@ -1,0 +1,78 @@
+//! The `huddle` command line: one subcommand per job.
+
+mod cmd;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+#[derive(Parser)]
+#[command(name = "huddle", version, about = "Self-noise calibration of collocated accelerometers (huddle tests)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Summarise a capture (one board's raw serial bytes): format, board,
+    /// rate, first and last sample, and the stream's health counters.
+    Inspect {
+        capture: PathBuf,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
+        /// Write the decoded samples as CSV: index,time_ns,ch0,ch1,...
+        #[arg(long, value_name = "FILE")]
+        samples: Option<PathBuf>,
+        /// Wire format of the capture.
+        #[arg(long, value_enum, default_value_t = FormatArg::Binary)]
+        format: FormatArg,
+        /// Channels per line (ASCII captures do not say).
+        #[arg(long, default_value_t = 3)]
+        channels: usize,
+        /// Sample rate in Hz, for the duration of ASCII captures.
+        #[arg(long, value_name = "HZ")]
+        sample_rate: Option<f64>,
+    },
+    /// Write the fixture of a synthetic huddle test described by SCENARIO
+    /// (see config/scenario.toml): captures, huddle.toml, truth.csv, truth.toml.
+    Simulate {
+        scenario: PathBuf,
+        /// The fixture directory to write (created if missing).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Validate a huddle config and print what it describes.
+    CheckConfig { config: PathBuf },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum FormatArg {
+    Binary,
+    Ascii,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Inspect {
+            capture,
+            json,
+            samples,
+            format,
+            channels,
+            sample_rate,
+        } => cmd::inspect::run(&capture, json, samples.as_deref(), matches!(format, FormatArg::Ascii), channels, sample_rate),
+        Command::Simulate { scenario, out } => cmd::simulate::run(&scenario, &out),
+        Command::CheckConfig { config } => cmd::check_config::run(&config),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("huddle: error: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}
