@@ -80,7 +80,11 @@ pub fn decode_file(
 /// Reads a capture and summarises it; optionally writes its samples as CSV
 /// (`index,time_ns,ch0,...`). A file with no good frame is an error that
 /// says what the file looks like instead.
-pub fn inspect(path: &Path, opts: &ReadOptions, samples_csv: Option<&Path>) -> Result<CaptureSummary> {
+pub fn inspect(
+    path: &Path,
+    opts: &ReadOptions,
+    samples_csv: Option<&Path>,
+) -> Result<CaptureSummary> {
     let mut csv = match samples_csv {
         Some(p) => Some((BufWriter::new(File::create(p).at(p)?), p)),
         None => None,

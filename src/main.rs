@@ -8,7 +8,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 #[derive(Parser)]
-#[command(name = "huddle", version, about = "Self-noise calibration of collocated accelerometers (huddle tests)")]
+#[command(
+    name = "huddle",
+    version,
+    about = "Self-noise calibration of collocated accelerometers (huddle tests)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -64,7 +68,14 @@ fn main() -> ExitCode {
             format,
             channels,
             sample_rate,
-        } => cmd::inspect::run(&capture, json, samples.as_deref(), matches!(format, FormatArg::Ascii), channels, sample_rate),
+        } => cmd::inspect::run(
+            &capture,
+            json,
+            samples.as_deref(),
+            matches!(format, FormatArg::Ascii),
+            channels,
+            sample_rate,
+        ),
         Command::Simulate { scenario, out } => cmd::simulate::run(&scenario, &out),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
     };

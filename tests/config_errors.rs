@@ -43,7 +43,11 @@ fn documented_example_is_valid_and_complete() {
     assert_eq!(c.align, Align::Time);
     assert_eq!(c.sensor.len(), 3);
     assert_eq!(c.sensor[0].counts_per_unit, vec![1.0e7; 3]);
-    assert_eq!(c.sensor[1].counts_per_unit, vec![1.0e7; 3], "one number expands");
+    assert_eq!(
+        c.sensor[1].counts_per_unit,
+        vec![1.0e7; 3],
+        "one number expands"
+    );
     assert_eq!(c.sensor[2].format, WireFormat::Ascii);
     assert_eq!(c.spectra.window, Window::Hann);
     assert_eq!(c.spectra.detrend, Detrend::Mean);
@@ -103,7 +107,10 @@ fn unknown_enum_value_lists_the_choices() {
     assert!(e.message.contains("kaiser"), "{e}");
     assert!(e.message.contains("hamming"), "{e}");
     let e = error_of(&EXAMPLE.replace("align = \"time\"", "align = \"gps\""));
-    assert!(e.message.contains("`time`") && e.message.contains("`index`"), "{e}");
+    assert!(
+        e.message.contains("`time`") && e.message.contains("`index`"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -117,9 +124,7 @@ fn fewer_than_three_sensors() {
 fn missing_required_key() {
     let e = error_of(&minimal("", &[S1, S2, "name = \"c\"\nformat = \"ascii\""]));
     assert!(e.message.contains("missing field `channels`"), "{e}");
-    let e = error_of(
-        &minimal("", &[S1, S2, S3]).replace("sample_rate_hz = 100.0", ""),
-    );
+    let e = error_of(&minimal("", &[S1, S2, S3]).replace("sample_rate_hz = 100.0", ""));
     assert!(e.message.contains("sample_rate_hz"), "{e}");
 }
 
@@ -207,5 +212,9 @@ fn bands_beyond_nyquist_or_reversed() {
 #[test]
 fn unreadable_file_names_the_path() {
     let e = Config::from_file(Path::new("/nonexistent/huddle.toml")).unwrap_err();
-    assert!(e.to_string().starts_with("/nonexistent/huddle.toml: cannot read"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("/nonexistent/huddle.toml: cannot read"),
+        "{e}"
+    );
 }

@@ -73,7 +73,11 @@ fn decode_in_chunks(bytes: &[u8], chunks: &[usize]) -> Vec<Frame> {
                 out.push(f);
             }
         }
-        assert!(buf.len() <= binary::MAX_FRAME_LEN, "held {} bytes", buf.len());
+        assert!(
+            buf.len() <= binary::MAX_FRAME_LEN,
+            "held {} bytes",
+            buf.len()
+        );
     }
     while let Some(b) = decoder.decode_eof(&mut buf).unwrap() {
         if let Record::Frame(f) = b.record {

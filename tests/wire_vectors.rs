@@ -96,12 +96,20 @@ fn binary_vectors_decode_exactly() {
         assert_eq!(blocks.len(), 1, "{name}");
         let f = frame_of(&blocks[0]);
         let h = &f.header;
-        assert_eq!(h.board_id as u64, case["board_id"].as_u64().unwrap(), "{name}");
+        assert_eq!(
+            h.board_id as u64,
+            case["board_id"].as_u64().unwrap(),
+            "{name}"
+        );
         assert_eq!(h.seq as u64, case["seq"].as_u64().unwrap(), "{name}");
         assert_eq!(h.first_index, case["first_sample_index"].as_u64().unwrap());
         assert_eq!(h.time_ns, case["time_ns"].as_i64().unwrap(), "{name}");
         assert_eq!(h.sample_rate_hz(), case["sample_rate_hz"].as_f64().unwrap());
-        assert_eq!(h.boot_id as u64, case["boot_id"].as_u64().unwrap(), "{name}");
+        assert_eq!(
+            h.boot_id as u64,
+            case["boot_id"].as_u64().unwrap(),
+            "{name}"
+        );
         assert_eq!(h.format.to_string(), case["format"].as_str().unwrap());
         assert_eq!(h.flags.0 as u64, case["flags"].as_u64().unwrap(), "{name}");
         assert_eq!(f.samples, flat_samples(case), "{name}");

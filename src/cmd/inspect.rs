@@ -18,13 +18,20 @@ pub fn run(
         )));
     }
     let opts = ReadOptions {
-        format: if ascii { WireFormat::Ascii } else { WireFormat::Binary },
+        format: if ascii {
+            WireFormat::Ascii
+        } else {
+            WireFormat::Binary
+        },
         ascii_channels: channels,
         sample_rate_hz,
     };
     let summary = capture::inspect(path, &opts, samples)?;
     if json {
-        println!("{}", serde_json::to_string(&summary).expect("summary serializes"));
+        println!(
+            "{}",
+            serde_json::to_string(&summary).expect("summary serializes")
+        );
     } else {
         print!("{}", text(&summary));
     }
@@ -50,15 +57,25 @@ fn text(s: &CaptureSummary) -> String {
         ),
         (
             "board id",
-            if s.board_ids.is_empty() { na() } else { join(&s.board_ids) },
+            if s.board_ids.is_empty() {
+                na()
+            } else {
+                join(&s.board_ids)
+            },
         ),
         ("channels", join(&s.channels)),
         (
             "sample rate",
             s.sample_rate_hz.map_or_else(na, |r| format!("{r} Hz")),
         ),
-        ("first sample", format!("{}{}", s.first_index, at(&s.first_time_utc))),
-        ("last sample", format!("{}{}", s.last_index, at(&s.last_time_utc))),
+        (
+            "first sample",
+            format!("{}{}", s.first_index, at(&s.first_time_utc)),
+        ),
+        (
+            "last sample",
+            format!("{}{}", s.last_index, at(&s.last_time_utc)),
+        ),
         ("samples", format!("{} per channel", s.samples)),
         (
             "duration",

@@ -129,7 +129,11 @@ pub fn encode_stream(
                 WireFormat::Binary => at + binary::HEADER_LEN + (out.len() - at - 40) / 2,
                 WireFormat::Ascii => {
                     let line = &out[at..];
-                    at + line.iter().position(|&b| b == b'*').unwrap_or(line.len() - 1) - 1
+                    at + line
+                        .iter()
+                        .position(|&b| b == b'*')
+                        .unwrap_or(line.len() - 1)
+                        - 1
                 }
             };
             out[i] ^= match spec.format {

@@ -77,9 +77,9 @@ pub fn simulate_scenario(scenario: &Scenario, path: &Path, out: &Path) -> Result
         let felt = |k: usize| -> [Complex64; 3] {
             match &own {
                 None => common[k],
-                Some(w) => std::array::from_fn(|a| {
-                    common[k][a] * (1.0 - r).sqrt() + w[k][a] * r.sqrt()
-                }),
+                Some(w) => {
+                    std::array::from_fn(|a| common[k][a] * (1.0 - r).sqrt() + w[k][a] * r.sqrt())
+                }
             }
         };
         let rot = model::orientation(sensor.spec.orientation_deg);
@@ -90,22 +90,26 @@ pub fn simulate_scenario(scenario: &Scenario, path: &Path, out: &Path) -> Result
         for (c, axis) in sensor.axes.iter().enumerate() {
             let u = rot * axis_vector(*axis);
             let noise = sensor.noise[c];
-            let mut bins = grid.scalar(
-                &mut synth::rng(scenario.seed, stream_noise(i, c)),
-                |f| noise.psd(f),
-            );
+            let mut bins = grid.scalar(&mut synth::rng(scenario.seed, stream_noise(i, c)), |f| {
+                noise.psd(f)
+            });
             let tau = sensor.spec.delay_s;
             for (k, bin) in bins.iter_mut().enumerate() {
                 let z = felt(k);
                 let along: Complex64 = (0..3).map(|a| z[a] * u[a]).sum();
-                let delay = Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * grid.freq(k) * tau);
+                let delay =
+                    Complex64::from_polar(1.0, -2.0 * std::f64::consts::PI * grid.freq(k) * tau);
                 *bin += along * sensor.gain[c] * delay;
             }
             let cpu = sc.counts_per_unit[c];
             let mut x = grid.to_series(bins);
             for (n, v) in x.iter_mut().enumerate() {
                 let raw = *v * cpu;
-                *v = if format.is_integer() { raw.round() } else { raw as f32 as f64 };
+                *v = if format.is_integer() {
+                    raw.round()
+                } else {
+                    raw as f32 as f64
+                };
                 if *v < lo || *v > hi {
                     clipped[n] = true;
                     *v = v.clamp(lo, hi);
@@ -127,7 +131,7 @@ pub fn simulate_scenario(scenario: &Scenario, path: &Path, out: &Path) -> Result
     let cfg_path = out.join(fixture::CONFIG_FILE);
     let header = format!(
         "# Written by `huddle simulate {}`: the config this fixture was made with.\n",
-        path.display()
+        path.file_name().unwrap_or_default().to_string_lossy()
     );
     std::fs::write(&cfg_path, header + &config.to_toml()).at(&cfg_path)?;
     let truth_path = out.join(fixture::TRUTH_CSV);
@@ -204,7 +208,11 @@ struct TruthSensor<'a> {
     injected: &'a Injected,
 }
 
-fn truth_toml_text(scenario: &Scenario, sensors: &[SimSensor], injected: &[(String, Injected)]) -> String {
+fn truth_toml_text(
+    scenario: &Scenario,
+    sensors: &[SimSensor],
+    injected: &[(String, Injected)],
+) -> String {
     let sensor = sensors
         .iter()
         .zip(injected)

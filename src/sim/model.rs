@@ -86,15 +86,21 @@ impl MotionModel {
         if !(self.dims == 2 || self.dims == 3) {
             return Err(format!("motion.dims = {}; allowed: 2 or 3", self.dims));
         }
-        if self.background_psd.iter().any(|p| !(p.is_finite() && *p >= 0.0)) {
+        if self
+            .background_psd
+            .iter()
+            .any(|p| !(p.is_finite() && *p >= 0.0))
+        {
             return Err("motion.background_psd: allowed: three numbers >= 0".into());
         }
-        if !(self.background_corr.abs() < 1.0) {
+        if self.background_corr.is_nan() || self.background_corr.abs() >= 1.0 {
             return Err("motion.background_corr: allowed: -1 < corr < 1".into());
         }
         let [lo, hi] = self.background_band_hz;
         if !(lo > 0.0 && hi > lo) {
-            return Err("motion.background_band_hz: allowed: [low, high] with 0 < low < high".into());
+            return Err(
+                "motion.background_band_hz: allowed: [low, high] with 0 < low < high".into(),
+            );
         }
         for (i, m) in self.mode.iter().enumerate() {
             if !(m.freq_hz > 0.0 && m.damping > 0.0 && m.damping < 1.0 && m.peak_psd >= 0.0) {

@@ -233,7 +233,10 @@ impl Scenario {
             return bad("duration_s holds fewer than two samples".into());
         }
         if !(0.0..=1.0).contains(&self.incoherence) {
-            return bad(format!("incoherence = {}; allowed: 0 to 1", self.incoherence));
+            return bad(format!(
+                "incoherence = {}; allowed: 0 to 1",
+                self.incoherence
+            ));
         }
         if let Err(e) = self.motion().validate() {
             return bad(e);
@@ -260,13 +263,24 @@ impl Scenario {
                 Some(c) => per_channel(c, "noise_corner_hz")?,
                 None => vec![0.0; n],
             };
-            if floor.iter().chain(&corner).any(|x| !(x.is_finite() && *x >= 0.0)) {
-                return bad(format!("{}: noise_psd and noise_corner_hz must be >= 0", key("noise_psd")));
+            if floor
+                .iter()
+                .chain(&corner)
+                .any(|x| !(x.is_finite() && *x >= 0.0))
+            {
+                return bad(format!(
+                    "{}: noise_psd and noise_corner_hz must be >= 0",
+                    key("noise_psd")
+                ));
             }
             let axes = match &s.axes {
                 Some(a) if a.len() == n => a.clone(),
                 Some(a) => {
-                    return bad(format!("{}: {} axes for {n} channels", key("axes"), a.len()));
+                    return bad(format!(
+                        "{}: {} axes for {n} channels",
+                        key("axes"),
+                        a.len()
+                    ));
                 }
                 None if n <= 3 => [Axis::X, Axis::Y, Axis::Z][..n].to_vec(),
                 None => return bad(format!("{}: give an axis per channel", key("axes"))),

@@ -131,7 +131,10 @@ mod tests {
 
     #[test]
     fn white_noise_has_the_requested_variance() {
-        let g = Grid { n: 1 << 16, fs: 100.0 };
+        let g = Grid {
+            n: 1 << 16,
+            fs: 100.0,
+        };
         let x = g.to_series(g.scalar(&mut rng(3, 0), |_| 2e-4));
         let var = x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64;
         // variance = PSD x bandwidth = 2e-4 x 50 Hz

@@ -68,7 +68,9 @@ pub fn parse_line(line: &[u8], channels: usize) -> Result<Line, LineError> {
     let mut fields = text.split(',');
     let index = fields.next().unwrap_or("");
     if index.is_empty() || !index.bytes().all(|b| b.is_ascii_digit()) {
-        return Err(LineError::Malformed("sample index is not a decimal integer"));
+        return Err(LineError::Malformed(
+            "sample index is not a decimal integer",
+        ));
     }
     let sample_index = index
         .parse::<u64>()
@@ -87,7 +89,9 @@ pub fn parse_line(line: &[u8], channels: usize) -> Result<Line, LineError> {
         values.push(v);
     }
     if values.len() != channels {
-        return Err(LineError::Malformed("channel count differs from the config"));
+        return Err(LineError::Malformed(
+            "channel count differs from the config",
+        ));
     }
     Ok(Line {
         sample_index,
