@@ -209,8 +209,7 @@ impl Locator<'_> {
 struct RawConfig {
     name: Option<String>,
     sample_rate_hz: Spanned<f64>,
-    #[serde(default)]
-    align: Align,
+    align: Option<Spanned<Align>>,
     sensor: Spanned<Vec<Spanned<RawSensor>>>,
     #[serde(default)]
     spectra: RawSpectra,
@@ -446,12 +445,26 @@ impl RawConfig {
                 baud,
             });
         }
+        let align = self.align.as_ref().map_or(Align::default(), |a| *a.get_ref());
+        if align == Align::Time {
+            if let Some(s) = sensor.iter().find(|s| s.format == WireFormat::Ascii) {
+                return Err(at.error(
+                    self.align.as_ref().map(|a| a.span()),
+                    "align",
+                    format!(
+                        "\"time\"{} but sensor {:?} is ASCII, whose lines carry no time stamps; set align = \"index\" (boards on one clock)",
+                        if self.align.is_none() { " (the default)" } else { "" },
+                        s.name
+                    ),
+                ));
+            }
+        }
         let spectra = self.spectra.validate(at)?;
         let output = self.output.validate(at, sample_rate_hz / 2.0)?;
         Ok(Config {
             name: self.name,
             sample_rate_hz,
-            align: self.align,
+            align,
             sensor,
             spectra,
             output,

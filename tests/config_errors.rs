@@ -34,7 +34,7 @@ fn minimal(extra: &str, sensors: &[&str]) -> String {
 
 const S1: &str = "name = \"a\"\nchannels = [\"x\", \"y\"]\nformat = \"binary\"";
 const S2: &str = "name = \"b\"\nchannels = [\"x\", \"y\"]\nformat = \"binary\"";
-const S3: &str = "name = \"c\"\nchannels = [\"x\", \"y\"]\nformat = \"ascii\"";
+const S3: &str = "name = \"c\"\nchannels = [\"x\", \"y\"]\nformat = \"binary\"";
 
 #[test]
 fn documented_example_is_valid_and_complete() {
@@ -48,7 +48,8 @@ fn documented_example_is_valid_and_complete() {
         vec![1.0e7; 3],
         "one number expands"
     );
-    assert_eq!(c.sensor[2].format, WireFormat::Ascii);
+    assert_eq!(c.sensor[2].format, WireFormat::Binary);
+    assert_eq!(c.sensor[2].baud, 115_200);
     assert_eq!(c.spectra.window, Window::Hann);
     assert_eq!(c.spectra.detrend, Detrend::Mean);
     assert_eq!(c.output.bands_hz, vec![[0.1, 1.0], [1.0, 10.0]]);
@@ -207,6 +208,20 @@ fn bands_beyond_nyquist_or_reversed() {
     // The default bands do not fit a 10 Hz config: said so.
     let e = error_of(&minimal("", &[S1, S2, S3]).replace("100.0", "10.0"));
     assert!(e.message.contains("default"), "{e}");
+}
+
+#[test]
+fn ascii_boards_need_index_alignment() {
+    let ascii = S3.replace("binary", "ascii");
+    let text = minimal("align = \"time\"", &[S1, S2, &ascii]);
+    let e = error_of(&text);
+    assert_eq!(e.key.as_deref(), Some("align"));
+    assert_eq!(e.line, Some(line_of(&text, "align")));
+    assert!(e.message.contains("sensor \"c\" is ASCII"), "{e}");
+    assert!(e.message.contains("align = \"index\""), "{e}");
+    let e = error_of(&minimal("", &[S1, S2, &ascii]));
+    assert!(e.message.contains("(the default)"), "{e}");
+    assert!(parse(&minimal("align = \"index\"", &[S1, S2, &ascii])).is_ok());
 }
 
 #[test]

@@ -12,6 +12,7 @@ const NOISE_ONLY: &str = r#"
 seed = 11
 duration_s = 900.0
 sample_rate_hz = 100.0
+align = "index"
 
 [spectra]
 segment_len = 1024
