@@ -445,7 +445,10 @@ impl RawConfig {
                 baud,
             });
         }
-        let align = self.align.as_ref().map_or(Align::default(), |a| *a.get_ref());
+        let align = self
+            .align
+            .as_ref()
+            .map_or(Align::default(), |a| *a.get_ref());
         if align == Align::Time {
             if let Some(s) = sensor.iter().find(|s| s.format == WireFormat::Ascii) {
                 return Err(at.error(

@@ -4,9 +4,17 @@
 //! ([`capture`], [`fixture`]) -> alignment -> Welch segments -> spectra ->
 //! noise estimates -> outputs. [`sim`] makes fixtures whose truth is known.
 
+pub mod align;
 pub mod capture;
 pub mod config;
 pub mod error;
+pub mod estimate;
 pub mod fixture;
+pub mod output;
+pub mod pipeline;
+pub mod replay;
+pub mod report;
+pub mod segment;
 pub mod sim;
+pub mod spectra;
 pub mod wire;

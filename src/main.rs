@@ -48,6 +48,20 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
+    /// Run a fixture (a recorded or simulated huddle test) through the
+    /// pipeline: estimates.jsonl and spectra.csv, then a summary table.
+    Replay {
+        fixture: PathBuf,
+        /// Use this config instead of the fixture's huddle.toml.
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+        /// Output directory (default: the config's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// "max", or a factor of real time (1 paces like live hardware).
+        #[arg(long, default_value = "max")]
+        speed: String,
+    },
     /// Validate a huddle config and print what it describes.
     CheckConfig { config: PathBuf },
 }
@@ -77,6 +91,12 @@ fn main() -> ExitCode {
             sample_rate,
         ),
         Command::Simulate { scenario, out } => cmd::simulate::run(&scenario, &out),
+        Command::Replay {
+            fixture,
+            config,
+            out,
+            speed,
+        } => cmd::replay::run(&fixture, config.as_deref(), out.as_deref(), &speed),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
     };
     match result {

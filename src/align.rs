@@ -1,0 +1,286 @@
+//! Alignment: puts the sensors' streams side by side on one sample grid, by
+//! board time stamps or by sample index. Data are pushed per sensor as they
+//! come; aligned chunks come out only for positions every sensor has covered,
+//! so a gap in any stream is a gap of the merged data (never zero-filled).
+
+use std::collections::VecDeque;
+
+use serde::Serialize;
+
+use crate::config::{Align, Config};
+use crate::wire::Block;
+
+/// A stretch of consecutive grid positions with every channel of every
+/// sensor, in units, sample-major (all channels of position `start`, then
+/// `start + 1`, ...).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AlignedChunk {
+    pub start: i64,
+    pub len: usize,
+    pub data: Vec<f64>,
+}
+
+/// Why a block cannot be used at all: a config/data mismatch to report.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Mismatch {
+    #[error("a frame has {found} channels, the config gives {expected}")]
+    Channels { expected: usize, found: usize },
+    #[error("a frame says {found} Hz, the config's sample_rate_hz is {expected} Hz")]
+    SampleRate { expected: f64, found: f64 },
+}
+
+/// Per-sensor alignment figures, part of the stream health.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct LaneHealth {
+    /// Samples that arrived for positions already passed (overlaps, late data).
+    pub late_samples: u64,
+    /// Samples without a valid time stamp under `align = "time"`.
+    pub untimed_samples: u64,
+    /// Mean and largest offset of the board's time stamps from the sample
+    /// grid, in samples (time alignment only).
+    pub mean_time_offset_samples: f64,
+    pub max_time_offset_samples: f64,
+    #[serde(skip)]
+    offset_sum: f64,
+    #[serde(skip)]
+    offset_count: u64,
+}
+
+#[derive(Debug)]
+struct Run {
+    start: i64,
+    /// Sample-major values of this sensor's channels, from `start + consumed`.
+    data: Vec<f64>,
+    consumed: usize,
+}
+
+impl Run {
+    fn end(&self, channels: usize) -> i64 {
+        self.start + (self.data.len() / channels) as i64
+    }
+    fn first(&self) -> i64 {
+        self.start + self.consumed as i64
+    }
+}
+
+#[derive(Debug)]
+struct Lane {
+    channels: usize,
+    /// Units per count, per channel.
+    scale: Vec<f64>,
+    runs: VecDeque<Run>,
+    health: LaneHealth,
+}
+
+/// The merger of all sensors' streams.
+#[derive(Debug)]
+pub struct Aligner {
+    mode: Align,
+    rate_mhz: i128,
+    sample_rate_hz: f64,
+    lanes: Vec<Lane>,
+    /// Next position to emit, once every lane has had data.
+    cursor: Option<i64>,
+    channels: usize,
+}
+
+impl Aligner {
+    pub fn new(config: &Config) -> Self {
+        let lanes: Vec<Lane> = config
+            .sensor
+            .iter()
+            .map(|s| Lane {
+                channels: s.channels.len(),
+                scale: s.counts_per_unit.iter().map(|c| 1.0 / c).collect(),
+                runs: VecDeque::new(),
+                health: LaneHealth::default(),
+            })
+            .collect();
+        Self {
+            mode: config.align,
+            rate_mhz: (config.sample_rate_hz * 1000.0).round() as i128,
+            sample_rate_hz: config.sample_rate_hz,
+            channels: lanes.iter().map(|l| l.channels).sum(),
+            lanes,
+            cursor: None,
+        }
+    }
+
+    /// Channels of all sensors together.
+    pub fn channels(&self) -> usize {
+        self.channels
+    }
+
+    pub fn health(&self, sensor: usize) -> LaneHealth {
+        self.lanes[sensor].health
+    }
+
+    /// Grid position of a board time: samples since 1970 at the config's rate.
+    pub fn time_to_position(&self, time_ns: i64) -> (i64, f64) {
+        let scaled = time_ns as i128 * self.rate_mhz; // samples x 1e12
+        let pos = (scaled + 500_000_000_000).div_euclid(1_000_000_000_000);
+        let frac = (scaled - pos * 1_000_000_000_000) as f64 / 1e12;
+        (pos as i64, frac)
+    }
+
+    /// The board time of a grid position (time alignment).
+    pub fn position_to_time_ns(&self, pos: i64) -> i64 {
+        (pos as i128 * 1_000_000_000_000 / self.rate_mhz) as i64
+    }
+
+    /// The end of what `sensor` has delivered (its newest position + 1), or
+    /// None before its first block: replay reads the sensor furthest behind.
+    pub fn buffered_end(&self, sensor: usize) -> Option<i64> {
+        let lane = &self.lanes[sensor];
+        lane.runs
+            .back()
+            .map(|r| r.end(lane.channels))
+            .or(self.cursor)
+    }
+
+    /// Adds a decoded block of `sensor`.
+    pub fn push(&mut self, sensor: usize, block: &Block) -> Result<(), Mismatch> {
+        let timed = match (self.mode, block.time_ns()) {
+            (Align::Time, Some(t)) => Some(self.time_to_position(t)),
+            _ => None,
+        };
+        let lane = &mut self.lanes[sensor];
+        if block.channels() != lane.channels {
+            return Err(Mismatch::Channels {
+                expected: lane.channels,
+                found: block.channels(),
+            });
+        }
+        if let Some(h) = block.header() {
+            if (h.rate_mhz as i128 - self.rate_mhz).abs() > 0 {
+                return Err(Mismatch::SampleRate {
+                    expected: self.sample_rate_hz,
+                    found: h.sample_rate_hz(),
+                });
+            }
+        }
+        let len = block.len();
+        let mut start = match self.mode {
+            Align::Index => block.first_index() as i64,
+            Align::Time => match timed {
+                Some((pos, frac)) => {
+                    let h = &mut lane.health;
+                    h.offset_sum += frac;
+                    h.offset_count += 1;
+                    h.mean_time_offset_samples = h.offset_sum / h.offset_count as f64;
+                    if frac.abs() > h.max_time_offset_samples.abs() {
+                        h.max_time_offset_samples = frac;
+                    }
+                    pos
+                }
+                None => {
+                    lane.health.untimed_samples += len as u64;
+                    return Ok(());
+                }
+            },
+        };
+        let mut samples = block.samples();
+        // Positions already emitted or already held are late: dropped.
+        let held = lane
+            .runs
+            .back()
+            .map(|r| r.end(lane.channels))
+            .into_iter()
+            .chain(self.cursor)
+            .max();
+        if let Some(held) = held {
+            if start < held {
+                let late = ((held - start) as usize).min(len);
+                lane.health.late_samples += late as u64;
+                samples = &samples[late * lane.channels..];
+                start = held;
+            }
+        }
+        if samples.is_empty() {
+            return Ok(());
+        }
+        let scaled = samples
+            .chunks_exact(lane.channels)
+            .flat_map(|row| row.iter().zip(&lane.scale).map(|(v, s)| v * s));
+        match lane.runs.back_mut() {
+            Some(run) if run.end(lane.channels) == start => run.data.extend(scaled),
+            _ => lane.runs.push_back(Run {
+                start,
+                data: scaled.collect(),
+                consumed: 0,
+            }),
+        }
+        Ok(())
+    }
+
+    /// The next aligned chunk, if every sensor has data for it.
+    pub fn pop(&mut self) -> Option<AlignedChunk> {
+        loop {
+            if self.lanes.iter().any(|l| l.runs.is_empty()) {
+                return None;
+            }
+            let cursor = match self.cursor {
+                Some(c) => c,
+                None => {
+                    let c = self.lanes.iter().map(|l| l.runs[0].first()).max().unwrap();
+                    self.cursor = Some(c);
+                    c
+                }
+            };
+            // Drop what lies before the cursor; a lane left empty must wait.
+            let mut waiting = false;
+            for lane in &mut self.lanes {
+                while let Some(run) = lane.runs.front_mut() {
+                    if run.end(lane.channels) <= cursor {
+                        lane.runs.pop_front();
+                    } else {
+                        if run.first() < cursor {
+                            run.consumed = (cursor - run.start) as usize;
+                        }
+                        break;
+                    }
+                }
+                waiting |= lane.runs.is_empty();
+            }
+            if waiting {
+                return None;
+            }
+            let start = self.lanes.iter().map(|l| l.runs[0].first()).max().unwrap();
+            if start > cursor {
+                // Somebody has a gap here: skip to where all have data.
+                self.cursor = Some(start);
+                continue;
+            }
+            let end = self
+                .lanes
+                .iter()
+                .map(|l| l.runs[0].end(l.channels))
+                .min()
+                .unwrap();
+            let len = (end - start) as usize;
+            let mut data = vec![0.0; len * self.channels];
+            let mut offset = 0;
+            for lane in &mut self.lanes {
+                let run = &mut lane.runs[0];
+                let c = lane.channels;
+                let src = &run.data[run.consumed * c..(run.consumed + len) * c];
+                for (s, row) in src.chunks_exact(c).enumerate() {
+                    let at = s * self.channels + offset;
+                    data[at..at + c].copy_from_slice(row);
+                }
+                run.consumed += len;
+                if run.consumed * c == run.data.len() {
+                    lane.runs.pop_front();
+                } else if run.consumed > 4096 && run.consumed * c * 2 > run.data.len() {
+                    // A long contiguous run: free what has been emitted.
+                    run.data.drain(..run.consumed * c);
+                    run.start += run.consumed as i64;
+                    run.consumed = 0;
+                }
+                offset += c;
+            }
+            self.cursor = Some(end);
+            return Some(AlignedChunk { start, len, data });
+        }
+    }
+}

@@ -1,0 +1,273 @@
+//! What an update says: per channel and band the PSD and each method's noise
+//! (mean dB and RMS), SNR and coherence; each sensor's relative response and
+//! stream health. One `Record` is one line of `estimates.jsonl`.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::align::LaneHealth;
+use crate::capture::utc;
+use crate::estimate::{Estimates, Layout, RelativeResponse, coherence};
+use crate::pipeline::{Pipeline, Snapshot};
+use crate::wire::StreamCounters;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Record {
+    /// The config's `name`.
+    pub config: Option<String>,
+    /// The last record of a replay or run: the cumulative estimate.
+    #[serde(rename = "final")]
+    pub is_final: bool,
+    /// Averaged since the start (true) or over the rolling window (false).
+    pub cumulative: bool,
+    /// The averaged data's first and last instant (UTC, RFC 3339), where
+    /// the boards' time is known.
+    pub window_start: Option<String>,
+    pub window_end: Option<String>,
+    /// The same, in seconds since the first aligned sample.
+    pub window_start_s: f64,
+    pub window_end_s: f64,
+    pub segments: u64,
+    /// Segments dropped so far because they touched a gap.
+    pub segments_dropped: u64,
+    pub channels: Vec<ChannelRecord>,
+    pub relative_response: Vec<SensorResponse>,
+    pub health: Vec<SensorHealth>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ChannelRecord {
+    /// `<sensor>.<channel>`.
+    pub id: String,
+    pub sensor: String,
+    pub channel: String,
+    pub unit: String,
+    pub bands: Vec<BandRecord>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BandRecord {
+    pub band_hz: [f64; 2],
+    /// FFT bins in the band (DC excluded).
+    pub bins: usize,
+    /// 10 log10 of the band mean, dB re 1 unit^2/Hz.
+    pub psd_db: Option<f64>,
+    /// RMS amplitude in the band, unit.
+    pub psd_rms: Option<f64>,
+    pub three_channel: Option<MethodBand>,
+    pub multi_axis: Option<MethodBand>,
+    /// Mean magnitude-squared coherence with the same channel of each other sensor.
+    pub coherence: BTreeMap<String, f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct MethodBand {
+    /// Over the bins with a positive estimate.
+    pub noise_db: Option<f64>,
+    pub noise_rms: Option<f64>,
+    /// `(S - N) / N` of the band means, dB.
+    pub snr_db: Option<f64>,
+    /// Bins whose estimate came out <= 0 (kept in spectra.csv, left out here).
+    pub nonpositive_bins: usize,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SensorResponse {
+    pub sensor: String,
+    #[serde(flatten)]
+    pub response: Option<RelativeResponse>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SensorHealth {
+    pub sensor: String,
+    pub stream: StreamCounters,
+    pub alignment: LaneHealth,
+    /// Bins where the multi-axis solve was ill-conditioned.
+    pub ill_conditioned_bins: usize,
+}
+
+fn db(x: f64) -> Option<f64> {
+    (x > 0.0 && x.is_finite()).then(|| 10.0 * x.log10())
+}
+
+/// Band figures of one method's noise estimate.
+fn method_band(psd: &[f64], noise: &[f64], bins: &[usize], df: f64) -> MethodBand {
+    let positive: Vec<usize> = bins.iter().copied().filter(|&k| noise[k] > 0.0).collect();
+    let nonpositive_bins = bins.len() - positive.len();
+    if positive.is_empty() {
+        return MethodBand {
+            noise_db: None,
+            noise_rms: None,
+            snr_db: None,
+            nonpositive_bins,
+        };
+    }
+    let n_sum: f64 = positive.iter().map(|&k| noise[k]).sum();
+    let s_sum: f64 = positive.iter().map(|&k| psd[k]).sum();
+    let n_mean = n_sum / positive.len() as f64;
+    let s_mean = s_sum / positive.len() as f64;
+    MethodBand {
+        noise_db: db(n_mean),
+        noise_rms: Some((n_sum * df).sqrt()),
+        snr_db: db((s_mean - n_mean) / n_mean),
+        nonpositive_bins,
+    }
+}
+
+impl Record {
+    pub fn new(
+        pipeline: &Pipeline,
+        snap: &Snapshot,
+        streams: &[StreamCounters],
+        is_final: bool,
+    ) -> Record {
+        let config = pipeline.config();
+        let layout = pipeline.layout();
+        let e = &snap.estimates;
+        let fs = config.sample_rate_hz;
+        let origin = pipeline.origin().unwrap_or(snap.start);
+        Record {
+            config: config.name.clone(),
+            is_final,
+            cumulative: snap.cumulative,
+            window_start: pipeline.position_time_ns(snap.start).map(utc),
+            window_end: pipeline.position_time_ns(snap.end).map(utc),
+            window_start_s: (snap.start - origin) as f64 / fs,
+            window_end_s: (snap.end - origin) as f64 / fs,
+            segments: e.segments,
+            segments_dropped: snap.segments_dropped,
+            channels: channel_records(layout, e, &config.output.bands_hz),
+            relative_response: layout
+                .sensors
+                .iter()
+                .zip(&e.relative)
+                .skip(1)
+                .map(|(s, r)| SensorResponse {
+                    sensor: s.name.clone(),
+                    response: r.clone(),
+                })
+                .collect(),
+            health: layout
+                .sensors
+                .iter()
+                .enumerate()
+                .map(|(i, s)| SensorHealth {
+                    sensor: s.name.clone(),
+                    stream: streams.get(i).copied().unwrap_or_default(),
+                    alignment: pipeline.lane_health(i),
+                    ill_conditioned_bins: e.ill_conditioned[i].iter().filter(|&&b| b).count(),
+                })
+                .collect(),
+        }
+    }
+}
+
+fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<ChannelRecord> {
+    let df = e.freqs.get(1).copied().unwrap_or(0.0);
+    let mut out = Vec::new();
+    for s in &layout.sensors {
+        for (c, ch) in s.channels.iter().enumerate() {
+            let a = s.offset + c;
+            let bands = bands
+                .iter()
+                .map(|&[lo, hi]| {
+                    let bins: Vec<usize> = (1..e.freqs.len())
+                        .filter(|&k| e.freqs[k] >= lo && e.freqs[k] <= hi)
+                        .collect();
+                    let psd = &e.psd[a];
+                    let p_sum: f64 = bins.iter().map(|&k| psd[k]).sum();
+                    let coh = layout
+                        .sensors
+                        .iter()
+                        .filter(|o| o.offset != s.offset && o.channels.len() > c)
+                        .map(|o| {
+                            let b = o.offset + c;
+                            let mean = bins
+                                .iter()
+                                .map(|&k| coherence(&e.matrix, k, a, b))
+                                .sum::<f64>()
+                                / bins.len().max(1) as f64;
+                            (o.name.clone(), mean)
+                        })
+                        .collect();
+                    BandRecord {
+                        band_hz: [lo, hi],
+                        bins: bins.len(),
+                        psd_db: db(p_sum / bins.len().max(1) as f64),
+                        psd_rms: (!bins.is_empty()).then(|| (p_sum * df).sqrt()),
+                        three_channel: (!e.three_channel[a][0].is_nan())
+                            .then(|| method_band(psd, &e.three_channel[a], &bins, df)),
+                        multi_axis: e.multi_axis[a]
+                            .as_ref()
+                            .map(|n| method_band(psd, n, &bins, df)),
+                        coherence: coh,
+                    }
+                })
+                .collect();
+            out.push(ChannelRecord {
+                id: format!("{}.{ch}", s.name),
+                sensor: s.name.clone(),
+                channel: ch.clone(),
+                unit: s.unit.clone(),
+                bands,
+            });
+        }
+    }
+    out
+}
+
+/// The short table `replay` prints at the end.
+pub fn table(record: &Record) -> String {
+    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
+    let mut out = format!(
+        "{} segments ({} dropped), {:.0} s of data{}\n\n",
+        record.segments,
+        record.segments_dropped,
+        record.window_end_s - record.window_start_s,
+        record
+            .window_start
+            .as_ref()
+            .map(|s| format!(" from {s}"))
+            .unwrap_or_default()
+    );
+    out.push_str(&format!(
+        "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}\n",
+        "channel", "band Hz", "PSD dB", "3-chan dB", "SNR dB", "multi dB", "SNR dB"
+    ));
+    for c in &record.channels {
+        for b in &c.bands {
+            let three = b.three_channel.as_ref();
+            let multi = b.multi_axis.as_ref();
+            out.push_str(&format!(
+                "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}\n",
+                c.id,
+                format!("{}-{}", b.band_hz[0], b.band_hz[1]),
+                f(b.psd_db),
+                f(three.and_then(|m| m.noise_db)),
+                f(three.and_then(|m| m.snr_db)),
+                f(multi.and_then(|m| m.noise_db)),
+                f(multi.and_then(|m| m.snr_db)),
+            ));
+        }
+    }
+    out.push_str("\n(dB re 1 unit^2/Hz, band means)\n\nrelative to the first sensor:\n");
+    for r in &record.relative_response {
+        match &r.response {
+            Some(x) => out.push_str(&format!(
+                "{:<10} rotation {:.3} deg (yaw {:.3}, pitch {}, roll {}), gain [{}], time offset {:.6} s over {} bins\n",
+                r.sensor,
+                x.rotation_deg,
+                x.yaw_deg,
+                x.pitch_deg.map_or("-".into(), |v| format!("{v:.3}")),
+                x.roll_deg.map_or("-".into(), |v| format!("{v:.3}")),
+                x.gain.iter().map(|g| format!("{g:.4}")).collect::<Vec<_>>().join(", "),
+                x.time_offset_s,
+                x.bins
+            )),
+            None => out.push_str(&format!("{:<10} (not enough motion-dominated bins)\n", r.sensor)),
+        }
+    }
+    out
+}

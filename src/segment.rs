@@ -1,0 +1,104 @@
+//! Welch segmentation: a ring buffer of the newest `segment_len` aligned
+//! samples, cut into overlapping segments on a fixed grid that starts at the
+//! first aligned sample. A fixed grid means a gap only removes the segments
+//! that touch it: the others are the very segments of a gap-free record.
+
+use crate::align::AlignedChunk;
+
+/// One segment: `len` positions of every channel, sample-major, oldest first.
+pub struct Segment<'a> {
+    pub start: i64,
+    pub data: &'a [f64],
+}
+
+pub struct Segmenter {
+    len: usize,
+    hop: usize,
+    channels: usize,
+    /// Grid origin: the first aligned position.
+    origin: Option<i64>,
+    /// `len` rows of `channels`, indexed by position modulo `len`.
+    ring: Vec<f64>,
+    /// Consecutive positions held, ending at `next - 1`.
+    filled: usize,
+    next: i64,
+    /// Segments emitted so far.
+    emitted: u64,
+    /// Scratch for an ordered copy of the ring.
+    ordered: Vec<f64>,
+}
+
+impl Segmenter {
+    pub fn new(len: usize, overlap: f64, channels: usize) -> Self {
+        let hop = (len - (overlap * len as f64).round() as usize).max(1);
+        Self {
+            len,
+            hop,
+            channels,
+            origin: None,
+            ring: vec![0.0; len * channels],
+            filled: 0,
+            next: 0,
+            emitted: 0,
+            ordered: vec![0.0; len * channels],
+        }
+    }
+
+    pub fn hop(&self) -> usize {
+        self.hop
+    }
+
+    pub fn origin(&self) -> Option<i64> {
+        self.origin
+    }
+
+    pub fn emitted(&self) -> u64 {
+        self.emitted
+    }
+
+    /// Grid segments that end at or before `end` (exclusive), whether or not
+    /// they could be formed: the difference to `emitted` is what gaps cost.
+    pub fn expected(&self, end: i64) -> u64 {
+        match self.origin {
+            Some(o) if end - o >= self.len as i64 => {
+                ((end - o - self.len as i64) / self.hop as i64) as u64 + 1
+            }
+            _ => 0,
+        }
+    }
+
+    /// Segments dropped because they touched a gap, up to the newest position.
+    pub fn dropped(&self) -> u64 {
+        self.expected(self.next) - self.emitted
+    }
+
+    /// Feeds a chunk; calls `on_segment` for every complete grid segment.
+    pub fn push(&mut self, chunk: &AlignedChunk, mut on_segment: impl FnMut(Segment)) {
+        let origin = *self.origin.get_or_insert(chunk.start);
+        if chunk.start != self.next {
+            self.filled = 0;
+        }
+        let c = self.channels;
+        for (s, row) in chunk.data.chunks_exact(c).enumerate() {
+            let pos = chunk.start + s as i64;
+            let slot = pos.rem_euclid(self.len as i64) as usize;
+            self.ring[slot * c..(slot + 1) * c].copy_from_slice(row);
+            self.filled = (self.filled + 1).min(self.len);
+            let start = pos + 1 - self.len as i64;
+            if self.filled == self.len && start >= origin && (start - origin) % self.hop as i64 == 0
+            {
+                // Oldest sample sits at slot (pos + 1) mod len.
+                let split = ((pos + 1).rem_euclid(self.len as i64) as usize) * c;
+                let tail = self.ring.len() - split;
+                self.ordered[..tail].copy_from_slice(&self.ring[split..]);
+                self.ordered[tail..].copy_from_slice(&self.ring[..split]);
+                self.emitted += 1;
+                on_segment(Segment {
+                    start,
+                    data: &self.ordered,
+                });
+            }
+        }
+        self.next = chunk.start + chunk.len as i64;
+    }
+}
