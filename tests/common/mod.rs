@@ -144,3 +144,51 @@ pub fn median(mut v: Vec<f64>) -> f64 {
 pub fn db(x: f64) -> f64 {
     10.0 * x.log10()
 }
+
+/// A CSV file as (header names, columns); empty cells are NaN.
+pub fn read_csv(path: &Path) -> Vec<(String, Vec<f64>)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let names: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let mut cols = vec![Vec::new(); names.len()];
+    for line in lines {
+        for (c, v) in line.split(',').enumerate() {
+            cols[c].push(if v.is_empty() {
+                f64::NAN
+            } else {
+                v.parse().unwrap()
+            });
+        }
+    }
+    names.into_iter().zip(cols).collect()
+}
+
+pub fn column<'a>(csv: &'a [(String, Vec<f64>)], name: &str) -> &'a [f64] {
+    &csv.iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
+        .1
+}
+
+/// Replays a fixture into `out`; returns spectra.csv and the records.
+pub fn replay(dir: &Path, out: &Path) -> (Vec<(String, Vec<f64>)>, Vec<serde_json::Value>) {
+    let o = huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "replay failed: {}", stderr(&o));
+    let spectra = read_csv(&out.join("spectra.csv"));
+    let records = std::fs::read_to_string(out.join("estimates.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("each line is one JSON object"))
+        .collect();
+    (spectra, records)
+}
+
+/// The truth file of a simulated fixture.
+pub fn read_truth_toml(dir: &Path) -> toml::Value {
+    toml::from_str(&std::fs::read_to_string(dir.join("truth.toml")).unwrap()).unwrap()
+}

@@ -1,0 +1,409 @@
+//! The estimators through `huddle replay`, against the simulator's truth and
+//! the analytic biases of `shared/method.md`.
+
+mod common;
+
+use common::*;
+use huddle::sim::model::MotionModel;
+use nalgebra::{Matrix3, Vector3};
+
+/// A huddle of three triaxial sensors with the given orientations (yaw,
+/// pitch, roll), gains and delays, under broadband 3-D motion.
+struct Huddle {
+    orientations: [[f64; 3]; 3],
+    gains: [[f64; 3]; 3],
+    delays: [f64; 3],
+    noise: [f64; 3],
+    motion_psd: f64,
+    incoherence: f64,
+    duration_s: f64,
+}
+
+impl Default for Huddle {
+    fn default() -> Self {
+        Self {
+            orientations: [[0.0; 3]; 3],
+            gains: [[1.0; 3]; 3],
+            delays: [0.0; 3],
+            noise: [1.0e-14, 2.0e-14, 4.0e-14],
+            motion_psd: 1.0e-10,
+            incoherence: 0.0,
+            duration_s: 1800.0,
+        }
+    }
+}
+
+const FS: f64 = 100.0;
+const SEG: usize = 512;
+
+impl Huddle {
+    fn scenario(&self) -> String {
+        let m = self.motion_psd;
+        let mut s = format!(
+            r#"
+seed = 21
+duration_s = {}
+sample_rate_hz = {FS}
+incoherence = {}
+[motion]
+background_psd = [{m:e}, {:e}, {:e}]
+background_corr = 0.3
+background_band_hz = [0.5, 25.0]
+[[motion.mode]]
+freq_hz = 8.0
+damping = 0.2
+peak_psd = {:e}
+direction = [1.0, -0.5, 0.3]
+[spectra]
+segment_len = {SEG}
+update_every_s = 300.0
+[output]
+bands_hz = [[1.0, 10.0]]
+"#,
+            self.duration_s,
+            self.incoherence,
+            0.7 * m,
+            0.5 * m,
+            2.0 * m
+        );
+        for i in 0..3 {
+            let [y, p, r] = self.orientations[i];
+            let [g0, g1, g2] = self.gains[i];
+            s += &format!(
+                r#"
+[[sensor]]
+name = "s{}"
+channels = ["x", "y", "z"]
+counts_per_unit = 1.0e9
+unit = "m/s^2"
+format = "binary"
+orientation_deg = [{y}, {p}, {r}]
+gain = [{g0}, {g1}, {g2}]
+delay_s = {}
+noise_psd = {:e}
+"#,
+                i + 1,
+                self.delays[i],
+                self.noise[i]
+            );
+        }
+        s
+    }
+
+    /// Simulates and replays; returns (spectra.csv, truth.csv, truth.toml, records).
+    fn run(&self, tmp: &std::path::Path) -> Run {
+        let dir = simulate(tmp, &self.scenario());
+        let (spectra, records) = replay(&dir, &tmp.join("out"));
+        let truth = read_csv(&dir.join("truth.csv"));
+        let truth_toml = read_truth_toml(&dir);
+        Run {
+            spectra,
+            truth,
+            truth_toml,
+            records,
+        }
+    }
+}
+
+struct Run {
+    spectra: Vec<(String, Vec<f64>)>,
+    truth: Vec<(String, Vec<f64>)>,
+    truth_toml: toml::Value,
+    records: Vec<serde_json::Value>,
+}
+
+impl Run {
+    fn motion(&self) -> MotionModel {
+        self.truth_toml["motion"].clone().try_into().unwrap()
+    }
+
+    /// Channel c's axis vector and gain of sensor s (0-based).
+    fn axis(&self, s: usize, c: usize) -> (Vector3<f64>, f64) {
+        let sensor = &self.truth_toml["sensor"][s];
+        let u: Vec<f64> = sensor["channel_axes"][c]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_float().unwrap())
+            .collect();
+        let g = sensor["gain"][c].as_float().unwrap();
+        (Vector3::new(u[0], u[1], u[2]), g)
+    }
+
+    fn freqs(&self) -> &[f64] {
+        column(&self.spectra, "freq_hz")
+    }
+}
+
+fn quad(u: &Vector3<f64>, s: &Matrix3<f64>, v: &Vector3<f64>) -> f64 {
+    (u.transpose() * s * v)[0]
+}
+
+const CHANNELS: [&str; 3] = ["x", "y", "z"];
+
+/// Median dB error of an estimate against truth over the bins where the
+/// motion felt by the channel is above its noise.
+fn median_db_error(run: &Run, s: usize, c: usize, method: &str) -> f64 {
+    let id = format!("s{}.{}", s + 1, CHANNELS[c]);
+    let est = column(&run.spectra, &format!("{id}.noise_{method}"));
+    let truth = column(&run.truth, &id);
+    let motion = run.motion();
+    let (u, g) = run.axis(s, c);
+    let errors: Vec<f64> = run
+        .freqs()
+        .iter()
+        .enumerate()
+        .filter(|&(k, &f)| k > 0 && g * g * quad(&u, &motion.spectral_matrix(f), &u) > truth[k])
+        .map(|(k, _)| db(est[k] / truth[k]))
+        .collect();
+    assert!(
+        errors.len() > 100,
+        "{id}: only {} bins with motion above noise",
+        errors.len()
+    );
+    let m = median(errors);
+    assert!(
+        m.is_finite(),
+        "{id} {method}: non-positive estimates in the band"
+    );
+    m
+}
+
+#[test]
+fn co_aligned_both_methods_within_half_a_db_up_to_60_db_snr() {
+    let tmp = tempfile::tempdir().unwrap();
+    // Motion 1e-8 over noise 1e-14..4e-14: SNR from 0 to 60 dB across the band.
+    let run = Huddle {
+        motion_psd: 1.0e-8,
+        ..Default::default()
+    }
+    .run(tmp.path());
+    for s in 0..3 {
+        for c in 0..3 {
+            for method in ["three_channel", "multi_axis"] {
+                let e = median_db_error(&run, s, c, method);
+                assert!(
+                    e.abs() < 0.5,
+                    "s{}.{} {method}: {e:.3} dB",
+                    s + 1,
+                    CHANNELS[c]
+                );
+            }
+        }
+    }
+    // Every record is complete JSON; the last is the cumulative one.
+    let last = run.records.last().unwrap();
+    assert_eq!(last["final"], true);
+    assert_eq!(last["cumulative"], true);
+    assert!(
+        run.records[..run.records.len() - 1]
+            .iter()
+            .all(|r| r["final"] == false)
+    );
+    assert_eq!(run.records.len(), 1800 / 300 + 1);
+    assert_eq!(run.freqs().len(), SEG / 2 + 1);
+}
+
+/// The three-channel estimate of sensor i, channel c, predicted for the
+/// geometry: noise plus `B_i = g_i^2 det([u_i u_k]^T S_Z [u_i u_j]) / (u_k^T S_Z u_j)`.
+fn check_three_channel_bias(run: &Run, label: &str) {
+    let motion = run.motion();
+    let mut checked = 0;
+    for i in 0..3 {
+        let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        for c in 0..3 {
+            let id = format!("s{}.{}", i + 1, CHANNELS[c]);
+            let est = column(&run.spectra, &format!("{id}.noise_three_channel"));
+            let truth = column(&run.truth, &id);
+            let (ui, gi) = run.axis(i, c);
+            let (uj, _) = run.axis(j, c);
+            let (uk, _) = run.axis(k, c);
+            let mut ratios = Vec::new();
+            for (b, &f) in run.freqs().iter().enumerate().skip(1) {
+                let s = motion.spectral_matrix(f);
+                let det = quad(&ui, &s, &ui) * quad(&uk, &s, &uj)
+                    - quad(&ui, &s, &uj) * quad(&uk, &s, &ui);
+                let bias = gi * gi * det / quad(&uk, &s, &uj);
+                if bias.abs() > truth[b] {
+                    ratios.push(est[b] / (truth[b] + bias));
+                }
+            }
+            if ratios.len() < 50 {
+                continue;
+            }
+            checked += 1;
+            let m = median(ratios);
+            assert!(
+                m > 0.0 && db(m).abs() < 1.0,
+                "{label} {id}: three-channel / predicted = {m:.3}"
+            );
+        }
+    }
+    assert!(
+        checked >= 3,
+        "{label}: the bias exceeds the noise on too few channels"
+    );
+}
+
+fn check_multi_axis(run: &Run, label: &str) {
+    for s in 0..3 {
+        for c in 0..3 {
+            let e = median_db_error(run, s, c, "multi_axis");
+            assert!(
+                e.abs() < 0.5,
+                "{label} s{}.{}: multi-axis off by {e:.3} dB",
+                s + 1,
+                CHANNELS[c]
+            );
+        }
+    }
+}
+
+#[test]
+fn misaligned_by_one_degree() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Huddle {
+        // s2 yawed by 1 degree, s3 pitched by 1 degree.
+        orientations: [[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        motion_psd: 1.0e-8,
+        ..Default::default()
+    }
+    .run(tmp.path());
+    check_multi_axis(&run, "1 deg");
+    check_three_channel_bias(&run, "1 deg");
+}
+
+#[test]
+fn misaligned_by_five_degrees() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Huddle {
+        orientations: [[0.0; 3], [5.0, 0.0, 0.0], [-2.0, 0.0, 0.0]],
+        ..Default::default()
+    }
+    .run(tmp.path());
+    check_multi_axis(&run, "5 deg");
+    check_three_channel_bias(&run, "5 deg");
+}
+
+#[test]
+fn random_yaw_pitch_and_roll() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Huddle {
+        orientations: [[12.0, -3.0, 2.0], [-31.0, 4.5, -1.0], [57.0, 1.0, 6.0]],
+        gains: [[1.0, 0.98, 1.03], [1.1, 1.0, 0.95], [0.9, 1.05, 1.0]],
+        ..Default::default()
+    }
+    .run(tmp.path());
+    check_multi_axis(&run, "random");
+    check_three_channel_bias(&run, "random");
+}
+
+#[test]
+fn multi_axis_holds_at_70_db_snr() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Huddle {
+        orientations: [[0.0, 0.0, 0.0], [20.0, 2.0, -3.0], [-15.0, -1.0, 4.0]],
+        noise: [1.0e-15, 1.0e-15, 2.0e-15],
+        motion_psd: 1.0e-8,
+        ..Default::default()
+    }
+    .run(tmp.path());
+    // The band really reaches 70 dB.
+    let last = run.records.last().unwrap();
+    let snr = last["channels"][0]["bands"][0]["multi_axis"]["snr_db"]
+        .as_f64()
+        .unwrap();
+    assert!(snr > 68.0, "band SNR {snr:.1} dB");
+    check_multi_axis(&run, "70 dB");
+}
+
+#[test]
+fn spatial_incoherence_bias_of_the_three_channel_method() {
+    let tmp = tempfile::tempdir().unwrap();
+    let r = 0.003;
+    let run = Huddle {
+        incoherence: r,
+        ..Default::default()
+    }
+    .run(tmp.path());
+    // c = 1 - r between every pair: B = g^2 S (1 - c c / c) = g^2 S r.
+    let motion = run.motion();
+    for s in 0..3 {
+        for c in 0..3 {
+            let id = format!("s{}.{}", s + 1, CHANNELS[c]);
+            let est = column(&run.spectra, &format!("{id}.noise_three_channel"));
+            let truth = column(&run.truth, &id);
+            let (u, g) = run.axis(s, c);
+            let ratios: Vec<f64> = run
+                .freqs()
+                .iter()
+                .enumerate()
+                .skip(1)
+                .filter_map(|(k, &f)| {
+                    let bias = g * g * quad(&u, &motion.spectral_matrix(f), &u) * r;
+                    (bias > truth[k]).then(|| est[k] / (truth[k] + bias))
+                })
+                .collect();
+            assert!(ratios.len() > 100, "{id}");
+            let m = median(ratios);
+            assert!(
+                db(m).abs() < 1.0,
+                "{id}: three-channel / predicted = {m:.3}"
+            );
+        }
+    }
+}
+
+#[test]
+fn relative_rotation_gain_and_time_offset() {
+    let tmp = tempfile::tempdir().unwrap();
+    let h = Huddle {
+        orientations: [[0.0; 3], [3.0, -1.0, 2.0], [-7.0, 0.5, -0.5]],
+        gains: [[1.0; 3], [1.002, 0.997, 1.01], [0.99, 1.0, 1.004]],
+        delays: [0.0, 0.0, 0.0123],
+        noise: [1.0e-15, 1.0e-15, 1.0e-15],
+        ..Default::default()
+    };
+    let run = h.run(tmp.path());
+    let last = run.records.last().unwrap();
+    let responses = last["relative_response"].as_array().unwrap();
+    assert_eq!(responses.len(), 2);
+    for (s, r) in responses.iter().enumerate() {
+        let i = s + 1;
+        assert_eq!(r["sensor"], format!("s{}", i + 1));
+        assert_eq!(r["reference"], "s1");
+        let [y, p, rl] = h.orientations[i];
+        for (key, want) in [("yaw_deg", y), ("pitch_deg", p), ("roll_deg", rl)] {
+            let got = r[key].as_f64().unwrap();
+            assert!(
+                (got - want).abs() < 0.05,
+                "s{}: {key} {got:.4} vs {want}",
+                i + 1
+            );
+        }
+        let rot = huddle::sim::model::orientation(h.orientations[i]);
+        let angle = ((rot.trace() - 1.0) / 2.0).acos().to_degrees();
+        let got = r["rotation_deg"].as_f64().unwrap();
+        assert!(
+            (got - angle).abs() < 0.05,
+            "s{}: rotation {got:.4} vs {angle:.4}",
+            i + 1
+        );
+        for c in 0..3 {
+            let got = r["gain"][c].as_f64().unwrap();
+            let want = h.gains[i][c];
+            assert!(
+                (got / want - 1.0).abs() < 0.001,
+                "s{}: gain {got:.5} vs {want}",
+                i + 1
+            );
+        }
+        let got = r["time_offset_s"].as_f64().unwrap();
+        let want = h.delays[i];
+        assert!(
+            (got - want).abs() < 0.1 / FS,
+            "s{}: time offset {got:.6} vs {want}",
+            i + 1
+        );
+    }
+}

@@ -1,0 +1,409 @@
+//! `huddle replay` end to end: spectra against a direct DFT, gapped data,
+//! output files, and the errors that end a replay.
+
+mod common;
+
+use std::path::Path;
+
+use common::*;
+use huddle::config::{Config, Detrend, Window};
+use huddle::pipeline::Pipeline;
+use huddle::replay::FileSource;
+use huddle::spectra::CsdMatrix;
+use huddle::wire::BoardDecoder;
+use rustfft::num_complex::Complex64;
+
+fn scenario(duration_s: f64, extra_s2: &str, spectra: &str) -> String {
+    format!(
+        r#"
+seed = 4
+duration_s = {duration_s}
+sample_rate_hz = 100.0
+[motion]
+background_psd = [1.0e-10, 8.0e-11, 5.0e-11]
+background_corr = 0.2
+background_band_hz = [0.5, 30.0]
+[spectra]
+{spectra}
+[output]
+bands_hz = [[1.0, 10.0]]
+[[sensor]]
+name = "s1"
+channels = ["x", "y", "z"]
+counts_per_unit = 1.0e9
+format = "binary"
+frame_len = 50
+noise_psd = 1.0e-14
+[[sensor]]
+name = "s2"
+channels = ["x", "y", "z"]
+counts_per_unit = 1.0e9
+format = "binary"
+frame_len = 50
+orientation_deg = [4.0, 1.0, 0.0]
+noise_psd = 2.0e-14
+{extra_s2}
+[[sensor]]
+name = "s3"
+channels = ["x", "y", "z"]
+counts_per_unit = 1.0e9
+format = "binary"
+frame_len = 50
+orientation_deg = [-3.0, 0.0, 1.0]
+noise_psd = 3.0e-14
+"#
+    )
+}
+
+/// The pipeline's cumulative matrix for a fixture, through the library.
+fn cumulative_matrix(dir: &Path) -> (Config, CsdMatrix) {
+    let config = Config::from_file(&dir.join("huddle.toml")).unwrap();
+    let mut pipeline = Pipeline::new(&config);
+    for (s, sensor) in config.sensor.iter().enumerate() {
+        let path = huddle::fixture::capture_path(dir, sensor);
+        let mut src = FileSource::open(&path, BoardDecoder::binary()).unwrap();
+        // Feed sensor by sensor: the aligner holds what it must.
+        while let Some(b) = src.next_block().unwrap() {
+            pipeline.push(s, &b).unwrap();
+        }
+    }
+    let m = pipeline.cumulative_snapshot().unwrap().estimates.matrix;
+    (config, m)
+}
+
+/// Direct Welch CSD with a plain DFT: `S_ab = E[X_a X_b*]`, density scaling.
+fn direct_csd(
+    data: &[Vec<f64>],
+    len: usize,
+    hop: usize,
+    window: &[f64],
+    detrend: Detrend,
+    fs: f64,
+    skip: impl Fn(usize) -> bool,
+) -> (Vec<Vec<Vec<Complex64>>>, usize) {
+    let n = data[0].len();
+    let bins = len / 2 + 1;
+    let c = data.len();
+    let mut acc = vec![vec![vec![Complex64::default(); bins]; c]; c];
+    let mut count = 0;
+    let mut start = 0;
+    while start + len <= n {
+        if !skip(start) {
+            let spectra: Vec<Vec<Complex64>> = data
+                .iter()
+                .map(|x| {
+                    let mut seg = x[start..start + len].to_vec();
+                    match detrend {
+                        Detrend::None => {}
+                        Detrend::Mean => {
+                            let m = seg.iter().sum::<f64>() / len as f64;
+                            seg.iter_mut().for_each(|v| *v -= m);
+                        }
+                        Detrend::Linear => {
+                            // Normal equations for a + b t.
+                            let t: Vec<f64> = (0..len).map(|i| i as f64).collect();
+                            let (st, stt) =
+                                (t.iter().sum::<f64>(), t.iter().map(|v| v * v).sum::<f64>());
+                            let (sy, sty) = (
+                                seg.iter().sum::<f64>(),
+                                t.iter().zip(&seg).map(|(a, b)| a * b).sum::<f64>(),
+                            );
+                            let nn = len as f64;
+                            let b = (nn * sty - st * sy) / (nn * stt - st * st);
+                            let a = (sy - b * st) / nn;
+                            seg.iter_mut().zip(&t).for_each(|(v, t)| *v -= a + b * t);
+                        }
+                    }
+                    (0..bins)
+                        .map(|k| {
+                            seg.iter()
+                                .zip(window)
+                                .enumerate()
+                                .map(|(i, (v, w))| {
+                                    let ph =
+                                        -2.0 * std::f64::consts::PI * (k * i) as f64 / len as f64;
+                                    Complex64::from_polar(v * w, ph)
+                                })
+                                .sum()
+                        })
+                        .collect()
+                })
+                .collect();
+            for a in 0..c {
+                for b in 0..c {
+                    for k in 0..bins {
+                        acc[a][b][k] += spectra[a][k] * spectra[b][k].conj();
+                    }
+                }
+            }
+            count += 1;
+        }
+        start += hop;
+    }
+    let u: f64 = window.iter().map(|w| w * w).sum();
+    for row in acc.iter_mut() {
+        for col in row.iter_mut() {
+            for (k, v) in col.iter_mut().enumerate() {
+                let one_sided = if k == 0 || k == len / 2 { 1.0 } else { 2.0 };
+                *v *= one_sided / (fs * u * count as f64);
+            }
+        }
+    }
+    (acc, count)
+}
+
+fn flat(data: Vec<Vec<Vec<f64>>>) -> Vec<Vec<f64>> {
+    data.into_iter().flatten().collect()
+}
+
+#[test]
+fn spectra_equal_a_direct_dft_for_every_window_and_detrend() {
+    for (window, detrend, overlap) in [
+        (Window::Hann, Detrend::Mean, 0.5),
+        (Window::Hamming, Detrend::Linear, 0.25),
+        (Window::Rectangular, Detrend::None, 0.0),
+    ] {
+        let tmp = tempfile::tempdir().unwrap();
+        let spectra = format!(
+            "segment_len = 64\noverlap = {overlap}\nwindow = \"{}\"\ndetrend = \"{}\"",
+            format!("{window:?}").to_lowercase(),
+            format!("{detrend:?}").to_lowercase()
+        );
+        let dir = simulate(tmp.path(), &scenario(20.0, "", &spectra));
+        let (config, m) = cumulative_matrix(&dir);
+        let (_, data) = read_fixture(&dir);
+        let data = flat(data);
+        let len = 64;
+        let hop = len - (overlap * len as f64).round() as usize;
+        let w = huddle::spectra::window(window, len);
+        let (direct, count) =
+            direct_csd(&data, len, hop, &w, detrend, config.sample_rate_hz, |_| {
+                false
+            });
+        assert_eq!(m.segments as usize, count);
+        let mut worst: f64 = 0.0;
+        for a in 0..9 {
+            for b in 0..9 {
+                for k in 0..=len / 2 {
+                    let want = direct[a][b][k];
+                    let scale = (direct[a][a][k].re * direct[b][b][k].re).sqrt();
+                    worst = worst.max((m.get(k, a, b) - want).norm() / scale);
+                }
+            }
+        }
+        assert!(
+            worst < 1e-9,
+            "{window:?}/{detrend:?}: worst relative error {worst:e}"
+        );
+    }
+}
+
+#[test]
+fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
+    let tmp = tempfile::tempdir().unwrap();
+    let spectra = "segment_len = 512\nupdate_every_s = 120.0";
+    let faults = "[sensor.faults]\ndrop_frames = [30, 31, 200]";
+    let gapped = simulate(
+        &tmp.path().join("gapped"),
+        &scenario(600.0, faults, spectra),
+    );
+    let whole = simulate(&tmp.path().join("whole"), &scenario(600.0, "", spectra));
+    let (csv, records) = replay(&gapped, &tmp.path().join("out"));
+
+    // The ungapped record, minus every grid segment touching a lost frame.
+    let lost = [(1500, 1600), (10_000, 10_050)];
+    let touches = |start: usize| lost.iter().any(|&(a, b)| start < b && start + 512 > a);
+    let (_, data) = read_fixture(&whole);
+    let data = flat(data);
+    let w = huddle::spectra::window(Window::Hann, 512);
+    let (direct, count) = direct_csd(&data, 512, 256, &w, Detrend::Mean, 100.0, touches);
+    let all = (60_000 - 512) / 256 + 1;
+    let dropped = (0..all).filter(|m| touches(m * 256)).count();
+    let last = records.last().unwrap();
+    assert_eq!(last["segments"].as_u64().unwrap() as usize, count);
+    assert_eq!(last["segments_dropped"].as_u64().unwrap() as usize, dropped);
+    assert_eq!(count + dropped, all);
+    let s2 = &last["health"][1]["stream"];
+    assert_eq!(s2["frames_lost"], 3);
+    assert_eq!(s2["gap_samples"], 150);
+
+    let ids = [
+        "s1.x", "s1.y", "s1.z", "s2.x", "s2.y", "s2.z", "s3.x", "s3.y", "s3.z",
+    ];
+    for (a, id) in ids.iter().enumerate() {
+        let psd = column(&csv, &format!("{id}.psd"));
+        let three = column(&csv, &format!("{id}.noise_three_channel"));
+        let (j, k) = ((a + 3) % 9, (a + 6) % 9);
+        for bin in 1..=256 {
+            let want = direct[a][a][bin].re;
+            assert!((psd[bin] / want - 1.0).abs() < 1e-9, "{id} bin {bin}: psd");
+            let s = |p: usize, q: usize| direct[p][q][bin];
+            let n = (s(a, a) - s(a, j) * s(k, a) / s(k, j)).re;
+            assert!(
+                (three[bin] - n).abs() < 1e-6 * want,
+                "{id} bin {bin}: three-channel"
+            );
+        }
+    }
+}
+
+#[test]
+fn output_files_and_table() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(
+        tmp.path(),
+        &scenario(300.0, "", "segment_len = 256\nupdate_every_s = 60.0"),
+    );
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    for want in [
+        "s1.x",
+        "3-chan dB",
+        "multi dB",
+        "relative to the first sensor",
+        "s2         rotation 4.1",
+    ] {
+        assert!(table.contains(want), "missing {want:?} in\n{table}");
+    }
+    let csv = read_csv(&out.join("spectra.csv"));
+    assert_eq!(csv.len(), 1 + 9 * 3);
+    assert_eq!(csv[0].1.len(), 129);
+    assert_eq!(csv[1].0, "s1.x.psd");
+    assert_eq!(csv[2].0, "s1.x.noise_three_channel");
+    assert_eq!(csv[3].0, "s1.x.noise_multi_axis");
+    let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let records: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(records.len(), 300 / 60 + 1);
+    let r = &records[0];
+    assert_eq!(r["window_start"], "2026-01-01T00:00:00.000000000Z");
+    // Segments of 256 every 128 samples that end within the first 60 s.
+    assert_eq!(r["segments"], (6000 - 256) / 128 + 1);
+    let band = &r["channels"][0]["bands"][0];
+    assert_eq!(band["band_hz"], serde_json::json!([1.0, 10.0]));
+    for key in ["psd_db", "psd_rms"] {
+        assert!(band[key].is_number(), "{key}");
+    }
+    for key in ["noise_db", "noise_rms", "snr_db"] {
+        assert!(band["multi_axis"][key].is_number(), "multi_axis.{key}");
+    }
+    // s1 lies between s2 (yaw +4) and s3 (yaw -3): its three-channel x
+    // estimate comes out <= 0 (method.md), counted and left out of dB.
+    let three = &band["three_channel"];
+    assert_eq!(three["nonpositive_bins"], band["bins"]);
+    assert_eq!(three["noise_db"], serde_json::Value::Null);
+    let z3 = &r["channels"][8]["bands"][0]["three_channel"];
+    assert_eq!(r["channels"][8]["id"], "s3.z");
+    for key in ["noise_db", "noise_rms", "snr_db"] {
+        assert!(z3[key].is_number(), "three_channel.{key}");
+    }
+    assert!(band["coherence"]["s2"].as_f64().unwrap() > 0.9);
+    // RMS is the square root of the PSD integrated over the band.
+    let psd = column(&csv, "s1.x.psd");
+    let last = records.last().unwrap();
+    let df = 100.0 / 256.0;
+    let sum: f64 = (1..=128)
+        .filter(|&k| (1.0..=10.0).contains(&(k as f64 * df)))
+        .map(|k| psd[k])
+        .sum();
+    let rms = last["channels"][0]["bands"][0]["psd_rms"].as_f64().unwrap();
+    assert!(((sum * df).sqrt() / rms - 1.0).abs() < 1e-12);
+    // A replay again starts the outputs afresh.
+    replay(&dir, &out);
+    let again = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    assert_eq!(again.lines().count(), records.len());
+}
+
+#[test]
+fn replay_refuses_what_it_cannot_use() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(tmp.path(), &scenario(30.0, "", "segment_len = 256"));
+    let out = tmp.path().join("out");
+    let run = |args: &[&str]| {
+        let mut all = vec![
+            "replay",
+            dir.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        all.extend_from_slice(args);
+        let o = huddle(&all);
+        assert!(!o.status.success());
+        stderr(&o)
+    };
+    let config = Config::from_file(&dir.join("huddle.toml")).unwrap();
+    let write = |c: &Config| {
+        let p = tmp.path().join("other.toml");
+        std::fs::write(&p, c.to_toml()).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+
+    let mut two = config.clone();
+    two.sensor[1].channels.pop();
+    two.sensor[1].counts_per_unit.pop();
+    let e = run(&["--config", &write(&two)]);
+    assert!(
+        e.contains("s2.bin: near byte") && e.contains("3 channels, the config gives 2"),
+        "{e}"
+    );
+    assert!(e.contains("fix sensor \"s2\"'s channels"), "{e}");
+
+    let mut rate = config.clone();
+    rate.sample_rate_hz = 50.0;
+    rate.output.bands_hz = vec![[1.0, 10.0]];
+    let e = run(&["--config", &write(&rate)]);
+    assert!(
+        e.contains("says 100 Hz") && e.contains("set sample_rate_hz = 100"),
+        "{e}"
+    );
+
+    let mut long = config.clone();
+    long.spectra.segment_len = 8192;
+    let e = run(&["--config", &write(&long)]);
+    assert!(
+        e.contains("too little aligned data for one segment: 3000 samples"),
+        "{e}"
+    );
+    assert!(e.contains("lower segment_len"), "{e}");
+
+    std::fs::rename(dir.join("s3.bin"), dir.join("s3.moved")).unwrap();
+    let e = run(&[]);
+    assert!(
+        e.contains("missing capture(s)") && e.contains("s3.bin"),
+        "{e}"
+    );
+
+    let e = run(&["--speed", "fast"]);
+    assert!(e.contains("--speed \"fast\""), "{e}");
+}
+
+#[test]
+fn speed_paces_the_replay() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(tmp.path(), &scenario(12.0, "", "segment_len = 256"));
+    let out = tmp.path().join("out");
+    let t = std::time::Instant::now();
+    let o = huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--speed",
+        "10",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        t.elapsed().as_secs_f64() > 1.0,
+        "12 s of data at 10x took {:?}",
+        t.elapsed()
+    );
+}
