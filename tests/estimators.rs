@@ -1,6 +1,9 @@
 //! The estimators through `huddle replay`, against the simulator's truth and
 //! the analytic biases of `shared/method.md`.
 
+// Sensor and channel indices address several arrays at once here.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::*;

@@ -1,6 +1,9 @@
 //! `huddle replay` end to end: spectra against a direct DFT, gapped data,
 //! output files, and the errors that end a replay.
 
+// Channel and bin indices address several arrays at once here.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use std::path::Path;
