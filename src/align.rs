@@ -199,16 +199,21 @@ impl Aligner {
         if samples.is_empty() {
             return Ok(());
         }
-        let scaled = samples
-            .chunks_exact(lane.channels)
-            .flat_map(|row| row.iter().zip(&lane.scale).map(|(v, s)| v * s));
-        match lane.runs.back_mut() {
-            Some(run) if run.end(lane.channels) == start => run.data.extend(scaled),
-            _ => lane.runs.push_back(Run {
-                start,
-                data: scaled.collect(),
-                consumed: 0,
-            }),
+        let run = match lane.runs.back_mut() {
+            Some(run) if run.end(lane.channels) == start => run,
+            _ => {
+                lane.runs.push_back(Run {
+                    start,
+                    data: Vec::with_capacity(samples.len()),
+                    consumed: 0,
+                });
+                lane.runs.back_mut().unwrap()
+            }
+        };
+        let at = run.data.len();
+        run.data.extend_from_slice(samples);
+        for row in run.data[at..].chunks_exact_mut(lane.channels) {
+            row.iter_mut().zip(&lane.scale).for_each(|(v, s)| *v *= s);
         }
         Ok(())
     }

@@ -10,6 +10,8 @@
 //! (j, k) of the other sensors that have the channel (three-channel) or the
 //! same channel count (multi-axis, relative response).
 
+use std::sync::Arc;
+
 use nalgebra::{Const, DimMin, Matrix3, SMatrix};
 use rustfft::num_complex::Complex64;
 use serde::Serialize;
@@ -103,7 +105,8 @@ pub struct Estimates {
     /// Per sensor: its response relative to the first sensor (None for the
     /// first sensor itself, or where it cannot be estimated).
     pub relative: Vec<Option<RelativeResponse>>,
-    pub matrix: CsdMatrix,
+    /// Shared, not copied: the spectra writer takes it as it is.
+    pub matrix: Arc<CsdMatrix>,
 }
 
 /// Sensor i against the reference j: `A_i A_j^-1 = D R^T exp(-2 pi i f tau)`.
@@ -174,7 +177,9 @@ where
     Some(x.transpose())
 }
 
-pub fn estimate(m: CsdMatrix, layout: &Layout) -> Estimates {
+/// Estimates at the bins `wanted` (NaN elsewhere): records need only the
+/// bins of their bands, spectra.csv needs them all.
+pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimates {
     let bins = m.bins();
     let channels = layout.channels();
     let psd: Vec<Vec<f64>> = (0..channels)
@@ -191,7 +196,7 @@ pub fn estimate(m: CsdMatrix, layout: &Layout) -> Estimates {
                 continue;
             }
             let a = s.offset + c;
-            for (k, out) in three_channel[a].iter_mut().enumerate() {
+            for &k in wanted {
                 let sum: f64 = pairs
                     .iter()
                     .map(|&(j, l)| {
@@ -200,7 +205,7 @@ pub fn estimate(m: CsdMatrix, layout: &Layout) -> Estimates {
                         (m.get(k, a, a) - m.get(k, a, b) * m.get(k, d, a) / m.get(k, d, b)).re
                     })
                     .sum();
-                *out = sum / pairs.len() as f64;
+                three_channel[a][k] = sum / pairs.len() as f64;
             }
         }
         let pairs = layout.multi_axis_pairs(i);
@@ -208,8 +213,9 @@ pub fn estimate(m: CsdMatrix, layout: &Layout) -> Estimates {
             continue;
         }
         let n = s.channels.len();
-        let mut est = vec![vec![0.0; bins]; n];
-        for k in 0..bins {
+        let mut est = vec![vec![f64::NAN; bins]; n];
+        for &k in wanted {
+            est.iter_mut().for_each(|e| e[k] = 0.0);
             for &(j, l) in &pairs {
                 let (oj, ol) = (layout.sensors[j].offset, layout.sensors[l].offset);
                 let (noise, cond): (Vec<f64>, f64) = match n {
@@ -234,7 +240,7 @@ pub fn estimate(m: CsdMatrix, layout: &Layout) -> Estimates {
     }
 
     let relative = (0..layout.sensors.len())
-        .map(|i| relative_response(&m, layout, i, &psd, &multi_axis))
+        .map(|i| relative_response(&m, layout, i, wanted, &psd, &multi_axis))
         .collect();
     Estimates {
         freqs: m.freqs.clone(),
@@ -253,6 +259,7 @@ fn relative_response(
     m: &CsdMatrix,
     layout: &Layout,
     i: usize,
+    wanted: &[usize],
     psd: &[Vec<f64>],
     noise: &[Option<Vec<f64>>],
 ) -> Option<RelativeResponse> {
@@ -278,7 +285,7 @@ fn relative_response(
     };
     // Per good bin, M(f) = A_i A_j^-1 e^{-2 pi i f tau}, as a 3x3 (zero-padded).
     let mut good: Vec<(usize, Matrix3<Complex64>)> = Vec::new();
-    for k in (1..m.bins()).filter(|&k| dominated(k)) {
+    for &k in wanted.iter().filter(|&&k| dominated(k)) {
         let mut sum = Matrix3::<Complex64>::zeros();
         let mut ok = true;
         for &t in &thirds {

@@ -1,27 +1,36 @@
 //! Output sinks: `estimates.jsonl` (one complete line per update, flushed)
-//! and `spectra.csv` (replaced atomically: written beside, then renamed).
+//! and `spectra.csv` (replaced atomically: written beside, then renamed, by
+//! a thread of its own that always writes the newest spectra).
 
 use std::fmt::Write as _;
 use std::fs::{File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use std::sync::{Arc, Condvar, Mutex};
+use std::thread::JoinHandle;
+
 use crate::error::{IoContext, Result};
-use crate::estimate::{Estimates, Layout};
+use crate::estimate::{Estimates, Layout, estimate};
 use crate::report::Record;
+use crate::spectra::CsdMatrix;
 
 pub const ESTIMATES_FILE: &str = "estimates.jsonl";
 pub const SPECTRA_FILE: &str = "spectra.csv";
+/// The shortest time between two rewrites of spectra.csv (live updates come
+/// every `update_every_s`, far slower).
+pub const MIN_REWRITE: std::time::Duration = std::time::Duration::from_secs(1);
 
 pub struct Outputs {
     dir: PathBuf,
     estimates: File,
+    spectra: SpectraWriter,
 }
 
 impl Outputs {
     /// Opens the output directory; `fresh` starts a new estimates.jsonl
     /// (replay), otherwise records are appended (the daemon).
-    pub fn open(dir: &Path, fresh: bool) -> Result<Outputs> {
+    pub fn open(dir: &Path, layout: &Layout, fresh: bool) -> Result<Outputs> {
         std::fs::create_dir_all(dir).at(dir)?;
         let path = dir.join(ESTIMATES_FILE);
         let estimates = OpenOptions::new()
@@ -34,6 +43,7 @@ impl Outputs {
         Ok(Outputs {
             dir: dir.to_owned(),
             estimates,
+            spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone()),
         })
     }
 
@@ -50,12 +60,98 @@ impl Outputs {
         self.estimates.flush().at(&path)
     }
 
-    /// Replaces spectra.csv with these estimates.
-    pub fn write_spectra(&self, layout: &Layout, e: &Estimates) -> Result<()> {
-        replace_atomically(
-            &self.dir.join(SPECTRA_FILE),
-            spectra_csv(layout, e).as_bytes(),
-        )
+    /// Hands the newest spectra to the writer thread (never waits on disk).
+    pub fn post_spectra(&self, m: &Arc<CsdMatrix>) {
+        self.spectra.post(Arc::clone(m));
+    }
+
+    /// Writes the last spectra and waits until they are on disk.
+    pub fn finish(self, last: &Arc<CsdMatrix>) -> Result<SpectraStats> {
+        self.spectra.finish(Arc::clone(last))
+    }
+}
+
+/// How many spectra.csv versions were written, and how many were replaced
+/// by a newer one before the writer got to them.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SpectraStats {
+    pub written: u64,
+    pub superseded: u64,
+}
+
+#[derive(Default)]
+struct Slot {
+    latest: Option<Arc<CsdMatrix>>,
+    closing: bool,
+    stats: SpectraStats,
+}
+
+/// Writes spectra.csv on its own thread. Only the newest matrix matters (the
+/// file is replaced each time), so a slow disk makes it skip versions, never
+/// holds up processing; and it writes at most once per [`MIN_REWRITE`], so
+/// a replay at full speed spends its cores on the estimates.
+struct SpectraWriter {
+    shared: Arc<(Mutex<Slot>, Condvar)>,
+    handle: JoinHandle<Result<()>>,
+}
+
+impl SpectraWriter {
+    fn spawn(path: PathBuf, layout: Layout) -> Self {
+        let shared = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
+        let theirs = Arc::clone(&shared);
+        let handle = std::thread::Builder::new()
+            .name("huddle-spectra-csv".into())
+            .spawn(move || {
+                let (slot, ready) = &*theirs;
+                let mut last_write: Option<std::time::Instant> = None;
+                loop {
+                    let m = {
+                        let mut s = slot.lock().unwrap();
+                        loop {
+                            let due = last_write.map(|t| t + MIN_REWRITE);
+                            let now = std::time::Instant::now();
+                            match (&s.latest, due) {
+                                _ if s.closing => break,
+                                (Some(_), None) => break,
+                                (Some(_), Some(d)) if d <= now => break,
+                                (Some(_), Some(d)) => s = ready.wait_timeout(s, d - now).unwrap().0,
+                                (None, _) => s = ready.wait(s).unwrap(),
+                            }
+                        }
+                        match s.latest.take() {
+                            Some(m) => m,
+                            None => return Ok(()),
+                        }
+                    };
+                    let wanted: Vec<usize> = (0..m.bins()).collect();
+                    let e = estimate(m, &layout, &wanted);
+                    replace_atomically(&path, spectra_csv(&layout, &e).as_bytes())?;
+                    last_write = Some(std::time::Instant::now());
+                    slot.lock().unwrap().stats.written += 1;
+                }
+            })
+            .expect("the spectra writer thread starts");
+        Self { shared, handle }
+    }
+
+    fn post(&self, m: Arc<CsdMatrix>) {
+        let (slot, ready) = &*self.shared;
+        let mut s = slot.lock().unwrap();
+        if s.latest.replace(m).is_some() {
+            s.stats.superseded += 1;
+        }
+        ready.notify_one();
+    }
+
+    fn finish(self, last: Arc<CsdMatrix>) -> Result<SpectraStats> {
+        self.post(last);
+        self.shared.0.lock().unwrap().closing = true;
+        self.shared.1.notify_one();
+        self.handle
+            .join()
+            .expect("the spectra writer ends cleanly")?;
+        let stats = self.shared.0.lock().unwrap().stats;
+        Ok(stats)
     }
 }
 
@@ -88,17 +184,21 @@ pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
             }
         }
     }
-    let mut out = String::from("freq_hz");
+    let mut out = String::with_capacity(e.freqs.len() * (cols.len() + 1) * 24);
+    out.push_str("freq_hz");
     for (name, _) in &cols {
         write!(out, ",{name}").unwrap();
     }
     out.push('\n');
+    // ryu: shortest round-trip digits, several times faster than `{:e}`,
+    // which matters when the file is rewritten at every update.
+    let mut digits = ryu::Buffer::new();
     for (k, f) in e.freqs.iter().enumerate() {
-        write!(out, "{f:e}").unwrap();
+        out.push_str(digits.format(*f));
         for (_, v) in &cols {
-            match v.get(k) {
-                Some(x) if x.is_finite() => write!(out, ",{x:e}").unwrap(),
-                _ => out.push(','),
+            out.push(',');
+            if let Some(x) = v.get(k).filter(|x| x.is_finite()) {
+                out.push_str(digits.format(*x));
             }
         }
         out.push('\n');

@@ -1,21 +1,27 @@
 //! The processing pipeline both `replay` and the daemon drive:
 //! blocks -> align -> segments -> spectra -> rolling and cumulative sums ->
 //! estimates at every update. Memory is bounded by the rolling window.
+//!
+//! Two stages on two threads: this one aligns and cuts segments; a spectral
+//! worker transforms them, keeps the sums and computes the estimates, so the
+//! two cores share the work. Updates come back in order.
 
 use std::collections::VecDeque;
-
-use rustfft::num_complex::Complex64;
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
 
 use crate::align::{Aligner, LaneHealth, Mismatch};
 use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::segment::Segmenter;
-use crate::spectra::{CsdSum, Rolling, Transformer};
+use crate::spectra::{Rolling, Spectrum, Transformer};
 use crate::wire::Block;
 
 /// An estimate and the stretch of data it covers.
 #[derive(Debug, Clone)]
 pub struct Snapshot {
+    /// Estimated at the bins of the configured bands (see [`band_bins`]);
+    /// `estimates.matrix` holds every bin, for spectra.csv.
     pub estimates: Estimates,
     /// Grid positions [start, end) covered by the averaged segments.
     pub start: i64,
@@ -26,26 +32,104 @@ pub struct Snapshot {
     pub segments_dropped: u64,
 }
 
+/// What the worker is asked to do, in order.
+enum Work {
+    /// A segment, channel-major.
+    Segment(Vec<f64>),
+    Snapshot(Request),
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Request {
+    start: i64,
+    end: i64,
+    cumulative: bool,
+    segments_dropped: u64,
+}
+
+/// FFT bins inside any configured band (DC excluded): what records report.
+pub fn band_bins(config: &Config) -> Vec<usize> {
+    let len = config.spectra.segment_len;
+    (1..=len / 2)
+        .filter(|&k| {
+            let f = k as f64 * config.sample_rate_hz / len as f64;
+            config
+                .output
+                .bands_hz
+                .iter()
+                .any(|&[lo, hi]| f >= lo && f <= hi)
+        })
+        .collect()
+}
+
+/// The spectral stage: transforms, rolling and cumulative sums, estimates.
+struct Worker {
+    transformer: Transformer,
+    rolling: Rolling,
+    layout: Layout,
+    wanted: Vec<usize>,
+    spectrum_spare: Option<Spectrum>,
+}
+
+impl Worker {
+    fn run(
+        mut self,
+        work: Receiver<Work>,
+        done: SyncSender<Snapshot>,
+        spare: SyncSender<Vec<f64>>,
+    ) {
+        for item in work {
+            match item {
+                Work::Segment(data) => {
+                    let mut spectrum = self.spectrum_spare.take().unwrap_or_default();
+                    self.transformer.transform(&data, &mut spectrum);
+                    self.spectrum_spare = self.rolling.push(spectrum);
+                    let _ = spare.try_send(data);
+                }
+                Work::Snapshot(r) => {
+                    let (scale, freqs) = (self.transformer.scale(), self.transformer.freqs());
+                    let m = if r.cumulative {
+                        self.rolling.cumulative().density(scale, freqs)
+                    } else {
+                        self.rolling.window().density(scale, freqs)
+                    };
+                    let snap = Snapshot {
+                        estimates: estimate(std::sync::Arc::new(m), &self.layout, &self.wanted),
+                        start: r.start,
+                        end: r.end,
+                        cumulative: r.cumulative,
+                        segments_dropped: r.segments_dropped,
+                    };
+                    if done.send(snap).is_err() {
+                        return;
+                    }
+                }
+            }
+        }
+    }
+}
+
 pub struct Pipeline {
     config: Config,
     layout: Layout,
     aligner: Aligner,
     segmenter: Segmenter,
-    transformer: Transformer,
-    rolling: Rolling,
     /// Start positions of the segments in the rolling window.
     rolling_starts: VecDeque<i64>,
-    cumulative: CsdSum,
     first_segment: Option<i64>,
     last_segment: Option<i64>,
-    spare: Option<Vec<Complex64>>,
     update_every: i64,
     next_update: Option<i64>,
     /// Index alignment: a (position, board time) pair to date positions by.
     time_base: Option<(i64, i64)>,
     /// End of the newest aligned chunk.
     aligned_end: Option<i64>,
-    pending: Vec<Snapshot>,
+    work: Option<SyncSender<Work>>,
+    done: Receiver<Snapshot>,
+    spare: Receiver<Vec<f64>>,
+    worker: Option<JoinHandle<()>>,
+    /// Snapshots asked for and not yet taken.
+    outstanding: usize,
 }
 
 impl Pipeline {
@@ -54,22 +138,36 @@ impl Pipeline {
         let channels = layout.channels();
         let s = &config.spectra;
         let transformer = Transformer::new(s, config.sample_rate_hz, channels);
-        let bins = transformer.bins();
+        let worker = Worker {
+            rolling: Rolling::new(s.average_segments, transformer.bins(), channels),
+            transformer,
+            layout: layout.clone(),
+            wanted: band_bins(config),
+            spectrum_spare: None,
+        };
+        // A few segments in flight keep both cores busy; more only costs memory.
+        let (work_tx, work_rx) = sync_channel(4);
+        let (done_tx, done_rx) = sync_channel(64);
+        let (spare_tx, spare_rx) = sync_channel(8);
+        let handle = std::thread::Builder::new()
+            .name("huddle-spectra".into())
+            .spawn(move || worker.run(work_rx, done_tx, spare_tx))
+            .expect("the spectral worker thread starts");
         Self {
             aligner: Aligner::new(config),
             segmenter: Segmenter::new(s.segment_len, s.overlap, channels),
-            rolling: Rolling::new(s.average_segments, bins, channels),
             rolling_starts: VecDeque::new(),
-            cumulative: CsdSum::new(bins, channels),
-            transformer,
             first_segment: None,
             last_segment: None,
-            spare: None,
             update_every: ((s.update_every_s * config.sample_rate_hz).round() as i64).max(1),
             next_update: None,
             time_base: None,
             aligned_end: None,
-            pending: Vec::new(),
+            work: Some(work_tx),
+            done: done_rx,
+            spare: spare_rx,
+            worker: Some(handle),
+            outstanding: 0,
             layout,
             config: config.clone(),
         }
@@ -125,37 +223,38 @@ impl Pipeline {
         }
     }
 
+    fn send(&self, work: Work) {
+        self.work
+            .as_ref()
+            .expect("the pipeline is not finished")
+            .send(work)
+            .expect("the spectral worker runs");
+    }
+
     /// Adds a decoded block of `sensor` and processes whatever becomes
-    /// aligned; updates that fall due are queued for [`Self::take_updates`].
+    /// aligned; updates that fall due are collected by [`Self::take_updates`].
     pub fn push(&mut self, sensor: usize, block: &Block) -> Result<(), Mismatch> {
         if self.time_base.is_none() && self.config.align == Align::Index && sensor == 0 {
             self.time_base = block.time_ns().map(|t| (block.first_index() as i64, t));
         }
         self.aligner.push(sensor, block)?;
         while let Some(chunk) = self.aligner.pop() {
-            let Self {
-                segmenter,
-                transformer,
-                rolling,
-                rolling_starts,
-                cumulative,
-                spare,
-                first_segment,
-                last_segment,
-                ..
-            } = self;
-            segmenter.push(&chunk, |seg| {
-                let mut spectrum = spare.take().unwrap_or_default();
-                transformer.transform(&seg, &mut spectrum);
-                cumulative.add(&spectrum);
-                *spare = rolling.push(spectrum);
-                rolling_starts.push_back(seg.start);
-                if rolling_starts.len() > rolling.capacity() {
-                    rolling_starts.pop_front();
-                }
-                first_segment.get_or_insert(seg.start);
-                *last_segment = Some(seg.start);
+            let capacity = self.config.spectra.average_segments;
+            let mut segments = Vec::new();
+            self.segmenter.push(&chunk, |seg| {
+                let mut data = self.spare.try_recv().unwrap_or_default();
+                seg.copy_into(&mut data);
+                segments.push((seg.start, data));
             });
+            for (start, data) in segments {
+                self.send(Work::Segment(data));
+                self.rolling_starts.push_back(start);
+                if self.rolling_starts.len() > capacity {
+                    self.rolling_starts.pop_front();
+                }
+                self.first_segment.get_or_insert(start);
+                self.last_segment = Some(start);
+            }
             let end = chunk.start + chunk.len as i64;
             self.aligned_end = Some(end);
             let origin = self.segmenter.origin().unwrap_or(chunk.start);
@@ -164,46 +263,64 @@ impl Pipeline {
                 while self.next_update.unwrap() <= end {
                     *self.next_update.as_mut().unwrap() += self.update_every;
                 }
-                if let Some(snap) = self.rolling_snapshot() {
-                    self.pending.push(snap);
-                }
+                self.request_rolling();
             }
         }
         Ok(())
     }
 
-    /// Updates that fell due since the last call.
-    pub fn take_updates(&mut self) -> Vec<Snapshot> {
-        std::mem::take(&mut self.pending)
-    }
-
-    fn snapshot(&self, sum: &CsdSum, start: i64, end: i64, cumulative: bool) -> Snapshot {
-        let m = sum.density(self.transformer.scale(), self.transformer.freqs());
-        Snapshot {
-            estimates: estimate(m, &self.layout),
-            start,
-            end,
-            cumulative,
+    fn request_rolling(&mut self) {
+        let (Some(&first), Some(&last)) = (self.rolling_starts.front(), self.rolling_starts.back())
+        else {
+            return;
+        };
+        let len = self.config.spectra.segment_len as i64;
+        self.send(Work::Snapshot(Request {
+            start: first,
+            end: last + len,
+            cumulative: false,
             segments_dropped: self.segmenter.dropped(),
+        }));
+        self.outstanding += 1;
+    }
+
+    /// Updates that are ready, oldest first (never waits).
+    pub fn take_updates(&mut self) -> Vec<Snapshot> {
+        let ready: Vec<Snapshot> = self.done.try_iter().collect();
+        self.outstanding -= ready.len();
+        ready
+    }
+
+    /// Ends the record: every update still coming, then the cumulative
+    /// estimate since the start (None if no segment was formed).
+    pub fn finish(&mut self) -> (Vec<Snapshot>, Option<Snapshot>) {
+        let len = self.config.spectra.segment_len as i64;
+        let cumulative = match (self.first_segment, self.last_segment) {
+            (Some(first), Some(last)) => {
+                self.send(Work::Snapshot(Request {
+                    start: first,
+                    end: last + len,
+                    cumulative: true,
+                    segments_dropped: self.segmenter.dropped(),
+                }));
+                true
+            }
+            _ => false,
+        };
+        let mut updates: Vec<Snapshot> = (0..self.outstanding)
+            .map(|_| self.done.recv().expect("the spectral worker answers"))
+            .collect();
+        self.outstanding = 0;
+        let last = if cumulative {
+            Some(self.done.recv().expect("the spectral worker answers"))
+        } else {
+            None
+        };
+        self.work = None;
+        if let Some(h) = self.worker.take() {
+            h.join().expect("the spectral worker ends cleanly");
         }
-    }
-
-    /// The estimate over the rolling window, if it holds a segment.
-    pub fn rolling_snapshot(&self) -> Option<Snapshot> {
-        let first = *self.rolling_starts.front()?;
-        let last = *self.rolling_starts.back()?;
-        let len = self.config.spectra.segment_len as i64;
-        Some(self.snapshot(self.rolling.sum(), first, last + len, false))
-    }
-
-    /// The estimate over every segment since the start, if there is one.
-    pub fn cumulative_snapshot(&self) -> Option<Snapshot> {
-        let len = self.config.spectra.segment_len as i64;
-        Some(self.snapshot(
-            &self.cumulative,
-            self.first_segment?,
-            self.last_segment? + len,
-            true,
-        ))
+        updates.retain(|s| !s.cumulative);
+        (updates, last)
     }
 }

@@ -87,8 +87,8 @@ pub fn replay(
     let config = fixture::load_config(dir, config)?;
     let mut sources = open_sources(dir, &config)?;
     let out_dir = out.map_or_else(|| config.output.dir.clone(), Path::to_owned);
-    let mut outputs = Outputs::open(&out_dir, true)?;
     let mut pipeline = Pipeline::new(&config);
+    let mut outputs = Outputs::open(&out_dir, pipeline.layout(), true)?;
     let mut ended = vec![false; sources.len()];
     let started = Instant::now();
     let mut updates = 0;
@@ -123,14 +123,7 @@ pub fn replay(
             )));
         }
         let snaps = pipeline.take_updates();
-        if !snaps.is_empty() {
-            let counters: Vec<StreamCounters> = sources.iter().map(|s| *s.counters()).collect();
-            for snap in &snaps {
-                outputs.write_record(&Record::new(&pipeline, snap, &counters, false))?;
-                outputs.write_spectra(pipeline.layout(), &snap.estimates)?;
-                updates += 1;
-            }
-        }
+        updates += write_updates(&mut outputs, &pipeline, &snaps, &sources)?;
         if let Speed::Factor(x) = speed {
             let due = started + Duration::from_secs_f64(pipeline.aligned_seconds() / x);
             if let Some(wait) = due.checked_duration_since(Instant::now()) {
@@ -138,7 +131,9 @@ pub fn replay(
             }
         }
     }
-    let Some(snap) = pipeline.cumulative_snapshot() else {
+    let (rest, cumulative) = pipeline.finish();
+    updates += write_updates(&mut outputs, &pipeline, &rest, &sources)?;
+    let Some(snap) = cumulative else {
         return Err(Error::Invalid(format!(
             "{}: too little aligned data for one segment: {} samples aligned across all sensors, spectra.segment_len is {}; record longer, check that the captures overlap in {}, or lower segment_len",
             dir.display(),
@@ -153,12 +148,30 @@ pub fn replay(
     let counters: Vec<StreamCounters> = sources.iter().map(|s| *s.counters()).collect();
     let final_record = Record::new(&pipeline, &snap, &counters, true);
     outputs.write_record(&final_record)?;
-    outputs.write_spectra(pipeline.layout(), &snap.estimates)?;
+    outputs.finish(&snap.estimates.matrix)?;
     Ok(ReplayResult {
         final_record,
         updates: updates + 1,
         out_dir,
     })
+}
+
+/// Writes the records of `snaps` and hands their spectra to the writer.
+fn write_updates(
+    outputs: &mut Outputs,
+    pipeline: &Pipeline,
+    snaps: &[crate::pipeline::Snapshot],
+    sources: &[FileSource],
+) -> Result<usize> {
+    if snaps.is_empty() {
+        return Ok(0);
+    }
+    let counters: Vec<StreamCounters> = sources.iter().map(|s| *s.counters()).collect();
+    for snap in snaps {
+        outputs.write_record(&Record::new(pipeline, snap, &counters, false))?;
+        outputs.post_spectra(&snap.estimates.matrix);
+    }
+    Ok(snaps.len())
 }
 
 /// Opens every sensor's capture; all missing ones are named at once.

@@ -197,7 +197,9 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
                         bins: bins.len(),
                         psd_db: db(p_sum / bins.len().max(1) as f64),
                         psd_rms: (!bins.is_empty()).then(|| (p_sum * df).sqrt()),
-                        three_channel: (!e.three_channel[a][0].is_nan())
+                        three_channel: bins
+                            .iter()
+                            .any(|&k| !e.three_channel[a][k].is_nan())
                             .then(|| method_band(psd, &e.three_channel[a], &bins, df)),
                         multi_axis: e.multi_axis[a]
                             .as_ref()

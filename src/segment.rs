@@ -5,10 +5,31 @@
 
 use crate::align::AlignedChunk;
 
-/// One segment: `len` positions of every channel, sample-major, oldest first.
+/// One segment: `len` positions of every channel, read in place from the
+/// ring buffer (channel-major, each channel's oldest sample at `split`).
 pub struct Segment<'a> {
     pub start: i64,
-    pub data: &'a [f64],
+    len: usize,
+    split: usize,
+    ring: &'a [f64],
+}
+
+impl Segment<'_> {
+    /// Channel `ch` in time order, as two slices (older part first).
+    pub fn channel(&self, ch: usize) -> (&[f64], &[f64]) {
+        let ring = &self.ring[ch * self.len..(ch + 1) * self.len];
+        (&ring[self.split..], &ring[..self.split])
+    }
+
+    /// The whole segment, channel-major and in time order, into `out`.
+    pub fn copy_into(&self, out: &mut Vec<f64>) {
+        out.clear();
+        for ch in 0..self.ring.len() / self.len {
+            let (older, newer) = self.channel(ch);
+            out.extend_from_slice(older);
+            out.extend_from_slice(newer);
+        }
+    }
 }
 
 pub struct Segmenter {
@@ -17,15 +38,13 @@ pub struct Segmenter {
     channels: usize,
     /// Grid origin: the first aligned position.
     origin: Option<i64>,
-    /// `len` rows of `channels`, indexed by position modulo `len`.
+    /// Channel-major: `ring[c * len + (position mod len)]`.
     ring: Vec<f64>,
     /// Consecutive positions held, ending at `next - 1`.
     filled: usize,
     next: i64,
     /// Segments emitted so far.
     emitted: u64,
-    /// Scratch for an ordered copy of the ring.
-    ordered: Vec<f64>,
 }
 
 impl Segmenter {
@@ -40,7 +59,6 @@ impl Segmenter {
             filled: 0,
             next: 0,
             emitted: 0,
-            ordered: vec![0.0; len * channels],
         }
     }
 
@@ -78,24 +96,25 @@ impl Segmenter {
         if chunk.start != self.next {
             self.filled = 0;
         }
-        let c = self.channels;
+        let (c, len) = (self.channels, self.len);
         for (s, row) in chunk.data.chunks_exact(c).enumerate() {
             let pos = chunk.start + s as i64;
-            let slot = pos.rem_euclid(self.len as i64) as usize;
-            self.ring[slot * c..(slot + 1) * c].copy_from_slice(row);
+            let slot = pos.rem_euclid(len as i64) as usize;
+            for (ch, v) in row.iter().enumerate() {
+                self.ring[ch * len + slot] = *v;
+            }
             self.filled = (self.filled + 1).min(self.len);
             let start = pos + 1 - self.len as i64;
             if self.filled == self.len && start >= origin && (start - origin) % self.hop as i64 == 0
             {
                 // Oldest sample sits at slot (pos + 1) mod len.
-                let split = ((pos + 1).rem_euclid(self.len as i64) as usize) * c;
-                let tail = self.ring.len() - split;
-                self.ordered[..tail].copy_from_slice(&self.ring[split..]);
-                self.ordered[tail..].copy_from_slice(&self.ring[..split]);
+                let split = (pos + 1).rem_euclid(len as i64) as usize;
                 self.emitted += 1;
                 on_segment(Segment {
                     start,
-                    data: &self.ordered,
+                    len,
+                    split,
+                    ring: &self.ring,
                 });
             }
         }

@@ -14,7 +14,6 @@ use realfft::{RealFftPlanner, RealToComplex};
 use rustfft::num_complex::Complex64;
 
 use crate::config::{Detrend, SpectraConfig, Window};
-use crate::segment::Segment;
 
 /// The window's samples (periodic, as scipy's `get_window` makes them for
 /// spectral analysis).
@@ -57,6 +56,14 @@ pub fn detrend(kind: Detrend, x: &mut [f64]) {
             }
         }
     }
+}
+
+/// One segment's transforms: channel-major, real and imaginary parts apart
+/// (`re[c * bins + k]`), so the accumulation loops run over contiguous f64.
+#[derive(Debug, Clone, Default)]
+pub struct Spectrum {
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
 }
 
 /// Turns segments into per-bin transforms of every channel.
@@ -113,15 +120,15 @@ impl Transformer {
         &self.scale
     }
 
-    /// Transforms every channel of `seg` into `out`, bin-major
-    /// (`out[k * channels + c]`).
-    pub fn transform(&mut self, seg: &Segment, out: &mut Vec<Complex64>) {
-        let c = self.channels;
-        out.resize(self.bins() * c, Complex64::default());
-        for ch in 0..c {
-            for (i, v) in self.input.iter_mut().enumerate() {
-                *v = seg.data[i * c + ch];
-            }
+    /// Transforms every channel of a segment (channel-major, `len` samples
+    /// per channel) into `out`.
+    pub fn transform(&mut self, data: &[f64], out: &mut Spectrum) {
+        let bins = self.bins();
+        let len = self.input.len();
+        out.re.resize(bins * self.channels, 0.0);
+        out.im.resize(bins * self.channels, 0.0);
+        for ch in 0..self.channels {
+            self.input.copy_from_slice(&data[ch * len..(ch + 1) * len]);
             detrend(self.detrend, &mut self.input);
             for (v, w) in self.input.iter_mut().zip(&self.window) {
                 *v *= w;
@@ -129,8 +136,11 @@ impl Transformer {
             self.fft
                 .process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch)
                 .expect("buffers are sized by the plan");
-            for (k, x) in self.output.iter().enumerate() {
-                out[k * c + ch] = *x;
+            let re = &mut out.re[ch * bins..(ch + 1) * bins];
+            let im = &mut out.im[ch * bins..(ch + 1) * bins];
+            for ((r, i), x) in re.iter_mut().zip(im.iter_mut()).zip(&self.output) {
+                *r = x.re;
+                *i = x.im;
             }
         }
     }
@@ -141,22 +151,143 @@ fn pair_index(n: usize, a: usize, b: usize) -> usize {
     a * n - a * (a + 1) / 2 + b
 }
 
-/// A running sum of segment outer products, per bin (upper triangle).
+/// A running sum of segment outer products `X_a X_b*`, pair-major
+/// (`re[p * bins + k]`, upper triangle).
 #[derive(Debug, Clone)]
 pub struct CsdSum {
     channels: usize,
-    pairs: usize,
-    sum: Vec<Complex64>,
+    bins: usize,
+    re: Vec<f64>,
+    im: Vec<f64>,
     count: u64,
+}
+
+/// Whether to run the accumulation kernels compiled for AVX2 and FMA: they
+/// are most of the work and vectorise twice as wide (checked once).
+fn wide_simd() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        static WIDE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        *WIDE.get_or_init(|| {
+            std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+        })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
+/// Defines `$name`, which runs the `#[inline(always)]` kernel `$kernel`
+/// compiled for AVX2+FMA when the CPU has them, else for the baseline.
+macro_rules! dispatch {
+    ($name:ident, $wide:ident, $kernel:ident, ($($arg:ident: $ty:ty),*)) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn $wide($($arg: $ty),*) {
+            $kernel($($arg),*)
+        }
+
+        fn $name($($arg: $ty),*) {
+            #[cfg(target_arch = "x86_64")]
+            if wide_simd() {
+                // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
+                return unsafe { $wide($($arg),*) };
+            }
+            $kernel($($arg),*)
+        }
+    };
+}
+
+dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, x: &Spectrum, sign: f64));
+dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, departed: &mut CsdSum));
+
+/// One pass for a full window: `window += P(new) - P(old)`,
+/// `departed += P(old)`, P the outer products.
+#[inline(always)]
+fn roll_products_kernel(
+    new: &Spectrum,
+    old: &Spectrum,
+    window: &mut CsdSum,
+    departed: &mut CsdSum,
+) {
+    let (c, bins) = (window.channels, window.bins);
+    fn part(x: &Spectrum, a: usize, bins: usize) -> (&[f64], &[f64]) {
+        let r = a * bins..(a + 1) * bins;
+        (&x.re[r.clone()], &x.im[r])
+    }
+    let mut p = 0;
+    for a in 0..c {
+        let ((nar, nai), (oar, oai)) = (part(new, a, bins), part(old, a, bins));
+        for b in a..c {
+            let ((nbr, nbi), (obr, obi)) = (part(new, b, bins), part(old, b, bins));
+            let r = p * bins..(p + 1) * bins;
+            let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r.clone()]);
+            let (dr, di) = (&mut departed.re[r.clone()], &mut departed.im[r]);
+            for k in 0..bins {
+                let or = oar[k] * obr[k] + oai[k] * obi[k];
+                let oi = oai[k] * obr[k] - oar[k] * obi[k];
+                wr[k] += nar[k] * nbr[k] + nai[k] * nbi[k] - or;
+                wi[k] += nai[k] * nbr[k] - nar[k] * nbi[k] - oi;
+                dr[k] += or;
+                di[k] += oi;
+            }
+            p += 1;
+        }
+    }
+    departed.count += 1;
+}
+
+/// `sum += sign * X_a X_b*` for every pair.
+#[inline(always)]
+fn accumulate_kernel(sum: &mut CsdSum, x: &Spectrum, sign: f64) {
+    let (c, bins) = (sum.channels, sum.bins);
+    let ch = |a: usize| {
+        (
+            &x.re[a * bins..(a + 1) * bins],
+            &x.im[a * bins..(a + 1) * bins],
+        )
+    };
+    let mut p = 0;
+    for a in 0..c {
+        for b in a..c {
+            let range = p * bins..(p + 1) * bins;
+            product_into(
+                &mut sum.re[range.clone()],
+                &mut sum.im[range],
+                ch(a),
+                ch(b),
+                sign,
+            );
+            p += 1;
+        }
+    }
+}
+
+/// `acc += sign * X_a X_b*` over one pair's bins.
+#[inline(always)]
+fn product_into(
+    acc_re: &mut [f64],
+    acc_im: &mut [f64],
+    a: (&[f64], &[f64]),
+    b: (&[f64], &[f64]),
+    sign: f64,
+) {
+    let n = acc_re.len();
+    let (ar, ai, br, bi) = (&a.0[..n], &a.1[..n], &b.0[..n], &b.1[..n]);
+    let acc_im = &mut acc_im[..n];
+    for k in 0..n {
+        acc_re[k] += sign * (ar[k] * br[k] + ai[k] * bi[k]);
+        acc_im[k] += sign * (ai[k] * br[k] - ar[k] * bi[k]);
+    }
 }
 
 impl CsdSum {
     pub fn new(bins: usize, channels: usize) -> Self {
-        let pairs = channels * (channels + 1) / 2;
+        let n = bins * channels * (channels + 1) / 2;
         Self {
             channels,
-            pairs,
-            sum: vec![Complex64::default(); bins * pairs],
+            bins,
+            re: vec![0.0; n],
+            im: vec![0.0; n],
             count: 0,
         }
     }
@@ -165,46 +296,44 @@ impl CsdSum {
         self.count
     }
 
-    fn accumulate(&mut self, spectrum: &[Complex64], sign: f64) {
-        let c = self.channels;
-        for (x, acc) in spectrum
-            .chunks_exact(c)
-            .zip(self.sum.chunks_exact_mut(self.pairs))
-        {
-            let mut p = 0;
-            for a in 0..c {
-                let xa = x[a] * sign;
-                for xb in &x[a..] {
-                    acc[p] += xa * xb.conj();
-                    p += 1;
-                }
-            }
-        }
-    }
-
-    pub fn add(&mut self, spectrum: &[Complex64]) {
-        self.accumulate(spectrum, 1.0);
+    pub fn add(&mut self, x: &Spectrum) {
+        accumulate(self, x, 1.0);
         self.count += 1;
     }
 
-    pub fn sub(&mut self, spectrum: &[Complex64]) {
-        self.accumulate(spectrum, -1.0);
+    pub fn sub(&mut self, x: &Spectrum) {
+        accumulate(self, x, -1.0);
         self.count -= 1;
+    }
+
+    /// Adds another sum of the same shape.
+    pub fn add_sum(&mut self, other: &CsdSum) {
+        self.re.iter_mut().zip(&other.re).for_each(|(a, b)| *a += b);
+        self.im.iter_mut().zip(&other.im).for_each(|(a, b)| *a += b);
+        self.count += other.count;
     }
 
     /// The averaged density matrix.
     pub fn density(&self, scale: &[f64], freqs: &[f64]) -> CsdMatrix {
         let n = self.count.max(1) as f64;
-        let data = self
-            .sum
-            .chunks_exact(self.pairs)
-            .zip(scale)
-            .flat_map(|(acc, s)| acc.iter().map(move |v| v * (s / n)))
-            .collect();
+        let factor: Vec<f64> = scale.iter().map(|s| s / n).collect();
+        let apply = |v: &[f64]| -> Vec<f64> {
+            v.chunks_exact(self.bins)
+                .flat_map(|row| row.iter().zip(&factor).map(|(x, f)| x * f))
+                .collect()
+        };
+        let c = self.channels;
         CsdMatrix {
-            channels: self.channels,
-            pairs: self.pairs,
-            data,
+            channels: c,
+            bins: self.bins,
+            offsets: (0..c * c)
+                .map(|ab| {
+                    let (a, b) = (ab / c, ab % c);
+                    pair_index(c, a.min(b), a.max(b)) * self.bins
+                })
+                .collect(),
+            re: apply(&self.re),
+            im: apply(&self.im),
             freqs: freqs.to_vec(),
             segments: self.count,
         }
@@ -215,15 +344,18 @@ impl CsdSum {
 #[derive(Debug, Clone)]
 pub struct CsdMatrix {
     channels: usize,
-    pairs: usize,
-    data: Vec<Complex64>,
+    bins: usize,
+    /// Start of pair (a, b)'s bins, for every a and b.
+    offsets: Vec<usize>,
+    re: Vec<f64>,
+    im: Vec<f64>,
     pub freqs: Vec<f64>,
     pub segments: u64,
 }
 
 impl CsdMatrix {
     pub fn bins(&self) -> usize {
-        self.freqs.len()
+        self.bins
     }
 
     pub fn channels(&self) -> usize {
@@ -231,57 +363,68 @@ impl CsdMatrix {
     }
 
     /// S_ab at bin k, unit^2/Hz.
+    #[inline]
     pub fn get(&self, k: usize, a: usize, b: usize) -> Complex64 {
-        let row = &self.data[k * self.pairs..];
-        if a <= b {
-            row[pair_index(self.channels, a, b)]
-        } else {
-            row[pair_index(self.channels, b, a)].conj()
-        }
+        let i = self.offsets[a * self.channels + b] + k;
+        let im = if a <= b { self.im[i] } else { -self.im[i] };
+        Complex64::new(self.re[i], im)
     }
 
     /// The auto-spectrum (PSD) of channel a at bin k.
+    #[inline]
     pub fn psd(&self, k: usize, a: usize) -> f64 {
-        self.get(k, a, a).re
+        self.re[self.offsets[a * self.channels + a] + k]
     }
 }
 
-/// The rolling sum over the newest `capacity` segments: it keeps their
-/// transforms (not their outer products, 10x smaller for nine channels) to
-/// subtract each one as it leaves the window.
+/// The rolling sum over the newest `capacity` segments, and the sum of the
+/// segments that have left it: together the cumulative sum. It keeps the
+/// window's transforms (10x smaller than their outer products for nine
+/// channels); a leaving segment's products move from one sum to the other.
 pub struct Rolling {
     capacity: usize,
-    held: VecDeque<Vec<Complex64>>,
-    sum: CsdSum,
+    held: VecDeque<Spectrum>,
+    window: CsdSum,
+    departed: CsdSum,
 }
 
 impl Rolling {
     pub fn new(capacity: usize, bins: usize, channels: usize) -> Self {
         Self {
             capacity,
-            held: VecDeque::with_capacity(capacity),
-            sum: CsdSum::new(bins, channels),
+            held: VecDeque::with_capacity(capacity + 1),
+            window: CsdSum::new(bins, channels),
+            departed: CsdSum::new(bins, channels),
         }
     }
 
-    /// Adds a segment; returns the buffer of the one that left, for reuse.
-    pub fn push(&mut self, spectrum: Vec<Complex64>) -> Option<Vec<Complex64>> {
-        self.sum.add(&spectrum);
-        self.held.push_back(spectrum);
-        if self.held.len() > self.capacity {
-            let old = self.held.pop_front().unwrap();
-            self.sum.sub(&old);
-            return Some(old);
+    /// Adds a segment; returns the transforms of the one that left, for reuse.
+    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+        if self.held.len() < self.capacity {
+            self.window.add(&spectrum);
+            self.held.push_back(spectrum);
+            return None;
         }
-        None
+        let old = self.held.pop_front().unwrap();
+        roll_products(&spectrum, &old, &mut self.window, &mut self.departed);
+        self.held.push_back(spectrum);
+        Some(old)
     }
 
     pub fn capacity(&self) -> usize {
         self.capacity
     }
 
-    pub fn sum(&self) -> &CsdSum {
-        &self.sum
+    /// The sum over the window.
+    pub fn window(&self) -> &CsdSum {
+        &self.window
+    }
+
+    /// The sum over every segment so far.
+    pub fn cumulative(&self) -> CsdSum {
+        let mut all = self.departed.clone();
+        all.add_sum(&self.window);
+        all
     }
 }
 

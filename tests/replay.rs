@@ -59,7 +59,7 @@ noise_psd = 3.0e-14
 }
 
 /// The pipeline's cumulative matrix for a fixture, through the library.
-fn cumulative_matrix(dir: &Path) -> (Config, CsdMatrix) {
+fn cumulative_matrix(dir: &Path) -> (Config, std::sync::Arc<CsdMatrix>) {
     let config = Config::from_file(&dir.join("huddle.toml")).unwrap();
     let mut pipeline = Pipeline::new(&config);
     for (s, sensor) in config.sensor.iter().enumerate() {
@@ -70,7 +70,7 @@ fn cumulative_matrix(dir: &Path) -> (Config, CsdMatrix) {
             pipeline.push(s, &b).unwrap();
         }
     }
-    let m = pipeline.cumulative_snapshot().unwrap().estimates.matrix;
+    let m = pipeline.finish().1.unwrap().estimates.matrix;
     (config, m)
 }
 
