@@ -2,11 +2,12 @@
 //! blocks -> align -> segments -> spectra -> rolling and cumulative sums ->
 //! estimates at every update. Memory is bounded by the rolling window.
 //!
-//! Two stages on two threads: this one aligns and cuts segments; a spectral
-//! worker transforms them, keeps the sums and computes the estimates, so the
-//! two cores share the work. Updates come back in order.
+//! Two stages on two threads: this one aligns, cuts and transforms
+//! segments; a spectral worker keeps the sums and computes the estimates,
+//! so the two cores share the work. Updates come back in order.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
@@ -14,7 +15,7 @@ use crate::align::{Aligner, LaneHealth, Mismatch};
 use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::segment::Segmenter;
-use crate::spectra::{Rolling, Spectrum, Transformer};
+use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
 use crate::wire::Block;
 
 /// An estimate and the stretch of data it covers.
@@ -34,8 +35,8 @@ pub struct Snapshot {
 
 /// What the worker is asked to do, in order.
 enum Work {
-    /// A segment, channel-major.
-    Segment(Vec<f64>),
+    /// A segment's transforms.
+    Segment(Spectrum),
     Snapshot(Request),
 }
 
@@ -62,13 +63,16 @@ pub fn band_bins(config: &Config) -> Vec<usize> {
         .collect()
 }
 
-/// The spectral stage: transforms, rolling and cumulative sums, estimates.
+/// The spectral stage: rolling and cumulative sums, estimates.
 struct Worker {
-    transformer: Transformer,
     rolling: Rolling,
     layout: Layout,
     wanted: Vec<usize>,
-    spectrum_spare: Option<Spectrum>,
+    scale: Vec<f64>,
+    freqs: Vec<f64>,
+    /// Matrices handed out before: one nobody holds any more is refilled
+    /// rather than allocating (and page-faulting) megabytes per update.
+    matrices: Vec<Arc<CsdMatrix>>,
 }
 
 impl Worker {
@@ -76,25 +80,19 @@ impl Worker {
         mut self,
         work: Receiver<Work>,
         done: SyncSender<Snapshot>,
-        spare: SyncSender<Vec<f64>>,
+        spare: SyncSender<Spectrum>,
     ) {
         for item in work {
             match item {
-                Work::Segment(data) => {
-                    let mut spectrum = self.spectrum_spare.take().unwrap_or_default();
-                    self.transformer.transform(&data, &mut spectrum);
-                    self.spectrum_spare = self.rolling.push(spectrum);
-                    let _ = spare.try_send(data);
+                Work::Segment(spectrum) => {
+                    if let Some(old) = self.rolling.push(spectrum) {
+                        let _ = spare.try_send(old);
+                    }
                 }
                 Work::Snapshot(r) => {
-                    let (scale, freqs) = (self.transformer.scale(), self.transformer.freqs());
-                    let m = if r.cumulative {
-                        self.rolling.cumulative().density(scale, freqs)
-                    } else {
-                        self.rolling.window().density(scale, freqs)
-                    };
+                    let m = self.density(r.cumulative);
                     let snap = Snapshot {
-                        estimates: estimate(std::sync::Arc::new(m), &self.layout, &self.wanted),
+                        estimates: estimate(m, &self.layout, &self.wanted),
                         start: r.start,
                         end: r.end,
                         cumulative: r.cumulative,
@@ -107,6 +105,28 @@ impl Worker {
             }
         }
     }
+
+    fn density(&mut self, cumulative: bool) -> Arc<CsdMatrix> {
+        let cum;
+        let sum = if cumulative {
+            cum = self.rolling.cumulative();
+            &cum
+        } else {
+            self.rolling.window()
+        };
+        let free = self.matrices.iter_mut().find_map(|m| Arc::get_mut(m));
+        if let Some(m) = free {
+            sum.density_into(&self.scale, &self.freqs, m);
+        }
+        if let Some(m) = self.matrices.iter().find(|m| Arc::strong_count(m) == 1) {
+            return Arc::clone(m);
+        }
+        let m = Arc::new(sum.density(&self.scale, &self.freqs));
+        if self.matrices.len() < 4 {
+            self.matrices.push(Arc::clone(&m));
+        }
+        m
+    }
 }
 
 pub struct Pipeline {
@@ -114,6 +134,7 @@ pub struct Pipeline {
     layout: Layout,
     aligner: Aligner,
     segmenter: Segmenter,
+    transformer: Transformer,
     /// Start positions of the segments in the rolling window.
     rolling_starts: VecDeque<i64>,
     first_segment: Option<i64>,
@@ -126,7 +147,7 @@ pub struct Pipeline {
     aligned_end: Option<i64>,
     work: Option<SyncSender<Work>>,
     done: Receiver<Snapshot>,
-    spare: Receiver<Vec<f64>>,
+    spare: Receiver<Spectrum>,
     worker: Option<JoinHandle<()>>,
     /// Snapshots asked for and not yet taken.
     outstanding: usize,
@@ -140,10 +161,11 @@ impl Pipeline {
         let transformer = Transformer::new(s, config.sample_rate_hz, channels);
         let worker = Worker {
             rolling: Rolling::new(s.average_segments, transformer.bins(), channels),
-            transformer,
             layout: layout.clone(),
             wanted: band_bins(config),
-            spectrum_spare: None,
+            scale: transformer.scale().to_vec(),
+            freqs: transformer.freqs().to_vec(),
+            matrices: Vec::new(),
         };
         // A few segments in flight keep both cores busy; more only costs memory.
         let (work_tx, work_rx) = sync_channel(4);
@@ -156,6 +178,7 @@ impl Pipeline {
         Self {
             aligner: Aligner::new(config),
             segmenter: Segmenter::new(s.segment_len, s.overlap, channels),
+            transformer,
             rolling_starts: VecDeque::new(),
             first_segment: None,
             last_segment: None,
@@ -241,13 +264,14 @@ impl Pipeline {
         while let Some(chunk) = self.aligner.pop() {
             let capacity = self.config.spectra.average_segments;
             let mut segments = Vec::new();
+            let (transformer, spare) = (&mut self.transformer, &self.spare);
             self.segmenter.push(&chunk, |seg| {
-                let mut data = self.spare.try_recv().unwrap_or_default();
-                seg.copy_into(&mut data);
-                segments.push((seg.start, data));
+                let mut spectrum = spare.try_recv().unwrap_or_default();
+                transformer.transform(&seg, &mut spectrum);
+                segments.push((seg.start, spectrum));
             });
-            for (start, data) in segments {
-                self.send(Work::Segment(data));
+            for (start, spectrum) in segments {
+                self.send(Work::Segment(spectrum));
                 self.rolling_starts.push_back(start);
                 if self.rolling_starts.len() > capacity {
                     self.rolling_starts.pop_front();

@@ -73,6 +73,8 @@ impl FileSource {
 /// What a replay ends with.
 pub struct ReplayResult {
     pub final_record: Record,
+    /// FFT bins of the spectra (segment_len / 2 + 1).
+    pub bins: usize,
     pub updates: usize,
     pub out_dir: PathBuf,
 }
@@ -151,6 +153,7 @@ pub fn replay(
     outputs.finish(&snap.estimates.matrix)?;
     Ok(ReplayResult {
         final_record,
+        bins: config.spectra.segment_len / 2 + 1,
         updates: updates + 1,
         out_dir,
     })

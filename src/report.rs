@@ -220,8 +220,45 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
     out
 }
 
-/// The short table `replay` prints at the end.
-pub fn table(record: &Record) -> String {
+/// A simulated fixture's truth.csv: each channel's true noise PSD.
+pub struct Truth {
+    pub freqs: Vec<f64>,
+    pub columns: BTreeMap<String, Vec<f64>>,
+}
+
+impl Truth {
+    /// Reads truth.csv; None when it is missing or not on `freqs`' grid.
+    pub fn read(path: &std::path::Path, freqs: usize) -> Option<Truth> {
+        let text = std::fs::read_to_string(path).ok()?;
+        let mut lines = text.lines();
+        let names: Vec<&str> = lines.next()?.split(',').collect();
+        let mut cols = vec![Vec::new(); names.len()];
+        for line in lines {
+            for (c, v) in line.split(',').enumerate() {
+                cols.get_mut(c)?.push(v.parse::<f64>().ok()?);
+            }
+        }
+        let freqs_col = cols.remove(0);
+        (freqs_col.len() == freqs).then(|| Truth {
+            freqs: freqs_col,
+            columns: names[1..].iter().map(|n| n.to_string()).zip(cols).collect(),
+        })
+    }
+
+    /// 10 log10 of the true noise's band mean.
+    fn band_db(&self, id: &str, [lo, hi]: [f64; 2]) -> Option<f64> {
+        let col = self.columns.get(id)?;
+        let vals: Vec<f64> = (1..self.freqs.len())
+            .filter(|&k| self.freqs[k] >= lo && self.freqs[k] <= hi)
+            .map(|k| col[k])
+            .collect();
+        db(vals.iter().sum::<f64>() / vals.len().max(1) as f64)
+    }
+}
+
+/// The short table `replay` prints at the end (with the true noise where
+/// the fixture is simulated).
+pub fn table(record: &Record, truth: Option<&Truth>) -> String {
     let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
     let mut out = format!(
         "{} segments ({} dropped), {:.0} s of data{}\n\n",
@@ -235,15 +272,23 @@ pub fn table(record: &Record) -> String {
             .unwrap_or_default()
     );
     out.push_str(&format!(
-        "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}\n",
-        "channel", "band Hz", "PSD dB", "3-chan dB", "SNR dB", "multi dB", "SNR dB"
+        "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}{}\n",
+        "channel",
+        "band Hz",
+        "PSD dB",
+        "3-chan dB",
+        "SNR dB",
+        "multi dB",
+        "SNR dB",
+        if truth.is_some() { "   truth dB" } else { "" }
     ));
     for c in &record.channels {
         for b in &c.bands {
             let three = b.three_channel.as_ref();
             let multi = b.multi_axis.as_ref();
+            let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
             out.push_str(&format!(
-                "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}\n",
+                "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}{}\n",
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
                 f(b.psd_db),
@@ -251,10 +296,13 @@ pub fn table(record: &Record) -> String {
                 f(three.and_then(|m| m.snr_db)),
                 f(multi.and_then(|m| m.noise_db)),
                 f(multi.and_then(|m| m.snr_db)),
+                true_db.unwrap_or_default(),
             ));
         }
     }
-    out.push_str("\n(dB re 1 unit^2/Hz, band means)\n\nrelative to the first sensor:\n");
+    out.push_str(
+        "\n(noise floors in dB re 1 unit^2/Hz, band means; '-' where an estimate came out <= 0)\n\nrelative to the first sensor:\n",
+    );
     for r in &record.relative_response {
         match &r.response {
             Some(x) => out.push_str(&format!(

@@ -20,16 +20,6 @@ impl Segment<'_> {
         let ring = &self.ring[ch * self.len..(ch + 1) * self.len];
         (&ring[self.split..], &ring[..self.split])
     }
-
-    /// The whole segment, channel-major and in time order, into `out`.
-    pub fn copy_into(&self, out: &mut Vec<f64>) {
-        out.clear();
-        for ch in 0..self.ring.len() / self.len {
-            let (older, newer) = self.channel(ch);
-            out.extend_from_slice(older);
-            out.extend_from_slice(newer);
-        }
-    }
 }
 
 pub struct Segmenter {

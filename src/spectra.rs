@@ -14,6 +14,7 @@ use realfft::{RealFftPlanner, RealToComplex};
 use rustfft::num_complex::Complex64;
 
 use crate::config::{Detrend, SpectraConfig, Window};
+use crate::segment::Segment;
 
 /// The window's samples (periodic, as scipy's `get_window` makes them for
 /// spectral analysis).
@@ -120,18 +121,37 @@ impl Transformer {
         &self.scale
     }
 
-    /// Transforms every channel of a segment (channel-major, `len` samples
-    /// per channel) into `out`.
-    pub fn transform(&mut self, data: &[f64], out: &mut Spectrum) {
+    /// Transforms every channel of a segment into `out`.
+    pub fn transform(&mut self, seg: &Segment, out: &mut Spectrum) {
         let bins = self.bins();
         let len = self.input.len();
         out.re.resize(bins * self.channels, 0.0);
         out.im.resize(bins * self.channels, 0.0);
         for ch in 0..self.channels {
-            self.input.copy_from_slice(&data[ch * len..(ch + 1) * len]);
-            detrend(self.detrend, &mut self.input);
-            for (v, w) in self.input.iter_mut().zip(&self.window) {
-                *v *= w;
+            let (older, newer) = seg.channel(ch);
+            debug_assert_eq!(older.len() + newer.len(), len);
+            if self.detrend == Detrend::Linear {
+                self.input[..older.len()].copy_from_slice(older);
+                self.input[older.len()..].copy_from_slice(newer);
+                detrend(Detrend::Linear, &mut self.input);
+                for (v, w) in self.input.iter_mut().zip(&self.window) {
+                    *v *= w;
+                }
+            } else {
+                // Mean removal and window in the one pass that copies.
+                let mean = match self.detrend {
+                    Detrend::Mean => {
+                        (older.iter().sum::<f64>() + newer.iter().sum::<f64>()) / len as f64
+                    }
+                    _ => 0.0,
+                };
+                let (head, tail) = self.input.split_at_mut(older.len());
+                let (w_head, w_tail) = self.window.split_at(older.len());
+                for (part, (src, w)) in [(head, (older, w_head)), (tail, (newer, w_tail))] {
+                    for ((v, x), w) in part.iter_mut().zip(src).zip(w) {
+                        *v = (x - mean) * w;
+                    }
+                }
             }
             self.fft
                 .process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch)
@@ -311,6 +331,27 @@ impl CsdSum {
         self.re.iter_mut().zip(&other.re).for_each(|(a, b)| *a += b);
         self.im.iter_mut().zip(&other.im).for_each(|(a, b)| *a += b);
         self.count += other.count;
+    }
+
+    /// The averaged density matrix, written into `out` when it has this
+    /// shape (reusing its memory), else into a new one.
+    pub fn density_into(&self, scale: &[f64], freqs: &[f64], out: &mut CsdMatrix) {
+        if out.re.len() != self.re.len() || out.channels != self.channels {
+            *out = self.density(scale, freqs);
+            return;
+        }
+        let n = self.count.max(1) as f64;
+        for (dst, src) in [(&mut out.re, &self.re), (&mut out.im, &self.im)] {
+            for (d, s) in dst
+                .chunks_exact_mut(self.bins)
+                .zip(src.chunks_exact(self.bins))
+            {
+                for ((d, s), f) in d.iter_mut().zip(s).zip(scale) {
+                    *d = s * (f / n);
+                }
+            }
+        }
+        out.segments = self.count;
     }
 
     /// The averaged density matrix.

@@ -18,7 +18,8 @@ pub fn parse_speed(s: &str) -> Result<Speed> {
 pub fn run(fixture: &Path, config: Option<&Path>, out: Option<&Path>, speed: &str) -> Result<()> {
     let speed = parse_speed(speed)?;
     let r = replay::replay(fixture, config, out, speed)?;
-    print!("{}", huddle::report::table(&r.final_record));
+    let truth = huddle::report::Truth::read(&fixture.join(huddle::fixture::TRUTH_CSV), r.bins);
+    print!("{}", huddle::report::table(&r.final_record, truth.as_ref()));
     println!(
         "\n{} records in {}, spectra in {}",
         r.updates,

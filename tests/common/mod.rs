@@ -132,7 +132,7 @@ pub fn welch_csd(x: &[f64], y: &[f64], fs: f64, nperseg: usize) -> Vec<Complex64
 }
 
 pub fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v.sort_by(f64::total_cmp);
     let n = v.len();
     if n % 2 == 1 {
         v[n / 2]

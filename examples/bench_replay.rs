@@ -1,0 +1,92 @@
+//! Replay throughput and memory: simulates 1 h and 4 h of the bundled
+//! scenario (three triaxial sensors at 200 Hz; segment 4096, overlap 0.5,
+//! rolling window 180 segments, an update every 60 s), then replays each
+//! several times in fresh processes and prints wall time, times real time
+//! and peak RSS.
+//!
+//!     cargo run --release --example bench_replay
+//!
+//! Each replay runs in a child process of its own so that its peak RSS
+//! (VmHWM) is its own.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use huddle::replay::{Speed, replay};
+use huddle::sim::scenario::Scenario;
+
+const RUNS: usize = 5;
+
+fn peak_rss_kb() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
+}
+
+fn child(fixture: &Path, out: &Path) {
+    let t = Instant::now();
+    replay(fixture, None, Some(out), Speed::Max).expect("replay");
+    println!("{} {}", t.elapsed().as_secs_f64(), peak_rss_kb());
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() == 4 && args[1] == "child" {
+        return child(Path::new(&args[2]), Path::new(&args[3]));
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let scenario_path = root.join("config/scenario.toml");
+    let tmp = std::env::temp_dir().join(format!("huddle-bench-{}", std::process::id()));
+    println!(
+        "replay --speed max, 3 triaxial sensors at 200 Hz, {} cores",
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!(
+        "{:>8} {:>10} {:>10} {:>12} {:>12}",
+        "record", "min s", "median s", "x real time", "peak RSS MB"
+    );
+    for hours in [1.0, 4.0] {
+        let mut scenario = Scenario::from_file(&scenario_path).expect("the bundled scenario");
+        scenario.duration_s = hours * 3600.0;
+        // The default summary bands, as a fresh config would have them.
+        scenario.output = None;
+        let fixture: PathBuf = tmp.join(format!("{hours}h"));
+        huddle::sim::simulate_scenario(&scenario, &scenario_path, &fixture).expect("simulate");
+        let mut times = Vec::new();
+        let mut rss = 0;
+        for _ in 0..RUNS {
+            let out = Command::new(std::env::current_exe().unwrap())
+                .args([
+                    "child",
+                    fixture.to_str().unwrap(),
+                    tmp.join("out").to_str().unwrap(),
+                ])
+                .output()
+                .expect("child runs");
+            let text = String::from_utf8_lossy(&out.stdout);
+            let mut it = text.split_whitespace();
+            times.push(
+                it.next()
+                    .and_then(|v| v.parse::<f64>().ok())
+                    .expect("child time"),
+            );
+            rss = rss.max(it.next().and_then(|v| v.parse::<u64>().ok()).unwrap_or(0));
+        }
+        times.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let (min, median) = (times[0], times[RUNS / 2]);
+        println!(
+            "{:>7}h {:>10.3} {:>10.3} {:>12.0} {:>12.1}",
+            hours,
+            min,
+            median,
+            hours * 3600.0 / median,
+            rss as f64 / 1024.0
+        );
+    }
+    let _ = std::fs::remove_dir_all(&tmp);
+}

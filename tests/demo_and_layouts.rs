@@ -1,0 +1,132 @@
+//! The bundled demo fixture, and huddles other than three triaxial sensors:
+//! four sensors (estimates averaged over pairs) and biaxial sensors.
+
+mod common;
+
+use common::*;
+
+/// 10 log10 of the median over the bins in [lo, hi] Hz of estimate / truth
+/// (NaN when most estimates came out <= 0).
+fn median_error(
+    csv: &[(String, Vec<f64>)],
+    truth: &[(String, Vec<f64>)],
+    id: &str,
+    method: &str,
+    band: [f64; 2],
+) -> f64 {
+    let f = column(csv, "freq_hz");
+    let est = column(csv, &format!("{id}.noise_{method}"));
+    let t = column(truth, id);
+    db(median(
+        (1..f.len())
+            .filter(|&k| f[k] >= band[0] && f[k] <= band[1])
+            .map(|k| est[k] / t[k])
+            .collect(),
+    ))
+}
+
+#[test]
+fn the_demo_shows_the_three_channel_method_failing_where_multi_axis_holds() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let demo = root.join("fixtures/demo");
+    let size: u64 = std::fs::read_dir(&demo)
+        .unwrap()
+        .map(|e| e.unwrap().metadata().unwrap().len())
+        .sum();
+    assert!(size < 5_000_000, "the demo fixture is {size} bytes");
+    let tmp = tempfile::tempdir().unwrap();
+    let o = huddle(&[
+        "replay",
+        demo.to_str().unwrap(),
+        "--out",
+        tmp.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("truth dB"));
+    let csv = read_csv(&tmp.path().join("spectra.csv"));
+    let truth = read_csv(&demo.join("truth.csv"));
+    // Ten minutes make only 57 segments: the multi-axis estimate's
+    // finite-sample bias (about -n/n_d, -0.2 dB) and scatter allow 1 dB here.
+    for s in ["s1", "s2", "s3"] {
+        for c in ["x", "y", "z"] {
+            let id = format!("{s}.{c}");
+            let e = median_error(&csv, &truth, &id, "multi_axis", [1.0, 10.0]);
+            assert!(e.abs() < 1.0, "{id}: multi-axis off by {e:.2} dB");
+        }
+    }
+    // s2 is yawed 3 degrees: its horizontal three-channel floors are far off.
+    for id in ["s2.x", "s2.y"] {
+        let e = median_error(&csv, &truth, id, "three_channel", [1.0, 10.0]);
+        assert!(e > 6.0, "{id}: three-channel only {e:.2} dB off");
+    }
+}
+
+fn sensor(name: &str, channels: &str, orientation: [f64; 3], noise: f64) -> String {
+    format!(
+        "[[sensor]]\nname = \"{name}\"\nchannels = {channels}\ncounts_per_unit = 1.0e9\nformat = \"binary\"\norientation_deg = [{}, {}, {}]\nnoise_psd = {noise:e}\n",
+        orientation[0], orientation[1], orientation[2]
+    )
+}
+
+#[test]
+fn four_sensors_average_the_estimates_over_pairs() {
+    let mut scenario = String::from(
+        "seed = 8\nduration_s = 1200.0\nsample_rate_hz = 100.0\n[motion]\nbackground_psd = [1.0e-10, 8.0e-11, 6.0e-11]\nbackground_corr = 0.2\nbackground_band_hz = [0.5, 30.0]\n[spectra]\nsegment_len = 512\n[output]\nbands_hz = [[1.0, 10.0]]\n",
+    );
+    let xyz = "[\"x\", \"y\", \"z\"]";
+    for (i, o) in [
+        [0.0, 0.0, 0.0],
+        [6.0, 1.0, 0.0],
+        [-4.0, 0.0, 2.0],
+        [10.0, -2.0, 1.0],
+    ]
+    .iter()
+    .enumerate()
+    {
+        scenario += &sensor(&format!("s{}", i + 1), xyz, *o, 1.0e-14 * (i + 1) as f64);
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(tmp.path(), &scenario);
+    let (csv, records) = replay(&dir, &tmp.path().join("out"));
+    let truth = read_csv(&dir.join("truth.csv"));
+    for s in 1..=4 {
+        for c in ["x", "y", "z"] {
+            let id = format!("s{s}.{c}");
+            let e = median_error(&csv, &truth, &id, "multi_axis", [1.0, 10.0]);
+            assert!(e.abs() < 0.5, "{id}: multi-axis off by {e:.2} dB");
+        }
+    }
+    let last = records.last().unwrap();
+    assert_eq!(last["relative_response"].as_array().unwrap().len(), 3);
+    let yaw = last["relative_response"][2]["yaw_deg"].as_f64().unwrap();
+    assert!((yaw - 10.0).abs() < 0.1, "s4 yaw {yaw}");
+}
+
+#[test]
+fn biaxial_sensors_under_horizontal_motion() {
+    let mut scenario = String::from(
+        "seed = 9\nduration_s = 1200.0\nsample_rate_hz = 100.0\n[motion]\ndims = 2\nbackground_psd = [1.0e-10, 7.0e-11, 0.0]\nbackground_corr = 0.3\nbackground_band_hz = [0.5, 30.0]\n[spectra]\nsegment_len = 512\n[output]\nbands_hz = [[1.0, 10.0]]\n",
+    );
+    let en = "[\"e\", \"n\"]";
+    for (i, yaw) in [0.0, 30.0, -45.0].iter().enumerate() {
+        scenario += &sensor(&format!("h{}", i + 1), en, [*yaw, 0.0, 0.0], 2.0e-14);
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(tmp.path(), &scenario);
+    let (csv, records) = replay(&dir, &tmp.path().join("out"));
+    let truth = read_csv(&dir.join("truth.csv"));
+    for s in 1..=3 {
+        for c in ["e", "n"] {
+            let id = format!("h{s}.{c}");
+            let e = median_error(&csv, &truth, &id, "multi_axis", [1.0, 10.0]);
+            assert!(e.abs() < 0.5, "{id}: multi-axis off by {e:.2} dB");
+        }
+    }
+    let last = records.last().unwrap();
+    let yaw = last["relative_response"][1]["yaw_deg"].as_f64().unwrap();
+    assert!((yaw + 45.0).abs() < 0.1, "h3 yaw {yaw}");
+    assert_eq!(
+        last["relative_response"][1]["pitch_deg"],
+        serde_json::Value::Null
+    );
+}
