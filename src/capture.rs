@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::error::{Error, IoContext, Result};
 use crate::wire::binary::SampleFormat;
-use crate::wire::{Block, BoardDecoder, StreamCounters, WireFormat, ascii, read_blocks};
+use crate::wire::{Block, BlockReader, BoardDecoder, StreamCounters, WireFormat, ascii};
 
 /// What `huddle inspect` reports of a capture.
 #[derive(Debug, Clone, Serialize)]
@@ -65,16 +65,18 @@ pub fn sample_time_ns(block: &Block, s: usize) -> Option<i64> {
 }
 
 /// Decodes a whole capture, calling `on_block` for every good block, and
-/// returns the decoder (with its counters).
+/// returns the stream's counters.
 pub fn decode_file(
     path: &Path,
     opts: &ReadOptions,
-    on_block: impl FnMut(Block),
-) -> Result<BoardDecoder> {
+    mut on_block: impl FnMut(Block),
+) -> Result<StreamCounters> {
     let file = File::open(path).at(path)?;
-    let mut decoder = BoardDecoder::new(opts.format, opts.ascii_channels);
-    read_blocks(file, &mut decoder, on_block).at(path)?;
-    Ok(decoder)
+    let mut reader = BlockReader::new(file, BoardDecoder::new(opts.format, opts.ascii_channels));
+    while let Some(block) = reader.next_block().at(path)? {
+        on_block(block);
+    }
+    Ok(*reader.counters())
 }
 
 /// Reads a capture and summarises it; optionally writes its samples as CSV
@@ -108,7 +110,7 @@ pub fn inspect(
         counters: StreamCounters::default(),
     };
     let mut first = true;
-    let decoder = decode_file(path, opts, |block| {
+    let counters = decode_file(path, opts, |block| {
         if let Some(h) = block.header() {
             push_new(&mut s.sample_formats, h.format);
             push_new(&mut s.board_ids, h.board_id);
@@ -134,7 +136,7 @@ pub fn inspect(
     if let Some((mut w, p)) = csv {
         w.flush().at(p)?;
     }
-    s.counters = *decoder.counters();
+    s.counters = counters;
     if s.counters.frames == 0 {
         return Err(Error::Invalid(not_a_capture(path, opts, &s.counters)));
     }

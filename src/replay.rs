@@ -2,12 +2,8 @@
 //! daemon runs, as fast as possible or paced like live hardware.
 
 use std::fs::File;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-use bytes::BytesMut;
-use tokio_util::codec::Decoder;
 
 use crate::config::Config;
 use crate::error::{Error, IoContext, Result};
@@ -15,7 +11,7 @@ use crate::fixture;
 use crate::output::Outputs;
 use crate::pipeline::Pipeline;
 use crate::report::Record;
-use crate::wire::{Block, BoardDecoder, StreamCounters};
+use crate::wire::{Block, BlockReader, BoardDecoder, StreamCounters};
 
 /// How fast to replay.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,45 +24,24 @@ pub enum Speed {
 /// One capture file, read in chunks through its board's decoder.
 pub struct FileSource {
     path: PathBuf,
-    file: File,
-    decoder: BoardDecoder,
-    buf: BytesMut,
-    eof: bool,
+    reader: BlockReader<File>,
 }
 
 impl FileSource {
     pub fn open(path: &Path, decoder: BoardDecoder) -> Result<Self> {
         Ok(Self {
             path: path.to_owned(),
-            file: File::open(path).at(path)?,
-            decoder,
-            buf: BytesMut::with_capacity(64 * 1024),
-            eof: false,
+            reader: BlockReader::new(File::open(path).at(path)?, decoder),
         })
     }
 
     pub fn counters(&self) -> &StreamCounters {
-        self.decoder.counters()
+        self.reader.counters()
     }
 
     /// The next good block, or None at the end of the file.
     pub fn next_block(&mut self) -> Result<Option<Block>> {
-        loop {
-            let block = if self.eof {
-                self.decoder.decode_eof(&mut self.buf)
-            } else {
-                self.decoder.decode(&mut self.buf)
-            }
-            .at(&self.path)?;
-            if block.is_some() || self.eof {
-                return Ok(block);
-            }
-            let len = self.buf.len();
-            self.buf.resize(len + 64 * 1024, 0);
-            let n = self.file.read(&mut self.buf[len..]).at(&self.path)?;
-            self.buf.truncate(len + n);
-            self.eof = n == 0;
-        }
+        self.reader.next_block().at(&self.path)
     }
 }
 

@@ -1,6 +1,6 @@
 //! The streaming decoder: bytes in any chunking -> blocks, with resync and
 //! counting. One `tokio_util` `Decoder` serves serial ports (through
-//! `FramedRead`) and files (through [`read_blocks`]) alike.
+//! `FramedRead`) and files (through [`BlockReader`]) alike.
 
 use std::io::{self, Read};
 
@@ -181,41 +181,53 @@ impl Decoder for BoardDecoder {
     }
 }
 
-/// Reads a whole byte source through `decoder` synchronously: the file
-/// counterpart of `FramedRead`, for captures and replays.
-pub fn read_blocks<R: Read>(
-    mut reader: R,
-    decoder: &mut BoardDecoder,
-    mut on_block: impl FnMut(Block),
-) -> io::Result<()> {
+/// A byte source read in chunks through its board's decoder: the
+/// synchronous counterpart of `FramedRead`, for captures and replays.
+pub struct BlockReader<R> {
+    reader: R,
+    decoder: BoardDecoder,
+    buf: BytesMut,
+    eof: bool,
+}
+
+impl<R: Read> BlockReader<R> {
     const CHUNK: usize = 64 * 1024;
-    let mut buf = BytesMut::with_capacity(CHUNK);
-    loop {
-        while let Some(block) = decoder.decode(&mut buf)? {
-            on_block(block);
+
+    pub fn new(reader: R, decoder: BoardDecoder) -> Self {
+        Self {
+            reader,
+            decoder,
+            buf: BytesMut::with_capacity(Self::CHUNK),
+            eof: false,
         }
-        buf.reserve(CHUNK);
-        let len = buf.len();
-        buf.resize(len + CHUNK, 0);
-        let n = loop {
-            match reader.read(&mut buf[len..]) {
-                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-                other => break other,
+    }
+
+    /// The stream's health so far.
+    pub fn counters(&self) -> &StreamCounters {
+        self.decoder.counters()
+    }
+
+    /// The next good block, or None at the end of the source.
+    pub fn next_block(&mut self) -> io::Result<Option<Block>> {
+        loop {
+            let block = if self.eof {
+                self.decoder.decode_eof(&mut self.buf)?
+            } else {
+                self.decoder.decode(&mut self.buf)?
+            };
+            if block.is_some() || self.eof {
+                return Ok(block);
             }
-        };
-        let n = match n {
-            Ok(n) => n,
-            Err(e) => {
-                buf.truncate(len);
-                return Err(e);
-            }
-        };
-        buf.truncate(len + n);
-        if n == 0 {
-            while let Some(block) = decoder.decode_eof(&mut buf)? {
-                on_block(block);
-            }
-            return Ok(());
+            let len = self.buf.len();
+            self.buf.resize(len + Self::CHUNK, 0);
+            let n = loop {
+                match self.reader.read(&mut self.buf[len..]) {
+                    Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                    other => break other,
+                }
+            };
+            self.buf.truncate(len + n.as_ref().copied().unwrap_or(0));
+            self.eof = n? == 0;
         }
     }
 }

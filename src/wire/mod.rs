@@ -7,7 +7,7 @@ pub mod binary;
 mod codec;
 mod counters;
 
-pub use codec::{BoardDecoder, read_blocks};
+pub use codec::{BlockReader, BoardDecoder};
 pub use counters::{Continuity, StreamCounters};
 
 use serde::{Deserialize, Serialize};
