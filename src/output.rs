@@ -103,19 +103,19 @@ impl SpectraWriter {
             .name("huddle-spectra-csv".into())
             .spawn(move || {
                 let (slot, ready) = &*theirs;
-                let mut last_write: Option<std::time::Instant> = None;
+                // The first version waits too: a fast replay writes only its last.
+                let mut last_write = std::time::Instant::now();
                 loop {
                     let m = {
                         let mut s = slot.lock().unwrap();
                         loop {
-                            let due = last_write.map(|t| t + MIN_REWRITE);
+                            let due = last_write + MIN_REWRITE;
                             let now = std::time::Instant::now();
-                            match (&s.latest, due) {
+                            match &s.latest {
                                 _ if s.closing => break,
-                                (Some(_), None) => break,
-                                (Some(_), Some(d)) if d <= now => break,
-                                (Some(_), Some(d)) => s = ready.wait_timeout(s, d - now).unwrap().0,
-                                (None, _) => s = ready.wait(s).unwrap(),
+                                Some(_) if due <= now => break,
+                                Some(_) => s = ready.wait_timeout(s, due - now).unwrap().0,
+                                None => s = ready.wait(s).unwrap(),
                             }
                         }
                         match s.latest.take() {
@@ -126,7 +126,7 @@ impl SpectraWriter {
                     let wanted: Vec<usize> = (0..m.bins()).collect();
                     let e = estimate(m, &layout, &wanted);
                     replace_atomically(&path, spectra_csv(&layout, &e).as_bytes())?;
-                    last_write = Some(std::time::Instant::now());
+                    last_write = std::time::Instant::now();
                     slot.lock().unwrap().stats.written += 1;
                 }
             })
