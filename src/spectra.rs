@@ -485,6 +485,43 @@ mod tests {
         }
     }
 
+    /// The rolling sums equal plain sums over the window and over everything.
+    #[test]
+    fn rolling_window_and_cumulative_match_direct_sums() {
+        let (bins, channels) = (5, 3);
+        let spectrum = |seed: usize| {
+            let v = |i: usize| ((seed * 31 + i * 17) % 23) as f64 - 11.0;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 100)).collect(),
+            }
+        };
+        for capacity in [1, 3, 8, 20] {
+            let mut rolling = Rolling::new(capacity, bins, channels);
+            for n in 1..=30 {
+                rolling.push(spectrum(n));
+                let mut window = CsdSum::new(bins, channels);
+                let mut all = CsdSum::new(bins, channels);
+                for m in 1..=n {
+                    all.add(&spectrum(m));
+                    if m + capacity > n {
+                        window.add(&spectrum(m));
+                    }
+                }
+                let w = rolling.window().clone();
+                assert_eq!(
+                    (w.count, &w.re, &w.im),
+                    (window.count, &window.re, &window.im)
+                );
+                let c = rolling.cumulative();
+                assert_eq!(c.count, all.count);
+                for (x, y) in c.re.iter().zip(&all.re).chain(c.im.iter().zip(&all.im)) {
+                    assert!((x - y).abs() < 1e-9, "capacity {capacity}, n {n}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn linear_detrend_removes_a_line() {
         let mut x: Vec<f64> = (0..10).map(|i| 3.0 + 0.5 * i as f64).collect();
