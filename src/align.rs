@@ -36,6 +36,9 @@ pub struct LaneHealth {
     pub late_samples: u64,
     /// Samples without a valid time stamp under `align = "time"`.
     pub untimed_samples: u64,
+    /// Samples given up because another board stalled for longer than
+    /// `max_stall_s` (live runs only).
+    pub stall_dropped_samples: u64,
     /// Mean and largest offset of the board's time stamps from the sample
     /// grid, in samples (time alignment only).
     pub mean_time_offset_samples: f64,
@@ -216,6 +219,62 @@ impl Aligner {
             row.iter_mut().zip(&lane.scale).for_each(|(v, s)| *v *= s);
         }
         Ok(())
+    }
+
+    /// Sensors with nothing buffered: what alignment is waiting for.
+    pub fn waiting_for(&self) -> Vec<usize> {
+        (0..self.lanes.len())
+            .filter(|&i| self.lanes[i].runs.is_empty())
+            .collect()
+    }
+
+    /// Bounds what a stalled board costs: when a sensor has nothing
+    /// buffered and another holds data more than `max_samples` past what the
+    /// stalled one could still fill, the oldest data of every sensor is
+    /// given up (a gap of the merged data) so that at most `max_samples`
+    /// stay buffered. Returns the positions given up.
+    pub fn release_stall(&mut self, max_samples: i64) -> i64 {
+        if self.lanes.iter().all(|l| !l.runs.is_empty()) {
+            return 0;
+        }
+        let Some(newest) = self
+            .lanes
+            .iter()
+            .filter_map(|l| l.runs.back().map(|r| r.end(l.channels)))
+            .max()
+        else {
+            return 0;
+        };
+        let floor = newest - max_samples;
+        let before = self.cursor.unwrap_or(i64::MIN);
+        if floor <= before {
+            return 0;
+        }
+        for lane in &mut self.lanes {
+            let c = lane.channels;
+            while let Some(run) = lane.runs.front_mut() {
+                let (first, end) = (run.first(), run.end(c));
+                if first >= floor {
+                    break;
+                }
+                let cut = end.min(floor);
+                lane.health.stall_dropped_samples += (cut - first) as u64;
+                if end <= floor {
+                    lane.runs.pop_front();
+                } else {
+                    run.consumed = (floor - run.start) as usize;
+                    break;
+                }
+            }
+        }
+        if self.cursor.is_some() {
+            self.cursor = Some(floor);
+        }
+        if before == i64::MIN {
+            0
+        } else {
+            floor - before
+        }
     }
 
     /// The next aligned chunk, if every sensor has data for it.

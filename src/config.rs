@@ -23,6 +23,34 @@ pub struct Config {
     pub sensor: Vec<SensorConfig>,
     pub spectra: SpectraConfig,
     pub output: OutputConfig,
+    pub daemon: DaemonConfig,
+}
+
+/// What only `huddle run` uses: recording, stalls, logging.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DaemonConfig {
+    /// Recordings go to `<record_dir>/<UTC start>/`, in the fixture layout.
+    pub record_dir: PathBuf,
+    /// A new recording directory this often (humantime: "1h", "30min").
+    pub record_rotate: String,
+    #[serde(skip)]
+    pub record_rotate_s: f64,
+    /// How much data a stalled board may hold the others back.
+    pub max_stall_s: f64,
+    /// tracing filter, e.g. "info" or "huddle=debug"; RUST_LOG overrides it.
+    pub log_level: String,
+}
+
+impl Default for DaemonConfig {
+    fn default() -> Self {
+        Self {
+            record_dir: PathBuf::from("/var/lib/huddle/recordings"),
+            record_rotate: "1h".into(),
+            record_rotate_s: 3600.0,
+            max_stall_s: 10.0,
+            log_level: "info".into(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -215,6 +243,8 @@ struct RawConfig {
     spectra: RawSpectra,
     #[serde(default)]
     output: RawOutput,
+    #[serde(default)]
+    daemon: RawDaemon,
 }
 
 #[derive(Deserialize)]
@@ -245,6 +275,56 @@ struct RawSpectra {
 struct RawOutput {
     dir: Option<Spanned<PathBuf>>,
     bands_hz: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawDaemon {
+    record_dir: Option<Spanned<PathBuf>>,
+    record_rotate: Option<Spanned<String>>,
+    max_stall_s: Option<Spanned<f64>>,
+    log_level: Option<String>,
+}
+
+impl RawDaemon {
+    fn validate(self, at: &Locator) -> Result<DaemonConfig, ConfigError> {
+        let mut out = DaemonConfig::default();
+        if let Some(dir) = self.record_dir {
+            if dir.get_ref().as_os_str().is_empty() {
+                return Err(at.error(
+                    Some(dir.span()),
+                    "daemon.record_dir",
+                    "empty; give the directory for recordings".into(),
+                ));
+            }
+            out.record_dir = dir.into_inner();
+        }
+        if let Some(r) = self.record_rotate {
+            match humantime::parse_duration(r.get_ref()) {
+                Ok(d) if d.as_secs_f64() >= 1.0 => {
+                    out.record_rotate_s = d.as_secs_f64();
+                    out.record_rotate = r.into_inner();
+                }
+                _ => {
+                    return Err(at.error(
+                        Some(r.span()),
+                        "daemon.record_rotate",
+                        format!(
+                            "{:?} is not allowed; give a duration of a second or more, e.g. \"1h\" or \"30min\"",
+                            r.get_ref()
+                        ),
+                    ));
+                }
+            }
+        }
+        if let Some(v) = self.max_stall_s {
+            out.max_stall_s = positive(at, "daemon.max_stall_s", &v)?;
+        }
+        if let Some(l) = self.log_level {
+            out.log_level = l;
+        }
+        Ok(out)
+    }
 }
 
 /// A number, or one number per channel.
@@ -464,6 +544,7 @@ impl RawConfig {
         }
         let spectra = self.spectra.validate(at)?;
         let output = self.output.validate(at, sample_rate_hz / 2.0)?;
+        let daemon = self.daemon.validate(at)?;
         Ok(Config {
             name: self.name,
             sample_rate_hz,
@@ -471,6 +552,7 @@ impl RawConfig {
             sensor,
             spectra,
             output,
+            daemon,
         })
     }
 }

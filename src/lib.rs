@@ -7,6 +7,7 @@
 pub mod align;
 pub mod capture;
 pub mod config;
+pub mod daemon;
 pub mod error;
 pub mod estimate;
 pub mod fixture;

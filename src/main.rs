@@ -62,6 +62,12 @@ enum Command {
         #[arg(long, default_value = "max")]
         speed: String,
     },
+    /// Run the live daemon: read the boards' serial ports, record every
+    /// byte, keep the estimates up to date; until SIGTERM or SIGINT.
+    Run {
+        #[arg(long, value_name = "FILE", default_value = "/etc/huddle/huddle.toml")]
+        config: PathBuf,
+    },
     /// Validate a huddle config and print what it describes.
     CheckConfig { config: PathBuf },
 }
@@ -97,6 +103,7 @@ fn main() -> ExitCode {
             out,
             speed,
         } => cmd::replay::run(&fixture, config.as_deref(), out.as_deref(), &speed),
+        Command::Run { config } => huddle::daemon::run(&config),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
     };
     match result {

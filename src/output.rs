@@ -25,7 +25,11 @@ pub struct Outputs {
     dir: PathBuf,
     estimates: File,
     spectra: SpectraWriter,
+    /// Also keep `latest.json`, the newest record (the daemon).
+    latest: bool,
 }
+
+pub const LATEST_FILE: &str = "latest.json";
 
 impl Outputs {
     /// Opens the output directory; `fresh` starts a new estimates.jsonl
@@ -44,7 +48,25 @@ impl Outputs {
             dir: dir.to_owned(),
             estimates,
             spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone()),
+            latest: false,
         })
+    }
+
+    /// Keeps `latest.json` too: the newest record, replaced atomically.
+    pub fn with_latest(mut self) -> Self {
+        self.latest = true;
+        self
+    }
+
+    /// Reopens estimates.jsonl (after logrotate moved it away).
+    pub fn reopen(&mut self) -> Result<()> {
+        let path = self.dir.join(ESTIMATES_FILE);
+        self.estimates = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .at(&path)?;
+        Ok(())
     }
 
     pub fn dir(&self) -> &Path {
@@ -57,7 +79,11 @@ impl Outputs {
         line.push('\n');
         let path = self.dir.join(ESTIMATES_FILE);
         self.estimates.write_all(line.as_bytes()).at(&path)?;
-        self.estimates.flush().at(&path)
+        self.estimates.flush().at(&path)?;
+        if self.latest {
+            replace_atomically(&self.dir.join(LATEST_FILE), line.as_bytes(), false)?;
+        }
+        Ok(())
     }
 
     /// Hands the newest spectra to the writer thread (never waits on disk).
@@ -125,7 +151,7 @@ impl SpectraWriter {
                     };
                     let wanted: Vec<usize> = (0..m.bins()).collect();
                     let e = estimate(m, &layout, &wanted);
-                    replace_atomically(&path, spectra_csv(&layout, &e).as_bytes())?;
+                    replace_atomically(&path, spectra_csv(&layout, &e).as_bytes(), true)?;
                     last_write = std::time::Instant::now();
                     slot.lock().unwrap().stats.written += 1;
                 }
@@ -156,12 +182,15 @@ impl SpectraWriter {
 }
 
 /// Writes `bytes` to a temporary file beside `path`, then renames it over
-/// `path`, so a reader sees the old file or the new one, never half of one.
-pub fn replace_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+/// `path`, so a reader sees the old file or the new one, never half of one;
+/// `durable` syncs the data first, so a power cut cannot leave it empty.
+pub fn replace_atomically(path: &Path, bytes: &[u8], durable: bool) -> Result<()> {
     let tmp = path.with_extension("tmp");
     let mut f = File::create(&tmp).at(&tmp)?;
     f.write_all(bytes).at(&tmp)?;
-    f.sync_data().at(&tmp)?;
+    if durable {
+        f.sync_data().at(&tmp)?;
+    }
     std::fs::rename(&tmp, path).at(path)
 }
 

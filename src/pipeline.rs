@@ -308,6 +308,18 @@ impl Pipeline {
         self.outstanding += 1;
     }
 
+    /// Sensors alignment is waiting for (nothing buffered).
+    pub fn waiting_for(&self) -> Vec<usize> {
+        self.aligner.waiting_for()
+    }
+
+    /// Lets the other sensors go on when one has stalled for more than
+    /// `max_stall_s` of their data (see [`Aligner::release_stall`]).
+    pub fn release_stall(&mut self, max_stall_s: f64) -> i64 {
+        let max = (max_stall_s * self.config.sample_rate_hz).round() as i64;
+        self.aligner.release_stall(max.max(1))
+    }
+
     /// Updates that are ready, oldest first (never waits).
     pub fn take_updates(&mut self) -> Vec<Snapshot> {
         let ready: Vec<Snapshot> = self.done.try_iter().collect();

@@ -79,9 +79,47 @@ pub struct SensorResponse {
     pub response: Option<RelativeResponse>,
 }
 
+/// A live board's link: its state and what could not keep up.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct LinkHealth {
+    pub state: LinkState,
+    /// Times the port was opened again after being lost.
+    pub reconnects: u64,
+    /// Failed attempts to open the port.
+    pub open_failures: u64,
+    /// Bytes read but not recorded (recorder queue full or disk failing).
+    pub bytes_not_recorded: u64,
+    /// Blocks decoded but not processed (processing queue full).
+    pub blocks_not_processed: u64,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LinkState {
+    /// Not opened yet, or being reopened.
+    #[default]
+    Connecting,
+    Up,
+    /// Lost or cannot be opened: retrying with backoff.
+    Down,
+}
+
+impl std::fmt::Display for LinkState {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            LinkState::Connecting => "connecting",
+            LinkState::Up => "up",
+            LinkState::Down => "down",
+        })
+    }
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct SensorHealth {
     pub sensor: String,
+    /// The serial link (live runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub link: Option<LinkHealth>,
     pub stream: StreamCounters,
     pub alignment: LaneHealth,
     /// Bins where the multi-axis solve was ill-conditioned.
@@ -155,6 +193,7 @@ impl Record {
                 .enumerate()
                 .map(|(i, s)| SensorHealth {
                     sensor: s.name.clone(),
+                    link: None,
                     stream: streams.get(i).copied().unwrap_or_default(),
                     alignment: pipeline.lane_health(i),
                     ill_conditioned_bins: e.ill_conditioned[i].iter().filter(|&&b| b).count(),

@@ -1,0 +1,157 @@
+//! `huddle run`: the live daemon. One task per board reads its serial port
+//! (reader), a thread records every byte (recorder), a thread runs the
+//! pipeline and writes the estimates (processor). Data flow one way:
+//! readers -> (recorder, processor) -> outputs. SIGTERM or SIGINT stops
+//! reading, drains, writes the final record and exits 0; SIGHUP reopens the
+//! output files.
+
+mod notify;
+mod processor;
+mod reader;
+mod recorder;
+pub mod source;
+
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::sync_channel;
+use std::sync::{Arc, Mutex};
+
+use tokio::signal::unix::{SignalKind, signal};
+use tokio::sync::watch;
+
+pub use processor::status_line;
+pub use reader::{BACKOFF_MAX, BACKOFF_START};
+
+use crate::config::{Config, ConfigError};
+use crate::error::{Error, IoContext, Result};
+use crate::estimate::Layout;
+use crate::output::Outputs;
+use crate::wire::BoardDecoder;
+use reader::{BoardStatus, Reader};
+use source::SerialPort;
+
+/// Queue lengths between the readers and the two threads: seconds of data
+/// at any sane rate, so a full queue means a stuck thread, not a burst.
+const RECORDER_QUEUE: usize = 4096;
+const PROCESSOR_QUEUE: usize = 16384;
+
+/// Loads and checks the config for a live run (every sensor needs a port).
+pub fn load_config(path: &Path) -> Result<Config> {
+    let config = Config::from_file(path)?;
+    if let Some((i, s)) = config
+        .sensor
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.port.is_none())
+    {
+        return Err(Error::Config(ConfigError {
+            path: path.to_owned(),
+            line: None,
+            key: Some(format!("sensor[{i}].port")),
+            message: format!(
+                "sensor {:?} has no port; huddle run reads every board from its serial port, e.g. port = \"/dev/serial/by-id/...\"",
+                s.name
+            ),
+        }));
+    }
+    Ok(config)
+}
+
+/// Sets up logging to stderr (the journal): the config's level unless
+/// RUST_LOG says otherwise.
+pub fn init_logging(level: &str) {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .or_else(|_| tracing_subscriber::EnvFilter::try_new(level))
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_ansi(false)
+        .try_init();
+}
+
+/// Runs the daemon until SIGTERM or SIGINT.
+pub fn run(config_path: &Path) -> Result<()> {
+    let config = load_config(config_path)?;
+    init_logging(&config.daemon.log_level);
+    let out = &config.output.dir;
+    let outputs = Outputs::open(out, &Layout::new(&config), false)?.with_latest();
+    std::fs::create_dir_all(&config.daemon.record_dir).at(&config.daemon.record_dir)?;
+    tracing::info!(config = %config_path.display(), output = %out.display(), "huddle run starting");
+
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| Error::Invalid(format!("cannot start the runtime: {e}")))?;
+    runtime.block_on(serve(config, outputs))
+}
+
+async fn serve(config: Config, outputs: Outputs) -> Result<()> {
+    let statuses: Vec<_> = config
+        .sensor
+        .iter()
+        .map(|_| Arc::new(Mutex::new(BoardStatus::default())))
+        .collect();
+    let (chunk_tx, chunk_rx) = sync_channel(RECORDER_QUEUE);
+    let (block_tx, block_rx) = sync_channel(PROCESSOR_QUEUE);
+    let reopen = Arc::new(AtomicBool::new(false));
+    let recorder = recorder::spawn(config.clone(), statuses.clone(), chunk_rx);
+    let processor = processor::spawn(
+        config.clone(),
+        outputs,
+        statuses.clone(),
+        Arc::clone(&reopen),
+        block_rx,
+    );
+
+    let (stop_tx, stop_rx) = watch::channel(false);
+    let mut readers = Vec::new();
+    for (i, s) in config.sensor.iter().enumerate() {
+        let reader = Reader {
+            sensor: i,
+            name: s.name.clone(),
+            source: SerialPort {
+                path: s.port.clone().expect("checked by load_config").into(),
+                baud: s.baud,
+            },
+            decoder: BoardDecoder::new(s.format, s.channels.len()),
+            status: Arc::clone(&statuses[i]),
+            recorder: chunk_tx.clone(),
+            processor: block_tx.clone(),
+        };
+        readers.push(tokio::spawn(reader.run(stop_rx.clone())));
+    }
+    // Only the readers hold senders now: when they end, the threads drain.
+    drop((chunk_tx, block_tx));
+    notify::ready();
+
+    let signal_error = |e: std::io::Error| Error::Invalid(format!("cannot handle signals: {e}"));
+    let mut term = signal(SignalKind::terminate()).map_err(signal_error)?;
+    let mut int = signal(SignalKind::interrupt()).map_err(signal_error)?;
+    let mut hup = signal(SignalKind::hangup()).map_err(signal_error)?;
+    loop {
+        tokio::select! {
+            _ = term.recv() => break,
+            _ = int.recv() => break,
+            _ = hup.recv() => reopen.store(true, Ordering::Relaxed),
+        }
+    }
+    tracing::info!("stopping: draining, then the final estimate");
+    notify::stopping();
+    let _ = stop_tx.send(true);
+    for r in readers {
+        let _ = r.await;
+    }
+    let joined = tokio::task::spawn_blocking(move || {
+        let processed = processor
+            .join()
+            .expect("the processing thread ends cleanly");
+        recorder.join().expect("the recorder thread ends cleanly");
+        processed
+    })
+    .await
+    .expect("joining the threads");
+    joined?;
+    tracing::info!("stopped");
+    Ok(())
+}

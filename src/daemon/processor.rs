@@ -1,0 +1,206 @@
+//! The processing thread: the pipeline fed with the boards' blocks as they
+//! come, stalled boards released after `max_stall_s`, an update record
+//! every `update_every_s` of data, the systemd watchdog kept fed from this
+//! very loop (so a stuck pipeline gets the service restarted), and the
+//! final cumulative record at shutdown.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use super::notify;
+use super::reader::{SensorBlock, SharedStatus};
+use crate::config::Config;
+use crate::error::Result;
+use crate::output::Outputs;
+use crate::pipeline::{Pipeline, Snapshot};
+use crate::report::Record;
+
+const TICK: Duration = Duration::from_millis(100);
+
+struct Processor {
+    config: Config,
+    pipeline: Pipeline,
+    outputs: Outputs,
+    statuses: Vec<SharedStatus>,
+    reopen: Arc<AtomicBool>,
+    /// Sensors whose blocks disagree with the config (logged once each).
+    mismatch_logged: Vec<bool>,
+    stalled: bool,
+    offset_warned: Vec<bool>,
+}
+
+impl Processor {
+    fn record(&self, snap: &Snapshot, is_final: bool) -> Record {
+        let links: Vec<_> = self
+            .statuses
+            .iter()
+            .map(|s| {
+                let s = s.lock().unwrap();
+                (s.link, s.counters)
+            })
+            .collect();
+        let counters: Vec<_> = links.iter().map(|(_, c)| *c).collect();
+        let mut record = Record::new(&self.pipeline, snap, &counters, is_final);
+        for (h, (link, _)) in record.health.iter_mut().zip(&links) {
+            h.link = Some(*link);
+        }
+        record
+    }
+
+    fn write(&mut self, snaps: Vec<Snapshot>) -> Result<()> {
+        for snap in &snaps {
+            let record = self.record(snap, false);
+            self.outputs.write_record(&record)?;
+            self.outputs.post_spectra(&snap.estimates.matrix);
+            notify::status(&status_line(&record));
+            self.check_offsets(&record);
+        }
+        Ok(())
+    }
+
+    /// Warns once per board whose time stamps sit off the first board's by
+    /// a quarter sample or more (rounding to the grid hides whole samples).
+    fn check_offsets(&mut self, record: &Record) {
+        let first = record.health[0].alignment.mean_time_offset_samples;
+        for (i, h) in record.health.iter().enumerate().skip(1) {
+            let d = h.alignment.mean_time_offset_samples - first;
+            if d.abs() >= 0.25 && !self.offset_warned[i] {
+                self.offset_warned[i] = true;
+                tracing::warn!(sensor = %h.sensor, "time stamps are {d:+.2} samples off those of {}", record.health[0].sensor);
+            }
+        }
+    }
+
+    fn push(&mut self, item: SensorBlock) {
+        if let Err(m) = self.pipeline.push(item.sensor, &item.block) {
+            let i = item.sensor;
+            if !self.mismatch_logged[i] {
+                self.mismatch_logged[i] = true;
+                tracing::error!(sensor = %self.config.sensor[i].name, "blocks ignored: {m}; fix the config or the board");
+            }
+        }
+    }
+
+    fn tick(&mut self) -> Result<()> {
+        if self.reopen.swap(false, Ordering::Relaxed) {
+            self.outputs.reopen()?;
+            tracing::info!("output files reopened");
+        }
+        let waiting = self.pipeline.waiting_for();
+        let released = self.pipeline.release_stall(self.config.daemon.max_stall_s);
+        if released > 0 && !self.stalled {
+            let names: Vec<&str> = waiting
+                .iter()
+                .map(|&i| self.config.sensor[i].name.as_str())
+                .collect();
+            tracing::warn!(stalled = ?names, "no data for {} s: a gap is declared, the other boards go on", self.config.daemon.max_stall_s);
+        }
+        self.stalled = released > 0 || (self.stalled && !waiting.is_empty());
+        let snaps = self.pipeline.take_updates();
+        self.write(snaps)?;
+        notify::watchdog();
+        Ok(())
+    }
+
+    fn run(mut self, blocks: Receiver<SensorBlock>) -> Result<()> {
+        let mut last_tick = Instant::now();
+        loop {
+            match blocks.recv_timeout(TICK) {
+                Ok(item) => {
+                    self.push(item);
+                    // Take what else is there before looking up.
+                    while let Ok(item) = blocks.try_recv() {
+                        self.push(item);
+                    }
+                }
+                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Disconnected) => break,
+            }
+            if last_tick.elapsed() >= TICK {
+                self.tick()?;
+                last_tick = Instant::now();
+            }
+        }
+        let (rest, cumulative) = self.pipeline.finish();
+        self.write(rest)?;
+        match cumulative {
+            Some(snap) => {
+                let record = self.record(&snap, true);
+                self.outputs.write_record(&record)?;
+                self.outputs.finish(&snap.estimates.matrix)?;
+            }
+            None => {
+                tracing::warn!("stopped before a single segment was complete: no final estimate")
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `STATUS=` for systemd: each board's state and the newest noise floors.
+pub fn status_line(record: &Record) -> String {
+    let boards: Vec<String> = record
+        .health
+        .iter()
+        .map(|h| {
+            format!(
+                "{} {}",
+                h.sensor,
+                h.link.map_or("-".to_string(), |l| l.state.to_string())
+            )
+        })
+        .collect();
+    let floors: Vec<String> = record
+        .channels
+        .iter()
+        .filter_map(|c| {
+            let b = c.bands.first()?;
+            let n = b
+                .multi_axis
+                .as_ref()
+                .or(b.three_channel.as_ref())?
+                .noise_db?;
+            Some(format!("{} {n:.1}", c.id))
+        })
+        .collect();
+    let band = record
+        .channels
+        .first()
+        .and_then(|c| c.bands.first())
+        .map(|b| b.band_hz);
+    format!(
+        "{} | noise dB {}: {}",
+        boards.join(", "),
+        band.map_or(String::new(), |[lo, hi]| format!("{lo}-{hi} Hz")),
+        floors.join(" ")
+    )
+}
+
+pub fn spawn(
+    config: Config,
+    outputs: Outputs,
+    statuses: Vec<SharedStatus>,
+    reopen: Arc<AtomicBool>,
+    blocks: Receiver<SensorBlock>,
+) -> JoinHandle<Result<()>> {
+    std::thread::Builder::new()
+        .name("huddle-process".into())
+        .spawn(move || {
+            let n = config.sensor.len();
+            Processor {
+                pipeline: Pipeline::new(&config),
+                config,
+                outputs,
+                statuses,
+                reopen,
+                mismatch_logged: vec![false; n],
+                stalled: false,
+                offset_warned: vec![false; n],
+            }
+            .run(blocks)
+        })
+        .expect("the processing thread starts")
+}

@@ -1,0 +1,166 @@
+//! The recording: every byte read from every board, appended to a fixture
+//! directory (`huddle.toml`, `<sensor>.bin` or `.txt`) under `record_dir`,
+//! a new one every `record_rotate`, flushed at least once a second and on
+//! shutdown. On a thread of its own, so a slow disk never reaches a reader.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use super::reader::{Chunk, SharedStatus};
+use crate::config::Config;
+use crate::fixture;
+
+const FLUSH_EVERY: Duration = Duration::from_secs(1);
+
+struct Period {
+    dir: PathBuf,
+    /// Seconds since 1970 at which the next period starts.
+    ends_at: f64,
+    files: Vec<BufWriter<File>>,
+}
+
+struct Recorder {
+    config: Config,
+    statuses: Vec<SharedStatus>,
+    period: Option<Period>,
+    failing: bool,
+}
+
+fn now_s() -> f64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .unwrap_or_default()
+        .as_secs_f64()
+}
+
+/// `20261213T083000Z`: a period's directory name, its UTC start.
+fn dir_name(at_s: f64) -> String {
+    let t = UNIX_EPOCH + Duration::from_secs(at_s as u64);
+    humantime::format_rfc3339_seconds(t)
+        .to_string()
+        .replace(['-', ':'], "")
+}
+
+impl Recorder {
+    fn open_period(&self) -> std::io::Result<Period> {
+        let now = now_s();
+        let rotate = self.config.daemon.record_rotate_s;
+        let root = &self.config.daemon.record_dir;
+        let base = dir_name(now);
+        let mut dir = root.join(&base);
+        let mut n = 2;
+        while dir.exists() {
+            dir = root.join(format!("{base}-{n}"));
+            n += 1;
+        }
+        std::fs::create_dir_all(&dir)?;
+        let header = "# Recorded by `huddle run`: the config this recording was made with.\n";
+        std::fs::write(
+            dir.join(fixture::CONFIG_FILE),
+            header.to_string() + &self.config.to_toml(),
+        )?;
+        let files = self
+            .config
+            .sensor
+            .iter()
+            .map(|s| File::create(fixture::capture_path(&dir, s)).map(BufWriter::new))
+            .collect::<std::io::Result<Vec<_>>>()?;
+        tracing::info!(dir = %dir.display(), "recording");
+        Ok(Period {
+            dir,
+            ends_at: ((now / rotate).floor() + 1.0) * rotate,
+            files,
+        })
+    }
+
+    fn write(&mut self, chunk: Chunk) {
+        let rotate = self.period.as_ref().is_none_or(|p| now_s() >= p.ends_at);
+        if rotate {
+            self.flush();
+            self.period = match self.open_period() {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    self.fail(&self.config.daemon.record_dir.clone(), &e);
+                    None
+                }
+            };
+        }
+        let result = match &mut self.period {
+            Some(p) => p.files[chunk.sensor].write_all(&chunk.bytes),
+            None => Err(std::io::Error::other("no recording directory")),
+        };
+        match result {
+            Ok(()) => self.failing = false,
+            Err(e) => {
+                let dir = self
+                    .period
+                    .as_ref()
+                    .map(|p| p.dir.clone())
+                    .unwrap_or_default();
+                self.fail(&dir, &e);
+                self.statuses[chunk.sensor]
+                    .lock()
+                    .unwrap()
+                    .link
+                    .bytes_not_recorded += chunk.bytes.len() as u64;
+            }
+        }
+    }
+
+    /// Logs a failing disk once per episode.
+    fn fail(&mut self, dir: &Path, e: &std::io::Error) {
+        if !self.failing {
+            tracing::error!(dir = %dir.display(), "cannot record: {e}; bytes are counted as not recorded");
+        }
+        self.failing = true;
+    }
+
+    fn flush(&mut self) {
+        if let Some(p) = &mut self.period {
+            for f in &mut p.files {
+                if let Err(e) = f.flush() {
+                    tracing::error!(dir = %p.dir.display(), "cannot flush the recording: {e}");
+                }
+            }
+        }
+    }
+}
+
+/// Starts the recorder; it ends (flushed) when every sender is gone.
+pub fn spawn(
+    config: Config,
+    statuses: Vec<SharedStatus>,
+    chunks: Receiver<Chunk>,
+) -> JoinHandle<()> {
+    std::thread::Builder::new()
+        .name("huddle-recorder".into())
+        .spawn(move || {
+            let mut r = Recorder {
+                config,
+                statuses,
+                period: None,
+                failing: false,
+            };
+            let mut last_flush = Instant::now();
+            loop {
+                let wait = FLUSH_EVERY.saturating_sub(last_flush.elapsed());
+                match chunks.recv_timeout(wait) {
+                    Ok(chunk) => r.write(chunk),
+                    Err(RecvTimeoutError::Timeout) => {}
+                    Err(RecvTimeoutError::Disconnected) => {
+                        r.flush();
+                        return;
+                    }
+                }
+                if last_flush.elapsed() >= FLUSH_EVERY {
+                    r.flush();
+                    last_flush = Instant::now();
+                }
+            }
+        })
+        .expect("the recorder thread starts")
+}
