@@ -1,0 +1,441 @@
+//! `huddle run` through the real binary and the real serial path:
+//! pseudo-terminal pairs stand in for the boards, a fake board writes a
+//! simulated capture into the master side, and the daemon opens the slave
+//! through tokio-serial by a symlink, as /dev/serial/by-id names are.
+
+mod common;
+
+use std::fs::File;
+use std::io::Write;
+use std::os::fd::OwnedFd;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use common::*;
+use nix::sys::signal::{Signal, kill};
+use nix::sys::termios::{SetArg, cfmakeraw, tcgetattr, tcsetattr};
+use nix::unistd::Pid;
+use serde_json::Value;
+
+/// A board plugged in: a pty pair, the slave reachable through `link`.
+struct Board {
+    master: File,
+    _slave: OwnedFd,
+}
+
+impl Board {
+    fn plug(link: &Path) -> Board {
+        let pty = nix::pty::openpty(None, None).unwrap();
+        // Not inherited by the daemon: unplugging must really close the pty.
+        for fd in [&pty.master, &pty.slave] {
+            nix::fcntl::fcntl(
+                fd,
+                nix::fcntl::FcntlArg::F_SETFD(nix::fcntl::FdFlag::FD_CLOEXEC),
+            )
+            .unwrap();
+        }
+        // Raw from the start: no echo, no line editing of the bytes.
+        let mut t = tcgetattr(&pty.slave).unwrap();
+        cfmakeraw(&mut t);
+        tcsetattr(&pty.slave, SetArg::TCSANOW, &t).unwrap();
+        let path = nix::unistd::ttyname(&pty.slave).unwrap();
+        let tmp = link.with_extension("new");
+        let _ = std::fs::remove_file(&tmp);
+        std::os::unix::fs::symlink(&path, &tmp).unwrap();
+        std::fs::rename(&tmp, link).unwrap();
+        Board {
+            master: File::from(pty.master),
+            _slave: pty.slave,
+        }
+    }
+
+    fn send(&mut self, bytes: &[u8]) {
+        self.master.write_all(bytes).unwrap();
+    }
+}
+
+/// Unplugs: the pty goes away and so does its name.
+fn unplug(board: Board, link: &Path) {
+    drop(board);
+    std::fs::remove_file(link).unwrap();
+}
+
+struct Test {
+    dir: PathBuf,
+    fixture: PathBuf,
+    names: Vec<String>,
+    captures: Vec<Vec<u8>>,
+}
+
+const SCENARIO: &str = r#"
+seed = 6
+duration_s = 60.0
+sample_rate_hz = 100.0
+align = "index"
+[motion]
+background_psd = [1.0e-10, 8.0e-11, 5.0e-11]
+background_corr = 0.2
+background_band_hz = [0.5, 30.0]
+[spectra]
+segment_len = 256
+average_segments = 20
+update_every_s = 5.0
+[output]
+bands_hz = [[1.0, 10.0]]
+"#;
+
+fn sensor(name: &str, format: &str, extra: &str) -> String {
+    format!(
+        "[[sensor]]\nname = \"{name}\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nformat = \"{format}\"\nframe_len = 50\nnoise_psd = 1.0e-14\n{extra}\n"
+    )
+}
+
+impl Test {
+    /// Simulates the boards' data and writes the daemon's config.
+    fn new(tmp: &Path, sensors: &[String], max_stall_s: f64) -> Test {
+        let scenario = format!("{SCENARIO}{}", sensors.concat());
+        let fixture = simulate(&tmp.join("sim"), &scenario);
+        let config = huddle::config::Config::from_file(&fixture.join("huddle.toml")).unwrap();
+        let mut text = String::new();
+        let mut captures = Vec::new();
+        let mut names = Vec::new();
+        for s in &config.sensor {
+            captures.push(std::fs::read(huddle::fixture::capture_path(&fixture, s)).unwrap());
+            names.push(s.name.clone());
+        }
+        let mut cfg = config.clone();
+        for s in &mut cfg.sensor {
+            s.port = Some(
+                tmp.join(format!("tty-{}", s.name))
+                    .to_string_lossy()
+                    .into_owned(),
+            );
+        }
+        cfg.output.dir = tmp.join("out");
+        cfg.daemon.record_dir = tmp.join("rec");
+        cfg.daemon.max_stall_s = max_stall_s;
+        text.push_str(&cfg.to_toml());
+        std::fs::write(tmp.join("huddle.toml"), text).unwrap();
+        Test {
+            dir: tmp.to_owned(),
+            fixture,
+            names,
+            captures,
+        }
+    }
+
+    fn link(&self, i: usize) -> PathBuf {
+        self.dir.join(format!("tty-{}", self.names[i]))
+    }
+
+    fn start(&self) -> Child {
+        Command::new(env!("CARGO_BIN_EXE_huddle"))
+            .args([
+                "run",
+                "--config",
+                self.dir.join("huddle.toml").to_str().unwrap(),
+            ])
+            .env("RUST_LOG", "huddle=debug")
+            .stdout(Stdio::null())
+            .stderr(File::create(self.dir.join("daemon.log")).unwrap())
+            .spawn()
+            .unwrap()
+    }
+
+    fn log(&self) -> String {
+        std::fs::read_to_string(self.dir.join("daemon.log")).unwrap_or_default()
+    }
+
+    /// Piece `k` of `n` of board i's capture (cut anywhere, frames or not).
+    fn piece(&self, i: usize, k: usize, n: usize) -> &[u8] {
+        let c = &self.captures[i];
+        &c[c.len() * k / n..c.len() * (k + 1) / n]
+    }
+
+    fn records(&self) -> Vec<Value> {
+        let text =
+            std::fs::read_to_string(self.dir.join("out/estimates.jsonl")).unwrap_or_default();
+        text.lines()
+            .map(|l| serde_json::from_str(l).expect("complete JSON lines"))
+            .collect()
+    }
+
+    fn latest(&self) -> Option<Value> {
+        serde_json::from_str(&std::fs::read_to_string(self.dir.join("out/latest.json")).ok()?).ok()
+    }
+
+    /// Stops the daemon with SIGTERM: exit 0 within 2 s.
+    fn stop(&self, mut child: Child) {
+        let t = Instant::now();
+        kill(Pid::from_raw(child.id() as i32), Signal::SIGTERM).unwrap();
+        let status = child.wait().unwrap();
+        let took = t.elapsed();
+        assert!(status.success(), "exit {status:?}\n{}", self.log());
+        assert!(took < Duration::from_secs(2), "took {took:?} to stop");
+    }
+
+    /// The one recording directory.
+    fn recording(&self) -> PathBuf {
+        let dirs: Vec<PathBuf> = std::fs::read_dir(self.dir.join("rec"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        assert_eq!(dirs.len(), 1, "{dirs:?}");
+        dirs[0].clone()
+    }
+}
+
+fn wait_until(what: &str, timeout: Duration, mut done: impl FnMut() -> bool) {
+    let t = Instant::now();
+    while !done() {
+        assert!(t.elapsed() < timeout, "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// Log lines that contain every one of `parts`.
+fn log_lines(log: &str, parts: &[&str]) -> usize {
+    log.lines()
+        .filter(|l| parts.iter().all(|p| l.contains(p)))
+        .count()
+}
+
+/// Bytes the daemon has consumed from board i, per latest.json.
+fn consumed(latest: &Value, i: usize) -> u64 {
+    latest["health"][i]["stream"]["bytes"].as_u64().unwrap_or(0)
+}
+
+const PIECES: usize = 60;
+
+#[test]
+fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors: Vec<String> = ["s1", "s2", "s3"]
+        .iter()
+        .map(|n| sensor(n, "binary", ""))
+        .collect();
+    let t = Test::new(tmp.path(), &sensors, 10.0);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    let mut seen_while_flowing = false;
+    for k in 0..PIECES {
+        for (i, b) in boards.iter_mut().enumerate() {
+            b.send(t.piece(i, k, PIECES));
+        }
+        std::thread::sleep(Duration::from_millis(20));
+        if k == PIECES - 5 {
+            wait_until("an estimate", Duration::from_secs(10), || {
+                !t.records().is_empty()
+            });
+            seen_while_flowing = true;
+        }
+    }
+    assert!(seen_while_flowing);
+    // Every byte read (and recorded) before the signal.
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+
+    let records = t.records();
+    let last = records.last().unwrap();
+    assert_eq!(last["final"], true, "the last line is the final record");
+    assert_eq!(last["health"][0]["link"]["state"], "up");
+    let rec = t.recording();
+    for (i, name) in t.names.iter().enumerate() {
+        let bytes = std::fs::read(rec.join(format!("{name}.bin"))).unwrap();
+        assert_eq!(
+            bytes, t.captures[i],
+            "{name}: the recording holds every byte sent"
+        );
+    }
+    let (replayed, replay_records) = replay(&rec, &tmp.path().join("replayed"));
+    let daemon_spectra = read_csv(&tmp.path().join("out/spectra.csv"));
+    assert_eq!(
+        replayed, daemon_spectra,
+        "replaying the recording gives the daemon's spectra"
+    );
+    assert_eq!(replay_records.last().unwrap()["segments"], last["segments"]);
+    let _ = t.fixture;
+    drop(boards);
+}
+
+#[test]
+fn a_board_unplugged_and_plugged_back() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors: Vec<String> = ["s1", "s2", "s3"]
+        .iter()
+        .map(|n| sensor(n, "binary", ""))
+        .collect();
+    let t = Test::new(tmp.path(), &sensors, 2.0);
+    let mut boards: Vec<Option<Board>> = (0..3).map(|i| Some(Board::plug(&t.link(i)))).collect();
+    let daemon = t.start();
+    let (out_at, back_at) = (20, 35);
+    for k in 0..PIECES {
+        if k == out_at {
+            unplug(boards[1].take().unwrap(), &t.link(1));
+            // Long enough for reopening to fail at least once (first try after 0.5 s).
+            std::thread::sleep(Duration::from_millis(1500));
+        }
+        if k == back_at {
+            boards[1] = Some(Board::plug(&t.link(1)));
+            let reopened = std::panic::catch_unwind(|| {
+                wait_until("the board reopened", Duration::from_secs(10), || {
+                    log_lines(&t.log(), &["board connected", "sensor=s2"]) >= 2
+                })
+            });
+            assert!(reopened.is_ok(), "{}", t.log());
+        }
+        for (i, b) in boards.iter_mut().enumerate() {
+            if let Some(b) = b {
+                b.send(t.piece(i, k, PIECES));
+            }
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    std::thread::sleep(Duration::from_millis(800));
+    let before_stop = t.records().len();
+    t.stop(daemon);
+    let records = t.records();
+    let last = records.last().unwrap();
+    let s2 = &last["health"][1];
+    assert_eq!(s2["link"]["reconnects"], 1, "{s2}");
+    assert!(s2["link"]["open_failures"].as_u64().unwrap() >= 1, "{s2}");
+    assert!(
+        s2["stream"]["frames_lost"].as_u64().unwrap() > 0,
+        "the gap is counted: {s2}"
+    );
+    assert!(last["segments_dropped"].as_u64().unwrap() > 0);
+    // Estimates went on after the board came back.
+    let after: Vec<&Value> = records
+        .iter()
+        .filter(|r| {
+            r["window_end_s"].as_f64().unwrap() > 60.0 * back_at as f64 / PIECES as f64 + 5.0
+        })
+        .collect();
+    assert!(
+        after.len() >= 2,
+        "{} records, {before_stop} before stop",
+        records.len()
+    );
+    let log = t.log();
+    // Logged once per change of state: lost (down), then up again; the
+    // failed reopens in between are no change.
+    assert_eq!(log_lines(&log, &["board lost", "sensor=s2"]), 1, "{log}");
+    assert_eq!(log_lines(&log, &["cannot open the board"]), 0, "{log}");
+    assert_eq!(
+        log_lines(&log, &["board connected", "sensor=s2"]),
+        2,
+        "{log}"
+    );
+}
+
+#[test]
+fn garbage_and_corrupt_frames_on_one_port_leave_the_others_alone() {
+    let tmp = tempfile::tempdir().unwrap();
+    let faulty = "[sensor.faults]\ncorrupt_frames = [10, 11, 50]\njunk_before_frames = [20, 30]\njunk_len = 300";
+    let sensors = vec![
+        sensor("s1", "binary", ""),
+        sensor("s2", "binary", ""),
+        sensor("s3", "binary", faulty),
+    ];
+    let t = Test::new(tmp.path(), &sensors, 10.0);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    for k in 0..PIECES {
+        for (i, b) in boards.iter_mut().enumerate() {
+            b.send(t.piece(i, k, PIECES));
+        }
+        if k == 40 {
+            boards[2].send(&[0xA5, 0x5A, 0x01, 0xFF, 0x00, 0x07]);
+            boards[2].send(&vec![0x42; 5000]);
+        }
+        std::thread::sleep(Duration::from_millis(15));
+    }
+    std::thread::sleep(Duration::from_millis(800));
+    t.stop(daemon);
+    let last = t.records().last().unwrap().clone();
+    let s3 = &last["health"][2]["stream"];
+    // Three corrupted frames, and the one the garbage was pushed into.
+    assert_eq!(s3["crc_failures"].as_u64().unwrap(), 3 + 1, "{s3}");
+    assert!(s3["header_rejects"].as_u64().unwrap() >= 1, "{s3}");
+    assert!(s3["bytes_skipped"].as_u64().unwrap() >= 600 + 5000, "{s3}");
+    for i in 0..2 {
+        let s = &last["health"][i]["stream"];
+        assert_eq!(s["crc_failures"], 0);
+        assert_eq!(s["bytes_skipped"], 0);
+        assert_eq!(s["frames"].as_u64().unwrap(), 120, "{s}");
+    }
+    assert_eq!(last["health"][2]["stream"]["frames"], 120 - 4);
+    assert!(last["segments"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn an_ascii_board_and_a_port_missing_at_start() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors = vec![
+        sensor("s1", "binary", ""),
+        sensor("s2", "ascii", ""),
+        sensor("s3", "binary", ""),
+    ];
+    let t = Test::new(tmp.path(), &sensors, 30.0);
+    // s3 is not there when the daemon starts.
+    let mut boards: Vec<Option<Board>> = (0..2).map(|i| Some(Board::plug(&t.link(i)))).collect();
+    let daemon = t.start();
+    wait_until("the missing port reported", Duration::from_secs(10), || {
+        log_lines(&t.log(), &["cannot open the board", "sensor=s3"]) == 1
+    });
+    boards.push(Some(Board::plug(&t.link(2))));
+    wait_until("the late board opened", Duration::from_secs(10), || {
+        log_lines(&t.log(), &["board connected", "sensor=s3"]) == 1
+    });
+    for k in 0..PIECES {
+        for (i, b) in boards.iter_mut().enumerate() {
+            b.as_mut().unwrap().send(t.piece(i, k, PIECES));
+        }
+        std::thread::sleep(Duration::from_millis(15));
+    }
+    std::thread::sleep(Duration::from_millis(800));
+    t.stop(daemon);
+    let records = t.records();
+    let last = records.last().unwrap();
+    assert_eq!(last["final"], true);
+    assert!(records.len() >= 5, "{} records", records.len());
+    let s2 = &last["health"][1]["stream"];
+    assert_eq!(s2["frames"], 6000, "every ASCII line decoded: {s2}");
+    assert_eq!(s2["crc_failures"], 0);
+    let band = &last["channels"][3]["bands"][0];
+    assert_eq!(last["channels"][3]["id"], "s2.x");
+    assert!(band["multi_axis"]["noise_db"].is_number(), "{band}");
+    let rec = t.recording();
+    assert_eq!(std::fs::read(rec.join("s2.txt")).unwrap(), t.captures[1]);
+}
+
+#[test]
+fn config_errors_exit_78_and_write_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = tmp.path().join("bad.toml");
+    std::fs::write(&cfg, "sample_rate_hz = 100.0\nbogus = 1\n").unwrap();
+    let o = huddle(&["run", "--config", cfg.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(78));
+    assert!(
+        stderr(&o).contains("bad.toml:2") && stderr(&o).contains("bogus"),
+        "{}",
+        stderr(&o)
+    );
+    // A sensor without a port.
+    let sensors: Vec<String> = ["s1", "s2", "s3"]
+        .iter()
+        .map(|n| sensor(n, "binary", ""))
+        .collect();
+    let t = Test::new(tmp.path(), &sensors, 10.0);
+    let fixture_cfg = t.fixture.join("huddle.toml");
+    let o = huddle(&["run", "--config", fixture_cfg.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(78));
+    assert!(stderr(&o).contains("sensor[0].port"), "{}", stderr(&o));
+    assert!(!tmp.path().join("out").exists());
+}
