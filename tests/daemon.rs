@@ -61,6 +61,18 @@ fn unplug(board: Board, link: &Path) {
     std::fs::remove_file(link).unwrap();
 }
 
+/// The daemon's process, killed if a test fails before stopping it.
+struct Daemon(Child);
+
+impl Drop for Daemon {
+    fn drop(&mut self) {
+        if let Ok(None) = self.0.try_wait() {
+            let _ = self.0.kill();
+            let _ = self.0.wait();
+        }
+    }
+}
+
 struct Test {
     dir: PathBuf,
     fixture: PathBuf,
@@ -129,18 +141,17 @@ impl Test {
         self.dir.join(format!("tty-{}", self.names[i]))
     }
 
-    fn start(&self) -> Child {
-        Command::new(env!("CARGO_BIN_EXE_huddle"))
-            .args([
-                "run",
-                "--config",
-                self.dir.join("huddle.toml").to_str().unwrap(),
-            ])
-            .env("RUST_LOG", "huddle=debug")
-            .stdout(Stdio::null())
-            .stderr(File::create(self.dir.join("daemon.log")).unwrap())
-            .spawn()
-            .unwrap()
+    fn start(&self) -> Daemon {
+        let config = self.dir.join("huddle.toml");
+        Daemon(
+            Command::new(env!("CARGO_BIN_EXE_huddle"))
+                .args(["run", "--config", config.to_str().unwrap()])
+                .env("RUST_LOG", "huddle=debug")
+                .stdout(Stdio::null())
+                .stderr(File::create(self.dir.join("daemon.log")).unwrap())
+                .spawn()
+                .unwrap(),
+        )
     }
 
     fn log(&self) -> String {
@@ -166,10 +177,10 @@ impl Test {
     }
 
     /// Stops the daemon with SIGTERM: exit 0 within 2 s.
-    fn stop(&self, mut child: Child) {
+    fn stop(&self, mut daemon: Daemon) {
         let t = Instant::now();
-        kill(Pid::from_raw(child.id() as i32), Signal::SIGTERM).unwrap();
-        let status = child.wait().unwrap();
+        kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGTERM).unwrap();
+        let status = daemon.0.wait().unwrap();
         let took = t.elapsed();
         assert!(status.success(), "exit {status:?}\n{}", self.log());
         assert!(took < Duration::from_secs(2), "took {took:?} to stop");
@@ -438,4 +449,55 @@ fn config_errors_exit_78_and_write_nothing() {
     assert_eq!(o.status.code(), Some(78));
     assert!(stderr(&o).contains("sensor[0].port"), "{}", stderr(&o));
     assert!(!tmp.path().join("out").exists());
+}
+
+#[test]
+fn sighup_reopens_the_output_files_and_recordings_are_flushed_while_running() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors: Vec<String> = ["s1", "s2", "s3"]
+        .iter()
+        .map(|n| sensor(n, "binary", ""))
+        .collect();
+    let t = Test::new(tmp.path(), &sensors, 10.0);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    let half = PIECES / 2;
+    for k in 0..half {
+        for (i, b) in boards.iter_mut().enumerate() {
+            b.send(t.piece(i, k, PIECES));
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    wait_until("estimates", Duration::from_secs(10), || {
+        t.records().len() >= 2
+    });
+    // Within a second or so, what was read is on disk (flushed while running).
+    let sent: usize = (0..half).map(|k| t.piece(0, k, PIECES).len()).sum();
+    let rec = t.dir.join("rec");
+    wait_until("the recording flushed", Duration::from_secs(3), || {
+        std::fs::read_dir(&rec).unwrap().any(|d| {
+            std::fs::metadata(d.unwrap().path().join("s1.bin"))
+                .is_ok_and(|m| m.len() as usize == sent)
+        })
+    });
+    // logrotate: move the file away, then SIGHUP.
+    let out = t.dir.join("out");
+    std::fs::rename(out.join("estimates.jsonl"), out.join("estimates.jsonl.1")).unwrap();
+    kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGHUP).unwrap();
+    wait_until("the reopen", Duration::from_secs(5), || {
+        t.log().contains("output files reopened")
+    });
+    for k in half..PIECES {
+        for (i, b) in boards.iter_mut().enumerate() {
+            b.send(t.piece(i, k, PIECES));
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    std::thread::sleep(Duration::from_millis(500));
+    t.stop(daemon);
+    let fresh = t.records();
+    assert!(fresh.len() >= 2, "new records go to the new file");
+    assert_eq!(fresh.last().unwrap()["final"], true);
+    let old = std::fs::read_to_string(out.join("estimates.jsonl.1")).unwrap();
+    assert!(old.lines().count() >= 2);
 }
