@@ -219,30 +219,36 @@ fn consumed(latest: &Value, i: usize) -> u64 {
 
 const PIECES: usize = 60;
 
-#[test]
-fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
-    let tmp = tempfile::tempdir().unwrap();
-    let sensors: Vec<String> = ["s1", "s2", "s3"]
+fn three_binary_sensors() -> Vec<String> {
+    ["s1", "s2", "s3"]
         .iter()
         .map(|n| sensor(n, "binary", ""))
-        .collect();
-    let t = Test::new(tmp.path(), &sensors, 10.0);
-    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
-    let daemon = t.start();
-    let mut seen_while_flowing = false;
-    for k in 0..PIECES {
+        .collect()
+}
+
+/// Sends pieces `ks` of every board's capture, pausing between pieces.
+fn feed(t: &Test, boards: &mut [Board], ks: std::ops::Range<usize>, pause_ms: u64) {
+    for k in ks {
         for (i, b) in boards.iter_mut().enumerate() {
             b.send(t.piece(i, k, PIECES));
         }
-        std::thread::sleep(Duration::from_millis(20));
-        if k == PIECES - 5 {
-            wait_until("an estimate", Duration::from_secs(10), || {
-                !t.records().is_empty()
-            });
-            seen_while_flowing = true;
-        }
+        std::thread::sleep(Duration::from_millis(pause_ms));
     }
-    assert!(seen_while_flowing);
+}
+
+#[test]
+fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors = three_binary_sensors();
+    let t = Test::new(tmp.path(), &sensors, 10.0);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES - 5, 20);
+    // Estimates appear while data still flow.
+    wait_until("an estimate", Duration::from_secs(10), || {
+        !t.records().is_empty()
+    });
+    feed(&t, &mut boards, PIECES - 5..PIECES, 20);
     // Every byte read (and recorded) before the signal.
     let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
     wait_until("all bytes read", Duration::from_secs(10), || {
@@ -278,10 +284,7 @@ fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
 #[test]
 fn a_board_unplugged_and_plugged_back() {
     let tmp = tempfile::tempdir().unwrap();
-    let sensors: Vec<String> = ["s1", "s2", "s3"]
-        .iter()
-        .map(|n| sensor(n, "binary", ""))
-        .collect();
+    let sensors = three_binary_sensors();
     let t = Test::new(tmp.path(), &sensors, 2.0);
     let mut boards: Vec<Option<Board>> = (0..3).map(|i| Some(Board::plug(&t.link(i)))).collect();
     let daemon = t.start();
@@ -357,16 +360,11 @@ fn garbage_and_corrupt_frames_on_one_port_leave_the_others_alone() {
     let t = Test::new(tmp.path(), &sensors, 10.0);
     let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
     let daemon = t.start();
-    for k in 0..PIECES {
-        for (i, b) in boards.iter_mut().enumerate() {
-            b.send(t.piece(i, k, PIECES));
-        }
-        if k == 40 {
-            boards[2].send(&[0xA5, 0x5A, 0x01, 0xFF, 0x00, 0x07]);
-            boards[2].send(&vec![0x42; 5000]);
-        }
-        std::thread::sleep(Duration::from_millis(15));
-    }
+    feed(&t, &mut boards, 0..41, 15);
+    // Garbage pushed into the middle of a frame: a false sync, then junk.
+    boards[2].send(&[0xA5, 0x5A, 0x01, 0xFF, 0x00, 0x07]);
+    boards[2].send(&vec![0x42; 5000]);
+    feed(&t, &mut boards, 41..PIECES, 15);
     std::thread::sleep(Duration::from_millis(800));
     t.stop(daemon);
     let last = t.records().last().unwrap().clone();
@@ -439,10 +437,7 @@ fn config_errors_exit_78_and_write_nothing() {
         stderr(&o)
     );
     // A sensor without a port.
-    let sensors: Vec<String> = ["s1", "s2", "s3"]
-        .iter()
-        .map(|n| sensor(n, "binary", ""))
-        .collect();
+    let sensors = three_binary_sensors();
     let t = Test::new(tmp.path(), &sensors, 10.0);
     let fixture_cfg = t.fixture.join("huddle.toml");
     let o = huddle(&["run", "--config", fixture_cfg.to_str().unwrap()]);
@@ -454,20 +449,12 @@ fn config_errors_exit_78_and_write_nothing() {
 #[test]
 fn sighup_reopens_the_output_files_and_recordings_are_flushed_while_running() {
     let tmp = tempfile::tempdir().unwrap();
-    let sensors: Vec<String> = ["s1", "s2", "s3"]
-        .iter()
-        .map(|n| sensor(n, "binary", ""))
-        .collect();
+    let sensors = three_binary_sensors();
     let t = Test::new(tmp.path(), &sensors, 10.0);
     let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
     let daemon = t.start();
     let half = PIECES / 2;
-    for k in 0..half {
-        for (i, b) in boards.iter_mut().enumerate() {
-            b.send(t.piece(i, k, PIECES));
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    }
+    feed(&t, &mut boards, 0..half, 10);
     wait_until("estimates", Duration::from_secs(10), || {
         t.records().len() >= 2
     });
@@ -487,12 +474,7 @@ fn sighup_reopens_the_output_files_and_recordings_are_flushed_while_running() {
     wait_until("the reopen", Duration::from_secs(5), || {
         t.log().contains("output files reopened")
     });
-    for k in half..PIECES {
-        for (i, b) in boards.iter_mut().enumerate() {
-            b.send(t.piece(i, k, PIECES));
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    }
+    feed(&t, &mut boards, half..PIECES, 10);
     std::thread::sleep(Duration::from_millis(500));
     t.stop(daemon);
     let fresh = t.records();
