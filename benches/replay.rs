@@ -4,7 +4,7 @@
 //! several times in fresh processes and prints wall time, times real time
 //! and peak RSS.
 //!
-//!     cargo run --release --example bench_replay
+//!     cargo bench --bench replay
 //!
 //! Each replay runs in a child process of its own so that its peak RSS
 //! (VmHWM) is its own.
@@ -36,7 +36,7 @@ fn child(fixture: &Path, out: &Path) {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    if args.len() == 4 && args[1] == "child" {
+    if args.len() >= 4 && args[1] == "child" {
         return child(Path::new(&args[2]), Path::new(&args[3]));
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));

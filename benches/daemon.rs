@@ -2,7 +2,7 @@
 //! through pseudo-terminals, in real time, for ten minutes (or the minutes
 //! given); prints the daemon's CPU use and RSS minute by minute.
 //!
-//!     cargo build --release && cargo run --release --example bench_daemon [-- MINUTES]
+//!     cargo build --release && cargo bench --bench daemon [-- MINUTES]
 
 use std::fs::File;
 use std::io::Write;
@@ -85,6 +85,7 @@ fn main() {
     config.output.dir = tmp.join("out");
     config.daemon.record_dir = tmp.join("rec");
     std::fs::write(tmp.join("huddle.toml"), config.to_toml()).unwrap();
+    // This runs from target/release/deps/; the binary is in target/release/.
     let exe = std::env::current_exe().unwrap();
     let huddle = exe.parent().unwrap().parent().unwrap().join("huddle");
     let mut child = Command::new(&huddle)
