@@ -126,6 +126,9 @@ pub struct RelativeResponse {
     pub time_offset_s: f64,
     /// Bins averaged (motion-dominated).
     pub bins: usize,
+    /// `A_i A_j^-1` holds a reflection: a channel of reversed polarity (or
+    /// too few segments yet); the rotation is the closest proper one.
+    pub reflection: bool,
 }
 
 fn block<const N: usize>(m: &CsdMatrix, k: usize, a: usize, b: usize) -> SMatrix<Complex64, N, N> {
@@ -356,7 +359,16 @@ fn relative_response(
         normalised[(2, 2)] = 1.0;
     }
     let svd = normalised.svd(true, true);
-    let closest = svd.u.unwrap() * svd.v_t.unwrap();
+    let (u, v_t) = (svd.u.unwrap(), svd.v_t.unwrap());
+    // The closest proper rotation: a reflection (a channel of reversed
+    // polarity, or too few segments) is reported, not passed off as a turn.
+    let reflection = (u * v_t).determinant() < 0.0;
+    let mut flip = Matrix3::identity();
+    if reflection {
+        let weakest = svd.singular_values.imin();
+        flip[(weakest, weakest)] = -1.0;
+    }
+    let closest = u * flip * v_t;
     // M = Q_i Q_j^T maps j's readings to i's; i's orientation relative to
     // j is its transpose.
     let r = closest.transpose();
@@ -382,6 +394,7 @@ fn relative_response(
         gain,
         time_offset_s: tau,
         bins: good.len(),
+        reflection,
     })
 }
 

@@ -18,4 +18,5 @@ pub mod report;
 pub mod segment;
 pub mod sim;
 pub mod spectra;
+pub mod tail;
 pub mod wire;

@@ -68,6 +68,20 @@ enum Command {
         #[arg(long, value_name = "FILE", default_value = "/etc/huddle/huddle.toml")]
         config: PathBuf,
     },
+    /// Follow estimates.jsonl in DIR and show each record as a table:
+    /// noise floors by both methods, SNR, relative response, board health.
+    Tail {
+        /// The output directory (default: the config's output.dir, else /var/lib/huddle).
+        dir: Option<PathBuf>,
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+        /// Print the latest record and exit.
+        #[arg(long)]
+        once: bool,
+        /// Pass the records through as JSON lines.
+        #[arg(long)]
+        json: bool,
+    },
     /// Validate a huddle config and print what it describes.
     CheckConfig { config: PathBuf },
 }
@@ -104,6 +118,12 @@ fn main() -> ExitCode {
             speed,
         } => cmd::replay::run(&fixture, config.as_deref(), out.as_deref(), &speed),
         Command::Run { config } => huddle::daemon::run(&config),
+        Command::Tail {
+            dir,
+            config,
+            once,
+            json,
+        } => cmd::tail::run(dir.as_deref(), config.as_deref(), once, json),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
     };
     match result {

@@ -130,3 +130,23 @@ fn biaxial_sensors_under_horizontal_motion() {
         serde_json::Value::Null
     );
 }
+
+#[test]
+fn a_reversed_channel_is_reported_as_a_reflection() {
+    let mut scenario = String::from(
+        "seed = 10\nduration_s = 900.0\nsample_rate_hz = 100.0\n[motion]\nbackground_psd = [1.0e-10, 8.0e-11, 6.0e-11]\nbackground_corr = 0.2\nbackground_band_hz = [0.5, 30.0]\n[spectra]\nsegment_len = 512\n[output]\nbands_hz = [[1.0, 10.0]]\n",
+    );
+    let xyz = "[\"x\", \"y\", \"z\"]";
+    scenario += &sensor("s1", xyz, [0.0, 0.0, 0.0], 1.0e-14);
+    scenario += &sensor("s2", xyz, [4.0, 0.0, 0.0], 1.0e-14)
+        .replace("noise_psd", "gain = [1.0, -1.0, 1.0]\nnoise_psd");
+    scenario += &sensor("s3", xyz, [-2.0, 0.0, 0.0], 1.0e-14);
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(tmp.path(), &scenario);
+    let (_, records) = replay(&dir, &tmp.path().join("out"));
+    let r = &records.last().unwrap()["relative_response"];
+    assert_eq!(r[0]["reflection"], true, "{}", r[0]);
+    assert_eq!(r[1]["reflection"], false, "{}", r[1]);
+    let yaw = r[1]["yaw_deg"].as_f64().unwrap();
+    assert!((yaw + 2.0).abs() < 0.05, "s3 yaw {yaw}");
+}

@@ -4,3 +4,4 @@ pub mod check_config;
 pub mod inspect;
 pub mod replay;
 pub mod simulate;
+pub mod tail;

@@ -1,0 +1,106 @@
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant, SystemTime};
+
+use huddle::config::Config;
+use huddle::error::{Error, IoContext, Result};
+use huddle::output::ESTIMATES_FILE;
+use huddle::tail::{Follower, Style, parse_record, render};
+
+const POLL: Duration = Duration::from_millis(250);
+/// Without a config, updates are taken to come every minute until two
+/// records say otherwise.
+const DEFAULT_UPDATE_S: f64 = 60.0;
+
+pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) -> Result<()> {
+    let config = config.map(Config::from_file).transpose()?;
+    let dir: PathBuf = match (dir, &config) {
+        (Some(d), _) => d.to_owned(),
+        (None, Some(c)) => c.output.dir.clone(),
+        (None, None) => PathBuf::from("/var/lib/huddle"),
+    };
+    let path = dir.join(ESTIMATES_FILE);
+    let style = Style {
+        color: std::io::stdout().is_terminal(),
+    };
+    let mut update_s = config.as_ref().map(|c| c.spectra.update_every_s);
+    if once {
+        return print_once(&path, json, update_s.unwrap_or(DEFAULT_UPDATE_S), style);
+    }
+    let mut follower = Follower::new(&path);
+    let mut latest: Option<(serde_json::Value, Instant)> = None;
+    let mut last_draw = Instant::now();
+    let mut previous_end: Option<f64> = None;
+    loop {
+        let poll = follower.poll();
+        for note in &poll.notes {
+            eprintln!("huddle tail: {note}");
+        }
+        let mut fresh = false;
+        for line in poll.lines {
+            let Some(record) = parse_record(&line) else {
+                eprintln!(
+                    "huddle tail: skipped a malformed line ({} bytes)",
+                    line.len()
+                );
+                continue;
+            };
+            if json {
+                println!("{line}");
+                continue;
+            }
+            let end = record["window_end_s"].as_f64();
+            if let (None, Some(prev), Some(end), false) =
+                (config.as_ref(), previous_end, end, record["final"] == true)
+            {
+                if end > prev {
+                    update_s = Some(end - prev);
+                }
+            }
+            previous_end = end.or(previous_end);
+            if !style.color {
+                // Piped: every record, appended as plain text.
+                let stale = 2.0 * update_s.unwrap_or(DEFAULT_UPDATE_S);
+                println!("{}", render(&record, Some(0.0), stale, style));
+            }
+            latest = Some((record, Instant::now()));
+            fresh = true;
+        }
+        // A terminal: the newest record, redrawn in place (and every second,
+        // so the age and staleness stay true).
+        let tick = last_draw.elapsed() >= Duration::from_secs(1);
+        if let (Some((record, seen)), true) = (&latest, style.color && (fresh || tick)) {
+            let stale = 2.0 * update_s.unwrap_or(DEFAULT_UPDATE_S);
+            let table = render(record, Some(seen.elapsed().as_secs_f64()), stale, style);
+            print!("\x1b[H\x1b[2J{table}");
+            let _ = std::io::Write::flush(&mut std::io::stdout());
+            last_draw = Instant::now();
+        }
+        std::thread::sleep(POLL);
+    }
+}
+
+fn print_once(path: &Path, json: bool, update_s: f64, style: Style) -> Result<()> {
+    let text = std::fs::read_to_string(path).at(path)?;
+    let Some((line, record)) = text
+        .lines()
+        .rev()
+        .find_map(|l| parse_record(l).map(|r| (l, r)))
+    else {
+        return Err(Error::Invalid(format!(
+            "{}: no complete record yet; is huddle run (or replay) writing here?",
+            path.display()
+        )));
+    };
+    if json {
+        println!("{line}");
+        return Ok(());
+    }
+    let age = std::fs::metadata(path)
+        .and_then(|m| m.modified())
+        .ok()
+        .and_then(|t| SystemTime::now().duration_since(t).ok())
+        .map(|d| d.as_secs_f64());
+    print!("{}", render(&record, age, 2.0 * update_s, style));
+    Ok(())
+}

@@ -1,0 +1,282 @@
+//! `huddle tail`: follows `estimates.jsonl` as it grows (like `tail -F`:
+//! it waits for a file that does not exist yet and carries on across
+//! rotation and truncation) and renders each record as a compact table for
+//! the engineer standing by the logger.
+
+use std::fs::File;
+use std::io::{Read, Seek, SeekFrom};
+use std::os::unix::fs::MetadataExt;
+use std::path::{Path, PathBuf};
+
+use serde_json::Value;
+
+/// Reads the complete lines appended to a file, across rotation and
+/// truncation. A line still being written is held back until its `\n`.
+pub struct Follower {
+    path: PathBuf,
+    file: Option<File>,
+    ino: u64,
+    offset: u64,
+    partial: Vec<u8>,
+    waiting_noted: bool,
+}
+
+/// What a poll found.
+#[derive(Debug, Default)]
+pub struct Poll {
+    pub lines: Vec<String>,
+    /// Things worth telling the user: waiting, rotated, truncated.
+    pub notes: Vec<String>,
+}
+
+impl Follower {
+    pub fn new(path: &Path) -> Self {
+        Self {
+            path: path.to_owned(),
+            file: None,
+            ino: 0,
+            offset: 0,
+            partial: Vec::new(),
+            waiting_noted: false,
+        }
+    }
+
+    pub fn poll(&mut self) -> Poll {
+        let mut poll = Poll::default();
+        let current = std::fs::metadata(&self.path).ok();
+        match (&self.file, &current) {
+            (None, None) => {
+                if !self.waiting_noted {
+                    poll.notes
+                        .push(format!("waiting for {}", self.path.display()));
+                    self.waiting_noted = true;
+                }
+                return poll;
+            }
+            (Some(_), Some(m)) if m.ino() != self.ino => {
+                // Rotated: finish the old file, then start on the new one.
+                self.read_new(&mut poll);
+                poll.notes.push(format!(
+                    "{} was rotated; following the new file",
+                    self.path.display()
+                ));
+                self.file = None;
+            }
+            _ => {}
+        }
+        if self.file.is_none() {
+            match File::open(&self.path) {
+                Ok(f) => {
+                    self.ino = f.metadata().map(|m| m.ino()).unwrap_or(0);
+                    self.file = Some(f);
+                    self.offset = 0;
+                    self.partial.clear();
+                    self.waiting_noted = false;
+                }
+                Err(_) => return poll,
+            }
+        }
+        if let Some(m) = current {
+            if m.ino() == self.ino && m.len() < self.offset {
+                poll.notes.push(format!(
+                    "{} was truncated; reading it from the start",
+                    self.path.display()
+                ));
+                self.offset = 0;
+                self.partial.clear();
+            }
+        }
+        self.read_new(&mut poll);
+        poll
+    }
+
+    fn read_new(&mut self, poll: &mut Poll) {
+        let Some(f) = &mut self.file else { return };
+        let mut bytes = Vec::new();
+        if f.seek(SeekFrom::Start(self.offset)).is_err() || f.read_to_end(&mut bytes).is_err() {
+            return;
+        }
+        self.offset += bytes.len() as u64;
+        self.partial.extend_from_slice(&bytes);
+        while let Some(end) = self.partial.iter().position(|&b| b == b'\n') {
+            let line: Vec<u8> = self.partial.drain(..=end).collect();
+            let text = String::from_utf8_lossy(&line[..end]).trim().to_string();
+            if !text.is_empty() {
+                poll.lines.push(text);
+            }
+        }
+    }
+}
+
+/// A record as tail reads it: any JSON object with channels.
+pub fn parse_record(line: &str) -> Option<Value> {
+    let v: Value = serde_json::from_str(line).ok()?;
+    v.get("channels")?.as_array()?;
+    Some(v)
+}
+
+/// How to draw.
+#[derive(Debug, Clone, Copy)]
+pub struct Style {
+    pub color: bool,
+}
+
+impl Style {
+    fn paint(&self, code: &str, text: &str) -> String {
+        if self.color {
+            format!("\x1b[{code}m{text}\x1b[0m")
+        } else {
+            text.to_string()
+        }
+    }
+    fn red(&self, t: &str) -> String {
+        self.paint("31;1", t)
+    }
+    fn yellow(&self, t: &str) -> String {
+        self.paint("33", t)
+    }
+    fn bold(&self, t: &str) -> String {
+        self.paint("1", t)
+    }
+}
+
+/// The methods disagree by more than this, dB: a mark, and the sensor's
+/// relative rotation and timing beside it (misalignment or incoherence).
+pub const DISAGREE_DB: f64 = 3.0;
+
+fn num(v: &Value) -> Option<f64> {
+    v.as_f64()
+}
+
+fn db(v: Option<f64>) -> String {
+    v.map_or_else(|| "-".into(), |x| format!("{x:.1}"))
+}
+
+fn rms(v: Option<f64>) -> String {
+    v.map_or_else(|| "-".into(), |x| format!("{x:.2e}"))
+}
+
+/// Renders one record. `age_s` is the time since it was written and
+/// `stale_after_s` when that counts as stale (twice `update_every_s`).
+pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Style) -> String {
+    let mut out = String::new();
+    let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
+    out += &style.bold(&format!(
+        "huddle {} | {} .. {} | {} segments ({} dropped){}",
+        record["config"].as_str().unwrap_or(""),
+        text(&record["window_start"]),
+        text(&record["window_end"]),
+        record["segments"],
+        record["segments_dropped"],
+        if record["final"] == true {
+            " | final"
+        } else {
+            ""
+        }
+    ));
+    out.push('\n');
+    if let Some(age) = age_s {
+        let line = format!("last record {age:.0} s ago");
+        out += &if age > stale_after_s {
+            style.red(&format!(
+                "{line}: STALE (no update for more than {stale_after_s:.0} s)"
+            ))
+        } else {
+            line
+        };
+        out.push('\n');
+    }
+    // Relative response per sensor, for the marks; the reference's mark
+    // lists the others.
+    let mut relative = std::collections::HashMap::new();
+    let mut others = Vec::new();
+    for r in record["relative_response"].as_array().into_iter().flatten() {
+        let s = text(&r["sensor"]);
+        let note = match num(&r["rotation_deg"]) {
+            Some(rot) => format!(
+                "{s} rotated {rot:.2} deg, time offset {:+.2} ms vs {}",
+                num(&r["time_offset_s"]).unwrap_or(0.0) * 1e3,
+                text(&r["reference"])
+            ),
+            None => format!("{s}: relative response unknown"),
+        };
+        if let Some(rot) = num(&r["rotation_deg"]) {
+            others.push(format!("{s} {rot:.2} deg"));
+        }
+        relative.insert(s, note);
+    }
+    out += &format!(
+        "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8}\n",
+        "channel", "band Hz", "PSD dB", "3-chan dB", "rms", "multi dB", "rms", "SNR dB"
+    );
+    for c in record["channels"].as_array().into_iter().flatten() {
+        for b in c["bands"].as_array().into_iter().flatten() {
+            let band = format!(
+                "{}-{}",
+                num(&b["band_hz"][0]).unwrap_or(0.0),
+                num(&b["band_hz"][1]).unwrap_or(0.0)
+            );
+            let three = num(&b["three_channel"]["noise_db"]);
+            let multi = num(&b["multi_axis"]["noise_db"]);
+            let snr = num(&b["multi_axis"]["snr_db"]).or(num(&b["three_channel"]["snr_db"]));
+            let disagree = match (three, multi) {
+                (Some(t), Some(m)) => (t - m).abs() > DISAGREE_DB,
+                (None, Some(_)) => !b["three_channel"].is_null(),
+                _ => false,
+            };
+            let mut row = format!(
+                "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8}",
+                text(&c["id"]),
+                band,
+                db(num(&b["psd_db"])),
+                db(three),
+                rms(num(&b["three_channel"]["noise_rms"])),
+                db(multi),
+                rms(num(&b["multi_axis"]["noise_rms"])),
+                db(snr)
+            );
+            if disagree {
+                let sensor = text(&c["sensor"]);
+                let why = relative
+                    .get(&sensor)
+                    .cloned()
+                    .unwrap_or_else(|| format!("{sensor} is the reference; {}", others.join(", ")));
+                row += &style.yellow(&format!("  ! methods differ > {DISAGREE_DB} dB ({why})"));
+            }
+            out += &row;
+            out.push('\n');
+        }
+    }
+    out += &format!(
+        "unit: {} (dB re 1 unit^2/Hz)\n",
+        record["channels"][0]["unit"].as_str().unwrap_or("-")
+    );
+    out += "boards:\n";
+    for h in record["health"].as_array().into_iter().flatten() {
+        let s = &h["stream"];
+        let n = |k: &str| s[k].as_u64().unwrap_or(0);
+        let state = h["link"]["state"].as_str().unwrap_or("replay");
+        let stalled = h["alignment"]["stall_dropped_samples"]
+            .as_u64()
+            .unwrap_or(0);
+        let figures = format!(
+            "frames {}, gaps {}, crc errors {}, lost frames {}, restarts {}",
+            n("frames"),
+            n("index_gaps"),
+            n("crc_failures"),
+            n("frames_lost"),
+            n("restarts")
+        );
+        let mut line = format!("  {:<10} {:<8} {}", text(&h["sensor"]), state, figures);
+        if stalled > 0 {
+            line += &format!(", stalled ({stalled} samples given up)");
+        }
+        let bad = matches!(state, "down" | "connecting")
+            || stalled > 0
+            || n("crc_failures") > 0
+            || n("frames_lost") > 0;
+        out += &if bad { style.red(&line) } else { line };
+        out.push('\n');
+    }
+    out
+}

@@ -1,0 +1,169 @@
+//! `huddle tail`: a snapshot of `--once`, following a growing file across a
+//! missing start, malformed and partial lines, rotation and truncation, and
+//! the marks and colours of the table.
+
+mod common;
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use common::*;
+use huddle::tail::{Style, parse_record, render};
+
+fn data(name: &str) -> String {
+    std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data")
+            .join(name),
+    )
+    .unwrap()
+}
+
+#[test]
+fn once_matches_the_snapshot() {
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::write(
+        tmp.path().join("estimates.jsonl"),
+        data("tail-record.jsonl"),
+    )
+    .unwrap();
+    let o = huddle(&["tail", "--once", tmp.path().to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.lines().nth(1).unwrap().starts_with("last record "),
+        "{out}"
+    );
+    let without_age: String = out
+        .lines()
+        .filter(|l| !l.starts_with("last record "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_eq!(
+        without_age,
+        data("tail-once.txt"),
+        "plain --once output changed"
+    );
+    assert!(!out.contains('\x1b'), "no colour when piped");
+    // --json passes the record through.
+    let o = huddle(&["tail", "--once", "--json", tmp.path().to_str().unwrap()]);
+    assert_eq!(stdout(&o).trim(), data("tail-record.jsonl").trim());
+    // Nothing to show: a clear error.
+    let empty = tmp.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    let o = huddle(&["tail", "--once", empty.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("estimates.jsonl"), "{}", stderr(&o));
+}
+
+#[test]
+fn marks_colours_and_staleness() {
+    let mut record = parse_record(data("tail-record.jsonl").trim()).unwrap();
+    record["health"][1]["link"] = serde_json::json!({"state": "down", "reconnects": 2});
+    record["health"][2]["stream"]["crc_failures"] = serde_json::json!(4);
+    let colour = render(&record, Some(500.0), 120.0, Style { color: true });
+    let line = |text: &str, key: &str| text.lines().find(|l| l.contains(key)).unwrap().to_string();
+    assert!(
+        line(&colour, "  s2 ").starts_with("\x1b[31;1m") && line(&colour, "  s2 ").contains("down")
+    );
+    assert!(
+        line(&colour, "  s3 ").starts_with("\x1b[31;1m"),
+        "crc errors in red"
+    );
+    assert!(!line(&colour, "  s1 ").contains('\x1b'));
+    assert!(colour.contains("STALE"));
+    let plain = render(&record, Some(10.0), 120.0, Style { color: false });
+    assert!(!plain.contains("STALE") && !plain.contains('\x1b'));
+    // The yawed sensor's horizontal rows are marked, with its rotation.
+    let s2x = plain
+        .lines()
+        .find(|l| l.starts_with("s2.x") && l.contains("1-10"))
+        .unwrap();
+    assert!(
+        s2x.contains("! methods differ > 3 dB (s2 rotated 3.01 deg"),
+        "{s2x}"
+    );
+    let s2z = plain
+        .lines()
+        .find(|l| l.starts_with("s2.z") && l.contains("1-10"))
+        .unwrap();
+    assert!(!s2z.contains('!'), "{s2z}");
+}
+
+#[test]
+fn follows_a_growing_file_across_rotation_and_truncation() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let path = dir.join("estimates.jsonl");
+    let records: Vec<String> = data("tail-records.jsonl")
+        .lines()
+        .map(String::from)
+        .collect();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_huddle"))
+        .args(["tail", dir.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The file does not exist yet.
+    std::thread::sleep(Duration::from_millis(600));
+    let pause = || std::thread::sleep(Duration::from_millis(400));
+    let append = |text: &str| {
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .unwrap();
+        f.write_all(text.as_bytes()).unwrap();
+    };
+    append(&format!("{}\n", records[0]));
+    pause();
+    append("{\"this is\": not json\n");
+    // A record written in two halves: never read half of it.
+    let (a, b) = records[1].split_at(records[1].len() / 2);
+    append(a);
+    pause();
+    append(&format!("{b}\n"));
+    pause();
+    std::fs::rename(&path, dir.join("estimates.jsonl.1")).unwrap();
+    append(&format!("{}\n{}\n", records[2], records[3]));
+    pause();
+    std::fs::write(&path, format!("{}\n", records[4])).unwrap();
+    pause();
+    pause();
+    child.kill().unwrap();
+    let out = child.wait_with_output().unwrap();
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(stderr.contains("waiting for"), "{stderr}");
+    assert_eq!(
+        stderr.matches("skipped a malformed line").count(),
+        1,
+        "{stderr}"
+    );
+    assert!(stderr.contains("was rotated"), "{stderr}");
+    assert!(stderr.contains("was truncated"), "{stderr}");
+    // One table per good record, in order.
+    let headers: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.starts_with("huddle "))
+        .collect();
+    assert_eq!(headers.len(), 5, "{stderr}\n{}", headers.join("\n"));
+    let ends: Vec<String> = records[..5]
+        .iter()
+        .map(|r| {
+            parse_record(r).unwrap()["window_end"]
+                .as_str()
+                .unwrap()
+                .to_string()
+        })
+        .collect();
+    for (h, end) in headers.iter().zip(&ends) {
+        assert!(h.contains(end.as_str()), "{h} vs {end}");
+    }
+    let _ = Instant::now();
+}
