@@ -13,6 +13,7 @@ pub mod estimate;
 pub mod fixture;
 pub mod output;
 pub mod pipeline;
+pub mod plot;
 pub mod replay;
 pub mod report;
 pub mod segment;

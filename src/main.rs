@@ -82,8 +82,40 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Plot PSD and both noise floors against frequency (log-log, dB), an
+    /// SNR panel, and NLNM/NHNM for m/s^2 or m/s: PNG, or SVG.
+    Plot {
+        /// An output directory (spectra.csv, estimates.jsonl) or a spectra.csv.
+        input: PathBuf,
+        #[arg(
+            short = 'o',
+            long = "out",
+            value_name = "FILE",
+            default_value = "noise.png"
+        )]
+        out: PathBuf,
+        /// Panels per sensor (default) or per axis.
+        #[arg(long, value_enum, default_value_t = ByArg::Sensor)]
+        by: ByArg,
+        /// Fractional-octave smoothing, e.g. 1/3.
+        #[arg(long, value_name = "FRACTION")]
+        smooth: Option<String>,
+        /// Write SVG instead of PNG (also chosen by a .svg file name).
+        #[arg(long)]
+        svg: bool,
+        #[arg(long, default_value_t = 1400)]
+        width: u32,
+        #[arg(long, default_value_t = 900)]
+        height: u32,
+    },
     /// Validate a huddle config and print what it describes.
     CheckConfig { config: PathBuf },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ByArg {
+    Sensor,
+    Axis,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -124,6 +156,23 @@ fn main() -> ExitCode {
             once,
             json,
         } => cmd::tail::run(dir.as_deref(), config.as_deref(), once, json),
+        Command::Plot {
+            input,
+            out,
+            by,
+            smooth,
+            svg,
+            width,
+            height,
+        } => cmd::plot::run(
+            &input,
+            &out,
+            matches!(by, ByArg::Axis),
+            smooth.as_deref(),
+            svg,
+            width,
+            height,
+        ),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
     };
     match result {

@@ -2,6 +2,7 @@
 
 pub mod check_config;
 pub mod inspect;
+pub mod plot;
 pub mod replay;
 pub mod simulate;
 pub mod tail;

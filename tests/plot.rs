@@ -1,0 +1,126 @@
+//! `huddle plot` on the demo fixture: a valid PNG of the requested size
+//! whose pixels show the curves, the noise models and the title; SVG; and
+//! Peterson's NLNM and NHNM against the published tables.
+
+mod common;
+
+use std::path::Path;
+
+use common::*;
+use huddle::plot::noise_models::{in_unit_db, nhnm_db, nlnm_db};
+
+/// Decodes a PNG into (width, height, RGB rows).
+fn read_png(path: &Path) -> (u32, u32, Vec<[u8; 3]>) {
+    let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let step = info.color_type.samples();
+    let pixels = buf[..info.buffer_size()]
+        .chunks_exact(step)
+        .map(|p| [p[0], p[1], p[2]])
+        .collect();
+    (info.width, info.height, pixels)
+}
+
+#[test]
+fn the_demo_plot_shows_its_curves() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let out = tmp.path().join("out");
+    replay(&demo, &out);
+    let png = tmp.path().join("noise.png");
+    let o = huddle(&[
+        "plot",
+        out.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+        "--width",
+        "1200",
+        "--height",
+        "800",
+        "--smooth",
+        "1/3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (w, h, px) = read_png(&png);
+    assert_eq!((w, h), (1200, 800));
+    let count = |rgb: [u8; 3]| px.iter().filter(|&&p| p == rgb).count();
+    // The x channels' multi-axis floors (drawn 3 px wide), y and z, and the models.
+    for (rgb, what) in [
+        ([214, 39, 40], "x"),
+        ([31, 119, 180], "y"),
+        ([44, 160, 44], "z"),
+        ([110, 110, 110], "NLNM/NHNM"),
+    ] {
+        let n = count(rgb);
+        assert!(n > 2000, "{what}: only {n} pixels of its colour");
+    }
+    // The title: dark text in the top band.
+    let dark = px[..(w * 40) as usize]
+        .iter()
+        .filter(|p| p.iter().all(|&c| c < 80))
+        .count();
+    assert!(dark > 300, "title pixels: {dark}");
+    // Mostly background, not a blank or black image.
+    let white = count([255, 255, 255]);
+    assert!(
+        white > px.len() / 2 && white < px.len() * 98 / 100,
+        "{white} white of {}",
+        px.len()
+    );
+
+    let svg = tmp.path().join("noise.svg");
+    let o = huddle(&[
+        "plot",
+        out.join("spectra.csv").to_str().unwrap(),
+        "-o",
+        svg.to_str().unwrap(),
+        "--by",
+        "axis",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("<polyline"),
+        "an SVG with lines"
+    );
+    assert!(text.contains("NLNM"));
+
+    let o = huddle(&[
+        "plot",
+        demo.join("huddle.toml").to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("not a huddle spectra.csv"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn peterson_models_match_the_tables() {
+    // Peterson (1993), dB re 1 (m/s^2)^2/Hz: A + B log10(P) of the band holding P.
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-9;
+    assert!(close(nlnm_db(0.1).unwrap(), -162.36 - 5.64));
+    assert!(close(nlnm_db(10.0).unwrap(), -132.18 - 31.57));
+    assert!(close(nhnm_db(0.1).unwrap(), -108.73 + 17.23));
+    assert!(close(nhnm_db(10.0).unwrap(), -93.37 - 22.42));
+    // The rounded values usually quoted: -168.0, -163.7, -91.5, -115.8 dB.
+    assert_eq!(format!("{:.1}", nlnm_db(0.1).unwrap()), "-168.0");
+    assert_eq!(format!("{:.1}", nlnm_db(10.0).unwrap()), "-163.8");
+    assert_eq!(format!("{:.1}", nhnm_db(0.1).unwrap()), "-91.5");
+    assert_eq!(format!("{:.1}", nhnm_db(10.0).unwrap()), "-115.8");
+    assert_eq!(nlnm_db(0.05), None, "defined from 0.1 s");
+    assert!(nlnm_db(1e5).is_some() && nlnm_db(2e5).is_none());
+    // In velocity the curves drop by 20 log10(2 pi f).
+    let v = in_unit_db(-160.0, 1.0, "m/s").unwrap();
+    assert!(close(
+        v,
+        -160.0 - 20.0 * (2.0 * std::f64::consts::PI).log10()
+    ));
+    assert_eq!(in_unit_db(-160.0, 1.0, "counts"), None);
+}
