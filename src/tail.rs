@@ -273,6 +273,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         }
         let bad = matches!(state, "down" | "connecting")
             || stalled > 0
+            || n("index_gaps") > 0
             || n("crc_failures") > 0
             || n("frames_lost") > 0;
         out += &if bad { style.red(&line) } else { line };
