@@ -290,14 +290,7 @@ impl RawDaemon {
     fn validate(self, at: &Locator) -> Result<DaemonConfig, ConfigError> {
         let mut out = DaemonConfig::default();
         if let Some(dir) = self.record_dir {
-            if dir.get_ref().as_os_str().is_empty() {
-                return Err(at.error(
-                    Some(dir.span()),
-                    "daemon.record_dir",
-                    "empty; give the directory for recordings".into(),
-                ));
-            }
-            out.record_dir = dir.into_inner();
+            out.record_dir = directory(at, "daemon.record_dir", dir, "recordings")?;
         }
         if let Some(r) = self.record_rotate {
             match humantime::parse_duration(r.get_ref()) {
@@ -391,6 +384,23 @@ fn check_name(at: &Locator, what: &str, name: &Spanned<String>) -> Result<(), Co
             ),
         ))
     }
+}
+
+/// A directory key: any path but an empty one.
+fn directory(
+    at: &Locator,
+    key: &str,
+    dir: Spanned<PathBuf>,
+    holds: &str,
+) -> Result<PathBuf, ConfigError> {
+    if dir.get_ref().as_os_str().is_empty() {
+        return Err(at.error(
+            Some(dir.span()),
+            key,
+            format!("empty; give the directory for {holds}"),
+        ));
+    }
+    Ok(dir.into_inner())
 }
 
 fn positive(at: &Locator, key: &str, v: &Spanned<f64>) -> Result<f64, ConfigError> {
@@ -607,14 +617,7 @@ impl RawOutput {
     fn validate(self, at: &Locator, nyquist: f64) -> Result<OutputConfig, ConfigError> {
         let mut out = OutputConfig::default();
         if let Some(dir) = self.dir {
-            if dir.get_ref().as_os_str().is_empty() {
-                return Err(at.error(
-                    Some(dir.span()),
-                    "output.dir",
-                    "empty; give the directory for estimates and spectra".into(),
-                ));
-            }
-            out.dir = dir.into_inner();
+            out.dir = directory(at, "output.dir", dir, "estimates and spectra")?;
         }
         let span = self.bands_hz.as_ref().map(|b| b.span());
         if let Some(bands) = self.bands_hz {
