@@ -61,9 +61,19 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
             if !style.color {
                 // Piped: every record, appended as plain text.
                 let stale = 2.0 * update_s.unwrap_or(DEFAULT_UPDATE_S);
-                println!("{}", render(&record, Some(0.0), stale, style));
+                println!("{}", render(&record, None, stale, style));
             }
-            latest = Some((record, Instant::now()));
+            // Written when the file was last modified (not when we read it:
+            // records already there at start are as old as the file).
+            let written_ago = std::fs::metadata(&path)
+                .and_then(|m| m.modified())
+                .ok()
+                .and_then(|t| SystemTime::now().duration_since(t).ok())
+                .unwrap_or_default();
+            let seen = Instant::now()
+                .checked_sub(written_ago)
+                .unwrap_or_else(Instant::now);
+            latest = Some((record, seen));
             fresh = true;
         }
         // A terminal: the newest record, redrawn in place (and every second,
