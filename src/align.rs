@@ -155,7 +155,7 @@ impl Aligner {
             });
         }
         if let Some(h) = block.header() {
-            if (h.rate_mhz as i128 - self.rate_mhz).abs() > 0 {
+            if h.rate_mhz as i128 != self.rate_mhz {
                 return Err(Mismatch::SampleRate {
                     expected: self.sample_rate_hz,
                     found: h.sample_rate_hz(),

@@ -69,10 +69,6 @@ impl Outputs {
         Ok(())
     }
 
-    pub fn dir(&self) -> &Path {
-        &self.dir
-    }
-
     /// Appends one record as one line, in one write.
     pub fn write_record(&mut self, record: &Record) -> Result<()> {
         let mut line = serde_json::to_string(record).expect("records serialize");

@@ -213,11 +213,6 @@ impl Pipeline {
         self.aligner.buffered_end(sensor)
     }
 
-    /// Segments formed so far.
-    pub fn segments(&self) -> u64 {
-        self.segmenter.emitted()
-    }
-
     /// Aligned positions seen, from the first to the newest.
     pub fn aligned_samples(&self) -> i64 {
         match (self.segmenter.origin(), self.aligned_end) {

@@ -52,10 +52,6 @@ impl Segmenter {
         }
     }
 
-    pub fn hop(&self) -> usize {
-        self.hop
-    }
-
     pub fn origin(&self) -> Option<i64> {
         self.origin
     }

@@ -217,7 +217,7 @@ macro_rules! dispatch {
     };
 }
 
-dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, x: &Spectrum, sign: f64));
+dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, x: &Spectrum));
 dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, departed: &mut CsdSum));
 
 /// One pass for a full window: `window += P(new) - P(old)`,
@@ -256,9 +256,9 @@ fn roll_products_kernel(
     departed.count += 1;
 }
 
-/// `sum += sign * X_a X_b*` for every pair.
+/// `sum += X_a X_b*` for every pair.
 #[inline(always)]
-fn accumulate_kernel(sum: &mut CsdSum, x: &Spectrum, sign: f64) {
+fn accumulate_kernel(sum: &mut CsdSum, x: &Spectrum) {
     let (c, bins) = (sum.channels, sum.bins);
     let ch = |a: usize| {
         (
@@ -270,33 +270,21 @@ fn accumulate_kernel(sum: &mut CsdSum, x: &Spectrum, sign: f64) {
     for a in 0..c {
         for b in a..c {
             let range = p * bins..(p + 1) * bins;
-            product_into(
-                &mut sum.re[range.clone()],
-                &mut sum.im[range],
-                ch(a),
-                ch(b),
-                sign,
-            );
+            product_into(&mut sum.re[range.clone()], &mut sum.im[range], ch(a), ch(b));
             p += 1;
         }
     }
 }
 
-/// `acc += sign * X_a X_b*` over one pair's bins.
+/// `acc += X_a X_b*` over one pair's bins.
 #[inline(always)]
-fn product_into(
-    acc_re: &mut [f64],
-    acc_im: &mut [f64],
-    a: (&[f64], &[f64]),
-    b: (&[f64], &[f64]),
-    sign: f64,
-) {
+fn product_into(acc_re: &mut [f64], acc_im: &mut [f64], a: (&[f64], &[f64]), b: (&[f64], &[f64])) {
     let n = acc_re.len();
     let (ar, ai, br, bi) = (&a.0[..n], &a.1[..n], &b.0[..n], &b.1[..n]);
     let acc_im = &mut acc_im[..n];
     for k in 0..n {
-        acc_re[k] += sign * (ar[k] * br[k] + ai[k] * bi[k]);
-        acc_im[k] += sign * (ai[k] * br[k] - ar[k] * bi[k]);
+        acc_re[k] += ar[k] * br[k] + ai[k] * bi[k];
+        acc_im[k] += ai[k] * br[k] - ar[k] * bi[k];
     }
 }
 
@@ -317,13 +305,8 @@ impl CsdSum {
     }
 
     pub fn add(&mut self, x: &Spectrum) {
-        accumulate(self, x, 1.0);
+        accumulate(self, x);
         self.count += 1;
-    }
-
-    pub fn sub(&mut self, x: &Spectrum) {
-        accumulate(self, x, -1.0);
-        self.count -= 1;
     }
 
     /// Adds another sum of the same shape.
