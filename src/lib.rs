@@ -11,6 +11,7 @@ pub mod daemon;
 pub mod error;
 pub mod estimate;
 pub mod fixture;
+pub mod mseed;
 pub mod output;
 pub mod pipeline;
 pub mod plot;
