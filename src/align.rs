@@ -154,11 +154,11 @@ impl Aligner {
                 found: block.channels(),
             });
         }
-        if let Some(h) = block.header() {
-            if h.rate_mhz as i128 != self.rate_mhz {
+        if let Some(rate) = block.sample_rate_hz() {
+            if (rate * 1000.0).round() as i128 != self.rate_mhz {
                 return Err(Mismatch::SampleRate {
                     expected: self.sample_rate_hz,
-                    found: h.sample_rate_hz(),
+                    found: rate,
                 });
             }
         }

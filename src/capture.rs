@@ -175,6 +175,9 @@ fn not_a_capture(path: &Path, opts: &ReadOptions, c: &StreamCounters) -> String 
         return format!("{p}: the file is empty; a capture holds the bytes a board sent");
     }
     match opts.format {
+        WireFormat::Mseed => {
+            format!("{p}: miniSEED is not a board capture; replay it with `huddle replay {p}`")
+        }
         WireFormat::Binary => {
             let hint = ascii_channel_guess(path)
                 .map(|n| {

@@ -24,6 +24,47 @@ pub struct Config {
     pub spectra: SpectraConfig,
     pub output: OutputConfig,
     pub daemon: DaemonConfig,
+    /// Instrument responses to remove (StationXML), if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub response: Option<ResponseConfig>,
+}
+
+/// `[response]`: remove each channel's instrument response, so spectra and
+/// noise are in physical units of `quantity`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResponseConfig {
+    pub inventory: PathBuf,
+    pub quantity: Quantity,
+}
+
+/// The physical quantity spectra are given in once the response is removed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Quantity {
+    /// m/s^2: where Peterson's models and ObsPy's PPSD are.
+    #[default]
+    Acceleration,
+    Velocity,
+    Displacement,
+}
+
+impl Quantity {
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Acceleration => "m/s^2",
+            Quantity::Velocity => "m/s",
+            Quantity::Displacement => "m",
+        }
+    }
+
+    /// Powers of i*omega that turn this quantity into acceleration.
+    pub fn derivatives_to_acceleration(self) -> i32 {
+        match self {
+            Quantity::Acceleration => 0,
+            Quantity::Velocity => 1,
+            Quantity::Displacement => 2,
+        }
+    }
 }
 
 /// What only `huddle run` uses: recording, stalls, logging.
@@ -56,6 +97,10 @@ impl Default for DaemonConfig {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SensorConfig {
     pub name: String,
+    /// The sensor's SEED identifier `NET.STA.LOC`, if it has one: outputs
+    /// then name its channels `NET.STA.LOC.CHA`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub id: Option<String>,
     /// Channel names in frame order.
     pub channels: Vec<String>,
     /// Counts per physical unit, one per channel (a single number in the
@@ -66,6 +111,16 @@ pub struct SensorConfig {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub port: Option<String>,
     pub baud: u32,
+    /// `format = "mseed"`: the miniSEED files or directories to read.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub paths: Vec<PathBuf>,
+}
+
+impl SensorConfig {
+    /// How outputs name the sensor: its SEED id, else its name.
+    pub fn label(&self) -> &str {
+        self.id.as_deref().unwrap_or(&self.name)
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -177,7 +232,7 @@ impl Config {
     pub fn channel_ids(&self) -> Vec<String> {
         self.sensor
             .iter()
-            .flat_map(|s| s.channels.iter().map(move |c| format!("{}.{c}", s.name)))
+            .flat_map(|s| s.channels.iter().map(move |c| format!("{}.{c}", s.label())))
             .collect()
     }
 }
@@ -245,12 +300,22 @@ struct RawConfig {
     output: RawOutput,
     #[serde(default)]
     daemon: RawDaemon,
+    response: Option<RawResponse>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawResponse {
+    inventory: Spanned<PathBuf>,
+    quantity: Option<Quantity>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSensor {
-    name: Spanned<String>,
+    name: Option<Spanned<String>>,
+    id: Option<Spanned<String>>,
+    paths: Option<Spanned<Vec<PathBuf>>>,
     channels: Spanned<Vec<Spanned<String>>>,
     counts_per_unit: Option<Spanned<OneOrMany>>,
     unit: Option<Spanned<String>>,
@@ -386,6 +451,46 @@ fn check_name(at: &Locator, what: &str, name: &Spanned<String>) -> Result<(), Co
     }
 }
 
+/// A sensor's name: `name`, else its `id`; ids are checked as `NET.STA.LOC`.
+fn sensor_name(
+    at: &Locator,
+    i: usize,
+    s: &RawSensor,
+) -> Result<(String, Range<usize>), ConfigError> {
+    let key = |k: &str| format!("sensor[{i}].{k}");
+    if let Some(id) = &s.id {
+        if !is_seed_sensor_id(id.get_ref()) {
+            return Err(at.error(
+                Some(id.span()),
+                &key("id"),
+                format!(
+                    "{:?} is not a SEED id; give \"NET.STA.LOC\": codes of up to 8 letters or digits, network and location may be blank (\"XX.HUD1.00\", \".HUD1.\")",
+                    id.get_ref()
+                ),
+            ));
+        }
+    }
+    match (&s.name, &s.id) {
+        (Some(n), _) => {
+            check_name(at, &key("name"), n)?;
+            Ok((n.get_ref().clone(), n.span()))
+        }
+        (None, Some(id)) => Ok((id.get_ref().clone(), id.span())),
+        (None, None) => Err(at.error(
+            None,
+            &key("name"),
+            "missing; give name = \"...\" or id = \"NET.STA.LOC\"".into(),
+        )),
+    }
+}
+
+/// `NET.STA.LOC` with SEED-safe codes (station not blank).
+pub fn is_seed_sensor_id(id: &str) -> bool {
+    let parts: Vec<&str> = id.split('.').collect();
+    let code = |c: &str| c.len() <= 8 && c.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-');
+    parts.len() == 3 && !parts[1].is_empty() && parts.iter().all(|c| code(c))
+}
+
 /// A directory key: any path but an empty one.
 fn directory(
     at: &Locator,
@@ -434,17 +539,15 @@ impl RawConfig {
         for (i, raw) in sensors.iter().enumerate() {
             let s = raw.get_ref();
             let key = |k: &str| format!("sensor[{i}].{k}");
-            check_name(at, &key("name"), &s.name)?;
-            if let Some(first) = sensors[..i]
-                .iter()
-                .position(|o| o.get_ref().name.get_ref() == s.name.get_ref())
-            {
+            let (name, name_span) = sensor_name(at, i, s)?;
+            if let Some(first) = sensor[..i].iter().position(|o: &SensorConfig| {
+                o.name == name || o.label() == s.id.as_ref().map_or(name.as_str(), |x| x.get_ref())
+            }) {
                 return Err(at.error(
-                    Some(s.name.span()),
+                    Some(name_span),
                     &key("name"),
                     format!(
-                        "duplicate sensor name {:?} (also sensor[{first}]); names must be unique",
-                        s.name.get_ref()
+                        "duplicate sensor name {name:?} (also sensor[{first}]); names and ids must be unique"
                     ),
                 ));
             }
@@ -525,8 +628,38 @@ impl RawConfig {
                 Some(b) => *b.get_ref(),
                 None => DEFAULT_BAUD,
             };
+            let paths = match (&s.paths, s.format) {
+                (Some(p), WireFormat::Mseed) if !p.get_ref().is_empty() => {
+                    let base = at.path.parent().unwrap_or(Path::new(""));
+                    p.get_ref().iter().map(|x| base.join(x)).collect()
+                }
+                (_, WireFormat::Mseed) => {
+                    return Err(at.error(
+                        s.paths.as_ref().map(|p| p.span()).or(Some(raw.span())),
+                        &key("paths"),
+                        "format = \"mseed\" needs paths = [\"file or directory\", ...] (relative to this config)".into(),
+                    ));
+                }
+                (Some(p), _) => {
+                    return Err(at.error(
+                        Some(p.span()),
+                        &key("paths"),
+                        "paths is for format = \"mseed\"; a board is read from its port".into(),
+                    ));
+                }
+                (None, _) => Vec::new(),
+            };
+            if s.format == WireFormat::Mseed && s.id.is_none() {
+                return Err(at.error(
+                    Some(raw.span()),
+                    &key("id"),
+                    "format = \"mseed\" needs id = \"NET.STA.LOC\": it selects the records of this sensor".into(),
+                ));
+            }
             sensor.push(SensorConfig {
-                name: s.name.get_ref().clone(),
+                name,
+                id: s.id.as_ref().map(|x| x.get_ref().clone()),
+                paths,
                 channels: channels.iter().map(|c| c.get_ref().clone()).collect(),
                 counts_per_unit,
                 unit,
@@ -555,7 +688,46 @@ impl RawConfig {
         let spectra = self.spectra.validate(at)?;
         let output = self.output.validate(at, sample_rate_hz / 2.0)?;
         let daemon = self.daemon.validate(at)?;
+        if align == Align::Index {
+            if let Some(s) = sensor.iter().find(|s| s.format == WireFormat::Mseed) {
+                return Err(at.error(
+                    self.align.as_ref().map(|a| a.span()),
+                    "align",
+                    format!(
+                        "\"index\" but sensor {:?} is miniSEED, aligned by its record times; set align = \"time\"",
+                        s.name
+                    ),
+                ));
+            }
+        }
+        let response = self
+            .response
+            .map(|r| {
+                let base = at.path.parent().unwrap_or(Path::new(""));
+                if r.inventory.get_ref().as_os_str().is_empty() {
+                    return Err(at.error(
+                        Some(r.inventory.span()),
+                        "response.inventory",
+                        "empty; give the StationXML file".into(),
+                    ));
+                }
+                Ok(ResponseConfig {
+                    inventory: base.join(r.inventory.get_ref()),
+                    quantity: r.quantity.unwrap_or_default(),
+                })
+            })
+            .transpose()?;
+        if response.is_some() {
+            if let Some(s) = sensor.iter().find(|s| s.id.is_none()) {
+                return Err(at.error(
+                    None,
+                    &format!("sensor {:?}", s.name),
+                    "[response] finds each channel's response by its SEED id; give every [[sensor]] an id = \"NET.STA.LOC\" and SEED channel codes".into(),
+                ));
+            }
+        }
         Ok(Config {
+            response,
             name: self.name,
             sample_rate_hz,
             align,

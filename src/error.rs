@@ -15,6 +15,9 @@ pub enum Error {
     /// Input that is readable but wrong; the message says where and the fix.
     #[error("{0}")]
     Invalid(String),
+    /// A command-line mistake (exit 64, EX_USAGE).
+    #[error("{0}")]
+    Usage(String),
 }
 
 impl Error {
@@ -26,12 +29,13 @@ impl Error {
     }
 
     /// The process exit status for this error (sysexits.h: 78 is EX_CONFIG,
-    /// 65 EX_DATAERR, 74 EX_IOERR).
+    /// 65 EX_DATAERR, 74 EX_IOERR, 64 EX_USAGE).
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Config(_) => 78,
             Error::Io { .. } => 74,
             Error::Invalid(_) => 65,
+            Error::Usage(_) => 64,
         }
     }
 }

@@ -35,6 +35,8 @@ pub struct Layout {
 #[derive(Debug, Clone)]
 pub struct SensorSlot {
     pub name: String,
+    /// The name is a SEED `NET.STA.LOC` and the channels SEED codes.
+    pub seed: bool,
     pub channels: Vec<String>,
     pub unit: String,
     /// Index of the sensor's first channel among all channels.
@@ -49,7 +51,8 @@ impl Layout {
             .iter()
             .map(|s| {
                 let slot = SensorSlot {
-                    name: s.name.clone(),
+                    name: s.label().to_string(),
+                    seed: s.id.is_some(),
                     channels: s.channels.clone(),
                     unit: s.unit.clone(),
                     offset,

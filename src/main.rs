@@ -48,10 +48,25 @@ enum Command {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
-    /// Run a fixture (a recorded or simulated huddle test) through the
-    /// pipeline: estimates.jsonl and spectra.csv, then a summary table.
+    /// Run recorded data through the pipeline: a fixture (board captures
+    /// and huddle.toml), or miniSEED files and directories, grouped into
+    /// sensors by NET.STA.LOC with no config. Writes estimates.jsonl and
+    /// spectra.csv, then prints a summary table.
     Replay {
-        fixture: PathBuf,
+        #[arg(required = true, value_name = "PATH")]
+        paths: Vec<PathBuf>,
+        /// StationXML with the channels' responses: spectra in physical units.
+        #[arg(long, value_name = "FILE")]
+        inventory: Option<PathBuf>,
+        /// With --inventory: the quantity of the spectra.
+        #[arg(long, value_enum, default_value_t = QuantityArg::Acceleration)]
+        quantity: QuantityArg,
+        /// Samples per Welch segment (default: chosen from the rate and length).
+        #[arg(long, value_name = "N")]
+        segment_len: Option<usize>,
+        /// Overlap of successive segments, 0 <= x < 1 (default 0.5).
+        #[arg(long, value_name = "X")]
+        overlap: Option<f64>,
         /// Use this config instead of the fixture's huddle.toml.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
@@ -113,6 +128,13 @@ enum Command {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
+enum QuantityArg {
+    Acceleration,
+    Velocity,
+    Displacement,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
 enum ByArg {
     Sensor,
     Axis,
@@ -144,11 +166,30 @@ fn main() -> ExitCode {
         ),
         Command::Simulate { scenario, out } => cmd::simulate::run(&scenario, &out),
         Command::Replay {
-            fixture,
+            paths,
+            inventory,
+            quantity,
+            segment_len,
+            overlap,
             config,
             out,
             speed,
-        } => cmd::replay::run(&fixture, config.as_deref(), out.as_deref(), &speed),
+        } => cmd::replay::run(
+            &paths,
+            cmd::replay::Overrides {
+                inventory,
+                quantity: match quantity {
+                    QuantityArg::Acceleration => huddle::config::Quantity::Acceleration,
+                    QuantityArg::Velocity => huddle::config::Quantity::Velocity,
+                    QuantityArg::Displacement => huddle::config::Quantity::Displacement,
+                },
+                segment_len,
+                overlap,
+            },
+            config.as_deref(),
+            out.as_deref(),
+            &speed,
+        ),
         Command::Run { config } => huddle::daemon::run(&config),
         Command::Tail {
             dir,

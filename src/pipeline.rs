@@ -14,6 +14,7 @@ use std::thread::JoinHandle;
 use crate::align::{Aligner, LaneHealth, Mismatch};
 use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
+use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
 use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
 use crate::wire::Block;
@@ -73,6 +74,8 @@ struct Worker {
     /// Matrices handed out before: one nobody holds any more is refilled
     /// rather than allocating (and page-faulting) megabytes per update.
     matrices: Vec<Arc<CsdMatrix>>,
+    /// 1/H per channel and bin, when responses are removed.
+    responses: Option<ChannelResponses>,
 }
 
 impl Worker {
@@ -117,11 +120,18 @@ impl Worker {
         let free = self.matrices.iter_mut().find_map(|m| Arc::get_mut(m));
         if let Some(m) = free {
             sum.density_into(&self.scale, &self.freqs, m);
+            if let Some(r) = &self.responses {
+                m.remove_response(&r.inverse);
+            }
         }
         if let Some(m) = self.matrices.iter().find(|m| Arc::strong_count(m) == 1) {
             return Arc::clone(m);
         }
-        let m = Arc::new(sum.density(&self.scale, &self.freqs));
+        let mut fresh = sum.density(&self.scale, &self.freqs);
+        if let Some(r) = &self.responses {
+            fresh.remove_response(&r.inverse);
+        }
+        let m = Arc::new(fresh);
         if self.matrices.len() < 4 {
             self.matrices.push(Arc::clone(&m));
         }
@@ -155,7 +165,17 @@ pub struct Pipeline {
 
 impl Pipeline {
     pub fn new(config: &Config) -> Self {
-        let layout = Layout::new(config);
+        Self::with_responses(config, None)
+    }
+
+    /// A pipeline whose spectra have `responses` removed (physical units).
+    pub fn with_responses(config: &Config, responses: Option<ChannelResponses>) -> Self {
+        let mut layout = Layout::new(config);
+        if let Some(r) = &responses {
+            for s in &mut layout.sensors {
+                s.unit = r.quantity.unit().to_string();
+            }
+        }
         let channels = layout.channels();
         let s = &config.spectra;
         let transformer = Transformer::new(s, config.sample_rate_hz, channels);
@@ -166,6 +186,7 @@ impl Pipeline {
             scale: transformer.scale().to_vec(),
             freqs: transformer.freqs().to_vec(),
             matrices: Vec::new(),
+            responses,
         };
         // A few segments in flight keep both cores busy; more only costs memory.
         let (work_tx, work_rx) = sync_channel(4);

@@ -1,17 +1,23 @@
-//! `huddle replay`: a fixture's captures through the same pipeline the
-//! daemon runs, as fast as possible or paced like live hardware.
+//! `huddle replay`: recorded data through the same pipeline the daemon
+//! runs, as fast as possible or paced like live hardware. The data are a
+//! fixture (board captures and their config) or miniSEED files, each sensor
+//! a [`BlockSource`].
 
-use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use crate::config::Config;
-use crate::error::{Error, IoContext, Result};
+use crate::error::{Error, Result};
 use crate::fixture;
 use crate::output::Outputs;
 use crate::pipeline::Pipeline;
 use crate::report::Record;
-use crate::wire::{Block, BlockReader, BoardDecoder, StreamCounters};
+use crate::response::ChannelResponses;
+use crate::source::BlockSource;
+use crate::source::Peeked;
+use crate::source::capture::CaptureFile;
+use crate::source::mseed::Catalog;
+use crate::wire::{BoardDecoder, StreamCounters, WireFormat};
 
 /// How fast to replay.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,30 +25,6 @@ pub enum Speed {
     Max,
     /// Times real time (1.0 paces like live hardware).
     Factor(f64),
-}
-
-/// One capture file, read in chunks through its board's decoder.
-pub struct FileSource {
-    path: PathBuf,
-    reader: BlockReader<File>,
-}
-
-impl FileSource {
-    pub fn open(path: &Path, decoder: BoardDecoder) -> Result<Self> {
-        Ok(Self {
-            path: path.to_owned(),
-            reader: BlockReader::new(File::open(path).at(path)?, decoder),
-        })
-    }
-
-    pub fn counters(&self) -> &StreamCounters {
-        self.reader.counters()
-    }
-
-    /// The next good block, or None at the end of the file.
-    pub fn next_block(&mut self) -> Result<Option<Block>> {
-        self.reader.next_block().at(&self.path)
-    }
 }
 
 /// What a replay ends with.
@@ -62,9 +44,30 @@ pub fn replay(
     speed: Speed,
 ) -> Result<ReplayResult> {
     let config = fixture::load_config(dir, config)?;
-    let mut sources = open_sources(dir, &config)?;
+    let sources = open_sources(dir, &config)?;
     let out_dir = out.map_or_else(|| config.output.dir.clone(), Path::to_owned);
-    let mut pipeline = Pipeline::new(&config);
+    run(&config, sources, &out_dir, speed, dir)
+}
+
+/// Runs `sources` (one per sensor of `config`) through the pipeline.
+pub fn run(
+    config: &Config,
+    mut sources: Vec<Box<dyn BlockSource>>,
+    out_dir: &Path,
+    speed: Speed,
+    what: &Path,
+) -> Result<ReplayResult> {
+    let out_dir = out_dir.to_owned();
+    let dir = what;
+    let responses = match &config.response {
+        Some(r) => Some(ChannelResponses::for_config(
+            config,
+            r,
+            data_start(&mut sources)?,
+        )?),
+        None => None,
+    };
+    let mut pipeline = Pipeline::with_responses(config, responses);
     let mut outputs = Outputs::open(&out_dir, pipeline.layout(), true)?;
     let mut ended = vec![false; sources.len()];
     let started = Instant::now();
@@ -85,9 +88,8 @@ pub fn replay(
         if let Err(m) = pipeline.push(next, &block) {
             let src = &sources[next];
             return Err(Error::Invalid(format!(
-                "{}: near byte {}: {m}; {}",
-                src.path.display(),
-                src.counters().bytes,
+                "{}: {m}; {}",
+                src.describe(),
                 match m {
                     crate::align::Mismatch::Channels { .. } => format!(
                         "fix sensor {:?}'s channels in the config, or put the right capture in the fixture",
@@ -122,7 +124,7 @@ pub fn replay(
             }
         )));
     };
-    let counters: Vec<StreamCounters> = sources.iter().map(|s| *s.counters()).collect();
+    let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
     let final_record = Record::new(&pipeline, &snap, &counters, true);
     outputs.write_record(&final_record)?;
     outputs.finish(&snap.estimates.matrix)?;
@@ -139,12 +141,12 @@ fn write_updates(
     outputs: &mut Outputs,
     pipeline: &Pipeline,
     snaps: &[crate::pipeline::Snapshot],
-    sources: &[FileSource],
+    sources: &[Box<dyn BlockSource>],
 ) -> Result<usize> {
     if snaps.is_empty() {
         return Ok(0);
     }
-    let counters: Vec<StreamCounters> = sources.iter().map(|s| *s.counters()).collect();
+    let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
     for snap in snaps {
         outputs.write_record(&Record::new(pipeline, snap, &counters, false))?;
         outputs.post_spectra(&snap.estimates.matrix);
@@ -152,11 +154,55 @@ fn write_updates(
     Ok(snaps.len())
 }
 
-/// Opens every sensor's capture; all missing ones are named at once.
-fn open_sources(dir: &Path, config: &Config) -> Result<Vec<FileSource>> {
+/// The earliest first-block time of `sources` (to choose the response
+/// epoch); the blocks looked at stay in place.
+fn data_start(sources: &mut Vec<Box<dyn BlockSource>>) -> Result<Option<i64>> {
+    let mut start: Option<i64> = None;
+    for s in std::mem::take(sources) {
+        let mut p = Peeked::new(s);
+        if let Some(t) = p.peek()?.and_then(|b| b.time_ns()) {
+            start = Some(start.map_or(t, |x| x.min(t)));
+        }
+        sources.push(Box::new(p));
+    }
+    Ok(start)
+}
+
+/// Opens every sensor's source; all missing captures are named at once.
+pub fn open_sources(dir: &Path, config: &Config) -> Result<Vec<Box<dyn BlockSource>>> {
     let mut missing = Vec::new();
-    let mut sources = Vec::new();
+    let mut sources: Vec<Box<dyn BlockSource>> = Vec::new();
+    let mut catalogs: Vec<(Vec<PathBuf>, Catalog)> = Vec::new();
     for s in &config.sensor {
+        if s.format == WireFormat::Mseed {
+            let at = match catalogs.iter().position(|(p, _)| *p == s.paths) {
+                Some(i) => i,
+                None => {
+                    catalogs.push((s.paths.clone(), Catalog::scan(&s.paths)?));
+                    catalogs.len() - 1
+                }
+            };
+            let catalog = &catalogs[at].1;
+            let id = s.label();
+            let channels = s
+                .channels
+                .iter()
+                .map(|c| {
+                    crate::mseed::SeedId::parse(&format!("{id}.{c}")).ok_or_else(|| {
+                        Error::Invalid(format!("sensor {:?}: {id}.{c} is not a SEED id", s.name))
+                    })
+                })
+                .collect::<Result<Vec<_>>>()?;
+            let rate = catalog.sample_rate(&channels)?;
+            if (rate - config.sample_rate_hz).abs() > 1e-9 * rate {
+                return Err(Error::Invalid(format!(
+                    "{id}: the records are at {rate} Hz, the config's sample_rate_hz is {} Hz; set sample_rate_hz = {rate}",
+                    config.sample_rate_hz
+                )));
+            }
+            sources.push(Box::new(catalog.open(id, &channels, rate)));
+            continue;
+        }
         let path = fixture::capture_path(dir, s);
         if !path.is_file() {
             missing.push(format!(
@@ -167,10 +213,10 @@ fn open_sources(dir: &Path, config: &Config) -> Result<Vec<FileSource>> {
             ));
             continue;
         }
-        sources.push(FileSource::open(
+        sources.push(Box::new(CaptureFile::open(
             &path,
             BoardDecoder::new(s.format, s.channels.len()),
-        )?);
+        )?));
     }
     if !missing.is_empty() {
         return Err(Error::Invalid(format!(
@@ -179,4 +225,176 @@ fn open_sources(dir: &Path, config: &Config) -> Result<Vec<FileSource>> {
         )));
     }
     Ok(sources)
+}
+
+/// What a miniSEED replay may override of the settings it chooses.
+#[derive(Debug, Clone, Default)]
+pub struct MseedOptions {
+    pub inventory: Option<PathBuf>,
+    pub quantity: crate::config::Quantity,
+    pub segment_len: Option<usize>,
+    pub overlap: Option<f64>,
+}
+
+/// A miniSEED replay's plan: the config it chose and the sensors it found.
+pub struct MseedPlan {
+    pub config: Config,
+    pub catalog: Catalog,
+    pub groups: Vec<crate::source::mseed::SensorGroup>,
+    /// Seconds every channel covers.
+    pub common_s: f64,
+}
+
+/// Spectral settings for `rate` Hz and `seconds` of data: the longest
+/// power-of-two segment that still leaves about 30 segments at 50 %
+/// overlap (256 to 65536 samples); bands of a decade from ten bins up to
+/// 80 % of Nyquist, where decimation filters are still flat.
+pub fn default_spectra(rate: f64, seconds: f64) -> (usize, Vec<[f64; 2]>) {
+    let want = (rate * seconds / 15.0).max(256.0);
+    let mut len = 256usize;
+    while len * 2 <= 65536 && (len * 2) as f64 <= want {
+        len *= 2;
+    }
+    let lo = 10.0 * rate / len as f64;
+    let hi = 0.8 * rate / 2.0;
+    let round2 = |x: f64| {
+        let p = 10f64.powf(x.log10().floor() - 1.0);
+        (x / p).ceil() * p
+    };
+    let mut edges = vec![round2(lo)];
+    let mut decade = 10f64.powf(lo.log10().floor() + 1.0);
+    while decade < hi * 0.999 {
+        if decade > edges[edges.len() - 1] * 1.5 {
+            edges.push(decade);
+        }
+        decade *= 10.0;
+    }
+    edges.push(hi);
+    let bands = edges
+        .windows(2)
+        .filter(|w| w[1] > w[0])
+        .map(|w| [w[0], w[1]])
+        .collect();
+    (len, bands)
+}
+
+/// Indexes the miniSEED under `paths`, groups its channels into sensors
+/// and chooses the settings.
+pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
+    let catalog = Catalog::scan(paths)?;
+    let groups = catalog.sensors()?;
+    if groups.len() < 3 {
+        return Err(Error::Invalid(format!(
+            "{} sensor(s) in {} file(s) ({}); a huddle test needs at least three NET.STA.LOC; give the files of every sensor",
+            groups.len(),
+            catalog.files().len(),
+            groups
+                .iter()
+                .map(|g| g.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    let mut rate = None;
+    for g in &groups {
+        let r = catalog.sample_rate(&g.channels)?;
+        match rate {
+            None => rate = Some((r, g.name.clone())),
+            Some((r0, ref n0)) if (r - r0).abs() > 1e-9 * r0 => {
+                return Err(Error::Invalid(format!(
+                    "{} records at {r} Hz but {n0} at {r0} Hz; the sensors of a huddle need one rate: give files of one rate (or resample them first)",
+                    g.name
+                )));
+            }
+            _ => {}
+        }
+    }
+    let rate = rate.expect("three sensors").0;
+    let all: Vec<crate::mseed::SeedId> = groups.iter().flat_map(|g| g.channels.clone()).collect();
+    let (start, end) = catalog.common_span(&all).ok_or_else(|| {
+        Error::Invalid(format!(
+            "the channels share no time: {}; give records that overlap in time",
+            groups
+                .iter()
+                .filter_map(|g| catalog.span(&g.channels).map(|(a, b)| format!(
+                    "{} {} to {}",
+                    g.name,
+                    crate::capture::utc(a),
+                    crate::capture::utc(b)
+                )))
+                .collect::<Vec<_>>()
+                .join("; ")
+        ))
+    })?;
+    let common_s = (end - start) as f64 / 1e9;
+    let (auto_len, bands) = default_spectra(rate, common_s);
+    let segment_len = opts.segment_len.unwrap_or(auto_len);
+    let bins = (segment_len / 2 + 1) as f64;
+    let channels = all.len() as f64;
+    // The rolling window holds a transform per segment: keep it near 256 MB.
+    let window = ((256e6 / (bins * channels * 16.0)) as usize).clamp(4, 180);
+    let seg_s = segment_len as f64 / rate;
+    let update = (common_s / 12.0).max(seg_s).max(60.0).round();
+    let mut toml = format!(
+        "name = {:?}\nsample_rate_hz = {rate}\nalign = \"time\"\n\n[spectra]\nsegment_len = {segment_len}\noverlap = {}\nwindow = \"hann\"\ndetrend = \"mean\"\naverage_segments = {window}\nupdate_every_s = {update}\n\n[output]\ndir = \"huddle-out\"\nbands_hz = [{}]\n",
+        format!(
+            "miniSEED {}",
+            groups
+                .iter()
+                .map(|g| g.name.as_str())
+                .collect::<Vec<_>>()
+                .join(" ")
+        ),
+        opts.overlap.unwrap_or(0.5),
+        bands
+            .iter()
+            .map(|[a, b]| format!("[{a}, {b}]"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    if let Some(inv) = &opts.inventory {
+        toml += &format!(
+            "\n[response]\ninventory = {:?}\nquantity = \"{}\"\n",
+            inv.display().to_string(),
+            match opts.quantity {
+                crate::config::Quantity::Acceleration => "acceleration",
+                crate::config::Quantity::Velocity => "velocity",
+                crate::config::Quantity::Displacement => "displacement",
+            }
+        );
+    }
+    for g in &groups {
+        toml += &format!(
+            "\n[[sensor]]\nid = {:?}\nformat = \"mseed\"\nchannels = [{}]\npaths = [{}]\n",
+            g.name,
+            g.channels
+                .iter()
+                .map(|c| format!("{:?}", c.channel))
+                .collect::<Vec<_>>()
+                .join(", "),
+            paths
+                .iter()
+                .map(|p| format!("{:?}", p.display().to_string()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    let config = Config::parse(&toml, Path::new("(settings chosen for the miniSEED)"))?;
+    Ok(MseedPlan {
+        config,
+        catalog,
+        groups,
+        common_s,
+    })
+}
+
+/// Replays miniSEED files as planned by [`plan_mseed`].
+pub fn replay_mseed(plan: &MseedPlan, out: &Path, speed: Speed) -> Result<ReplayResult> {
+    let rate = plan.config.sample_rate_hz;
+    let sources: Vec<Box<dyn BlockSource>> = plan
+        .groups
+        .iter()
+        .map(|g| Box::new(plan.catalog.open(&g.name, &g.channels, rate)) as Box<dyn BlockSource>)
+        .collect();
+    run(&plan.config, sources, out, speed, out)
 }

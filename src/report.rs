@@ -40,6 +40,9 @@ pub struct Record {
 pub struct ChannelRecord {
     /// `<sensor>.<channel>`.
     pub id: String,
+    /// `NET.STA.LOC.CHA`, for sensors with a SEED id.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed_id: Option<String>,
     pub sensor: String,
     pub channel: String,
     pub unit: String,
@@ -249,6 +252,7 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
                 .collect();
             out.push(ChannelRecord {
                 id: format!("{}.{ch}", s.name),
+                seed_id: s.seed.then(|| format!("{}.{ch}", s.name)),
                 sensor: s.name.clone(),
                 channel: ch.clone(),
                 unit: s.unit.clone(),

@@ -378,6 +378,26 @@ pub struct CsdMatrix {
 }
 
 impl CsdMatrix {
+    /// Divides out each channel's response: `S_ab * inv_a * conj(inv_b)`
+    /// with `inv` = 1/H per channel and bin.
+    pub fn remove_response(&mut self, inv: &[Vec<Complex64>]) {
+        let c = self.channels;
+        for a in 0..c {
+            for b in a..c {
+                let at = pair_index(c, a, b) * self.bins;
+                let (re, im) = (
+                    &mut self.re[at..at + self.bins],
+                    &mut self.im[at..at + self.bins],
+                );
+                for (((r, i), ha), hb) in re.iter_mut().zip(im.iter_mut()).zip(&inv[a]).zip(&inv[b])
+                {
+                    let v = Complex64::new(*r, *i) * ha * hb.conj();
+                    (*r, *i) = (v.re, v.im);
+                }
+            }
+        }
+    }
+
     pub fn bins(&self) -> usize {
         self.bins
     }

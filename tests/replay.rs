@@ -11,7 +11,8 @@ use std::path::Path;
 use common::*;
 use huddle::config::{Config, Detrend, Window};
 use huddle::pipeline::Pipeline;
-use huddle::replay::FileSource;
+use huddle::source::BlockSource;
+use huddle::source::capture::CaptureFile;
 use huddle::spectra::CsdMatrix;
 use huddle::wire::BoardDecoder;
 use rustfft::num_complex::Complex64;
@@ -64,7 +65,7 @@ fn cumulative_matrix(dir: &Path) -> (Config, std::sync::Arc<CsdMatrix>) {
     let mut pipeline = Pipeline::new(&config);
     for (s, sensor) in config.sensor.iter().enumerate() {
         let path = huddle::fixture::capture_path(dir, sensor);
-        let mut src = FileSource::open(&path, BoardDecoder::binary()).unwrap();
+        let mut src = CaptureFile::open(&path, BoardDecoder::binary()).unwrap();
         // Feed sensor by sensor: the aligner holds what it must.
         while let Some(b) = src.next_block().unwrap() {
             pipeline.push(s, &b).unwrap();

@@ -69,7 +69,7 @@ fn decode_every_way(bytes: &[u8], make: impl Fn() -> BoardDecoder) -> Vec<Block>
 fn frame_of(block: &Block) -> &Frame {
     match &block.record {
         Record::Frame(f) => f,
-        Record::Line(_) => panic!("expected a frame"),
+        Record::Line(_) | Record::Series(_) => panic!("expected a frame"),
     }
 }
 

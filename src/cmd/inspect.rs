@@ -53,6 +53,7 @@ fn text(s: &CaptureSummary) -> String {
             match s.format {
                 WireFormat::Binary => format!("binary ({})", join(&s.sample_formats)),
                 WireFormat::Ascii => "ascii".into(),
+                WireFormat::Mseed => "mseed".into(),
             },
         ),
         (

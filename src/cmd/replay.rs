@@ -1,7 +1,8 @@
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use huddle::config::{Config, Quantity, ResponseConfig};
 use huddle::error::{Error, Result};
-use huddle::replay::{self, Speed};
+use huddle::replay::{self, MseedOptions, Speed};
 
 pub fn parse_speed(s: &str) -> Result<Speed> {
     if s == "max" {
@@ -15,11 +16,147 @@ pub fn parse_speed(s: &str) -> Result<Speed> {
     }
 }
 
-pub fn run(fixture: &Path, config: Option<&Path>, out: Option<&Path>, speed: &str) -> Result<()> {
+/// What the command line may set over a config's or the chosen settings.
+pub struct Overrides {
+    pub inventory: Option<PathBuf>,
+    pub quantity: Quantity,
+    pub segment_len: Option<usize>,
+    pub overlap: Option<f64>,
+}
+
+impl Overrides {
+    fn apply(&self, config: &mut Config) -> Result<()> {
+        if let Some(n) = self.segment_len {
+            config.spectra.segment_len = n;
+        }
+        if let Some(x) = self.overlap {
+            config.spectra.overlap = x;
+        }
+        if let Some(inv) = &self.inventory {
+            config.response = Some(ResponseConfig {
+                inventory: inv.clone(),
+                quantity: self.quantity,
+            });
+        }
+        // Re-validate what was overridden, with the config's own rules.
+        Config::parse(&config.to_toml(), Path::new("(command line)"))
+            .map(|_| ())
+            .map_err(|e| Error::Usage(e.message))
+    }
+}
+
+/// A fixture is a directory with a huddle.toml (or any directory given
+/// with --config); anything else is miniSEED.
+fn is_fixture(paths: &[PathBuf], config: Option<&Path>) -> bool {
+    paths.len() == 1
+        && paths[0].is_dir()
+        && (config.is_some() || paths[0].join(huddle::fixture::CONFIG_FILE).is_file())
+}
+
+pub fn run(
+    paths: &[PathBuf],
+    overrides: Overrides,
+    config: Option<&Path>,
+    out: Option<&Path>,
+    speed: &str,
+) -> Result<()> {
     let speed = parse_speed(speed)?;
-    let r = replay::replay(fixture, config, out, speed)?;
-    let truth = huddle::report::Truth::read(&fixture.join(huddle::fixture::TRUTH_CSV), r.bins);
-    print!("{}", huddle::report::table(&r.final_record, truth.as_ref()));
+    if let Some(x) = overrides.overlap {
+        if !(0.0..1.0).contains(&x) {
+            return Err(Error::Usage(format!(
+                "--overlap {x}: allowed 0 <= x < 1 (0.5 is usual)"
+            )));
+        }
+    }
+    if let Some(n) = overrides.segment_len {
+        if !(huddle::config::MIN_SEGMENT_LEN..=huddle::config::MAX_SEGMENT_LEN).contains(&n) {
+            return Err(Error::Usage(format!(
+                "--segment-len {n}: allowed {} to {} samples (a power of two is fastest)",
+                huddle::config::MIN_SEGMENT_LEN,
+                huddle::config::MAX_SEGMENT_LEN
+            )));
+        }
+    }
+    if is_fixture(paths, config) {
+        let fixture = &paths[0];
+        let mut cfg = huddle::fixture::load_config(fixture, config)?;
+        overrides.apply(&mut cfg)?;
+        let out_dir = out.map_or_else(|| cfg.output.dir.clone(), Path::to_owned);
+        let sources = replay::open_sources(fixture, &cfg)?;
+        let r = replay::run(&cfg, sources, &out_dir, speed, fixture)?;
+        let truth = huddle::report::Truth::read(&fixture.join(huddle::fixture::TRUTH_CSV), r.bins);
+        print!("{}", huddle::report::table(&r.final_record, truth.as_ref()));
+        return finish(&r);
+    }
+    let plan = replay::plan_mseed(
+        paths,
+        &MseedOptions {
+            inventory: overrides.inventory.clone(),
+            quantity: overrides.quantity,
+            segment_len: overrides.segment_len,
+            overlap: overrides.overlap,
+        },
+    )?;
+    let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);
+    let c = &plan.config;
+    println!(
+        "miniSEED: {} file(s), {} sensors, {} Hz, {:.0} s in common",
+        plan.catalog.files().len(),
+        plan.groups.len(),
+        c.sample_rate_hz,
+        plan.common_s
+    );
+    for g in &plan.groups {
+        println!(
+            "  sensor {:<16} channels {}",
+            g.name,
+            g.channels
+                .iter()
+                .map(|x| x.channel.as_str())
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
+    println!(
+        "  segments of {} samples ({:.1} s), {} % overlap, {:?} window, {:?} detrend; {}",
+        c.spectra.segment_len,
+        c.spectra.segment_len as f64 / c.sample_rate_hz,
+        (c.spectra.overlap * 100.0).round(),
+        c.spectra.window,
+        c.spectra.detrend,
+        match &c.response {
+            Some(r) => format!(
+                "responses from {}, spectra in {}",
+                r.inventory.display(),
+                r.quantity.unit()
+            ),
+            None =>
+                "no inventory: spectra in counts (give --inventory station.xml for physical units)"
+                    .into(),
+        }
+    );
+    if !plan.catalog.problems.is_empty() {
+        println!("  {} record(s) refused:", plan.catalog.problems.len());
+        for p in plan.catalog.problems.iter().take(10) {
+            println!("    {p}");
+        }
+    }
+    println!("  output: {}", out_dir.display());
+    let r = replay::replay_mseed(&plan, &out_dir, speed)?;
+    print!("{}", huddle::report::table(&r.final_record, None));
+    finish(&r)
+}
+
+/// `./huddle-out/<name of the first path>`: never beside the inputs.
+fn default_out(paths: &[PathBuf]) -> PathBuf {
+    let stem = paths[0]
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "mseed".into());
+    PathBuf::from("huddle-out").join(stem)
+}
+
+fn finish(r: &replay::ReplayResult) -> Result<()> {
     println!(
         "\n{} records in {}, spectra in {}",
         r.updates,

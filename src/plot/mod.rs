@@ -122,7 +122,7 @@ impl PlotData {
             let Some(id) = h.strip_suffix(".psd") else {
                 continue;
             };
-            let (sensor, channel) = id.split_once('.').unwrap_or((id, ""));
+            let (sensor, channel) = id.rsplit_once('.').unwrap_or((id, ""));
             channels.push(Curves {
                 id: id.to_string(),
                 sensor: sensor.to_string(),

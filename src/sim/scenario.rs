@@ -241,6 +241,12 @@ impl Scenario {
         if let Err(e) = self.motion().validate() {
             return bad(e);
         }
+        if let Some(s) = self.sensor.iter().find(|s| s.format == WireFormat::Mseed) {
+            return bad(format!(
+                "sensor {:?}: format = \"mseed\"; the simulator writes board captures (binary or ascii); `huddle export` turns a fixture into miniSEED",
+                s.name
+            ));
+        }
         let mut out = Vec::new();
         for (i, s) in self.sensor.iter().enumerate() {
             let n = s.channels.len();

@@ -158,6 +158,12 @@ impl Decoder for BoardDecoder {
         Ok(match self.format {
             WireFormat::Binary => self.decode_binary(buf),
             WireFormat::Ascii => self.decode_ascii(buf),
+            WireFormat::Mseed => {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidInput,
+                    "miniSEED is read record by record (the miniSEED source), not as a board stream",
+                ));
+            }
         })
     }
 
@@ -172,7 +178,7 @@ impl Decoder for BoardDecoder {
             match (self.format, buf.is_empty()) {
                 (_, true) => return Ok(None),
                 (WireFormat::Binary, false) => self.skip(buf, 1),
-                (WireFormat::Ascii, false) => {
+                (WireFormat::Ascii | WireFormat::Mseed, false) => {
                     let n = buf.len();
                     self.skip(buf, n);
                 }

@@ -18,6 +18,8 @@ use serde::{Deserialize, Serialize};
 pub enum WireFormat {
     Binary,
     Ascii,
+    /// miniSEED records (files in a config's `paths`), not a board's stream.
+    Mseed,
 }
 
 impl WireFormat {
@@ -26,6 +28,7 @@ impl WireFormat {
         match self {
             WireFormat::Binary => "bin",
             WireFormat::Ascii => "txt",
+            WireFormat::Mseed => "mseed",
         }
     }
 }
@@ -35,6 +38,7 @@ impl std::fmt::Display for WireFormat {
         f.write_str(match self {
             WireFormat::Binary => "binary",
             WireFormat::Ascii => "ascii",
+            WireFormat::Mseed => "mseed",
         })
     }
 }
@@ -52,6 +56,20 @@ pub struct Block {
 pub enum Record {
     Frame(binary::Frame),
     Line(ascii::Line),
+    Series(Series),
+}
+
+/// Samples of a timed source (miniSEED records): one sensor's channels put
+/// side by side on their common sample grid, with the time of the first.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    pub time_ns: i64,
+    pub sample_rate_hz: f64,
+    pub channels: usize,
+    /// Grid position of the first sample (samples since 1970 at the rate).
+    pub first_index: u64,
+    /// In counts (or the records' float unit), sample-major.
+    pub samples: Vec<f64>,
 }
 
 impl Block {
@@ -60,6 +78,7 @@ impl Block {
         match &self.record {
             Record::Frame(f) => f.header.first_index,
             Record::Line(l) => l.sample_index,
+            Record::Series(s) => s.first_index,
         }
     }
 
@@ -68,6 +87,7 @@ impl Block {
         match &self.record {
             Record::Frame(f) => f.header.channels as usize,
             Record::Line(l) => l.values.len(),
+            Record::Series(s) => s.channels,
         }
     }
 
@@ -76,6 +96,7 @@ impl Block {
         match &self.record {
             Record::Frame(f) => &f.samples,
             Record::Line(l) => &l.values,
+            Record::Series(s) => &s.samples,
         }
     }
 
@@ -84,6 +105,7 @@ impl Block {
         match &self.record {
             Record::Frame(f) => f.header.samples_per_channel as usize,
             Record::Line(_) => 1,
+            Record::Series(s) => s.samples.len() / s.channels.max(1),
         }
     }
 
@@ -95,12 +117,24 @@ impl Block {
     pub fn header(&self) -> Option<&binary::FrameHeader> {
         match &self.record {
             Record::Frame(f) => Some(&f.header),
+            Record::Line(_) | Record::Series(_) => None,
+        }
+    }
+
+    /// The sample rate the block states (binary frames and series).
+    pub fn sample_rate_hz(&self) -> Option<f64> {
+        match &self.record {
+            Record::Frame(f) => Some(f.header.sample_rate_hz()),
+            Record::Series(s) => Some(s.sample_rate_hz),
             Record::Line(_) => None,
         }
     }
 
     /// Board time of the first sample, when the board says its clock is valid.
     pub fn time_ns(&self) -> Option<i64> {
+        if let Record::Series(s) = &self.record {
+            return Some(s.time_ns);
+        }
         self.header()
             .filter(|h| h.flags.time_valid())
             .map(|h| h.time_ns)

@@ -1,0 +1,511 @@
+//! miniSEED files as sensors. A [`Catalog`] indexes every record of the
+//! files given (headers only, so a day of data costs little memory), by
+//! channel and in time order whatever their order in the files. Each
+//! sensor (`NET.STA.LOC`) is then read as an [`MseedSensor`]: its channels'
+//! records decoded in time order and put side by side on the sample grid.
+//! Gaps and overlaps follow from the record times; a gap in any channel is
+//! a gap of the sensor (never filled), an overlap is dropped and counted.
+
+use std::collections::{BTreeMap, VecDeque};
+use std::fs::File;
+use std::os::unix::fs::FileExt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::BlockSource;
+use crate::capture::utc;
+use crate::error::{Error, IoContext, Result};
+use crate::mseed::{RecordError, SeedId, parse_record, scan};
+use crate::wire::{Block, Continuity, Record, Series, StreamCounters};
+
+/// A record that could not be used: where, and why.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    pub path: PathBuf,
+    pub offset: u64,
+    pub message: String,
+}
+
+impl std::fmt::Display for Problem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: byte {}: {}",
+            self.path.display(),
+            self.offset,
+            self.message
+        )
+    }
+}
+
+/// Where one record is, and what its header said.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    file: usize,
+    offset: u64,
+    length: usize,
+    start_ns: i64,
+    samples: usize,
+    rate: f64,
+}
+
+/// Every record of a set of miniSEED files, by channel.
+pub struct Catalog {
+    files: Arc<Vec<PathBuf>>,
+    channels: BTreeMap<SeedId, Vec<Entry>>,
+    /// Records refused while indexing (bad header, CRC, truncation, junk).
+    pub problems: Vec<Problem>,
+    /// Per channel: how many of `problems` it could be blamed on.
+    refused: BTreeMap<SeedId, u64>,
+}
+
+/// A sensor found in a catalog: its `NET.STA.LOC` and channels, ordered by
+/// component (Z, then N or 1, then E or 2), so that the same position is
+/// the same component in every sensor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SensorGroup {
+    pub name: String,
+    pub channels: Vec<SeedId>,
+}
+
+fn component_rank(channel: &str) -> (u8, String) {
+    let rank = match channel.chars().last() {
+        Some('Z') => 0,
+        Some('N' | '1') => 1,
+        Some('E' | '2') => 2,
+        _ => 3,
+    };
+    (rank, channel.to_string())
+}
+
+/// Lists the files under `paths`: files as given; directories walked,
+/// keeping the files that start with a miniSEED record.
+fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    for p in paths {
+        let meta = std::fs::metadata(p).at(p)?;
+        if meta.is_dir() {
+            let mut stack = vec![p.clone()];
+            while let Some(dir) = stack.pop() {
+                let mut entries: Vec<PathBuf> = std::fs::read_dir(&dir)
+                    .at(&dir)?
+                    .filter_map(|e| e.ok().map(|e| e.path()))
+                    .collect();
+                entries.sort();
+                for e in entries {
+                    if e.is_dir() {
+                        stack.push(e);
+                    } else if starts_with_record(&e) {
+                        out.push(e);
+                    }
+                }
+            }
+        } else {
+            out.push(p.clone());
+        }
+    }
+    Ok(out)
+}
+
+fn starts_with_record(path: &Path) -> bool {
+    let mut head = [0u8; 64];
+    File::open(path)
+        .and_then(|f| f.read_at(&mut head, 0))
+        .map(|n| {
+            crate::mseed::parse_header(&head[..n]).is_ok()
+                || matches!(
+                    crate::mseed::parse_header(&head[..n]),
+                    Err(RecordError::Truncated { .. })
+                )
+        })
+        .unwrap_or(false)
+}
+
+impl Catalog {
+    /// Indexes the records of every file under `paths`.
+    pub fn scan(paths: &[PathBuf]) -> Result<Catalog> {
+        let files = expand(paths)?;
+        let mut channels: BTreeMap<SeedId, Vec<Entry>> = BTreeMap::new();
+        let mut problems = Vec::new();
+        let mut refused = BTreeMap::new();
+        for (fi, path) in files.iter().enumerate() {
+            let bytes = std::fs::read(path).at(path)?;
+            let mut good = 0;
+            for s in scan(&bytes) {
+                match s.result {
+                    Ok(h) => {
+                        good += 1;
+                        if h.samples == 0 || h.sample_rate_hz <= 0.0 {
+                            continue; // log or empty records: no samples to use
+                        }
+                        channels.entry(h.id).or_default().push(Entry {
+                            file: fi,
+                            offset: s.offset as u64,
+                            length: h.length,
+                            start_ns: h.start_ns,
+                            samples: h.samples,
+                            rate: h.sample_rate_hz,
+                        });
+                    }
+                    Err(e) => {
+                        if let RecordError::Corrupt { id: Some(id), .. } = &e {
+                            *refused.entry((**id).clone()).or_insert(0) += 1;
+                        }
+                        problems.push(Problem {
+                            path: path.clone(),
+                            offset: s.offset as u64,
+                            message: e.to_string(),
+                        });
+                    }
+                }
+            }
+            if good == 0 {
+                return Err(Error::Invalid(format!(
+                    "{}: no miniSEED record in {} bytes{}; give miniSEED files (2.4 or 3) or directories of them",
+                    path.display(),
+                    bytes.len(),
+                    problems
+                        .last()
+                        .filter(|p| p.path == *path)
+                        .map(|p| format!(" (at byte {}: {})", p.offset, p.message))
+                        .unwrap_or_default()
+                )));
+            }
+        }
+        for entries in channels.values_mut() {
+            entries.sort_by_key(|e| (e.start_ns, e.file, e.offset));
+        }
+        Ok(Catalog {
+            files: Arc::new(files),
+            channels,
+            problems,
+            refused,
+        })
+    }
+
+    pub fn files(&self) -> &[PathBuf] {
+        &self.files
+    }
+
+    pub fn channel_ids(&self) -> impl Iterator<Item = &SeedId> {
+        self.channels.keys()
+    }
+
+    /// One sensor per `NET.STA.LOC`, with its channels in component order.
+    pub fn sensors(&self) -> Result<Vec<SensorGroup>> {
+        let mut groups: BTreeMap<String, Vec<SeedId>> = BTreeMap::new();
+        for id in self.channels.keys() {
+            groups.entry(id.sensor()).or_default().push(id.clone());
+        }
+        let mut out = Vec::new();
+        for (name, mut channels) in groups {
+            channels.sort_by_key(|c| component_rank(&c.channel));
+            let prefixes: std::collections::BTreeSet<&str> = channels
+                .iter()
+                .map(|c| &c.channel[..c.channel.len().saturating_sub(1)])
+                .collect();
+            if prefixes.len() > 1 {
+                return Err(Error::Invalid(format!(
+                    "{name} has channels of more than one instrument ({}); give the files of one instrument per location (e.g. only the {}? files), or a config that names the sensors",
+                    prefixes
+                        .iter()
+                        .map(|p| format!("{p}?"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    prefixes.iter().next().unwrap_or(&"")
+                )));
+            }
+            out.push(SensorGroup { name, channels });
+        }
+        Ok(out)
+    }
+
+    /// The one sample rate of `ids`, or an error naming where another starts.
+    pub fn sample_rate(&self, ids: &[SeedId]) -> Result<f64> {
+        let mut first: Option<(f64, &SeedId, &Entry)> = None;
+        for id in ids {
+            let Some(entries) = self.channels.get(id) else {
+                return Err(Error::Invalid(format!(
+                    "no records of {id} in {}; the files hold {}",
+                    self.describe_files(),
+                    self.channels
+                        .keys()
+                        .map(|k| k.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            };
+            for e in entries {
+                match first {
+                    None => first = Some((e.rate, id, e)),
+                    Some((r, fid, fe)) if (e.rate - r).abs() > 1e-9 * r => {
+                        return Err(Error::Invalid(format!(
+                            "{id}: records at {} Hz from {} ({}, byte {}), but {fid} has {r} Hz from {} ({}, byte {}); one sensor needs one rate: give only the files of one rate (or resample them first)",
+                            e.rate,
+                            utc(e.start_ns),
+                            self.files[e.file].display(),
+                            e.offset,
+                            utc(fe.start_ns),
+                            self.files[fe.file].display(),
+                            fe.offset
+                        )));
+                    }
+                    _ => {}
+                }
+            }
+        }
+        first
+            .map(|(r, ..)| r)
+            .ok_or_else(|| Error::Invalid("no channels given".into()))
+    }
+
+    /// First and last instants (ns) of `ids`' records.
+    pub fn span(&self, ids: &[SeedId]) -> Option<(i64, i64)> {
+        let mut span: Option<(i64, i64)> = None;
+        for e in ids.iter().filter_map(|id| self.channels.get(id)).flatten() {
+            let end = e.start_ns + (e.samples as f64 * 1e9 / e.rate) as i64;
+            span = Some(span.map_or((e.start_ns, end), |(a, b)| (a.min(e.start_ns), b.max(end))));
+        }
+        span
+    }
+
+    /// The earliest start of the latest-starting channel to the earliest
+    /// end of the earliest-ending one: the stretch every channel covers.
+    pub fn common_span(&self, ids: &[SeedId]) -> Option<(i64, i64)> {
+        let spans: Vec<(i64, i64)> = ids
+            .iter()
+            .map(|id| self.span(std::slice::from_ref(id)))
+            .collect::<Option<_>>()?;
+        let start = spans.iter().map(|s| s.0).max()?;
+        let end = spans.iter().map(|s| s.1).min()?;
+        (end > start).then_some((start, end))
+    }
+
+    fn describe_files(&self) -> String {
+        match self.files.len() {
+            1 => self.files[0].display().to_string(),
+            n => format!("{n} files"),
+        }
+    }
+
+    /// Opens sensor `channels` for reading at `rate`.
+    pub fn open(&self, name: &str, channels: &[SeedId], rate: f64) -> MseedSensor {
+        let rate_mhz = (rate * 1000.0).round() as i128;
+        let refused: u64 = channels.iter().filter_map(|c| self.refused.get(c)).sum();
+        MseedSensor {
+            name: name.to_string(),
+            files: Arc::clone(&self.files),
+            handles: vec![None; self.files.len()].into_iter().collect(),
+            lanes: channels
+                .iter()
+                .map(|id| Lane {
+                    id: id.clone(),
+                    entries: self.channels.get(id).cloned().unwrap_or_default(),
+                    next: 0,
+                    expected: None,
+                    runs: VecDeque::new(),
+                })
+                .collect(),
+            rate,
+            rate_mhz,
+            counters: StreamCounters {
+                crc_failures: refused,
+                ..Default::default()
+            },
+            problems: Vec::new(),
+            buf: Vec::new(),
+            first: true,
+        }
+    }
+}
+
+/// One channel's records and what has been decoded but not yet emitted.
+struct Lane {
+    id: SeedId,
+    entries: Vec<Entry>,
+    next: usize,
+    /// Grid position right after the last decoded sample.
+    expected: Option<i64>,
+    /// Contiguous decoded stretches: (first position, values).
+    runs: VecDeque<(i64, Vec<f64>)>,
+}
+
+/// A sensor's channels from miniSEED records, as blocks on the sample grid.
+pub struct MseedSensor {
+    name: String,
+    files: Arc<Vec<PathBuf>>,
+    handles: Vec<Option<Arc<File>>>,
+    lanes: Vec<Lane>,
+    rate: f64,
+    rate_mhz: i128,
+    counters: StreamCounters,
+    /// Records that failed to decode (also counted as `crc_failures`).
+    pub problems: Vec<Problem>,
+    buf: Vec<u8>,
+    first: bool,
+}
+
+impl MseedSensor {
+    fn position(&self, t_ns: i64) -> i64 {
+        let scaled = t_ns as i128 * self.rate_mhz;
+        (scaled + 500_000_000_000).div_euclid(1_000_000_000_000) as i64
+    }
+
+    fn time_of(&self, pos: i64) -> i64 {
+        (pos as i128 * 1_000_000_000_000 / self.rate_mhz) as i64
+    }
+
+    /// Decodes lane `l`'s next record into its runs; false at its end.
+    fn decode_next(&mut self, l: usize) -> Result<bool> {
+        let Some(&e) = self.lanes[l].entries.get(self.lanes[l].next) else {
+            return Ok(false);
+        };
+        self.lanes[l].next += 1;
+        let path = &self.files[e.file];
+        if self.handles[e.file].is_none() {
+            self.handles[e.file] = Some(Arc::new(File::open(path).at(path)?));
+        }
+        let file = self.handles[e.file].as_ref().expect("opened above");
+        self.buf.resize(e.length, 0);
+        file.read_exact_at(&mut self.buf, e.offset).at(path)?;
+        self.counters.bytes += e.length as u64;
+        let record = match parse_record(&self.buf) {
+            Ok(r) => r,
+            Err(err) => {
+                self.counters.crc_failures += 1;
+                if self.problems.len() < 100 {
+                    self.problems.push(Problem {
+                        path: path.clone(),
+                        offset: e.offset,
+                        message: format!("{}: {err}", self.lanes[l].id),
+                    });
+                }
+                return Ok(true);
+            }
+        };
+        self.counters.frames += 1;
+        let pos = self.position(record.header.start_ns);
+        let lane = &mut self.lanes[l];
+        let mut values = Vec::with_capacity(record.samples.len());
+        record.samples.extend_f64(&mut values);
+        let mut start = pos;
+        if let Some(exp) = lane.expected {
+            if pos > exp {
+                self.counters.index_gaps += 1;
+                self.counters.gap_samples += (pos - exp) as u64;
+            } else if pos < exp {
+                let overlap = ((exp - pos) as usize).min(values.len());
+                self.counters.index_overlaps += 1;
+                self.counters.overlap_samples += overlap as u64;
+                values.drain(..overlap);
+                start = exp;
+            }
+        }
+        if values.is_empty() {
+            return Ok(true);
+        }
+        let end = start + values.len() as i64;
+        lane.expected = Some(lane.expected.map_or(end, |x| x.max(end)));
+        match lane.runs.back_mut() {
+            Some((s, v)) if *s + v.len() as i64 == start => v.extend_from_slice(&values),
+            _ => lane.runs.push_back((start, values)),
+        }
+        Ok(true)
+    }
+}
+
+impl BlockSource for MseedSensor {
+    fn next_block(&mut self) -> Result<Option<Block>> {
+        loop {
+            // Every channel needs data before anything can be put side by side.
+            let mut ended = false;
+            for l in 0..self.lanes.len() {
+                while self.lanes[l].runs.is_empty() {
+                    if !self.decode_next(l)? {
+                        ended = true;
+                        break;
+                    }
+                }
+            }
+            if ended {
+                return Ok(None);
+            }
+            let start = self
+                .lanes
+                .iter()
+                .map(|l| l.runs[0].0)
+                .max()
+                .expect("a channel");
+            // Drop what lies before `start`; a channel left empty must refill.
+            let mut refill = false;
+            for lane in &mut self.lanes {
+                while let Some((s, v)) = lane.runs.front_mut() {
+                    let end = *s + v.len() as i64;
+                    if end <= start {
+                        lane.runs.pop_front();
+                    } else {
+                        if *s < start {
+                            v.drain(..(start - *s) as usize);
+                            *s = start;
+                        }
+                        break;
+                    }
+                }
+                refill |= lane.runs.is_empty() || lane.runs[0].0 > start;
+            }
+            if refill {
+                continue;
+            }
+            let end = self
+                .lanes
+                .iter()
+                .map(|l| l.runs[0].0 + l.runs[0].1.len() as i64)
+                .min()
+                .expect("a channel");
+            let len = (end - start) as usize;
+            let c = self.lanes.len();
+            let mut samples = vec![0.0; len * c];
+            for (ch, lane) in self.lanes.iter_mut().enumerate() {
+                let (s, v) = lane.runs.front_mut().expect("checked above");
+                for (i, x) in v.drain(..len).enumerate() {
+                    samples[i * c + ch] = x;
+                }
+                *s += len as i64;
+                if v.is_empty() {
+                    lane.runs.pop_front();
+                }
+            }
+            self.counters.samples += len as u64;
+            let first = std::mem::replace(&mut self.first, false);
+            return Ok(Some(Block {
+                record: Record::Series(Series {
+                    time_ns: self.time_of(start),
+                    sample_rate_hz: self.rate,
+                    channels: c,
+                    first_index: start.max(0) as u64,
+                    samples,
+                }),
+                continuity: Continuity {
+                    first,
+                    ..Default::default()
+                },
+            }));
+        }
+    }
+
+    fn counters(&self) -> StreamCounters {
+        self.counters
+    }
+
+    fn describe(&self) -> String {
+        format!(
+            "{} ({})",
+            self.name,
+            self.lanes
+                .iter()
+                .map(|l| l.id.channel.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    }
+}

@@ -1,0 +1,359 @@
+//! miniSEED and StationXML against other implementations: files written by
+//! ObsPy (libmseed 2) and pymseed (libmseed 3) in every encoding and record
+//! length, real Steim-2 records of IU.ANMO, ObsPy's evaluated responses, and
+//! a mixed-encoding triaxial huddle whose spectra and noise floors were
+//! computed independently (scipy + numpy). `tests/data/mseed/make_fixtures.py`
+//! wrote them all.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::{column, huddle, read_csv, stderr, stdout};
+use huddle::config::Quantity;
+use huddle::mseed::{Samples, parse_record, scan};
+use serde_json::Value;
+
+fn data(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/mseed")
+        .join(p)
+}
+
+fn json(p: &str) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(data(p)).unwrap()).unwrap()
+}
+
+/// Every record of a file, decoded and concatenated: (samples, first record).
+fn read_all(path: &Path) -> (Vec<f64>, Vec<huddle::mseed::DataRecord>, usize) {
+    let bytes = std::fs::read(path).unwrap();
+    let mut values = Vec::new();
+    let mut records = Vec::new();
+    let mut bad = 0;
+    for s in scan(&bytes) {
+        match s.result {
+            Ok(h) => match parse_record(&bytes[s.offset..s.offset + h.length]) {
+                Ok(r) => {
+                    r.samples.extend_f64(&mut values);
+                    records.push(r);
+                }
+                Err(_) => bad += 1,
+            },
+            Err(_) => bad += 1,
+        }
+    }
+    (values, records, bad)
+}
+
+#[test]
+fn every_encoding_and_record_length_reads_as_libmseed_wrote_it() {
+    let expected = json("codec/expected.json");
+    let cases = expected.as_object().unwrap();
+    assert!(cases.len() >= 28, "{} cases", cases.len());
+    for (name, want) in cases {
+        let (values, records, bad) = read_all(&data(&format!("codec/{name}")));
+        assert_eq!(bad, 0, "{name}");
+        assert_eq!(
+            values.len() as u64,
+            want["npts"].as_u64().unwrap(),
+            "{name}"
+        );
+        let first = &records[0].header;
+        assert_eq!(first.id.to_string(), want["id"].as_str().unwrap(), "{name}");
+        assert_eq!(first.start_ns, want["start_ns"].as_i64().unwrap(), "{name}");
+        assert_eq!(
+            first.sample_rate_hz,
+            want["rate"].as_f64().unwrap(),
+            "{name}"
+        );
+        let sum: f64 = values.iter().sum();
+        let want_sum = want["sum"].as_f64().unwrap();
+        assert!(
+            (sum - want_sum).abs() <= 1e-9 * want_sum.abs().max(1.0),
+            "{name}: sum {sum} vs {want_sum}"
+        );
+        for (i, w) in want["first"].as_array().unwrap().iter().enumerate() {
+            assert_eq!(values[i] as f32, w.as_f64().unwrap() as f32, "{name}");
+        }
+        let n = values.len();
+        for (i, w) in want["last"].as_array().unwrap().iter().enumerate() {
+            assert_eq!(
+                values[n - 3 + i] as f32,
+                w.as_f64().unwrap() as f32,
+                "{name}"
+            );
+        }
+        // Integers stay integers; floats stay floats.
+        let float = name.contains("float");
+        assert_eq!(
+            matches!(records[0].samples, Samples::Float(_)),
+            float,
+            "{name}"
+        );
+        // Records follow each other sample for sample.
+        for w in records.windows(2) {
+            assert_eq!(w[0].header.end_ns(), w[1].header.start_ns, "{name}");
+        }
+    }
+}
+
+#[test]
+fn corrupt_records_are_counted_never_panic() {
+    let (_, good, bad) = read_all(&data("codec/bad-steim2.mseed"));
+    let want = &json("codec/damage.json")["bad-steim2.mseed"];
+    assert_eq!(bad, 1);
+    assert_eq!(good.len() as u64, want["records"].as_u64().unwrap() - 1);
+    let bytes = std::fs::read(data("codec/bad-steim2.mseed")).unwrap();
+    let err = parse_record(&bytes[512..1024]).unwrap_err();
+    assert!(err.to_string().contains("Steim"), "{err}");
+
+    let bytes = std::fs::read(data("codec/bad-crc-v3.mseed")).unwrap();
+    let first = scan(&bytes).next().unwrap();
+    let err = first.result.unwrap_err();
+    assert!(err.to_string().contains("CRC-32C mismatch"), "{err}");
+    assert!(err.skip().is_some(), "a bad CRC skips the record whole");
+    let (_, good, bad) = read_all(&data("codec/bad-crc-v3.mseed"));
+    assert_eq!(bad, 1);
+    assert!(!good.is_empty());
+
+    let bytes = std::fs::read(data("codec/truncated.mseed")).unwrap();
+    let last = scan(&bytes).last().unwrap();
+    assert_eq!(
+        last.offset as u64,
+        json("codec/damage.json")["truncated.mseed"]["truncated_at"]
+            .as_u64()
+            .unwrap()
+    );
+    assert!(last.result.unwrap_err().to_string().contains("truncated"));
+
+    // Arbitrary bytes and every prefix of a record: errors, never a panic.
+    let rec = std::fs::read(data("codec/v3-steim2-512.mseed")).unwrap();
+    for cut in 0..rec.len().min(700) {
+        let _ = parse_record(&rec[..cut]);
+    }
+    let mut x = 0x2545_f491u32;
+    for _ in 0..2000 {
+        let mut junk: Vec<u8> = rec[..512].to_vec();
+        for _ in 0..8 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            let at = x as usize % junk.len();
+            junk[at] = (x >> 8) as u8;
+        }
+        let _ = parse_record(&junk);
+        let _ = scan(&junk).count();
+    }
+}
+
+#[test]
+fn real_anmo_steim2_records_match_obspy() {
+    let expected = json("anmo/expected.json");
+    for (name, want) in expected.as_object().unwrap() {
+        let (values, records, bad) = read_all(&data(&format!("anmo/{name}")));
+        assert_eq!(bad, 0, "{name}");
+        assert_eq!(
+            values.len() as u64,
+            want["npts"].as_u64().unwrap(),
+            "{name}"
+        );
+        let sum: i64 = values.iter().map(|&v| v as i64).sum();
+        assert_eq!(sum, want["sum"].as_i64().unwrap(), "{name}");
+        assert_eq!(
+            records[0].header.start_ns,
+            want["start_ns"].as_i64().unwrap(),
+            "{name}"
+        );
+        let first: Vec<i64> = values[..3].iter().map(|&v| v as i64).collect();
+        let want_first: Vec<i64> = want["first"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_i64().unwrap())
+            .collect();
+        assert_eq!(first, want_first, "{name}");
+    }
+}
+
+#[test]
+fn responses_equal_obspy_evalresp_within_0_01_db() {
+    let epochs = huddle::response::stationxml::read(&data("huddle/station.xml")).unwrap();
+    let expected = json("huddle/expected.json");
+    let t = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
+    let inv = data("huddle/station.xml");
+    let mut checked = 0;
+    for (key, want) in expected["response"].as_object().unwrap() {
+        let (loc, q) = key.split_once('/').unwrap();
+        let quantity = match q {
+            "ACC" => Quantity::Acceleration,
+            "VEL" => Quantity::Velocity,
+            _ => Quantity::Displacement,
+        };
+        let band = if loc == "20" { "HH" } else { "HN" };
+        let r = huddle::response::select(&epochs, &format!("XX.HUD.{loc}.{band}Z"), Some(t), &inv)
+            .unwrap();
+        let freqs = want["freqs"].as_array().unwrap();
+        let amps = want["amp"].as_array().unwrap();
+        for (f, a) in freqs.iter().zip(amps) {
+            let (f, a) = (f.as_f64().unwrap(), a.as_f64().unwrap());
+            let ours = huddle::response::evaluate(r, quantity, f).norm();
+            let err_db = 20.0 * (ours / a).log10();
+            assert!(
+                err_db.abs() < 0.01,
+                "{key} at {f} Hz: {ours} vs ObsPy {a} ({err_db:.4} dB)"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 300);
+    // Another epoch of the same channel has three times the gain: the
+    // data's time picks the right one; a time outside every epoch is named.
+    let old = huddle::response::stationxml::parse_time_ns("2015-01-01T00:00:00").unwrap();
+    let new = huddle::response::select(&epochs, "XX.HUD.00.HNZ", Some(t), &inv).unwrap();
+    let before = huddle::response::select(&epochs, "XX.HUD.00.HNZ", Some(old), &inv).unwrap();
+    let ratio = huddle::response::evaluate(before, Quantity::Acceleration, 1.0).norm()
+        / huddle::response::evaluate(new, Quantity::Acceleration, 1.0).norm();
+    assert!((ratio - 3.0).abs() < 1e-9, "{ratio}");
+    let far = huddle::response::stationxml::parse_time_ns("2040-01-01T00:00:00").unwrap();
+    let err = huddle::response::select(&epochs, "XX.HUD.00.HNZ", Some(far), &inv)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("XX.HUD.00.HNZ") && err.contains("2040-01-01"),
+        "{err}"
+    );
+    let err = huddle::response::select(&epochs, "XX.HUD.30.HNZ", Some(t), &inv)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("no channel XX.HUD.30.HNZ"), "{err}");
+}
+
+/// The acceptance test of the issue: a triaxial huddle written by ObsPy in
+/// Steim-2, Steim-1 and int32 (one sensor in two files, records in reverse
+/// order), two accelerometers and a velocity broadband, replayed with no
+/// config through their StationXML: PSDs in (m/s^2)^2/Hz equal counts over
+/// ObsPy's |H|^2 to 1e-3, and multi-axis noise equals numpy's.
+#[test]
+fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
+    let out = tempfile::tempdir().unwrap();
+    let o = huddle(&[
+        "replay",
+        data("huddle").to_str().unwrap(),
+        "--inventory",
+        data("huddle/station.xml").to_str().unwrap(),
+        "--out",
+        out.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("sensor XX.HUD.00") && text.contains("channels HHZ HH1 HH2"),
+        "{text}"
+    );
+    assert!(text.contains("segments of 1024 samples"), "{text}");
+    let expected = json("huddle/expected.json");
+    let csv = read_csv(&out.path().join("spectra.csv"));
+    let freqs = column(&csv, "freq_hz");
+    let want_f = expected["freqs"].as_array().unwrap();
+    assert_eq!(freqs.len(), want_f.len());
+    let nyq = expected["fs"].as_f64().unwrap() / 2.0;
+    let mut worst_psd: f64 = 0.0;
+    let mut worst_noise: f64 = 0.0;
+    for (id, want) in expected["channels"].as_object().unwrap() {
+        let psd = column(&csv, &format!("{id}.psd"));
+        let noise = column(&csv, &format!("{id}.noise_multi_axis"));
+        let want_psd = want["psd"].as_array().unwrap();
+        let want_noise = want["multi_axis"].as_array().unwrap();
+        for k in 1..freqs.len() {
+            if freqs[k] > 0.8 * nyq {
+                continue; // where the FIR's stop band makes |H| tiny
+            }
+            let (p, wp) = (psd[k], want_psd[k].as_f64().unwrap());
+            worst_psd = worst_psd.max(((p - wp) / wp).abs());
+            let (n, wn) = (noise[k], want_noise[k].as_f64().unwrap());
+            worst_noise = worst_noise.max(((n - wn) / p).abs());
+        }
+    }
+    assert!(worst_psd < 1e-3, "PSD relative error {worst_psd}");
+    assert!(
+        worst_noise < 1e-6,
+        "multi-axis noise error {worst_noise} of the PSD"
+    );
+    // Every record names its channels by SEED id and gives physical units.
+    let last = std::fs::read_to_string(out.path().join("estimates.jsonl")).unwrap();
+    let rec: Value = serde_json::from_str(last.lines().last().unwrap()).unwrap();
+    let ch = &rec["channels"][0];
+    assert_eq!(ch["seed_id"], "XX.HUD.00.HNZ");
+    assert_eq!(ch["unit"], "m/s^2");
+    assert_eq!(rec["segments"], expected["segments"]);
+}
+
+#[test]
+fn bad_inputs_name_the_file_and_the_fix() {
+    let dir = tempfile::tempdir().unwrap();
+    // Not miniSEED.
+    let junk = dir.path().join("notes.mseed");
+    std::fs::write(&junk, b"hello, this is not a record").unwrap();
+    let o = huddle(&["replay", junk.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(65));
+    assert!(
+        stderr(&o).contains("notes.mseed: no miniSEED record"),
+        "{}",
+        stderr(&o)
+    );
+    // Two sensors are not a huddle.
+    let o = huddle(&[
+        "replay",
+        data("huddle/XX.HUD.00.mseed").to_str().unwrap(),
+        data("huddle/XX.HUD.10.mseed").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(65));
+    assert!(stderr(&o).contains("at least three"), "{}", stderr(&o));
+    // An inventory without a motion input is refused, naming the channel.
+    let xml = std::fs::read_to_string(data("huddle/station.xml"))
+        .unwrap()
+        .replace("<Name>M/S**2</Name>", "<Name>PA</Name>");
+    let bad_inv = dir.path().join("pressure.xml");
+    std::fs::write(&bad_inv, xml).unwrap();
+    let o = huddle(&[
+        "replay",
+        data("huddle").to_str().unwrap(),
+        "--inventory",
+        bad_inv.to_str().unwrap(),
+        "--out",
+        dir.path().join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(65));
+    let e = stderr(&o);
+    assert!(
+        e.contains("XX.HUD.00.HNZ") && e.contains("not a motion"),
+        "{e}"
+    );
+    // A corrupt record costs only itself: the replay goes on and says so.
+    let mix = dir.path().join("mix");
+    std::fs::create_dir(&mix).unwrap();
+    for f in [
+        "XX.HUD.00.mseed",
+        "XX.HUD.10.mseed",
+        "XX.HUD.20.a.mseed",
+        "XX.HUD.20.b.mseed",
+    ] {
+        let mut b = std::fs::read(data(&format!("huddle/{f}"))).unwrap();
+        if f == "XX.HUD.00.mseed" {
+            b[512 * 40 + 64 + 30] ^= 0x33;
+        }
+        std::fs::write(mix.join(f), b).unwrap();
+    }
+    let out = dir.path().join("mix-out");
+    let o = huddle(&[
+        "replay",
+        mix.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let last = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let rec: Value = serde_json::from_str(last.lines().last().unwrap()).unwrap();
+    assert_eq!(rec["health"][0]["stream"]["crc_failures"], 1);
+    assert!(rec["segments_dropped"].as_u64().unwrap() >= 1);
+}
