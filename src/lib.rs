@@ -20,6 +20,7 @@ pub mod report;
 pub mod response;
 pub mod segment;
 pub mod sim;
+pub mod sink;
 pub mod source;
 pub mod spectra;
 pub mod tail;

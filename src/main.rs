@@ -125,6 +125,17 @@ enum Command {
     },
     /// Validate a huddle config and print what it describes.
     CheckConfig { config: PathBuf },
+    /// Write a recording's samples as a miniSEED archive (SDS layout),
+    /// Steim-2 for integer boards, float32 otherwise, at the boards' times.
+    Export {
+        fixture: PathBuf,
+        /// The archive directory to create (must be empty or new).
+        #[arg(long, value_name = "DIR")]
+        mseed: PathBuf,
+        /// Use this config instead of the fixture's huddle.toml.
+        #[arg(long, value_name = "FILE")]
+        config: Option<PathBuf>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -215,6 +226,11 @@ fn main() -> ExitCode {
             height,
         ),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
+        Command::Export {
+            fixture,
+            mseed,
+            config,
+        } => cmd::export::run(&fixture, config.as_deref(), &mseed),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

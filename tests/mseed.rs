@@ -357,3 +357,157 @@ fn bad_inputs_name_the_file_and_the_fix() {
     assert_eq!(rec["health"][0]["stream"]["crc_failures"], 1);
     assert!(rec["segments_dropped"].as_u64().unwrap() >= 1);
 }
+
+/// `huddle export` writes an SDS archive whose records read back as the
+/// decoded counts at the board times, and which replays with no config.
+#[test]
+fn export_archive_reads_back_exactly_and_replays() {
+    use huddle::source::BlockSource;
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let sds = tmp.path().join("sds");
+    let o = huddle(&[
+        "export",
+        demo.to_str().unwrap(),
+        "--mseed",
+        sds.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let day = sds.join("2026/XX/s1/x.D/XX.s1..x.D.2026.152");
+    assert!(day.is_file(), "{}", stdout(&o));
+    let config = huddle::config::Config::from_file(&demo.join("huddle.toml")).unwrap();
+    let catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
+    assert!(catalog.problems.is_empty());
+    for s in &config.sensor {
+        let mut capture = huddle::source::capture::CaptureFile::open(
+            &huddle::fixture::capture_path(&demo, s),
+            huddle::wire::BoardDecoder::binary(),
+        )
+        .unwrap();
+        let (mut want, mut t0) = (Vec::new(), None);
+        while let Some(b) = capture.next_block().unwrap() {
+            t0.get_or_insert(b.time_ns().unwrap());
+            want.extend_from_slice(b.samples());
+        }
+        let ids: Vec<_> = s
+            .channels
+            .iter()
+            .map(|c| huddle::mseed::SeedId::parse(&format!("XX.{}..{c}", s.name)).unwrap())
+            .collect();
+        let mut archived = catalog.open(&s.name, &ids, 200.0);
+        let (mut got, mut g0) = (Vec::new(), None);
+        while let Some(b) = archived.next_block().unwrap() {
+            g0.get_or_insert(b.time_ns().unwrap());
+            got.extend_from_slice(b.samples());
+        }
+        assert_eq!(got, want, "{}", s.name);
+        assert_eq!(g0, t0);
+    }
+    // Exporting into a non-empty directory is refused (no overwrite).
+    let o = huddle(&[
+        "export",
+        demo.to_str().unwrap(),
+        "--mseed",
+        sds.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(64));
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        sds.to_str().unwrap(),
+        "--segment-len",
+        "4096",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("sensor XX.s3."), "{}", stdout(&o));
+}
+
+/// A virtual huddle on real ground motion: the IU.ANMO.10 records rotated
+/// into three sensors with blank network and location codes, each with its
+/// own white noise, written as miniSEED and replayed with no config. The
+/// multi-axis floor finds each sensor's noise.
+#[test]
+fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
+    use huddle::source::BlockSource;
+    let tmp = tempfile::tempdir().unwrap();
+    let ids: Vec<_> = ["BH1", "BH2", "BHZ"]
+        .iter()
+        .map(|c| huddle::mseed::SeedId::parse(&format!("IU.ANMO.10.{c}")).unwrap())
+        .collect();
+    let catalog = huddle::source::mseed::Catalog::scan(&[data("anmo")]).unwrap();
+    let mut anmo = catalog.open("IU.ANMO.10", &ids, 40.0);
+    let (mut motion, mut t0) = (Vec::new(), None);
+    while let Some(b) = anmo.next_block().unwrap() {
+        t0.get_or_insert(b.time_ns().unwrap());
+        motion.extend_from_slice(b.samples());
+    }
+    let n = motion.len() / 3;
+    assert!(n > 100_000);
+    let sigma = [40.0, 60.0, 90.0];
+    let yaw = [0.0f64, 30.0, -50.0];
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut gauss = move || {
+        // Box-Muller on a xorshift stream: independent of the code under test.
+        let mut u = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (a, b) = (u().max(1e-300), u());
+        (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+    };
+    let root = tmp.path().join("virtual");
+    for v in 0..3 {
+        let (c, s) = (yaw[v].to_radians().cos(), yaw[v].to_radians().sin());
+        let mut samples = Vec::with_capacity(motion.len());
+        for i in 0..n {
+            let (x, y, z) = (motion[3 * i], motion[3 * i + 1], motion[3 * i + 2]);
+            for value in [c * x - s * y, s * x + c * y, z] {
+                samples.push((value + sigma[v] * gauss()).round());
+            }
+        }
+        let chans = ["HH1", "HH2", "HHZ"]
+            .iter()
+            .map(|ch| {
+                let id = huddle::mseed::SeedId {
+                    network: String::new(),
+                    station: format!("V{v}"),
+                    location: String::new(),
+                    channel: ch.to_string(),
+                };
+                (id, true)
+            })
+            .collect();
+        let mut a = huddle::sink::sds::SdsArchive::new(&root, chans, 40.0).unwrap();
+        a.push(t0.unwrap(), &samples, false).unwrap();
+        a.flush().unwrap();
+    }
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        root.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("sensor .V0."), "{text}");
+    let csv = read_csv(&out.join("spectra.csv"));
+    let freqs = column(&csv, "freq_hz").to_vec();
+    for (v, sd) in sigma.iter().enumerate() {
+        let truth = 2.0 * sd * sd / 40.0; // one-sided white PSD
+        for ch in ["HH1", "HH2", "HHZ"] {
+            let noise = column(&csv, &format!(".V{v}..{ch}.noise_multi_axis"));
+            let errs: Vec<f64> = (0..freqs.len())
+                .filter(|&k| freqs[k] >= 2.0 && freqs[k] <= 15.0)
+                .map(|k| 10.0 * (noise[k] / truth).log10())
+                .filter(|e| e.is_finite())
+                .collect();
+            let med = common::median(errs);
+            assert!(med.abs() < 0.6, ".V{v}..{ch}: median error {med:.2} dB");
+        }
+    }
+}

@@ -1,0 +1,230 @@
+//! A miniSEED archive in the SDS layout that SeisComP, ObsPy and most
+//! data centres read: `YEAR/NET/STA/CHA.D/NET.STA.LOC.CHA.D.YEAR.DOY`, one
+//! file per channel and UTC day. Records are 512-byte miniSEED 2.4 (Steim-2
+//! for integer samples, float32 otherwise); a new record starts at every
+//! gap, restart and midnight, and `flush` writes what is pending as a
+//! short record, so nothing waits longer than the caller's flush interval.
+
+use std::fs::{File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, IoContext, Result};
+use crate::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
+use crate::mseed::{SeedId, year_doy};
+
+pub const RECORD_LEN: usize = 512;
+const DAY_NS: i64 = 86_400_000_000_000;
+
+/// Pending samples of one channel: integers or floats, never both.
+enum Pending {
+    Int(Vec<i32>),
+    Float(Vec<f64>),
+}
+
+impl Pending {
+    fn len(&self) -> usize {
+        match self {
+            Pending::Int(v) => v.len(),
+            Pending::Float(v) => v.len(),
+        }
+    }
+}
+
+struct ChannelArchive {
+    spec: ChannelSpec,
+    pending: Pending,
+    /// Time of the first pending sample.
+    start_ns: i64,
+    /// Time the next sample should have to continue the pending ones.
+    next_ns: Option<i64>,
+    previous: Option<i32>,
+    sequence: u32,
+    /// The open day file: (days since 1970, file).
+    file: Option<(i64, File)>,
+    records: u64,
+}
+
+/// The SDS archive of a set of channels.
+pub struct SdsArchive {
+    root: PathBuf,
+    channels: Vec<ChannelArchive>,
+}
+
+/// Checks that `id` fits miniSEED 2.4's fixed fields.
+pub fn check_v2_id(id: &SeedId) -> Result<()> {
+    let fits = id.network.len() <= 2
+        && !id.station.is_empty()
+        && id.station.len() <= 5
+        && id.location.len() <= 2
+        && !id.channel.is_empty()
+        && id.channel.len() <= 3;
+    if fits {
+        Ok(())
+    } else {
+        Err(Error::Invalid(format!(
+            "{id} does not fit miniSEED 2.4 (network 2, station 5, location 2, channel 3 characters); give the sensor id = \"NET.STA.LOC\" and SEED channel codes in the config"
+        )))
+    }
+}
+
+impl SdsArchive {
+    /// An archive under `root` for `channels` at `rate` Hz; integer
+    /// channels are Steim-2 encoded, the others float32.
+    pub fn new(root: &Path, channels: Vec<(SeedId, bool)>, rate: f64) -> Result<Self> {
+        for (id, _) in &channels {
+            check_v2_id(id)?;
+        }
+        if crate::mseed::pack::rate_factor_multiplier(rate).is_none() {
+            return Err(Error::Invalid(format!(
+                "{rate} Hz cannot be stated in a miniSEED 2.4 header"
+            )));
+        }
+        Ok(Self {
+            root: root.to_owned(),
+            channels: channels
+                .into_iter()
+                .map(|(id, integer)| ChannelArchive {
+                    spec: ChannelSpec {
+                        id,
+                        sample_rate_hz: rate,
+                        record_len: RECORD_LEN,
+                    },
+                    pending: if integer {
+                        Pending::Int(Vec::new())
+                    } else {
+                        Pending::Float(Vec::new())
+                    },
+                    start_ns: 0,
+                    next_ns: None,
+                    previous: None,
+                    sequence: 1,
+                    file: None,
+                    records: 0,
+                })
+                .collect(),
+        })
+    }
+
+    /// Records written so far, per channel.
+    pub fn records(&self) -> Vec<u64> {
+        self.channels.iter().map(|c| c.records).collect()
+    }
+
+    /// The file a channel's day goes to.
+    pub fn day_path(root: &Path, id: &SeedId, day: i64) -> PathBuf {
+        let (year, doy) = year_doy(day);
+        root.join(format!("{year}"))
+            .join(&id.network)
+            .join(&id.station)
+            .join(format!("{}.D", id.channel))
+            .join(format!("{id}.D.{year}.{doy:03}"))
+    }
+
+    /// Adds samples (sample-major over all channels, in counts or units)
+    /// whose first is at `time_ns`; `restart` breaks the record there.
+    pub fn push(&mut self, time_ns: i64, samples: &[f64], restart: bool) -> Result<()> {
+        let c = self.channels.len();
+        let n = samples.len() / c.max(1);
+        let root = self.root.clone();
+        for (ch, arc) in self.channels.iter_mut().enumerate() {
+            let rate = arc.spec.sample_rate_hz;
+            let half = (0.5e9 / rate) as i64;
+            let continues = arc
+                .next_ns
+                .is_some_and(|t| (time_ns - t).abs() <= half && !restart);
+            if !continues {
+                arc.write_pending(&root, true)?;
+                arc.start_ns = time_ns;
+                arc.previous = None;
+            }
+            for i in 0..n {
+                let t = time_ns + (i as f64 * 1e9 / rate).round() as i64;
+                // A record never spans midnight UTC.
+                if arc.pending.len() > 0 && t.div_euclid(DAY_NS) != arc.start_ns.div_euclid(DAY_NS)
+                {
+                    arc.write_pending(&root, true)?;
+                    arc.start_ns = t;
+                }
+                let v = samples[i * c + ch];
+                match &mut arc.pending {
+                    Pending::Int(p) => {
+                        p.push(v.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32)
+                    }
+                    Pending::Float(p) => p.push(v),
+                }
+            }
+            arc.next_ns = Some(time_ns + (n as f64 * 1e9 / rate).round() as i64);
+            arc.write_pending(&root, false)?;
+        }
+        Ok(())
+    }
+
+    /// Writes every pending sample, as short records where needed, and
+    /// flushes the files.
+    pub fn flush(&mut self) -> Result<()> {
+        let root = self.root.clone();
+        for arc in &mut self.channels {
+            arc.write_pending(&root, true)?;
+            if let Some((_, f)) = &mut arc.file {
+                f.flush().at(&root)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl ChannelArchive {
+    /// Packs full records (or, with `all`, everything pending).
+    fn write_pending(&mut self, root: &Path, all: bool) -> Result<()> {
+        // A 512-byte Steim-2 record holds at most 7 frames x 15 words x 7.
+        let full = match self.pending {
+            Pending::Int(_) => 7 * 15 * 7,
+            Pending::Float(_) => (RECORD_LEN - 64) / 4,
+        };
+        while self.pending.len() > 0 && (all || self.pending.len() >= full) {
+            let slice = match &self.pending {
+                Pending::Int(v) => SampleSlice::Int(v),
+                Pending::Float(v) => SampleSlice::Float(v),
+            };
+            let (record, used) = pack_record(
+                &self.spec,
+                self.sequence,
+                self.start_ns,
+                slice,
+                self.previous,
+            )
+            .ok_or_else(|| Error::Invalid(format!("{}: cannot pack a record", self.spec.id)))?;
+            let day = self.start_ns.div_euclid(DAY_NS);
+            let file = match &mut self.file {
+                Some((d, f)) if *d == day => f,
+                _ => {
+                    let path = SdsArchive::day_path(root, &self.spec.id, day);
+                    if let Some(dir) = path.parent() {
+                        std::fs::create_dir_all(dir).at(dir)?;
+                    }
+                    let f = OpenOptions::new()
+                        .create(true)
+                        .append(true)
+                        .open(&path)
+                        .at(&path)?;
+                    &mut self.file.insert((day, f)).1
+                }
+            };
+            file.write_all(&record).at(root)?;
+            self.records += 1;
+            self.sequence = self.sequence % 999_999 + 1;
+            self.start_ns += (used as f64 * 1e9 / self.spec.sample_rate_hz).round() as i64;
+            match &mut self.pending {
+                Pending::Int(v) => {
+                    self.previous = Some(v[used - 1]);
+                    v.drain(..used);
+                }
+                Pending::Float(v) => {
+                    v.drain(..used);
+                }
+            }
+        }
+        Ok(())
+    }
+}
