@@ -49,16 +49,16 @@ pub fn replay(
     run(&config, sources, &out_dir, speed, dir)
 }
 
-/// Runs `sources` (one per sensor of `config`) through the pipeline.
+/// Runs `sources` (one per sensor of `config`) through the pipeline;
+/// `input` (the fixture or the first miniSEED path) is for messages.
 pub fn run(
     config: &Config,
     mut sources: Vec<Box<dyn BlockSource>>,
     out_dir: &Path,
     speed: Speed,
-    what: &Path,
+    input: &Path,
 ) -> Result<ReplayResult> {
     let out_dir = out_dir.to_owned();
-    let dir = what;
     let responses = match &config.response {
         Some(r) => Some(ChannelResponses::for_config(
             config,
@@ -115,7 +115,7 @@ pub fn run(
     let Some(snap) = cumulative else {
         return Err(Error::Invalid(format!(
             "{}: too little aligned data for one segment: {} samples aligned across all sensors, spectra.segment_len is {}; record longer, check that the captures overlap in {}, or lower segment_len",
-            dir.display(),
+            input.display(),
             pipeline.aligned_samples(),
             config.spectra.segment_len,
             match config.align {
@@ -241,6 +241,8 @@ pub struct MseedPlan {
     pub config: Config,
     pub catalog: Catalog,
     pub groups: Vec<crate::source::mseed::SensorGroup>,
+    /// The files and directories given.
+    pub paths: Vec<PathBuf>,
     /// Seconds every channel covers.
     pub common_s: f64,
 }
@@ -384,6 +386,7 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
         config,
         catalog,
         groups,
+        paths: paths.to_vec(),
         common_s,
     })
 }
@@ -396,5 +399,5 @@ pub fn replay_mseed(plan: &MseedPlan, out: &Path, speed: Speed) -> Result<Replay
         .iter()
         .map(|g| Box::new(plan.catalog.open(&g.name, &g.channels, rate)) as Box<dyn BlockSource>)
         .collect();
-    run(&plan.config, sources, out, speed, out)
+    run(&plan.config, sources, out, speed, &plan.paths[0])
 }

@@ -111,14 +111,12 @@ fn starts_with_record(path: &Path) -> bool {
     let mut head = [0u8; 64];
     File::open(path)
         .and_then(|f| f.read_at(&mut head, 0))
-        .map(|n| {
-            crate::mseed::parse_header(&head[..n]).is_ok()
-                || matches!(
-                    crate::mseed::parse_header(&head[..n]),
-                    Err(RecordError::Truncated { .. })
-                )
+        .is_ok_and(|n| {
+            matches!(
+                crate::mseed::parse_header(&head[..n]),
+                Ok(_) | Err(RecordError::Truncated { .. })
+            )
         })
-        .unwrap_or(false)
 }
 
 impl Catalog {
