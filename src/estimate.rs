@@ -1,5 +1,5 @@
 //! The estimators, per frequency bin, from the averaged cross-spectral
-//! matrix of all channels (`shared/method.md`):
+//! matrix of all channels (`docs/method.md`):
 //! - three-channel (Sleeman et al. 2006): `N_a = Re(S_aa - S_ab S_da / S_db)`
 //!   for channel a and the channels b, d at the same position in two others;
 //! - multi-axis (Zhu, Au & Wang 2019): `N_i = S_ii - S_ij S_kj^-1 S_ki` with

@@ -1,5 +1,5 @@
 //! The estimators through `huddle replay`, against the simulator's truth and
-//! the analytic biases of `shared/method.md`.
+//! the analytic biases of `docs/method.md`.
 
 // Sensor and channel indices address several arrays at once here.
 #![allow(clippy::needless_range_loop)]

@@ -1,4 +1,4 @@
-//! The boards' wire formats (`shared/protocol.md`): binary frames and ASCII
+//! The boards' wire formats (`docs/protocol.md`): binary frames and ASCII
 //! lines, a streaming decoder that turns bytes in any chunking into blocks of
 //! samples with per-stream health counters, and encoders for both formats.
 
