@@ -80,6 +80,9 @@ pub struct DaemonConfig {
     pub max_stall_s: f64,
     /// tracing filter, e.g. "info" or "huddle=debug"; RUST_LOG overrides it.
     pub log_level: String,
+    /// If set, every channel is also archived as miniSEED here (SDS layout).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mseed_dir: Option<PathBuf>,
 }
 
 impl Default for DaemonConfig {
@@ -90,6 +93,7 @@ impl Default for DaemonConfig {
             record_rotate_s: 3600.0,
             max_stall_s: 10.0,
             log_level: "info".into(),
+            mseed_dir: None,
         }
     }
 }
@@ -349,6 +353,7 @@ struct RawDaemon {
     record_rotate: Option<Spanned<String>>,
     max_stall_s: Option<Spanned<f64>>,
     log_level: Option<String>,
+    mseed_dir: Option<Spanned<PathBuf>>,
 }
 
 impl RawDaemon {
@@ -380,6 +385,14 @@ impl RawDaemon {
         }
         if let Some(l) = self.log_level {
             out.log_level = l;
+        }
+        if let Some(dir) = self.mseed_dir {
+            out.mseed_dir = Some(directory(
+                at,
+                "daemon.mseed_dir",
+                dir,
+                "the miniSEED archive",
+            )?);
         }
         Ok(out)
     }

@@ -94,6 +94,9 @@ pub struct LinkHealth {
     pub bytes_not_recorded: u64,
     /// Blocks decoded but not processed (processing queue full).
     pub blocks_not_processed: u64,
+    /// Blocks decoded but not archived as miniSEED (archive queue full or
+    /// disk failing), with `daemon.mseed_dir`.
+    pub blocks_not_archived: u64,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]

@@ -483,3 +483,66 @@ fn sighup_reopens_the_output_files_and_recordings_are_flushed_while_running() {
     let old = std::fs::read_to_string(out.join("estimates.jsonl.1")).unwrap();
     assert!(old.lines().count() >= 2);
 }
+
+/// `daemon.mseed_dir`: every count the boards sent is archived as miniSEED
+/// (SDS layout) at the boards' time stamps, next to the raw recording.
+#[test]
+fn the_miniseed_archive_holds_every_count_sent() {
+    use huddle::source::BlockSource;
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let config_path = tmp.path().join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    let sds = tmp.path().join("sds");
+    cfg.daemon.mseed_dir = Some(sds.clone());
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 10);
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    let last = t.records().pop().unwrap();
+    let catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
+    assert!(catalog.problems.is_empty());
+    for (i, s) in cfg.sensor.iter().enumerate() {
+        assert_eq!(last["health"][i]["link"]["blocks_not_archived"], 0);
+        // What the board sent, decoded.
+        let path = tmp.path().join(format!("capture-{i}.bin"));
+        std::fs::write(&path, &t.captures[i]).unwrap();
+        let mut sent =
+            huddle::source::capture::CaptureFile::open(&path, huddle::wire::BoardDecoder::binary())
+                .unwrap();
+        let (mut want, mut t0) = (Vec::new(), None);
+        while let Some(b) = sent.next_block().unwrap() {
+            t0.get_or_insert(b.time_ns().expect("simulated boards are timed"));
+            want.extend_from_slice(b.samples());
+        }
+        let ids = huddle::sink::sds::sensor_ids(s);
+        let mut archived = catalog.open(&s.name, &ids, cfg.sample_rate_hz);
+        let (mut got, mut g0) = (Vec::new(), None);
+        while let Some(b) = archived.next_block().unwrap() {
+            g0.get_or_insert(b.time_ns().unwrap());
+            got.extend_from_slice(b.samples());
+        }
+        assert_eq!(got.len(), want.len(), "{}", s.name);
+        assert_eq!(got, want, "{}: the archive holds every count sent", s.name);
+        assert_eq!(g0, t0, "{}: at the board's time", s.name);
+    }
+    drop(boards);
+    // An ASCII board has no time to date records by: refused at the start.
+    cfg.sensor[0].format = huddle::wire::WireFormat::Ascii;
+    let bad = tmp.path().join("ascii.toml");
+    std::fs::write(&bad, cfg.to_toml()).unwrap();
+    let o = huddle(&["run", "--config", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(78));
+    assert!(
+        stderr(&o).contains("mseed_dir archives by board time"),
+        "{}",
+        stderr(&o)
+    );
+}

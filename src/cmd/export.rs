@@ -4,7 +4,6 @@
 use std::path::Path;
 
 use huddle::error::{Error, IoContext, Result};
-use huddle::mseed::SeedId;
 use huddle::sink::sds::SdsArchive;
 use huddle::wire::Record;
 
@@ -19,19 +18,7 @@ pub fn run(fixture: &Path, config: Option<&Path>, mseed: &Path) -> Result<()> {
     let mut sources = huddle::replay::open_sources(fixture, &cfg)?;
     let mut untimed = 0u64;
     for (s, src) in cfg.sensor.iter().zip(&mut sources) {
-        let ids: Vec<SeedId> = s
-            .channels
-            .iter()
-            .map(|c| match &s.id {
-                Some(id) => SeedId::parse(&format!("{id}.{c}")).expect("ids are checked"),
-                None => SeedId {
-                    network: "XX".into(),
-                    station: s.name.clone(),
-                    location: String::new(),
-                    channel: c.clone(),
-                },
-            })
-            .collect();
+        let ids = huddle::sink::sds::sensor_ids(s);
         let mut archive: Option<SdsArchive> = None;
         while let Some(block) = src.next_block()? {
             let Some(t) = block.time_ns() else {

@@ -1,10 +1,12 @@
 //! `huddle run`: the live daemon. One task per board reads its serial port
 //! (reader), a thread records every byte (recorder), a thread runs the
-//! pipeline and writes the estimates (processor). Data flow one way:
-//! readers -> (recorder, processor) -> outputs. SIGTERM or SIGINT stops
+//! pipeline and writes the estimates (processor), and with `mseed_dir` a
+//! thread archives the samples as miniSEED (archiver). Data flow one way:
+//! readers -> (recorder, processor, archiver) -> outputs. SIGTERM or SIGINT stops
 //! reading, drains, writes the final record and exits 0; SIGHUP reopens the
 //! output files.
 
+mod archiver;
 mod notify;
 mod processor;
 mod reader;
@@ -34,6 +36,7 @@ use source::SerialPort;
 /// at any sane rate, so a full queue means a stuck thread, not a burst.
 const RECORDER_QUEUE: usize = 4096;
 const PROCESSOR_QUEUE: usize = 16384;
+const ARCHIVE_QUEUE: usize = 16384;
 
 /// Loads and checks the config for a live run (every sensor needs a port).
 pub fn load_config(path: &Path) -> Result<Config> {
@@ -53,6 +56,30 @@ pub fn load_config(path: &Path) -> Result<Config> {
                 s.name
             ),
         }));
+    }
+    if config.daemon.mseed_dir.is_some() {
+        let problem = |i: usize, message: String| {
+            Error::Config(ConfigError {
+                path: path.to_owned(),
+                line: None,
+                key: Some(format!("sensor[{i}]")),
+                message,
+            })
+        };
+        for (i, s) in config.sensor.iter().enumerate() {
+            if s.format != crate::wire::WireFormat::Binary {
+                return Err(problem(
+                    i,
+                    format!(
+                        "daemon.mseed_dir archives by board time, and sensor {:?} is {}, whose lines carry none; archive binary boards only, or leave mseed_dir unset",
+                        s.name, s.format
+                    ),
+                ));
+            }
+            for id in crate::sink::sds::sensor_ids(s) {
+                crate::sink::sds::check_v2_id(&id).map_err(|e| problem(i, e.to_string()))?;
+            }
+        }
     }
     Ok(config)
 }
@@ -77,6 +104,9 @@ pub fn run(config_path: &Path) -> Result<()> {
     let out = &config.output.dir;
     let outputs = Outputs::open(out, &Layout::new(&config), false)?.with_latest();
     std::fs::create_dir_all(&config.daemon.record_dir).at(&config.daemon.record_dir)?;
+    if let Some(dir) = &config.daemon.mseed_dir {
+        std::fs::create_dir_all(dir).at(dir)?;
+    }
     tracing::info!(config = %config_path.display(), output = %out.display(), "huddle run starting");
 
     let runtime = tokio::runtime::Builder::new_current_thread()
@@ -96,6 +126,14 @@ async fn serve(config: Config, outputs: Outputs) -> Result<()> {
     let (block_tx, block_rx) = sync_channel(PROCESSOR_QUEUE);
     let reopen = Arc::new(AtomicBool::new(false));
     let recorder = recorder::spawn(config.clone(), statuses.clone(), chunk_rx);
+    let (archive_tx, archiver) = match &config.daemon.mseed_dir {
+        Some(dir) => {
+            let (tx, rx) = sync_channel(ARCHIVE_QUEUE);
+            let handle = archiver::spawn(&config, dir.clone(), statuses.clone(), rx);
+            (Some(tx), Some(handle))
+        }
+        None => (None, None),
+    };
     let processor = processor::spawn(
         config.clone(),
         outputs,
@@ -118,11 +156,12 @@ async fn serve(config: Config, outputs: Outputs) -> Result<()> {
             status: Arc::clone(&statuses[i]),
             recorder: chunk_tx.clone(),
             processor: block_tx.clone(),
+            archive: archive_tx.clone(),
         };
         readers.push(tokio::spawn(reader.run(stop_rx.clone())));
     }
     // Only the readers hold senders now: when they end, the threads drain.
-    drop((chunk_tx, block_tx));
+    drop((chunk_tx, block_tx, archive_tx));
     notify::ready();
 
     let signal_error = |e: std::io::Error| Error::Invalid(format!("cannot handle signals: {e}"));
@@ -147,6 +186,9 @@ async fn serve(config: Config, outputs: Outputs) -> Result<()> {
             .join()
             .expect("the processing thread ends cleanly");
         recorder.join().expect("the recorder thread ends cleanly");
+        if let Some(a) = archiver {
+            a.join().expect("the archiver thread ends cleanly");
+        }
         processed
     })
     .await

@@ -48,6 +48,8 @@ pub struct Reader<S> {
     pub status: SharedStatus,
     pub recorder: SyncSender<Chunk>,
     pub processor: SyncSender<SensorBlock>,
+    /// The miniSEED archive, when `daemon.mseed_dir` is set.
+    pub archive: Option<SyncSender<SensorBlock>>,
 }
 
 impl<S: ByteSource> Reader<S> {
@@ -131,7 +133,17 @@ impl<S: ByteSource> Reader<S> {
         }
         buf.extend_from_slice(bytes);
         let mut lost_blocks = 0;
+        let mut not_archived = 0;
         while let Ok(Some(block)) = self.decoder.decode(buf) {
+            if let Some(archive) = &self.archive {
+                let copy = SensorBlock {
+                    sensor: self.sensor,
+                    block: block.clone(),
+                };
+                if archive.try_send(copy).is_err() {
+                    not_archived += 1;
+                }
+            }
             let item = SensorBlock {
                 sensor: self.sensor,
                 block,
@@ -142,6 +154,12 @@ impl<S: ByteSource> Reader<S> {
         }
         let mut s = self.status.lock().unwrap();
         s.counters = *self.decoder.counters();
+        if not_archived > 0 {
+            if s.link.blocks_not_archived == 0 {
+                tracing::error!(sensor = %self.name, "the miniSEED archive cannot keep up: blocks are not archived (counted)");
+            }
+            s.link.blocks_not_archived += not_archived;
+        }
         if lost_bytes > 0 || lost_blocks > 0 {
             if s.link.bytes_not_recorded + s.link.blocks_not_processed == 0 {
                 tracing::error!(sensor = %self.name, "a queue is full: data are being lost (counted in the health figures)");

@@ -51,6 +51,23 @@ pub struct SdsArchive {
     channels: Vec<ChannelArchive>,
 }
 
+/// The SEED ids a sensor's channels are archived under: its `id` and
+/// channel codes, or `XX.<name>..<channel>` for a sensor without an id.
+pub fn sensor_ids(s: &crate::config::SensorConfig) -> Vec<SeedId> {
+    s.channels
+        .iter()
+        .map(|c| match &s.id {
+            Some(id) => SeedId::parse(&format!("{id}.{c}")).expect("ids are checked"),
+            None => SeedId {
+                network: "XX".into(),
+                station: s.name.clone(),
+                location: String::new(),
+                channel: c.clone(),
+            },
+        })
+        .collect()
+}
+
 /// Checks that `id` fits miniSEED 2.4's fixed fields.
 pub fn check_v2_id(id: &SeedId) -> Result<()> {
     let fits = id.network.len() <= 2
@@ -104,6 +121,23 @@ impl SdsArchive {
                 })
                 .collect(),
         })
+    }
+
+    /// Drops what is pending (after a write failed), so memory stays
+    /// bounded; the next samples start a new record. Returns the samples
+    /// dropped.
+    pub fn discard_pending(&mut self) -> u64 {
+        let mut n = 0;
+        for c in &mut self.channels {
+            n += c.pending.len() as u64;
+            match &mut c.pending {
+                Pending::Int(v) => v.clear(),
+                Pending::Float(v) => v.clear(),
+            }
+            c.next_ns = None;
+            c.file = None;
+        }
+        n
     }
 
     /// Records written so far, per channel.
@@ -226,5 +260,64 @@ impl ChannelArchive {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mseed::{Samples, parse_record, scan};
+
+    fn read(path: &Path) -> Vec<(i64, Vec<i32>)> {
+        let b = std::fs::read(path).unwrap();
+        scan(&b)
+            .map(|s| {
+                let h = s.result.unwrap();
+                let r = parse_record(&b[s.offset..s.offset + h.length]).unwrap();
+                let Samples::Int(v) = r.samples else {
+                    panic!("Steim-2")
+                };
+                (h.start_ns, v)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn days_roll_over_at_midnight_and_gaps_start_new_records() {
+        let dir = tempfile::tempdir().unwrap();
+        let id = SeedId::parse("XX.HUD..HNZ").unwrap();
+        let mut a = SdsArchive::new(dir.path(), vec![(id.clone(), true)], 100.0).unwrap();
+        // 20 s across midnight of 2026-01-01, then a 5 s gap, then 10 s more.
+        let midnight = crate::mseed::days_from_year_doy(2026, 2) * DAY_NS;
+        let t0 = midnight - 10 * 1_000_000_000;
+        let first: Vec<f64> = (0..2000).map(|i| (i % 97) as f64).collect();
+        a.push(t0, &first, false).unwrap();
+        let t1 = t0 + 25 * 1_000_000_000;
+        let second: Vec<f64> = (0..1000).map(|i| -((i % 13) as f64)).collect();
+        a.push(t1, &second, false).unwrap();
+        a.flush().unwrap();
+        let day1 = read(&SdsArchive::day_path(
+            dir.path(),
+            &id,
+            midnight / DAY_NS - 1,
+        ));
+        let day2 = read(&SdsArchive::day_path(dir.path(), &id, midnight / DAY_NS));
+        let n1: usize = day1.iter().map(|r| r.1.len()).sum();
+        assert_eq!(n1, 1000, "the 10 s before midnight");
+        assert_eq!(
+            day2[0].0, midnight,
+            "the new day starts with a record at midnight"
+        );
+        for (t, v) in &day1 {
+            assert!(
+                t + v.len() as i64 * 10_000_000 <= midnight,
+                "no record spans midnight"
+            );
+        }
+        let starts: Vec<i64> = day2.iter().map(|r| r.0).collect();
+        assert!(starts.contains(&t1), "the gap starts a new record");
+        let all: Vec<i32> = day1.iter().chain(&day2).flat_map(|r| r.1.clone()).collect();
+        let want: Vec<i32> = first.iter().chain(&second).map(|&x| x as i32).collect();
+        assert_eq!(all, want);
     }
 }
