@@ -484,6 +484,8 @@ fn sensor_name(
         }
     }
     match (&s.name, &s.id) {
+        // A sensor named by its id (as a written-back config has it).
+        (Some(n), Some(id)) if n.get_ref() == id.get_ref() => Ok((n.get_ref().clone(), n.span())),
         (Some(n), _) => {
             check_name(at, &key("name"), n)?;
             Ok((n.get_ref().clone(), n.span()))

@@ -49,8 +49,9 @@ enum Command {
         out: PathBuf,
     },
     /// Run recorded data through the pipeline: a fixture (board captures
-    /// and huddle.toml), or miniSEED files and directories, grouped into
-    /// sensors by NET.STA.LOC with no config. Writes estimates.jsonl and
+    /// and huddle.toml), a config file (whose sensors name their data), or
+    /// miniSEED files and directories, grouped into sensors by NET.STA.LOC
+    /// with no config. Writes estimates.jsonl and
     /// spectra.csv, then prints a summary table.
     Replay {
         #[arg(required = true, value_name = "PATH")]

@@ -546,3 +546,84 @@ fn the_miniseed_archive_holds_every_count_sent() {
         stderr(&o)
     );
 }
+
+/// `[response]` in a live run: boards with SEED ids get their StationXML
+/// responses removed (the epoch valid now), records are in m/s^2, and the
+/// spectra equal the counts' spectra of the same recording over |H|^2.
+#[test]
+fn the_daemon_removes_stationxml_responses() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let config_path = tmp.path().join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    let inventory =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle/station.xml");
+    for (s, (id, band)) in cfg.sensor.iter_mut().zip([
+        ("XX.HUD.00", "HN"),
+        ("XX.HUD.10", "HN"),
+        ("XX.HUD.20", "HH"),
+    ]) {
+        s.id = Some(id.into());
+        s.channels = ["Z", "1", "2"]
+            .iter()
+            .map(|c| format!("{band}{c}"))
+            .collect();
+        s.counts_per_unit = vec![1.0; 3];
+    }
+    cfg.response = Some(huddle::config::ResponseConfig {
+        inventory: inventory.clone(),
+        quantity: huddle::config::Quantity::Acceleration,
+    });
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 10);
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    let last = t.records().pop().unwrap();
+    assert_eq!(last["channels"][0]["unit"], "m/s^2");
+    assert_eq!(last["channels"][0]["seed_id"], "XX.HUD.00.HNZ");
+    // The same recording in counts: the response is the only difference.
+    let rec = t.recording();
+    let mut counts = huddle::config::Config::from_file(&rec.join("huddle.toml")).unwrap();
+    counts.response = None;
+    let counts_cfg = tmp.path().join("counts.toml");
+    std::fs::write(&counts_cfg, counts.to_toml()).unwrap();
+    let out = tmp.path().join("counts-out");
+    let o = huddle(&[
+        "replay",
+        rec.to_str().unwrap(),
+        "--config",
+        counts_cfg.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let physical = read_csv(&tmp.path().join("out/spectra.csv"));
+    let raw = read_csv(&out.join("spectra.csv"));
+    let freqs = column(&raw, "freq_hz");
+    let epochs = huddle::response::stationxml::read(&inventory).unwrap();
+    for id in ["XX.HUD.00.HN1", "XX.HUD.20.HHZ"] {
+        let r = huddle::response::select(&epochs, id, None, &inventory).unwrap();
+        let (p, c) = (
+            column(&physical, &format!("{id}.psd")),
+            column(&raw, &format!("{id}.psd")),
+        );
+        for k in (1..freqs.len()).step_by(7) {
+            let h = huddle::response::evaluate(r, huddle::config::Quantity::Acceleration, freqs[k]);
+            let want = c[k] / h.norm_sqr();
+            assert!(
+                ((p[k] - want) / want).abs() < 1e-9,
+                "{id} at {} Hz: {} vs {want}",
+                freqs[k],
+                p[k]
+            );
+        }
+    }
+    drop(boards);
+}

@@ -511,3 +511,94 @@ fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
         }
     }
 }
+
+/// A config can name miniSEED sensors itself (`format = "mseed"`, `id`,
+/// `paths` relative to the config) with `[response]`: `huddle replay
+/// CONFIG` gives the same spectra as the automatic grouping.
+#[test]
+fn a_config_naming_miniseed_sensors_replays_like_the_automatic_grouping() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("test");
+    std::fs::create_dir(&dir).unwrap();
+    for f in [
+        "XX.HUD.00.mseed",
+        "XX.HUD.10.mseed",
+        "XX.HUD.20.a.mseed",
+        "XX.HUD.20.b.mseed",
+        "station.xml",
+    ] {
+        std::fs::copy(data(&format!("huddle/{f}")), dir.join(f)).unwrap();
+    }
+    let mut text = String::from(
+        "name = \"by config\"\nsample_rate_hz = 50.0\n[spectra]\nsegment_len = 1024\noverlap = 0.5\n[output]\nbands_hz = [[1.0, 10.0]]\n[response]\ninventory = \"station.xml\"\n",
+    );
+    for (id, band, files) in [
+        ("XX.HUD.00", "HN", "\"XX.HUD.00.mseed\""),
+        ("XX.HUD.10", "HN", "\"XX.HUD.10.mseed\""),
+        (
+            "XX.HUD.20",
+            "HH",
+            "\"XX.HUD.20.a.mseed\", \"XX.HUD.20.b.mseed\"",
+        ),
+    ] {
+        text += &format!(
+            "[[sensor]]\nid = \"{id}\"\nformat = \"mseed\"\nchannels = [\"{band}Z\", \"{band}1\", \"{band}2\"]\npaths = [{files}]\n"
+        );
+    }
+    let config = dir.join("huddle-test.toml");
+    std::fs::write(&config, text).unwrap();
+    let by_config = tmp.path().join("by-config");
+    let o = huddle(&[
+        "replay",
+        config.to_str().unwrap(),
+        "--out",
+        by_config.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let auto = tmp.path().join("auto");
+    let o = huddle(&[
+        "replay",
+        data("huddle").to_str().unwrap(),
+        "--inventory",
+        data("huddle/station.xml").to_str().unwrap(),
+        "--out",
+        auto.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (a, b) = (
+        read_csv(&by_config.join("spectra.csv")),
+        read_csv(&auto.join("spectra.csv")),
+    );
+    assert_eq!(a.len(), b.len());
+    for ((name, x), (other, y)) in a.iter().zip(&b) {
+        assert_eq!(name, other);
+        let same = x
+            .iter()
+            .zip(y)
+            .all(|(p, q)| p == q || (p.is_nan() && q.is_nan()));
+        assert!(
+            same,
+            "{name} differs between the config and the automatic grouping"
+        );
+    }
+    // A SEED id the files do not hold is named, with what they do hold.
+    std::fs::write(
+        &config,
+        std::fs::read_to_string(&config)
+            .unwrap()
+            .replace("id = \"XX.HUD.10\"", "id = \"XX.HUD.11\""),
+    )
+    .unwrap();
+    let o = huddle(&[
+        "replay",
+        config.to_str().unwrap(),
+        "--out",
+        by_config.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(65));
+    assert!(
+        stderr(&o).contains("no records of XX.HUD.11.HNZ"),
+        "{}",
+        stderr(&o)
+    );
+}

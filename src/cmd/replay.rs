@@ -77,9 +77,19 @@ pub fn run(
             )));
         }
     }
-    if is_fixture(paths, config) {
-        let fixture = &paths[0];
-        let mut cfg = huddle::fixture::load_config(fixture, config)?;
+    // A config file alone: its sensors say where their data are.
+    let config_file = (paths.len() == 1
+        && config.is_none()
+        && paths[0].is_file()
+        && paths[0].extension().is_some_and(|e| e == "toml"))
+    .then(|| paths[0].clone());
+    if config_file.is_some() || is_fixture(paths, config) {
+        let fixture = match &config_file {
+            Some(f) => f.parent().unwrap_or(Path::new(".")).to_path_buf(),
+            None => paths[0].clone(),
+        };
+        let fixture = &fixture;
+        let mut cfg = huddle::fixture::load_config(fixture, config.or(config_file.as_deref()))?;
         overrides.apply(&mut cfg)?;
         let out_dir = out.map_or_else(|| cfg.output.dir.clone(), Path::to_owned);
         let sources = replay::open_sources(fixture, &cfg)?;

@@ -102,6 +102,20 @@ pub fn run(config_path: &Path) -> Result<()> {
     let config = load_config(config_path)?;
     init_logging(&config.daemon.log_level);
     let out = &config.output.dir;
+    // Live data are now: the response epoch is the one valid at start.
+    let responses = match &config.response {
+        Some(r) => {
+            let now = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_nanos() as i64);
+            Some(crate::response::ChannelResponses::for_config(
+                &config,
+                r,
+                Some(now),
+            )?)
+        }
+        None => None,
+    };
     let outputs = Outputs::open(out, &Layout::new(&config), false)?.with_latest();
     std::fs::create_dir_all(&config.daemon.record_dir).at(&config.daemon.record_dir)?;
     if let Some(dir) = &config.daemon.mseed_dir {
@@ -113,10 +127,14 @@ pub fn run(config_path: &Path) -> Result<()> {
         .enable_all()
         .build()
         .map_err(|e| Error::Invalid(format!("cannot start the runtime: {e}")))?;
-    runtime.block_on(serve(config, outputs))
+    runtime.block_on(serve(config, outputs, responses))
 }
 
-async fn serve(config: Config, outputs: Outputs) -> Result<()> {
+async fn serve(
+    config: Config,
+    outputs: Outputs,
+    responses: Option<crate::response::ChannelResponses>,
+) -> Result<()> {
     let statuses: Vec<_> = config
         .sensor
         .iter()
@@ -140,6 +158,7 @@ async fn serve(config: Config, outputs: Outputs) -> Result<()> {
         statuses.clone(),
         Arc::clone(&reopen),
         block_rx,
+        responses,
     );
 
     let (stop_tx, stop_rx) = watch::channel(false);

@@ -17,6 +17,7 @@ use crate::error::Result;
 use crate::output::Outputs;
 use crate::pipeline::{Pipeline, Snapshot};
 use crate::report::Record;
+use crate::response::ChannelResponses;
 
 const TICK: Duration = Duration::from_millis(100);
 
@@ -185,13 +186,14 @@ pub fn spawn(
     statuses: Vec<SharedStatus>,
     reopen: Arc<AtomicBool>,
     blocks: Receiver<SensorBlock>,
+    responses: Option<ChannelResponses>,
 ) -> JoinHandle<Result<()>> {
     std::thread::Builder::new()
         .name("huddle-process".into())
         .spawn(move || {
             let n = config.sensor.len();
             Processor {
-                pipeline: Pipeline::new(&config),
+                pipeline: Pipeline::with_responses(&config, responses),
                 config,
                 outputs,
                 statuses,
