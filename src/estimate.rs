@@ -134,41 +134,48 @@ pub struct RelativeResponse {
     pub reflection: bool,
 }
 
-fn block<const N: usize>(m: &CsdMatrix, k: usize, a: usize, b: usize) -> SMatrix<Complex64, N, N> {
-    SMatrix::from_fn(|r, c| m.get(k, a + r, b + c))
+/// One bin's full cross-spectral matrix (row-major), from a gathered tile.
+#[derive(Clone, Copy)]
+struct Bin<'a> {
+    c: usize,
+    s: &'a [Complex64],
+}
+
+impl Bin<'_> {
+    #[inline]
+    fn get(&self, a: usize, b: usize) -> Complex64 {
+        self.s[a * self.c + b]
+    }
+}
+
+fn block<const N: usize>(m: Bin, a: usize, b: usize) -> SMatrix<Complex64, N, N> {
+    SMatrix::from_fn(|r, c| m.get(a + r, b + c))
 }
 
 /// Multi-axis noise of the sensor at offset `oi` from the sensors at `oj`,
 /// `ok`: the diagonal of `S_ii - S_ij S_kj^-1 S_ki`, and the condition
 /// estimate of `S_kj`.
-fn multi_axis_bin<const N: usize>(
-    m: &CsdMatrix,
-    k: usize,
-    oi: usize,
-    oj: usize,
-    ok: usize,
-) -> ([f64; N], f64)
+fn multi_axis_bin<const N: usize>(m: Bin, oi: usize, oj: usize, ok: usize) -> ([f64; N], f64)
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let lu = block::<N>(m, k, ok, oj).lu();
+    let lu = block::<N>(m, ok, oj).lu();
     let pivots: Vec<f64> = (0..N).map(|d| lu.u()[(d, d)].norm()).collect();
     let max = pivots.iter().cloned().fold(0.0, f64::max);
     let min = pivots.iter().cloned().fold(f64::INFINITY, f64::min);
     let cond = if min > 0.0 { max / min } else { f64::INFINITY };
-    match lu.solve(&block::<N>(m, k, ok, oi)) {
+    match lu.solve(&block::<N>(m, ok, oi)) {
         Some(x) => {
-            let n = block::<N>(m, k, oi, oi) - block::<N>(m, k, oi, oj) * x;
+            let n = block::<N>(m, oi, oi) - block::<N>(m, oi, oj) * x;
             (std::array::from_fn(|d| n[(d, d)].re), cond)
         }
         None => ([f64::NAN; N], f64::INFINITY),
     }
 }
 
-/// `A_i A_j^-1` at bin k from `S_ik S_jk^-1`, solved as `S_jk^T X = S_ik^T`.
+/// `A_i A_j^-1` at one bin from `S_ik S_jk^-1`, solved as `S_jk^T X = S_ik^T`.
 fn response_bin<const N: usize>(
-    m: &CsdMatrix,
-    k: usize,
+    m: Bin,
     oi: usize,
     oj: usize,
     ok: usize,
@@ -176,11 +183,41 @@ fn response_bin<const N: usize>(
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let x = block::<N>(m, k, oj, ok)
+    let x = block::<N>(m, oj, ok)
         .transpose()
         .lu()
-        .solve(&block::<N>(m, k, oi, ok).transpose())?;
+        .solve(&block::<N>(m, oi, ok).transpose())?;
     Some(x.transpose())
+}
+
+/// Bins gathered at a time: a tile of 9 channels fits in L2.
+const TILE: usize = 128;
+
+/// What the relative response of sensor i against the first needs.
+struct ResponsePlan {
+    n: usize,
+    oi: usize,
+    oj: usize,
+    thirds: Vec<usize>,
+}
+
+fn response_plan(layout: &Layout, i: usize) -> Option<ResponsePlan> {
+    let j = 0;
+    let (si, sj) = (&layout.sensors[i], &layout.sensors[j]);
+    let n = si.channels.len();
+    if i == j || n != sj.channels.len() || !(2..=3).contains(&n) {
+        return None;
+    }
+    let thirds: Vec<usize> = (0..layout.sensors.len())
+        .filter(|&k| k != i && k != j && layout.sensors[k].channels.len() == n)
+        .map(|k| layout.sensors[k].offset)
+        .collect();
+    (!thirds.is_empty()).then_some(ResponsePlan {
+        n,
+        oi: si.offset,
+        oj: sj.offset,
+        thirds,
+    })
 }
 
 /// Estimates at the bins `wanted` (NaN elsewhere): records need only the
@@ -193,60 +230,78 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         .collect();
 
     let mut three_channel = vec![vec![f64::NAN; bins]; channels];
-    let mut multi_axis = vec![None; channels];
+    let mut multi_axis: Vec<Option<Vec<f64>>> = vec![None; channels];
     let mut ill_conditioned = vec![vec![false; bins]; layout.sensors.len()];
-    for (i, s) in layout.sensors.iter().enumerate() {
-        for c in 0..s.channels.len() {
-            let pairs = layout.other_pairs(i, |o| o.channels.len() > c);
-            if pairs.is_empty() {
-                continue;
-            }
-            let a = s.offset + c;
-            for &k in wanted {
-                let sum: f64 = pairs
-                    .iter()
-                    .map(|&(j, l)| {
-                        let b = layout.sensors[j].offset + c;
-                        let d = layout.sensors[l].offset + c;
-                        (m.get(k, a, a) - m.get(k, a, b) * m.get(k, d, a) / m.get(k, d, b)).re
-                    })
-                    .sum();
-                three_channel[a][k] = sum / pairs.len() as f64;
+    let three_pairs: Vec<Vec<Vec<(usize, usize)>>> = layout
+        .sensors
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            (0..s.channels.len())
+                .map(|c| layout.other_pairs(i, |o| o.channels.len() > c))
+                .collect()
+        })
+        .collect();
+    let multi_pairs: Vec<Vec<(usize, usize)>> = (0..layout.sensors.len())
+        .map(|i| layout.multi_axis_pairs(i))
+        .collect();
+    for (s, pairs) in layout.sensors.iter().zip(&multi_pairs) {
+        if !pairs.is_empty() {
+            for c in 0..s.channels.len() {
+                multi_axis[s.offset + c] = Some(vec![f64::NAN; bins]);
             }
         }
-        let pairs = layout.multi_axis_pairs(i);
-        if pairs.is_empty() {
-            continue;
+    }
+    let plans: Vec<Option<ResponsePlan>> = (0..layout.sensors.len())
+        .map(|i| response_plan(layout, i))
+        .collect();
+    let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
+        plans.iter().map(|_| Vec::new()).collect();
+
+    let cc = channels * channels;
+    let mut tile = Vec::new();
+    let mut at = 0;
+    while at < wanted.len() {
+        let k0 = wanted[at];
+        let mut end = at;
+        while end < wanted.len() && wanted[end] < k0 + TILE {
+            end += 1;
         }
-        let n = s.channels.len();
-        let mut est = vec![vec![f64::NAN; bins]; n];
-        for &k in wanted {
-            est.iter_mut().for_each(|e| e[k] = 0.0);
-            for &(j, l) in &pairs {
-                let (oj, ol) = (layout.sensors[j].offset, layout.sensors[l].offset);
-                let (noise, cond): (Vec<f64>, f64) = match n {
-                    2 => {
-                        let (x, c) = multi_axis_bin::<2>(&m, k, s.offset, oj, ol);
-                        (x.to_vec(), c)
+        let span = wanted[end - 1] - k0 + 1;
+        m.gather(k0, span, &mut tile);
+        for &k in &wanted[at..end] {
+            let bin = Bin {
+                c: channels,
+                s: &tile[(k - k0) * cc..(k - k0 + 1) * cc],
+            };
+            estimate_bin(
+                bin,
+                k,
+                layout,
+                &three_pairs,
+                &multi_pairs,
+                &mut three_channel,
+                &mut multi_axis,
+                &mut ill_conditioned,
+            );
+            for (plan, good) in plans.iter().zip(&mut good) {
+                if let Some(p) = plan {
+                    if let Some(x) = response_terms(bin, k, p, &psd, &multi_axis) {
+                        good.push((k, x));
                     }
-                    _ => {
-                        let (x, c) = multi_axis_bin::<3>(&m, k, s.offset, oj, ol);
-                        (x.to_vec(), c)
-                    }
-                };
-                ill_conditioned[i][k] |= cond.is_nan() || cond > ILL_CONDITIONED;
-                for (c, v) in noise.iter().enumerate() {
-                    est[c][k] += v / pairs.len() as f64;
                 }
             }
         }
-        for (c, e) in est.into_iter().enumerate() {
-            multi_axis[s.offset + c] = Some(e);
-        }
+        at = end;
     }
 
-    let relative = (0..layout.sensors.len())
-        .map(|i| relative_response(&m, layout, i, wanted, &psd, &multi_axis))
+    let relative = plans
+        .iter()
+        .zip(good)
+        .map(|(plan, good)| {
+            let p = plan.as_ref()?;
+            fit_response(&m, &layout.sensors[0].name, p.n, good)
+        })
         .collect();
     Estimates {
         freqs: m.freqs.clone(),
@@ -260,60 +315,101 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
     }
 }
 
-/// Sensor i against the first sensor, over the motion-dominated bins.
-fn relative_response(
-    m: &CsdMatrix,
+/// Both noise estimates of every channel at bin k.
+#[allow(clippy::too_many_arguments)]
+fn estimate_bin(
+    bin: Bin,
+    k: usize,
     layout: &Layout,
-    i: usize,
-    wanted: &[usize],
-    psd: &[Vec<f64>],
-    noise: &[Option<Vec<f64>>],
-) -> Option<RelativeResponse> {
-    let j = 0;
-    let (si, sj) = (&layout.sensors[i], &layout.sensors[j]);
-    let n = si.channels.len();
-    if i == j || n != sj.channels.len() || !(2..=3).contains(&n) {
-        return None;
-    }
-    let thirds: Vec<usize> = (0..layout.sensors.len())
-        .filter(|&k| k != i && k != j && layout.sensors[k].channels.len() == n)
-        .collect();
-    if thirds.is_empty() {
-        return None;
-    }
-    let dominated = |k: usize| {
-        let chans = (si.offset..si.offset + n).chain(sj.offset..sj.offset + n);
-        k > 0
-            && chans.into_iter().all(|a| match &noise[a] {
-                Some(nz) => nz[k] > 0.0 && (psd[a][k] - nz[k]) >= RESPONSE_MIN_SNR * nz[k],
-                None => false,
-            })
-    };
-    // Per good bin, M(f) = A_i A_j^-1 e^{-2 pi i f tau}, as a 3x3 (zero-padded).
-    let mut good: Vec<(usize, Matrix3<Complex64>)> = Vec::new();
-    for &k in wanted.iter().filter(|&&k| dominated(k)) {
-        let mut sum = Matrix3::<Complex64>::zeros();
-        let mut ok = true;
-        for &t in &thirds {
-            let ot = layout.sensors[t].offset;
-            match n {
-                2 => match response_bin::<2>(m, k, si.offset, sj.offset, ot) {
-                    Some(x) => {
-                        let mut view = sum.fixed_view_mut::<2, 2>(0, 0);
-                        view += x;
-                    }
-                    None => ok = false,
-                },
-                _ => match response_bin::<3>(m, k, si.offset, sj.offset, ot) {
-                    Some(x) => sum += x,
-                    None => ok = false,
-                },
+    three_pairs: &[Vec<Vec<(usize, usize)>>],
+    multi_pairs: &[Vec<(usize, usize)>],
+    three_channel: &mut [Vec<f64>],
+    multi_axis: &mut [Option<Vec<f64>>],
+    ill_conditioned: &mut [Vec<bool>],
+) {
+    for (i, s) in layout.sensors.iter().enumerate() {
+        for (c, pairs) in three_pairs[i].iter().enumerate() {
+            if pairs.is_empty() {
+                continue;
+            }
+            let a = s.offset + c;
+            let sum: f64 = pairs
+                .iter()
+                .map(|&(j, l)| {
+                    let b = layout.sensors[j].offset + c;
+                    let d = layout.sensors[l].offset + c;
+                    (bin.get(a, a) - bin.get(a, b) * bin.get(d, a) / bin.get(d, b)).re
+                })
+                .sum();
+            three_channel[a][k] = sum / pairs.len() as f64;
+        }
+        let pairs = &multi_pairs[i];
+        if pairs.is_empty() {
+            continue;
+        }
+        let n = s.channels.len();
+        let mut est = [0.0f64; 3];
+        for &(j, l) in pairs {
+            let (oj, ol) = (layout.sensors[j].offset, layout.sensors[l].offset);
+            let (noise, cond): ([f64; 3], f64) = match n {
+                2 => {
+                    let (x, c) = multi_axis_bin::<2>(bin, s.offset, oj, ol);
+                    ([x[0], x[1], 0.0], c)
+                }
+                _ => multi_axis_bin::<3>(bin, s.offset, oj, ol),
+            };
+            ill_conditioned[i][k] |= cond.is_nan() || cond > ILL_CONDITIONED;
+            for (e, v) in est.iter_mut().zip(noise).take(n) {
+                *e += v / pairs.len() as f64;
             }
         }
-        if ok {
-            good.push((k, sum / Complex64::new(thirds.len() as f64, 0.0)));
+        for (c, e) in est.iter().take(n).enumerate() {
+            if let Some(v) = &mut multi_axis[s.offset + c] {
+                v[k] = *e;
+            }
         }
     }
+}
+
+/// `M(f) = A_i A_j^-1 e^{-2 pi i f tau}` at bin k (as a 3x3, zero-padded
+/// for biaxial sensors), where the motion dominates both sensors' noise.
+fn response_terms(
+    bin: Bin,
+    k: usize,
+    p: &ResponsePlan,
+    psd: &[Vec<f64>],
+    noise: &[Option<Vec<f64>>],
+) -> Option<Matrix3<Complex64>> {
+    let chans = (p.oi..p.oi + p.n).chain(p.oj..p.oj + p.n);
+    let dominated = k > 0
+        && chans.into_iter().all(|a| match &noise[a] {
+            Some(nz) => nz[k] > 0.0 && (psd[a][k] - nz[k]) >= RESPONSE_MIN_SNR * nz[k],
+            None => false,
+        });
+    if !dominated {
+        return None;
+    }
+    let mut sum = Matrix3::<Complex64>::zeros();
+    for &ot in &p.thirds {
+        match p.n {
+            2 => {
+                let x = response_bin::<2>(bin, p.oi, p.oj, ot)?;
+                let mut view = sum.fixed_view_mut::<2, 2>(0, 0);
+                view += x;
+            }
+            _ => sum += response_bin::<3>(bin, p.oi, p.oj, ot)?,
+        }
+    }
+    Some(sum / Complex64::new(p.thirds.len() as f64, 0.0))
+}
+
+/// Rotation, gains and timing from the motion-dominated bins' `M(f)`.
+fn fit_response(
+    m: &CsdMatrix,
+    reference: &str,
+    n: usize,
+    good: Vec<(usize, Matrix3<Complex64>)>,
+) -> Option<RelativeResponse> {
     if good.is_empty() {
         return None;
     }
@@ -389,7 +485,7 @@ fn relative_response(
         (None, None)
     };
     Some(RelativeResponse {
-        reference: sj.name.clone(),
+        reference: reference.to_string(),
         rotation_deg,
         yaw_deg: yaw,
         pitch_deg: pitch,

@@ -248,11 +248,12 @@ pub struct MseedPlan {
 }
 
 /// Spectral settings for `rate` Hz and `seconds` of data: the longest
-/// power-of-two segment that still leaves about 30 segments at 50 %
-/// overlap (256 to 65536 samples); bands of a decade from ten bins up to
+/// power-of-two segment that still leaves about 100 segments at 50 %
+/// overlap (256 to 65536 samples), so that the estimators' finite-sample
+/// bias (about -n/K for n channels per sensor) stays near 0.1 dB; bands of a decade from ten bins up to
 /// 80 % of Nyquist, where decimation filters are still flat.
 pub fn default_spectra(rate: f64, seconds: f64) -> (usize, Vec<[f64; 2]>) {
-    let want = (rate * seconds / 15.0).max(256.0);
+    let want = (rate * seconds / 50.0).max(256.0);
     let mut len = 256usize;
     while len * 2 <= 65536 && (len * 2) as f64 <= want {
         len *= 2;
@@ -333,8 +334,9 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     let segment_len = opts.segment_len.unwrap_or(auto_len);
     let bins = (segment_len / 2 + 1) as f64;
     let channels = all.len() as f64;
-    // The rolling window holds a transform per segment: keep it near 256 MB.
-    let window = ((256e6 / (bins * channels * 16.0)) as usize).clamp(4, 180);
+    // The rolling window holds a transform per segment: keep it near 64 MB
+    // (the final record is cumulative; the window only shapes the others).
+    let window = ((64e6 / (bins * channels * 16.0)) as usize).clamp(4, 180);
     let seg_s = segment_len as f64 / rate;
     let update = (common_s / 12.0).max(seg_s).max(60.0).round();
     let mut toml = format!(
@@ -400,4 +402,26 @@ pub fn replay_mseed(plan: &MseedPlan, out: &Path, speed: Speed) -> Result<Replay
         .map(|g| Box::new(plan.catalog.open(&g.name, &g.channels, rate)) as Box<dyn BlockSource>)
         .collect();
     run(&plan.config, sources, out, speed, &plan.paths[0])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::default_spectra;
+
+    #[test]
+    fn default_segments_leave_about_a_hundred() {
+        // 4 h at 100 Hz: 16384 samples, 174 segments at 50 % overlap.
+        let (len, bands) = default_spectra(100.0, 4.0 * 3600.0);
+        assert_eq!(len, 16384);
+        assert_eq!(bands.first().unwrap()[0], 0.062);
+        assert_eq!(bands.last().unwrap()[1], 40.0);
+        // 10 min at 50 Hz: 512; a day at 100 Hz reaches the 65536 cap.
+        assert_eq!(default_spectra(50.0, 600.0).0, 512);
+        assert_eq!(default_spectra(100.0, 86400.0).0, 65536);
+        // Too little data still gives the shortest segment.
+        assert_eq!(default_spectra(100.0, 10.0).0, 256);
+        for w in bands.windows(2) {
+            assert_eq!(w[0][1], w[1][0], "bands touch");
+        }
+    }
 }

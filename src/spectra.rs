@@ -406,6 +406,27 @@ impl CsdMatrix {
         self.channels
     }
 
+    /// Bins `k0 .. k0 + len` as full Hermitian matrices, bin-major:
+    /// `out[(k - k0) * c * c + a * c + b] = S_ab(k)`. Each pair's bins are
+    /// read in order, so estimating from the copy streams through memory
+    /// instead of jumping between ~c^2 arrays at every bin.
+    pub fn gather(&self, k0: usize, len: usize, out: &mut Vec<Complex64>) {
+        let c = self.channels;
+        let cc = c * c;
+        out.clear();
+        out.resize(len * cc, Complex64::default());
+        for a in 0..c {
+            for b in a..c {
+                let at = pair_index(c, a, b) * self.bins + k0;
+                let (re, im) = (&self.re[at..at + len], &self.im[at..at + len]);
+                for (t, (&r, &i)) in re.iter().zip(im).enumerate() {
+                    out[t * cc + a * c + b] = Complex64::new(r, i);
+                    out[t * cc + b * c + a] = Complex64::new(r, -i);
+                }
+            }
+        }
+    }
+
     /// S_ab at bin k, unit^2/Hz.
     #[inline]
     pub fn get(&self, k: usize, a: usize, b: usize) -> Complex64 {

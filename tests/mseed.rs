@@ -232,7 +232,8 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
 /// Steim-2, Steim-1 and int32 (one sensor in two files, records in reverse
 /// order), two accelerometers and a velocity broadband, replayed with no
 /// config through their StationXML: PSDs in (m/s^2)^2/Hz equal counts over
-/// ObsPy's |H|^2 to 1e-3, and multi-axis noise equals numpy's.
+/// ObsPy's |H|^2 to 1e-3, and multi-axis noise equals numpy's (at the
+/// 1024-sample segments the expected values were computed with).
 #[test]
 fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
     let out = tempfile::tempdir().unwrap();
@@ -241,6 +242,8 @@ fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
         data("huddle").to_str().unwrap(),
         "--inventory",
         data("huddle/station.xml").to_str().unwrap(),
+        "--segment-len",
+        "1024",
         "--out",
         out.path().to_str().unwrap(),
     ]);
@@ -561,6 +564,8 @@ fn a_config_naming_miniseed_sensors_replays_like_the_automatic_grouping() {
         data("huddle").to_str().unwrap(),
         "--inventory",
         data("huddle/station.xml").to_str().unwrap(),
+        "--segment-len",
+        "1024",
         "--out",
         auto.to_str().unwrap(),
     ]);

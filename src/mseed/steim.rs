@@ -41,19 +41,43 @@ fn signed(v: u32, bits: u32) -> i32 {
     ((v << (32 - bits)) as i32) >> (32 - bits)
 }
 
-/// Pushes the `n` fields of `bits` bits packed in the low `n * bits` bits,
-/// first field highest.
-fn fields(w: u32, n: u32, bits: u32, out: &mut Vec<i32>) {
-    for i in (0..n).rev() {
-        out.push(signed(w >> (i * bits), bits));
-    }
+/// Integrates differences into samples as they are unpacked: the first
+/// difference refers to the record before and is replaced by `x0`.
+struct Integrator {
+    out: Vec<i32>,
+    x: i32,
+    expected: usize,
 }
 
-/// Steim-1 in little-endian words keeps its 8-bit differences in stream
-/// order and swaps 16-bit ones one by one: the first field is lowest.
-fn fields_low_first(w: u32, n: u32, bits: u32, out: &mut Vec<i32>) {
-    for i in 0..n {
-        out.push(signed(w >> (i * bits), bits));
+impl Integrator {
+    #[inline]
+    fn push(&mut self, d: i32) {
+        if self.out.len() < self.expected {
+            self.x = if self.out.is_empty() {
+                self.x
+            } else {
+                self.x.wrapping_add(d)
+            };
+            self.out.push(self.x);
+        }
+    }
+
+    /// The `n` fields of `bits` bits in the low `n * bits` bits, first
+    /// field highest.
+    #[inline]
+    fn fields(&mut self, w: u32, n: u32, bits: u32) {
+        for i in (0..n).rev() {
+            self.push(signed(w >> (i * bits), bits));
+        }
+    }
+
+    /// Steim-1 in little-endian words keeps its 8-bit differences in
+    /// stream order and swaps 16-bit ones one by one: first field lowest.
+    #[inline]
+    fn fields_low_first(&mut self, w: u32, n: u32, bits: u32) {
+        for i in 0..n {
+            self.push(signed(w >> (i * bits), bits));
+        }
     }
 }
 
@@ -71,62 +95,58 @@ pub fn decode(
     if frames == 0 {
         return Err(SteimError::ShortData { expected, found: 0 });
     }
-    let mut diffs: Vec<i32> = Vec::with_capacity(expected + 8);
     let x0 = word(data, 1, order) as i32;
     let xn = word(data, 2, order) as i32;
+    let mut acc = Integrator {
+        out: Vec::with_capacity(expected),
+        x: x0,
+        expected,
+    };
+    let steim1_le = level == 1 && order == ByteOrder::Little;
     'frames: for f in 0..frames {
         let frame = &data[f * FRAME_LEN..(f + 1) * FRAME_LEN];
         let codes = word(frame, 0, order);
         let first = if f == 0 { 3 } else { 1 };
         for w in first..16 {
-            if diffs.len() >= expected {
+            if acc.out.len() >= expected {
                 break 'frames;
             }
             let v = word(frame, w, order);
-            let steim1_le = level == 1 && order == ByteOrder::Little;
             match ((codes >> (30 - 2 * w)) & 3, level) {
                 (0, _) => {}
-                (1, _) if steim1_le => fields_low_first(v, 4, 8, &mut diffs),
-                (1, _) => fields(v, 4, 8, &mut diffs),
-                (2, 1) if steim1_le => fields_low_first(v, 2, 16, &mut diffs),
-                (2, 1) => fields(v, 2, 16, &mut diffs),
-                (3, 1) => diffs.push(v as i32),
+                (1, _) if steim1_le => acc.fields_low_first(v, 4, 8),
+                (1, _) => acc.fields(v, 4, 8),
+                (2, 1) if steim1_le => acc.fields_low_first(v, 2, 16),
+                (2, 1) => acc.fields(v, 2, 16),
+                (3, 1) => acc.push(v as i32),
                 (2, _) => match v >> 30 {
-                    1 => fields(v, 1, 30, &mut diffs),
-                    2 => fields(v, 2, 15, &mut diffs),
-                    3 => fields(v, 3, 10, &mut diffs),
+                    1 => acc.fields(v, 1, 30),
+                    2 => acc.fields(v, 2, 15),
+                    3 => acc.fields(v, 3, 10),
                     _ => return Err(SteimError::BadCode),
                 },
                 (_, _) => match v >> 30 {
-                    0 => fields(v, 5, 6, &mut diffs),
-                    1 => fields(v, 6, 5, &mut diffs),
-                    2 => fields(v, 7, 4, &mut diffs),
+                    0 => acc.fields(v, 5, 6),
+                    1 => acc.fields(v, 6, 5),
+                    2 => acc.fields(v, 7, 4),
                     _ => return Err(SteimError::BadCode),
                 },
             }
         }
     }
-    if diffs.len() < expected {
+    if acc.out.len() < expected {
         return Err(SteimError::ShortData {
             expected,
-            found: diffs.len(),
+            found: acc.out.len(),
         });
     }
-    // The first difference refers to the record before and is not used.
-    let mut out = Vec::with_capacity(expected);
-    let mut x = x0;
-    out.push(x);
-    for &d in &diffs[1..expected] {
-        x = x.wrapping_add(d);
-        out.push(x);
-    }
-    if x != xn {
+    if acc.x != xn {
         return Err(SteimError::Integrity {
             expected: xn,
-            found: x,
+            found: acc.x,
         });
     }
-    Ok(out)
+    Ok(acc.out)
 }
 
 /// Steim-2 packings from densest to sparsest: (values per word, bits,

@@ -15,7 +15,7 @@ use std::sync::Arc;
 use super::BlockSource;
 use crate::capture::utc;
 use crate::error::{Error, IoContext, Result};
-use crate::mseed::{RecordError, SeedId, parse_record, scan};
+use crate::mseed::{RecordError, Samples, SeedId, parse_record, scan};
 use crate::wire::{Block, Continuity, Record, Series, StreamCounters};
 
 /// A record that could not be used: where, and why.
@@ -328,6 +328,15 @@ struct Lane {
     runs: VecDeque<(i64, Vec<f64>)>,
 }
 
+/// Samples each channel is decoded ahead of what has been emitted.
+const AHEAD: usize = 4096;
+
+impl Lane {
+    fn buffered(&self) -> usize {
+        self.runs.iter().map(|(_, v)| v.len()).sum()
+    }
+}
+
 /// A sensor's channels from miniSEED records, as blocks on the sample grid.
 pub struct MseedSensor {
     name: String,
@@ -384,29 +393,35 @@ impl MseedSensor {
         self.counters.frames += 1;
         let pos = self.position(record.header.start_ns);
         let lane = &mut self.lanes[l];
-        let mut values = Vec::with_capacity(record.samples.len());
-        record.samples.extend_f64(&mut values);
-        let mut start = pos;
+        let n = record.samples.len();
+        // Samples before what this channel already has are an overlap.
+        let mut skip = 0;
         if let Some(exp) = lane.expected {
             if pos > exp {
                 self.counters.index_gaps += 1;
                 self.counters.gap_samples += (pos - exp) as u64;
             } else if pos < exp {
-                let overlap = ((exp - pos) as usize).min(values.len());
+                skip = ((exp - pos) as usize).min(n);
                 self.counters.index_overlaps += 1;
-                self.counters.overlap_samples += overlap as u64;
-                values.drain(..overlap);
-                start = exp;
+                self.counters.overlap_samples += skip as u64;
             }
         }
-        if values.is_empty() {
+        if skip == n {
             return Ok(true);
         }
-        let end = start + values.len() as i64;
+        let start = pos + skip as i64;
+        let end = pos + n as i64;
         lane.expected = Some(lane.expected.map_or(end, |x| x.max(end)));
-        match lane.runs.back_mut() {
-            Some((s, v)) if *s + v.len() as i64 == start => v.extend_from_slice(&values),
-            _ => lane.runs.push_back((start, values)),
+        let run = match lane.runs.back_mut() {
+            Some((s, v)) if *s + v.len() as i64 == start => v,
+            _ => {
+                lane.runs.push_back((start, Vec::with_capacity(n - skip)));
+                &mut lane.runs.back_mut().expect("just pushed").1
+            }
+        };
+        match &record.samples {
+            Samples::Int(v) => run.extend(v[skip..].iter().map(|&x| x as f64)),
+            Samples::Float(v) => run.extend_from_slice(&v[skip..]),
         }
         Ok(true)
     }
@@ -416,11 +431,14 @@ impl BlockSource for MseedSensor {
     fn next_block(&mut self) -> Result<Option<Block>> {
         loop {
             // Every channel needs data before anything can be put side by side.
+            // Decoding a few records ahead makes long blocks: the channels'
+            // records end at different samples, and every block costs the
+            // stages after it the same.
             let mut ended = false;
             for l in 0..self.lanes.len() {
-                while self.lanes[l].runs.is_empty() {
+                while self.lanes[l].buffered() < AHEAD {
                     if !self.decode_next(l)? {
-                        ended = true;
+                        ended |= self.lanes[l].runs.is_empty();
                         break;
                     }
                 }
