@@ -243,6 +243,8 @@ pub struct MseedPlan {
     pub groups: Vec<crate::source::mseed::SensorGroup>,
     /// The files and directories given.
     pub paths: Vec<PathBuf>,
+    /// Channels left out: not seismic components, or slower streams.
+    pub ignored: Vec<crate::mseed::SeedId>,
     /// Seconds every channel covers.
     pub common_s: f64,
 }
@@ -285,7 +287,8 @@ pub fn default_spectra(rate: f64, seconds: f64) -> (usize, Vec<[f64; 2]>) {
 /// and chooses the settings.
 pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     let catalog = Catalog::scan(paths)?;
-    let groups = catalog.sensors()?;
+    let grouping = catalog.sensors()?;
+    let groups = grouping.sensors;
     if groups.len() < 3 {
         return Err(Error::Invalid(format!(
             "{} sensor(s) in {} file(s) ({}); a huddle test needs at least three NET.STA.LOC; give the files of every sensor",
@@ -389,6 +392,7 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
         catalog,
         groups,
         paths: paths.to_vec(),
+        ignored: grouping.ignored,
         common_s,
     })
 }

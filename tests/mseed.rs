@@ -232,7 +232,7 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
 /// Steim-2, Steim-1 and int32 (one sensor in two files, records in reverse
 /// order), two accelerometers and a velocity broadband, replayed with no
 /// config through their StationXML: PSDs in (m/s^2)^2/Hz equal counts over
-/// ObsPy's |H|^2 to 1e-3, and multi-axis noise equals numpy's (at the
+/// ObsPy's |H|^2 to 1e-3, and both noise floors equal numpy's (at the
 /// 1024-sample segments the expected values were computed with).
 #[test]
 fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
@@ -262,11 +262,14 @@ fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
     let nyq = expected["fs"].as_f64().unwrap() / 2.0;
     let mut worst_psd: f64 = 0.0;
     let mut worst_noise: f64 = 0.0;
+    let mut worst_three: f64 = 0.0;
     for (id, want) in expected["channels"].as_object().unwrap() {
         let psd = column(&csv, &format!("{id}.psd"));
         let noise = column(&csv, &format!("{id}.noise_multi_axis"));
         let want_psd = want["psd"].as_array().unwrap();
         let want_noise = want["multi_axis"].as_array().unwrap();
+        let three = column(&csv, &format!("{id}.noise_three_channel"));
+        let want_three = want["three_channel"].as_array().unwrap();
         for k in 1..freqs.len() {
             if freqs[k] > 0.8 * nyq {
                 continue; // where the FIR's stop band makes |H| tiny
@@ -275,6 +278,8 @@ fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
             worst_psd = worst_psd.max(((p - wp) / wp).abs());
             let (n, wn) = (noise[k], want_noise[k].as_f64().unwrap());
             worst_noise = worst_noise.max(((n - wn) / p).abs());
+            let (t, wt) = (three[k], want_three[k - 1].as_f64().unwrap());
+            worst_three = worst_three.max(((t - wt) / p).abs());
         }
     }
     assert!(worst_psd < 1e-3, "PSD relative error {worst_psd}");
@@ -606,4 +611,138 @@ fn a_config_naming_miniseed_sensors_replays_like_the_automatic_grouping() {
         "{}",
         stderr(&o)
     );
+}
+
+/// Commercial loggers put state-of-health channels, mass positions and
+/// slower streams of the same instrument beside the seismic ones: they are
+/// left out (and listed), and the huddle replays as without them.
+#[test]
+fn state_of_health_and_slower_streams_are_left_out() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("logger");
+    std::fs::create_dir(&dir).unwrap();
+    for f in [
+        "XX.HUD.00.mseed",
+        "XX.HUD.10.mseed",
+        "XX.HUD.20.a.mseed",
+        "XX.HUD.20.b.mseed",
+    ] {
+        std::fs::copy(data(&format!("huddle/{f}")), dir.join(f)).unwrap();
+    }
+    let t0 = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
+    for (cha, rate) in [
+        ("LCE", 1.0),
+        ("VM1", 0.1),
+        ("VM2", 0.1),
+        ("VM3", 0.1),
+        ("LNZ", 1.0),
+        ("LN1", 1.0),
+        ("LN2", 1.0),
+    ] {
+        let id = huddle::mseed::SeedId::parse(&format!("XX.HUD.00.{cha}")).unwrap();
+        let mut a =
+            huddle::sink::sds::SdsArchive::new(&dir.join("soh"), vec![(id, true)], rate).unwrap();
+        let n = (600.0 * rate) as usize;
+        let v: Vec<f64> = (0..n).map(|i| (i % 7) as f64).collect();
+        a.push(t0, &v, false).unwrap();
+        a.flush().unwrap();
+    }
+    let run = |path: &Path, out: &Path| {
+        let o = huddle(&[
+            "replay",
+            path.to_str().unwrap(),
+            "--segment-len",
+            "1024",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        stdout(&o)
+    };
+    let text = run(&dir, &tmp.path().join("with"));
+    for left in ["XX.HUD.00.LCE", "XX.HUD.00.VM1", "XX.HUD.00.LNZ"] {
+        assert!(text.contains(left), "{left} is listed as left out:\n{text}");
+    }
+    assert!(
+        text.contains("sensor XX.HUD.00") && text.contains("channels HNZ HN1 HN2"),
+        "{text}"
+    );
+    let _ = run(&data("huddle"), &tmp.path().join("without"));
+    let (a, b) = (
+        read_csv(&tmp.path().join("with/spectra.csv")),
+        read_csv(&tmp.path().join("without/spectra.csv")),
+    );
+    assert_eq!(
+        a.iter().map(|c| &c.0).collect::<Vec<_>>(),
+        b.iter().map(|c| &c.0).collect::<Vec<_>>()
+    );
+    for ((name, x), (_, y)) in a.iter().zip(&b) {
+        assert!(
+            x.iter()
+                .zip(y)
+                .all(|(p, q)| p == q || (p.is_nan() && q.is_nan())),
+            "{name}"
+        );
+    }
+}
+
+/// Gaps and overlaps come from the record times: a record missing from one
+/// channel is a gap of the sensor, a record repeated is an overlap dropped.
+#[test]
+fn gaps_and_overlaps_follow_the_record_times() {
+    use huddle::source::BlockSource;
+    let tmp = tempfile::tempdir().unwrap();
+    let bytes = std::fs::read(data("huddle/XX.HUD.00.mseed")).unwrap();
+    let records: Vec<(String, &[u8], usize)> = scan(&bytes)
+        .map(|s| {
+            let h = s.result.unwrap();
+            (
+                h.id.channel.clone(),
+                &bytes[s.offset..s.offset + h.length],
+                h.samples,
+            )
+        })
+        .collect();
+    let z: Vec<usize> = (0..records.len())
+        .filter(|&i| records[i].0 == "HNZ")
+        .collect();
+    let one: Vec<usize> = (0..records.len())
+        .filter(|&i| records[i].0 == "HN1")
+        .collect();
+    let (dropped, repeated) = (z[10], one[20]);
+    let mut out = Vec::new();
+    for (i, r) in records.iter().enumerate() {
+        if i != dropped {
+            out.extend_from_slice(r.1);
+        }
+        if i == repeated {
+            out.extend_from_slice(r.1);
+        }
+    }
+    let path = tmp.path().join("gapped.mseed");
+    std::fs::write(&path, &out).unwrap();
+    let catalog = huddle::source::mseed::Catalog::scan(&[path]).unwrap();
+    let ids = catalog.sensors().unwrap().sensors.remove(0).channels;
+    let mut sensor = catalog.open("XX.HUD.00", &ids, 50.0);
+    let mut ends = Vec::new();
+    let mut total = 0;
+    while let Some(b) = sensor.next_block().unwrap() {
+        ends.push((b.first_index(), b.len()));
+        total += b.len();
+    }
+    let c = sensor.counters();
+    assert_eq!(
+        (c.index_gaps, c.gap_samples),
+        (1, records[dropped].2 as u64)
+    );
+    assert_eq!(
+        (c.index_overlaps, c.overlap_samples),
+        (1, records[repeated].2 as u64)
+    );
+    assert_eq!(total, 30_000 - records[dropped].2, "the gap is not filled");
+    let breaks = ends
+        .windows(2)
+        .filter(|w| w[0].0 + w[0].1 as u64 != w[1].0)
+        .count();
+    assert_eq!(breaks, 1, "one break in the merged blocks");
 }

@@ -127,6 +127,16 @@ pub fn run(
                 .join(" ")
         );
     }
+    if !plan.ignored.is_empty() {
+        println!(
+            "  left out (not seismic components, or a slower stream of the same instrument): {}",
+            plan.ignored
+                .iter()
+                .map(|i| i.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
     println!(
         "  segments of {} samples ({:.1} s), {} % overlap, {:?} window, {:?} detrend; {}",
         c.spectra.segment_len,

@@ -68,6 +68,22 @@ pub struct SensorGroup {
     pub channels: Vec<SeedId>,
 }
 
+/// The sensors a catalog holds, and the channels left out of them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grouping {
+    pub sensors: Vec<SensorGroup>,
+    pub ignored: Vec<SeedId>,
+}
+
+/// Whether a channel can be a seismic sensor's component: a SEED code with
+/// instrument code H, L (seismometers), N (accelerometer), G (gravimeter)
+/// or P (geophone) and orientation Z, N, E, 1, 2, 3, U, V or W; or a name
+/// that is not a three-letter SEED code at all (e.g. `x`), which is kept.
+pub fn is_seismic(channel: &str) -> bool {
+    let c: Vec<char> = channel.chars().collect();
+    c.len() != 3 || ("HLNGP".contains(c[1]) && "ZNE123UVW".contains(c[2]))
+}
+
 fn component_rank(channel: &str) -> (u8, String) {
     let rank = match channel.chars().last() {
         Some('Z') => 0,
@@ -189,33 +205,71 @@ impl Catalog {
         self.channels.keys()
     }
 
-    /// One sensor per `NET.STA.LOC`, with its channels in component order.
-    pub fn sensors(&self) -> Result<Vec<SensorGroup>> {
-        let mut groups: BTreeMap<String, Vec<SeedId>> = BTreeMap::new();
+    /// One sensor per `NET.STA.LOC`, with its channels in component order;
+    /// channels that are not seismic components (state of health, mass
+    /// positions) or are a slower stream of the same instrument are left
+    /// out and listed.
+    pub fn sensors(&self) -> Result<Grouping> {
+        let mut by_location: BTreeMap<String, Vec<SeedId>> = BTreeMap::new();
+        let mut ignored = Vec::new();
         for id in self.channels.keys() {
-            groups.entry(id.sensor()).or_default().push(id.clone());
+            if is_seismic(&id.channel) {
+                by_location.entry(id.sensor()).or_default().push(id.clone());
+            } else {
+                ignored.push(id.clone());
+            }
         }
-        let mut out = Vec::new();
-        for (name, mut channels) in groups {
-            channels.sort_by_key(|c| component_rank(&c.channel));
-            let prefixes: std::collections::BTreeSet<&str> = channels
-                .iter()
-                .map(|c| &c.channel[..c.channel.len().saturating_sub(1)])
-                .collect();
-            if prefixes.len() > 1 {
+        let mut sensors = Vec::new();
+        for (name, channels) in by_location {
+            // Instruments by band + instrument code (e.g. "HN" of "HNZ").
+            let mut streams: BTreeMap<String, Vec<SeedId>> = BTreeMap::new();
+            for c in channels {
+                let prefix: String = c.channel.chars().take(2).collect();
+                let prefix = if c.channel.chars().count() == 3 {
+                    prefix
+                } else {
+                    String::new()
+                };
+                streams.entry(prefix).or_default().push(c);
+            }
+            let instruments: std::collections::BTreeSet<char> =
+                streams.keys().filter_map(|p| p.chars().nth(1)).collect();
+            if instruments.len() > 1 {
                 return Err(Error::Invalid(format!(
                     "{name} has channels of more than one instrument ({}); give the files of one instrument per location (e.g. only the {}? files), or a config that names the sensors",
-                    prefixes
-                        .iter()
+                    streams
+                        .keys()
                         .map(|p| format!("{p}?"))
                         .collect::<Vec<_>>()
                         .join(", "),
-                    prefixes.iter().next().unwrap_or(&"")
+                    streams.keys().next().map(String::as_str).unwrap_or("")
                 )));
             }
-            out.push(SensorGroup { name, channels });
+            // One instrument at several rates (BH? and LH?): the fastest.
+            let rate = |p: &Vec<SeedId>| {
+                self.channels
+                    .get(&p[0])
+                    .and_then(|e| e.first())
+                    .map_or(0.0, |e| e.rate)
+            };
+            let best = streams
+                .iter()
+                .max_by(|a, b| rate(a.1).total_cmp(&rate(b.1)))
+                .map(|(p, _)| p.clone())
+                .expect("a location has channels");
+            for (p, mut chans) in streams {
+                if p == best {
+                    chans.sort_by_key(|c| component_rank(&c.channel));
+                    sensors.push(SensorGroup {
+                        name: name.clone(),
+                        channels: chans,
+                    });
+                } else {
+                    ignored.extend(chans);
+                }
+            }
         }
-        Ok(out)
+        Ok(Grouping { sensors, ignored })
     }
 
     /// The one sample rate of `ids`, or an error naming where another starts.

@@ -252,6 +252,12 @@ def huddle(fs=50.0, minutes=10, seglen=1024):
     H[0, :] = 1.0
     U = S / (H[:, :, None] * np.conj(H[:, None, :]))
     noise = np.zeros((len(freqs), C))
+    three = np.zeros((len(freqs), C))
+    for i in range(3):
+        j, k = [s for s in range(3) if s != i]
+        for c in range(3):
+            a, b, d = 3 * i + c, 3 * j + c, 3 * k + c
+            three[:, a] = np.real(U[:, a, a] - U[:, a, b] * U[:, d, a] / U[:, d, b])
     for i in range(3):
         j, k = [s for s in range(3) if s != i]
         I, J, K = (slice(3 * s, 3 * s + 3) for s in (i, j, k))
@@ -263,6 +269,7 @@ def huddle(fs=50.0, minutes=10, seglen=1024):
         expected["channels"][cid] = {
             "psd": [float(v) for v in np.real(U[:, a, a])],
             "multi_axis": [float(v) for v in noise[:, a]],
+            "three_channel": [float(v) for v in three[1:, a]],
         }
     expected["freqs"] = [float(v) for v in freqs]
     # ObsPy's response at a few frequencies, for the evaluator's own test.
