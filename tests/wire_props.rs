@@ -99,7 +99,12 @@ proptest! {
         chunks in proptest::collection::vec(1usize..300, 1..8),
     ) {
         let mut bytes = Vec::new();
+        // Each frame's place in the stream and its full encoding, for the
+        // ones that were truncated: the bytes after the cut may complete it
+        // by chance (a 1-in-256 match of a missing last byte), and then the
+        // stream really holds the frame.
         let mut untouched = Vec::new();
+        let mut truncated = Vec::new();
         for (frame, damage, junk) in &frames {
             bytes.extend_from_slice(junk);
             let mut enc = Vec::new();
@@ -110,9 +115,17 @@ proptest! {
                     let i = (at * enc.len() as f64) as usize;
                     enc[i] ^= mask;
                 }
-                Damage::Truncate(at) => enc.truncate((at * enc.len() as f64) as usize),
+                Damage::Truncate(at) => {
+                    truncated.push((untouched.len(), bytes.len(), enc.clone(), frame.clone()));
+                    enc.truncate((at * enc.len() as f64) as usize);
+                }
             }
             bytes.extend_from_slice(&enc);
+        }
+        for (place, start, full, frame) in truncated.into_iter().rev() {
+            if bytes.get(start..start + full.len()) == Some(&full[..]) {
+                untouched.insert(place, frame);
+            }
         }
         let decoded = decode_in_chunks(&bytes, &chunks);
         prop_assert_eq!(decoded, untouched);
