@@ -746,3 +746,55 @@ fn gaps_and_overlaps_follow_the_record_times() {
         .count();
     assert_eq!(breaks, 1, "one break in the merged blocks");
 }
+
+/// One sensor at two rates, or --config beside miniSEED files, ends with a
+/// message that names the SEED id (and time) and the fix.
+#[test]
+fn mixed_rates_and_an_ambiguous_config_are_refused_with_the_fix() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("mixed");
+    let t0 = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
+    for (sta, rates) in [
+        ("A", [100.0, 100.0]),
+        ("B", [100.0, 100.0]),
+        ("C", [100.0, 50.0]),
+    ] {
+        for (cha, rate) in ["HNZ", "HN1"].iter().zip(rates) {
+            let id = huddle::mseed::SeedId::parse(&format!("XX.{sta}..{cha}")).unwrap();
+            let mut a = huddle::sink::sds::SdsArchive::new(&dir, vec![(id, true)], rate).unwrap();
+            let v: Vec<f64> = (0..(60.0 * rate) as usize)
+                .map(|i| (i % 11) as f64)
+                .collect();
+            a.push(t0, &v, false).unwrap();
+            a.flush().unwrap();
+        }
+    }
+    let o = huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        tmp.path().join("o").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(65));
+    let e = stderr(&o);
+    assert!(
+        e.contains("XX.C..") && e.contains("50 Hz") && e.contains("2026-05-04T00:00:00"),
+        "{e}"
+    );
+    assert!(e.contains("one sensor needs one rate"), "{e}");
+    let cfg = tmp.path().join("x.toml");
+    std::fs::write(&cfg, "").unwrap();
+    let o = huddle(&[
+        "replay",
+        data("huddle/XX.HUD.00.mseed").to_str().unwrap(),
+        data("huddle/XX.HUD.10.mseed").to_str().unwrap(),
+        "--config",
+        cfg.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(64));
+    assert!(
+        stderr(&o).contains("a config names its own sensors"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -98,6 +98,13 @@ pub fn run(
         print!("{}", huddle::report::table(&r.final_record, truth.as_ref()));
         return finish(&r);
     }
+    if let Some(c) = config {
+        return Err(Error::Usage(format!(
+            "--config {} with miniSEED files: a config names its own sensors; give either the files alone (settings chosen, --segment-len, --overlap and --inventory override them) or the config alone (`huddle replay {}`, its [[sensor]] tables with format = \"mseed\" and paths)",
+            c.display(),
+            c.display()
+        )));
+    }
     let plan = replay::plan_mseed(
         paths,
         &MseedOptions {
