@@ -66,12 +66,17 @@ pub struct BandRecord {
 
 #[derive(Debug, Clone, Serialize)]
 pub struct MethodBand {
-    /// Over the bins with a positive estimate.
+    /// 10 log10 of `noise_mean`; missing where that mean is <= 0.
     pub noise_db: Option<f64>,
+    /// Square root of the band integral of the same mean, unit.
     pub noise_rms: Option<f64>,
     /// `(S - N) / N` of the band means, dB.
     pub snr_db: Option<f64>,
-    /// Bins whose estimate came out <= 0 (kept in spectra.csv, left out here).
+    /// The mean over every bin of the band, negative ones included (bins
+    /// where the estimate is undefined, NaN in spectra.csv, left out),
+    /// unit^2/Hz: what `noise_db` and `noise_rms` are made of.
+    pub noise_mean: Option<f64>,
+    /// Bins whose estimate came out <= 0 (they count in the mean).
     pub nonpositive_bins: usize,
 }
 
@@ -136,28 +141,55 @@ fn db(x: f64) -> Option<f64> {
     (x > 0.0 && x.is_finite()).then(|| 10.0 * x.log10())
 }
 
-/// Band figures of one method's noise estimate.
+/// Band figures of one method's noise estimate: the mean over every
+/// bin, so that bins that came out <= 0 pull the mean down as they should
+/// (dropping them would leave only the upward errors: a floor far too low
+/// made to look high).
 fn method_band(psd: &[f64], noise: &[f64], bins: &[usize], df: f64) -> MethodBand {
-    let positive: Vec<usize> = bins.iter().copied().filter(|&k| noise[k] > 0.0).collect();
-    let nonpositive_bins = bins.len() - positive.len();
-    if positive.is_empty() {
+    let defined: Vec<usize> = bins
+        .iter()
+        .copied()
+        .filter(|&k| noise[k].is_finite())
+        .collect();
+    let nonpositive_bins = defined.iter().filter(|&&k| noise[k] <= 0.0).count();
+    if defined.is_empty() {
         return MethodBand {
             noise_db: None,
             noise_rms: None,
             snr_db: None,
+            noise_mean: None,
             nonpositive_bins,
         };
     }
-    let n_sum: f64 = positive.iter().map(|&k| noise[k]).sum();
-    let s_sum: f64 = positive.iter().map(|&k| psd[k]).sum();
-    let n_mean = n_sum / positive.len() as f64;
-    let s_mean = s_sum / positive.len() as f64;
+    let n_sum: f64 = defined.iter().map(|&k| noise[k]).sum();
+    let s_sum: f64 = defined.iter().map(|&k| psd[k]).sum();
+    let n_mean = n_sum / defined.len() as f64;
+    let s_mean = s_sum / defined.len() as f64;
+    let positive = n_mean > 0.0;
     MethodBand {
         noise_db: db(n_mean),
-        noise_rms: Some((n_sum * df).sqrt()),
-        snr_db: db((s_mean - n_mean) / n_mean),
+        noise_rms: positive.then(|| (n_sum * df).sqrt()),
+        snr_db: if positive {
+            db((s_mean - n_mean) / n_mean)
+        } else {
+            None
+        },
+        noise_mean: Some(n_mean),
         nonpositive_bins,
     }
+}
+
+/// "3-chan: 692 of 820 bins <= 0" for each method whose band mean is
+/// missing because of such bins.
+pub fn missing_note(labels: [(&str, Option<&MethodBand>); 2], bins: usize) -> String {
+    labels
+        .iter()
+        .filter_map(|(label, m)| {
+            let m = (*m)?;
+            (m.noise_db.is_none() && m.nonpositive_bins > 0)
+                .then(|| format!("  {label}: {} of {bins} bins <= 0", m.nonpositive_bins))
+        })
+        .collect()
 }
 
 impl Record {
@@ -334,7 +366,7 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
             let multi = b.multi_axis.as_ref();
             let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
             out.push_str(&format!(
-                "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}{}\n",
+                "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}{}{}\n",
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
                 f(b.psd_db),
@@ -343,11 +375,12 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
                 f(multi.and_then(|m| m.noise_db)),
                 f(multi.and_then(|m| m.snr_db)),
                 true_db.unwrap_or_default(),
+                missing_note([("3-chan", three), ("multi", multi)], b.bins),
             ));
         }
     }
     out.push_str(
-        "\n(noise floors in dB re 1 unit^2/Hz, band means; '-' where an estimate came out <= 0)\n\nrelative to the first sensor:\n",
+        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band; '-' where that mean is <= 0)\n\nrelative to the first sensor:\n",
     );
     for r in &record.relative_response {
         match &r.response {

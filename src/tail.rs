@@ -235,6 +235,15 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 rms(num(&b["multi_axis"]["noise_rms"])),
                 db(snr)
             );
+            for (label, m) in [("3-chan", &b["three_channel"]), ("multi", &b["multi_axis"])] {
+                let bad = m["nonpositive_bins"].as_u64().unwrap_or(0);
+                if m.is_object() && m["noise_db"].is_null() && bad > 0 {
+                    row += &format!(
+                        "  {label}: {bad} of {} bins <= 0",
+                        b["bins"].as_u64().unwrap_or(0)
+                    );
+                }
+            }
             if disagree {
                 let sensor = text(&c["sensor"]);
                 let why = relative

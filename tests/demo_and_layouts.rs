@@ -150,3 +150,64 @@ fn a_reversed_channel_is_reported_as_a_reflection() {
     let yaw = r[1]["yaw_deg"].as_f64().unwrap();
     assert!((yaw + 2.0).abs() < 0.05, "s3 yaw {yaw}");
 }
+
+/// Band figures are the mean over every bin of the band in spectra.csv,
+/// bins <= 0 included: where that mean is <= 0 the band is missing and
+/// says how many bins were <= 0 (the demo's yawed s1.x three-channel
+/// estimate used to read -145 dB with 33 dB SNR from its few positive bins).
+#[test]
+fn band_noise_is_the_mean_over_every_bin() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let (csv, records) = replay(&demo, &tmp.path().join("out"));
+    let last = records.last().unwrap();
+    let f = column(&csv, "freq_hz");
+    let mut missing = 0;
+    for ch in last["channels"].as_array().unwrap() {
+        let id = ch["id"].as_str().unwrap();
+        for b in ch["bands"].as_array().unwrap() {
+            let (lo, hi) = (
+                b["band_hz"][0].as_f64().unwrap(),
+                b["band_hz"][1].as_f64().unwrap(),
+            );
+            let bins: Vec<usize> = (1..f.len()).filter(|&k| f[k] >= lo && f[k] <= hi).collect();
+            assert_eq!(b["bins"].as_u64().unwrap() as usize, bins.len());
+            for (method, col) in [
+                ("three_channel", "noise_three_channel"),
+                ("multi_axis", "noise_multi_axis"),
+            ] {
+                let m = &b[method];
+                let values = column(&csv, &format!("{id}.{col}"));
+                let mean = bins.iter().map(|&k| values[k]).sum::<f64>() / bins.len() as f64;
+                let got = m["noise_mean"].as_f64().unwrap();
+                assert!(
+                    (got - mean).abs() <= 1e-9 * mean.abs(),
+                    "{id} {lo}-{hi} {method}: {got} vs {mean}"
+                );
+                let bad = bins.iter().filter(|&&k| values[k] <= 0.0).count();
+                assert_eq!(m["nonpositive_bins"].as_u64().unwrap() as usize, bad);
+                if mean > 0.0 {
+                    let want = 10.0 * mean.log10();
+                    assert!((m["noise_db"].as_f64().unwrap() - want).abs() < 1e-9);
+                    let df = f[1] - f[0];
+                    let rms = (mean * bins.len() as f64 * df).sqrt();
+                    assert!((m["noise_rms"].as_f64().unwrap() - rms).abs() <= 1e-9 * rms);
+                } else {
+                    assert!(m["noise_db"].is_null() && m["noise_rms"].is_null());
+                    missing += 1;
+                }
+            }
+        }
+    }
+    assert!(
+        missing >= 1,
+        "the demo's yawed s1 has three-channel bands <= 0"
+    );
+    let table = stdout(&huddle(&[
+        "replay",
+        demo.to_str().unwrap(),
+        "--out",
+        tmp.path().join("o2").to_str().unwrap(),
+    ]));
+    assert!(table.contains("3-chan: 692 of 820 bins <= 0"), "{table}");
+}

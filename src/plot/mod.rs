@@ -167,12 +167,18 @@ pub fn smooth(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f64> {
         .iter()
         .map(|&f| {
             let (lo, hi) = (f / half, f * half);
+            // Linear mean of every bin (negative ones too), then the log
+            // is taken by the caller: a mean <= 0 is not drawn.
             let (sum, n) = freqs
                 .iter()
                 .zip(values)
-                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite() && *v > 0.0)
+                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite())
                 .fold((0.0, 0), |(s, n), (_, v)| (s + v, n + 1));
-            if n > 0 { sum / n as f64 } else { f64::NAN }
+            if n > 0 && sum > 0.0 {
+                sum / n as f64
+            } else {
+                f64::NAN
+            }
         })
         .collect()
 }
