@@ -135,6 +135,8 @@ pub struct SpectraConfig {
     pub detrend: Detrend,
     pub average_segments: usize,
     pub update_every_s: f64,
+    /// Correct the estimators' finite-sample bias (see `estimate`).
+    pub bias_correction: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -186,6 +188,7 @@ impl Default for SpectraConfig {
             detrend: Detrend::Mean,
             average_segments: 180,
             update_every_s: 60.0,
+            bias_correction: true,
         }
     }
 }
@@ -337,6 +340,7 @@ struct RawSpectra {
     detrend: Option<Detrend>,
     average_segments: Option<Spanned<usize>>,
     update_every_s: Option<Spanned<f64>>,
+    bias_correction: Option<bool>,
 }
 
 #[derive(Deserialize, Default)]
@@ -795,6 +799,9 @@ impl RawSpectra {
         }
         if let Some(v) = self.update_every_s {
             out.update_every_s = positive(at, "spectra.update_every_s", &v)?;
+        }
+        if let Some(b) = self.bias_correction {
+            out.bias_correction = b;
         }
         Ok(out)
     }

@@ -26,10 +26,74 @@ pub const ILL_CONDITIONED: f64 = 1e4;
 /// channel of both sensors has a multi-axis SNR of at least this (20 dB).
 pub const RESPONSE_MIN_SNR: f64 = 100.0;
 
-/// Where each sensor's channels sit among all channels.
+/// Where each sensor's channels sit among all channels, and how estimates
+/// from their spectra are corrected for the number of segments.
 #[derive(Debug, Clone)]
 pub struct Layout {
     pub sensors: Vec<SensorSlot>,
+    pub bias: BiasCorrection,
+}
+
+/// The estimators' finite-sample bias and its correction.
+///
+/// With K independent segments the averaged matrix is a complex Wishart
+/// matrix over K. Its three-channel estimate comes out low by a factor
+/// of about `1 - 1/K`, and its multi-axis estimate by `1 - n/K` (n channels per
+/// sensor): the solve against `S_kj` uses up n degrees of freedom, as a
+/// regression on n regressors does. Overlapping segments are not
+/// independent; Welch's equivalent number is
+/// `K_eff = K / (1 + 2 sum_m (1 - m/K) rho(m)^2)`, with `rho(m)` the
+/// window's correlation with itself m hops on (0.167 for Hann at 50 %).
+/// The correction multiplies by `K_eff / (K_eff - 1)` and
+/// `K_eff / (K_eff - n)`. It is exact while the motion dominates (the
+/// Monte Carlo tests check 13 to 350 segments); at an SNR near 0 dB with
+/// fewer than about 20 segments the multi-axis estimate is biased less
+/// than `n/K`, and the correction overshoots (+0.3 dB at 13 segments).
+#[derive(Debug, Clone, Default)]
+pub struct BiasCorrection {
+    pub enabled: bool,
+    /// `rho(m)^2` for m = 1, 2, ... while segments overlap.
+    pub rho2: Vec<f64>,
+}
+
+impl BiasCorrection {
+    pub fn new(spectra: &crate::config::SpectraConfig) -> Self {
+        let w = crate::spectra::window(spectra.window, spectra.segment_len);
+        let hop = crate::segment::hop(spectra.segment_len, spectra.overlap);
+        let energy: f64 = w.iter().map(|x| x * x).sum();
+        let rho2 = (1..)
+            .map(|m| m * hop)
+            .take_while(|&shift| shift < w.len())
+            .map(|shift| {
+                let r: f64 = w.iter().zip(&w[shift..]).map(|(a, b)| a * b).sum::<f64>() / energy;
+                r * r
+            })
+            .collect();
+        Self {
+            enabled: spectra.bias_correction,
+            rho2,
+        }
+    }
+
+    /// Welch's equivalent number of independent segments among `k`.
+    pub fn k_eff(&self, k: u64) -> f64 {
+        let kf = k as f64;
+        let sum: f64 = self
+            .rho2
+            .iter()
+            .enumerate()
+            .map(|(i, r2)| (1.0 + i as f64, r2))
+            .take_while(|(m, _)| *m < kf)
+            .map(|(m, r2)| (1.0 - m / kf) * r2)
+            .sum();
+        kf / (1.0 + 2.0 * sum)
+    }
+
+    /// The factor for an estimate that uses up `n` degrees of freedom, if
+    /// the correction applies (enabled, and more than 2n segments' worth).
+    pub fn factor(&self, k_eff: f64, n: usize) -> Option<f64> {
+        (self.enabled && k_eff > 2.0 * n as f64).then(|| k_eff / (k_eff - n as f64))
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -61,7 +125,10 @@ impl Layout {
                 slot
             })
             .collect();
-        Self { sensors }
+        Self {
+            sensors,
+            bias: BiasCorrection::new(&config.spectra),
+        }
     }
 
     pub fn channels(&self) -> usize {
@@ -97,6 +164,10 @@ impl Layout {
 pub struct Estimates {
     pub freqs: Vec<f64>,
     pub segments: u64,
+    /// Welch's equivalent number of independent segments.
+    pub k_eff: f64,
+    /// Both noise estimates were corrected for `k_eff` (see [`BiasCorrection`]).
+    pub bias_corrected: bool,
     /// Per channel (all sensors in order), per bin; unit^2/Hz.
     pub psd: Vec<Vec<f64>>,
     /// NaN where no two other sensors have the channel.
@@ -295,6 +366,32 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         at = end;
     }
 
+    let k_eff = layout.bias.k_eff(m.segments);
+    let max_n = layout
+        .sensors
+        .iter()
+        .map(|s| s.channels.len())
+        .max()
+        .unwrap_or(1);
+    let bias_corrected = layout.bias.factor(k_eff, max_n).is_some();
+    if bias_corrected {
+        let three = layout.bias.factor(k_eff, 1).expect("n = 1 <= max_n");
+        for v in three_channel.iter_mut().flatten() {
+            *v *= three;
+        }
+        for s in &layout.sensors {
+            let f = layout
+                .bias
+                .factor(k_eff, s.channels.len())
+                .expect("n <= max_n");
+            for c in 0..s.channels.len() {
+                if let Some(v) = &mut multi_axis[s.offset + c] {
+                    v.iter_mut().for_each(|x| *x *= f);
+                }
+            }
+        }
+    }
+
     let relative = plans
         .iter()
         .zip(good)
@@ -306,6 +403,8 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,
+        k_eff,
+        bias_corrected,
         psd,
         three_channel,
         multi_axis,

@@ -29,6 +29,10 @@ pub struct Record {
     pub window_start_s: f64,
     pub window_end_s: f64,
     pub segments: u64,
+    /// Welch's equivalent number of independent segments.
+    pub k_eff: f64,
+    /// Both noise estimates are corrected for their finite-sample bias.
+    pub bias_corrected: bool,
     /// Segments dropped so far because they touched a gap.
     pub segments_dropped: u64,
     pub channels: Vec<ChannelRecord>,
@@ -213,6 +217,8 @@ impl Record {
             window_start_s: (snap.start - origin) as f64 / fs,
             window_end_s: (snap.end - origin) as f64 / fs,
             segments: e.segments,
+            k_eff: e.k_eff,
+            bias_corrected: e.bias_corrected,
             segments_dropped: snap.segments_dropped,
             channels: channel_records(layout, e, &config.output.bands_hz),
             relative_response: layout
@@ -324,7 +330,7 @@ impl Truth {
     }
 
     /// 10 log10 of the true noise's band mean.
-    fn band_db(&self, id: &str, [lo, hi]: [f64; 2]) -> Option<f64> {
+    pub fn band_db(&self, id: &str, [lo, hi]: [f64; 2]) -> Option<f64> {
         let col = self.columns.get(id)?;
         let vals: Vec<f64> = (1..self.freqs.len())
             .filter(|&k| self.freqs[k] >= lo && self.freqs[k] <= hi)

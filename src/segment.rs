@@ -37,9 +37,14 @@ pub struct Segmenter {
     emitted: u64,
 }
 
+/// Samples from one segment's start to the next's.
+pub fn hop(len: usize, overlap: f64) -> usize {
+    (len - (overlap * len as f64).round() as usize).max(1)
+}
+
 impl Segmenter {
     pub fn new(len: usize, overlap: f64, channels: usize) -> Self {
-        let hop = (len - (overlap * len as f64).round() as usize).max(1);
+        let hop = hop(len, overlap);
         Self {
             len,
             hop,

@@ -410,3 +410,85 @@ fn relative_rotation_gain_and_time_offset() {
         );
     }
 }
+
+/// The finite-sample bias correction, by Monte Carlo through the simulator
+/// and the pipeline (Hann, 50 % overlap: K_eff = K / 1.056): co-aligned
+/// sensors at 30 dB SNR, 13 to 350 segments. The median band error of each
+/// method, pooled over channels and realizations, is within 0.05 dB of zero;
+/// without the correction it is the -n/K of the theory.
+#[test]
+fn bias_correction_by_monte_carlo() {
+    use huddle::replay::{Speed, replay};
+    use huddle::sim::scenario::Scenario;
+    let tmp = tempfile::tempdir().unwrap();
+    let seg = 1024;
+    let band = [2.0, 45.0];
+    let text = |correct: bool| {
+        let mut s = format!(
+            "seed = 1\nduration_s = 60.0\nsample_rate_hz = 100.0\n[motion]\nbackground_psd = [1.0e-10, 0.8e-10, 0.6e-10]\nbackground_corr = 0.3\nbackground_band_hz = [0.5, 48.0]\n[spectra]\nsegment_len = {seg}\noverlap = 0.5\naverage_segments = 1000\nupdate_every_s = 100000.0\nbias_correction = {correct}\n[output]\nbands_hz = [[{}, {}]]\n",
+            band[0], band[1]
+        );
+        for i in 1..=3 {
+            s += &format!(
+                "[[sensor]]\nname = \"s{i}\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nunit = \"m/s^2\"\nformat = \"binary\"\nnoise_psd = 1.0e-13\n"
+            );
+        }
+        s
+    };
+    // Median over channels and realizations of 10 log10(band mean / truth).
+    let errors = |k: usize, realizations: usize, correct: bool| -> ([f64; 2], f64) {
+        let path = tmp.path().join(format!("mc-{k}-{correct}.toml"));
+        std::fs::write(&path, text(correct)).unwrap();
+        let mut scenario = Scenario::from_file(&path).unwrap();
+        scenario.duration_s = (seg + (k - 1) * seg / 2) as f64 / 100.0;
+        let (mut three, mut multi, mut k_eff) = (Vec::new(), Vec::new(), 0.0);
+        for r in 0..realizations {
+            scenario.seed = 1000 + r as u64;
+            let dir = tmp.path().join(format!("mc-{k}-{r}"));
+            huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
+            let out = replay(&dir, None, Some(&dir.join("out")), Speed::Max).unwrap();
+            let rec = &out.final_record;
+            assert_eq!(rec.segments as usize, k);
+            assert_eq!(rec.bias_corrected, correct);
+            k_eff = rec.k_eff;
+            let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
+            for c in &rec.channels {
+                let t = truth.band_db(&c.id, band).unwrap();
+                let b = &c.bands[0];
+                let db = |m: &Option<huddle::report::MethodBand>| {
+                    10.0 * m.as_ref().unwrap().noise_mean.unwrap().log10() - t
+                };
+                three.push(db(&b.three_channel));
+                multi.push(db(&b.multi_axis));
+            }
+            std::fs::remove_dir_all(&dir).unwrap();
+        }
+        ([median(three), median(multi)], k_eff)
+    };
+    for (k, realizations) in [(13, 40), (30, 20), (57, 10), (350, 3)] {
+        let ([three, multi], k_eff) = errors(k, realizations, true);
+        eprintln!(
+            "K = {k} (K_eff {k_eff:.1}): three-channel {three:+.3} dB, multi-axis {multi:+.3} dB"
+        );
+        assert!(
+            (k_eff - k as f64 / 1.0556).abs() < 0.05 * k as f64,
+            "K_eff {k_eff}"
+        );
+        assert!(
+            three.abs() < 0.05,
+            "K = {k}: three-channel median error {three:.3} dB"
+        );
+        assert!(
+            multi.abs() < 0.05,
+            "K = {k}: multi-axis median error {multi:.3} dB"
+        );
+    }
+    // Uncorrected, the bias is there to be seen: about -n/K.
+    let ([three, multi], k_eff) = errors(13, 40, false);
+    eprintln!("K = 13 uncorrected: three-channel {three:+.3} dB, multi-axis {multi:+.3} dB");
+    assert!(
+        (multi - 10.0 * (1.0 - 3.0 / k_eff).log10()).abs() < 0.15,
+        "{multi}"
+    );
+    assert!(multi < -0.8 && three < -0.15, "{three} {multi}");
+}

@@ -294,6 +294,28 @@ fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
     assert_eq!(ch["seed_id"], "XX.HUD.00.HNZ");
     assert_eq!(ch["unit"], "m/s^2");
     assert_eq!(rec["segments"], expected["segments"]);
+    // The floors are bias-corrected: the record's K_eff equals the one
+    // computed from scipy's window, and undoing the factor gives numpy's
+    // uncorrected solve.
+    assert_eq!(rec["bias_corrected"], true);
+    let k_eff = rec["k_eff"].as_f64().unwrap();
+    assert!(
+        (k_eff - expected["k_eff"].as_f64().unwrap()).abs() < 0.01,
+        "{k_eff}"
+    );
+    let exact_k = expected["k_eff"].as_f64().unwrap();
+    let noise = column(&csv, "XX.HUD.10.HN1.noise_multi_axis");
+    let raw = expected["channels"]["XX.HUD.10.HN1"]["multi_axis_uncorrected"]
+        .as_array()
+        .unwrap();
+    let psd = column(&csv, "XX.HUD.10.HN1.psd");
+    for k in 1..noise.len() / 2 {
+        let undone = noise[k] * (exact_k - 3.0) / exact_k;
+        assert!(
+            (undone - raw[k].as_f64().unwrap()).abs() < 1e-6 * psd[k],
+            "bin {k}"
+        );
+    }
 }
 
 #[test]

@@ -227,6 +227,7 @@ fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
     assert_eq!(last["segments"].as_u64().unwrap() as usize, count);
     assert_eq!(last["segments_dropped"].as_u64().unwrap() as usize, dropped);
     assert_eq!(count + dropped, all);
+    let k_eff = last["k_eff"].as_f64().unwrap();
     let s2 = &last["health"][1]["stream"];
     assert_eq!(s2["frames_lost"], 3);
     assert_eq!(s2["gap_samples"], 150);
@@ -242,7 +243,8 @@ fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
             let want = direct[a][a][bin].re;
             assert!((psd[bin] / want - 1.0).abs() < 1e-9, "{id} bin {bin}: psd");
             let s = |p: usize, q: usize| direct[p][q][bin];
-            let n = (s(a, a) - s(a, j) * s(k, a) / s(k, j)).re;
+            // huddle corrects the finite-sample bias (see estimate::BiasCorrection).
+            let n = (s(a, a) - s(a, j) * s(k, a) / s(k, j)).re * k_eff / (k_eff - 1.0);
             assert!(
                 (three[bin] - n).abs() < 1e-6 * want,
                 "{id} bin {bin}: three-channel"

@@ -265,11 +265,21 @@ def huddle(fs=50.0, minutes=10, seglen=1024):
             Sij, Skj, Ski = U[q, I, J], U[q, K, J], U[q, K, I]
             N = U[q, I, I] - Sij @ np.linalg.solve(Skj, Ski)
             noise[q, I] = np.real(np.diag(N))
+    # huddle corrects the finite-sample bias by default: Welch's equivalent
+    # number of segments from the window's overlap correlation, then
+    # K_eff / (K_eff - n) for multi-axis (n = 3) and K_eff / (K_eff - 1).
+    segments = int((x.shape[1] - seglen) // (seglen // 2) + 1)
+    w = scipy.signal.get_window("hann", seglen)
+    rho2 = [(np.dot(w[: seglen - m * seglen // 2], w[m * seglen // 2:]) / np.dot(w, w)) ** 2
+            for m in range(1, 2)]
+    k_eff = segments / (1 + 2 * sum((1 - m / segments) * r for m, r in enumerate(rho2, 1)))
+    expected["k_eff"] = k_eff
     for a, cid in enumerate(order):
         expected["channels"][cid] = {
             "psd": [float(v) for v in np.real(U[:, a, a])],
-            "multi_axis": [float(v) for v in noise[:, a]],
-            "three_channel": [float(v) for v in three[1:, a]],
+            "multi_axis": [float(v) for v in noise[:, a] * k_eff / (k_eff - 3)],
+            "three_channel": [float(v) for v in three[1:, a] * k_eff / (k_eff - 1)],
+            "multi_axis_uncorrected": [float(v) for v in noise[:, a]],
         }
     expected["freqs"] = [float(v) for v in freqs]
     # ObsPy's response at a few frequencies, for the evaluator's own test.
