@@ -31,7 +31,7 @@ pub const RESPONSE_MIN_SNR: f64 = 100.0;
 #[derive(Debug, Clone)]
 pub struct Layout {
     pub sensors: Vec<SensorSlot>,
-    pub bias: BiasCorrection,
+    pub sampling: Sampling,
 }
 
 /// The estimators' finite-sample bias and its correction.
@@ -49,14 +49,22 @@ pub struct Layout {
 /// Monte Carlo tests check 13 to 350 segments); at an SNR near 0 dB with
 /// fewer than about 20 segments the multi-axis estimate is biased less
 /// than `n/K`, and the correction overshoots (+0.3 dB at 13 segments).
+///
+/// The same window statistics give the estimates' sampling variance (see
+/// [`estimate`]): `K_eff` segments, and how strongly neighbouring bins are
+/// correlated (`bin_corr`), which a band mean's variance needs.
 #[derive(Debug, Clone, Default)]
-pub struct BiasCorrection {
+pub struct Sampling {
+    /// Correct the bias (`[spectra] bias_correction`).
     pub enabled: bool,
     /// `rho(m)^2` for m = 1, 2, ... while segments overlap.
     pub rho2: Vec<f64>,
+    /// Correlation of the estimates d = 1, 2, ... bins apart:
+    /// `|sum w^2 e^{-2 pi i d t / L}|^2 / (sum w^2)^2` (4/9 and 1/36 for Hann).
+    pub bin_corr: Vec<f64>,
 }
 
-impl BiasCorrection {
+impl Sampling {
     pub fn new(spectra: &crate::config::SpectraConfig) -> Self {
         let w = crate::spectra::window(spectra.window, spectra.segment_len);
         let hop = crate::segment::hop(spectra.segment_len, spectra.overlap);
@@ -69,10 +77,43 @@ impl BiasCorrection {
                 r * r
             })
             .collect();
+        let len = w.len() as f64;
+        let bin_corr = (1..)
+            .map(|d: usize| {
+                let (mut re, mut im) = (0.0, 0.0);
+                for (t, x) in w.iter().enumerate() {
+                    let a = -2.0 * std::f64::consts::PI * d as f64 * t as f64 / len;
+                    re += x * x * a.cos();
+                    im += x * x * a.sin();
+                }
+                (re * re + im * im) / (energy * energy)
+            })
+            .take_while(|&c| c > 1e-4)
+            .take(16)
+            .collect();
         Self {
             enabled: spectra.bias_correction,
             rho2,
+            bin_corr,
         }
+    }
+
+    /// Variance of the mean of estimates with variances `var` at
+    /// consecutive bins `bins`, neighbours correlated as `bin_corr` says.
+    pub fn band_mean_variance(&self, bins: &[usize], var: &[f64]) -> f64 {
+        let m = bins.len() as f64;
+        let mut total = 0.0;
+        for (x, &k) in bins.iter().enumerate() {
+            total += var[k];
+            for (d, c) in self.bin_corr.iter().enumerate() {
+                if let Some(&k2) = bins.get(x + d + 1) {
+                    if k2 == k + d + 1 {
+                        total += 2.0 * c * (var[k] * var[k2]).sqrt();
+                    }
+                }
+            }
+        }
+        total / (m * m)
     }
 
     /// Welch's equivalent number of independent segments among `k`.
@@ -127,7 +168,7 @@ impl Layout {
             .collect();
         Self {
             sensors,
-            bias: BiasCorrection::new(&config.spectra),
+            sampling: Sampling::new(&config.spectra),
         }
     }
 
@@ -166,7 +207,7 @@ pub struct Estimates {
     pub segments: u64,
     /// Welch's equivalent number of independent segments.
     pub k_eff: f64,
-    /// Both noise estimates were corrected for `k_eff` (see [`BiasCorrection`]).
+    /// Both noise estimates were corrected for `k_eff` (see [`Sampling`]).
     pub bias_corrected: bool,
     /// Per channel (all sensors in order), per bin; unit^2/Hz.
     pub psd: Vec<Vec<f64>>,
@@ -174,6 +215,10 @@ pub struct Estimates {
     pub three_channel: Vec<Vec<f64>>,
     /// None for channels of sensors the multi-axis method cannot serve.
     pub multi_axis: Vec<Option<Vec<f64>>>,
+    /// Sampling variances of the two estimates (same layout), from the
+    /// delta method: see [`estimate`].
+    pub three_channel_var: Vec<Vec<f64>>,
+    pub multi_axis_var: Vec<Option<Vec<f64>>>,
     /// Per sensor, per bin: `S_kj` ill-conditioned for some pair.
     pub ill_conditioned: Vec<Vec<bool>>,
     /// Per sensor: its response relative to the first sensor (None for the
@@ -224,24 +269,48 @@ fn block<const N: usize>(m: Bin, a: usize, b: usize) -> SMatrix<Complex64, N, N>
 }
 
 /// Multi-axis noise of the sensor at offset `oi` from the sensors at `oj`,
-/// `ok`: the diagonal of `S_ii - S_ij S_kj^-1 S_ki`, and the condition
-/// estimate of `S_kj`.
-fn multi_axis_bin<const N: usize>(m: Bin, oi: usize, oj: usize, ok: usize) -> ([f64; N], f64)
+/// `ok`: the diagonal of `S_ii - S_ij S_kj^-1 S_ki`; per channel the
+/// product `Cov(u)_cc Cov(v)_cc` its sampling variance needs (see
+/// [`estimate`]); and the condition estimate of `S_kj`.
+fn multi_axis_bin<const N: usize>(
+    m: Bin,
+    oi: usize,
+    oj: usize,
+    ok: usize,
+) -> ([f64; N], [f64; N], f64)
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let lu = block::<N>(m, ok, oj).lu();
+    let skj = block::<N>(m, ok, oj);
+    let lu = skj.lu();
     let pivots: Vec<f64> = (0..N).map(|d| lu.u()[(d, d)].norm()).collect();
     let max = pivots.iter().cloned().fold(0.0, f64::max);
     let min = pivots.iter().cloned().fold(f64::INFINITY, f64::min);
     let cond = if min > 0.0 { max / min } else { f64::INFINITY };
-    match lu.solve(&block::<N>(m, ok, oi)) {
-        Some(x) => {
-            let n = block::<N>(m, oi, oi) - block::<N>(m, oi, oj) * x;
-            (std::array::from_fn(|d| n[(d, d)].re), cond)
-        }
-        None => ([f64::NAN; N], f64::INFINITY),
-    }
+    let failed = ([f64::NAN; N], [f64::NAN; N], f64::INFINITY);
+    let (sii, sij, ski) = (
+        block::<N>(m, oi, oi),
+        block::<N>(m, oi, oj),
+        block::<N>(m, ok, oi),
+    );
+    let Some(p) = lu.solve(&ski) else {
+        return failed;
+    };
+    let n = sii - sij * p;
+    // Q = S_ij S_kj^-1, from S_kj^T Q^T = S_ij^T.
+    let Some(qt) = skj.transpose().lu().solve(&sij.transpose()) else {
+        return failed;
+    };
+    let q = qt.transpose();
+    let (sik, skk) = (block::<N>(m, oi, ok), block::<N>(m, ok, ok));
+    let (sji, sjj) = (block::<N>(m, oj, oi), block::<N>(m, oj, oj));
+    let cov_u = sii - sik * q.adjoint() - q * ski + q * skk * q.adjoint();
+    let cov_v = sii - sij * p - p.adjoint() * sji + p.adjoint() * sjj * p;
+    (
+        std::array::from_fn(|d| n[(d, d)].re),
+        std::array::from_fn(|d| cov_u[(d, d)].re * cov_v[(d, d)].re),
+        cond,
+    )
 }
 
 /// `A_i A_j^-1` at one bin from `S_ik S_jk^-1`, solved as `S_jk^T X = S_ik^T`.
@@ -302,6 +371,9 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
 
     let mut three_channel = vec![vec![f64::NAN; bins]; channels];
     let mut multi_axis: Vec<Option<Vec<f64>>> = vec![None; channels];
+    // `Cov(u) Cov(v)` per channel and bin, for the variances.
+    let mut three_prod = vec![vec![f64::NAN; bins]; channels];
+    let mut multi_prod: Vec<Option<Vec<f64>>> = vec![None; channels];
     let mut ill_conditioned = vec![vec![false; bins]; layout.sensors.len()];
     let three_pairs: Vec<Vec<Vec<(usize, usize)>>> = layout
         .sensors
@@ -320,6 +392,7 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         if !pairs.is_empty() {
             for c in 0..s.channels.len() {
                 multi_axis[s.offset + c] = Some(vec![f64::NAN; bins]);
+                multi_prod[s.offset + c] = Some(vec![f64::NAN; bins]);
             }
         }
     }
@@ -351,9 +424,13 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
                 layout,
                 &three_pairs,
                 &multi_pairs,
-                &mut three_channel,
-                &mut multi_axis,
-                &mut ill_conditioned,
+                Outputs {
+                    three_channel: &mut three_channel,
+                    three_prod: &mut three_prod,
+                    multi_axis: &mut multi_axis,
+                    multi_prod: &mut multi_prod,
+                    ill_conditioned: &mut ill_conditioned,
+                },
             );
             for (plan, good) in plans.iter().zip(&mut good) {
                 if let Some(p) = plan {
@@ -366,28 +443,53 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         at = end;
     }
 
-    let k_eff = layout.bias.k_eff(m.segments);
+    let k_eff = layout.sampling.k_eff(m.segments);
     let max_n = layout
         .sensors
         .iter()
         .map(|s| s.channels.len())
         .max()
         .unwrap_or(1);
-    let bias_corrected = layout.bias.factor(k_eff, max_n).is_some();
-    if bias_corrected {
-        let three = layout.bias.factor(k_eff, 1).expect("n = 1 <= max_n");
-        for v in three_channel.iter_mut().flatten() {
-            *v *= three;
+    let bias_corrected = layout.sampling.factor(k_eff, max_n).is_some();
+    // Delta method: per segment the estimate is Re(u_c v_c*), so its
+    // variance is (Cov(u)_cc Cov(v)_cc + N_c^2) / (2 K), with the n degrees
+    // of freedom the estimate uses up taken off K as for a regression's
+    // residual variance: K_eff - n (1 for three-channel). A correction
+    // factor f scales it by f^2.
+    let variance = |n: f64, prod: f64, f: f64, used: usize| {
+        (prod + n * n) * f * f / (2.0 * (k_eff - used as f64).max(1.0))
+    };
+    let three_f = layout
+        .sampling
+        .factor(k_eff, 1)
+        .filter(|_| bias_corrected)
+        .unwrap_or(1.0);
+    let mut three_channel_var = vec![vec![f64::NAN; bins]; channels];
+    for a in 0..channels {
+        for k in 0..bins {
+            let n = three_channel[a][k];
+            three_channel_var[a][k] = variance(n, three_prod[a][k], three_f, 1);
+            three_channel[a][k] = n * three_f;
         }
-        for s in &layout.sensors {
-            let f = layout
-                .bias
-                .factor(k_eff, s.channels.len())
-                .expect("n <= max_n");
-            for c in 0..s.channels.len() {
-                if let Some(v) = &mut multi_axis[s.offset + c] {
-                    v.iter_mut().for_each(|x| *x *= f);
-                }
+    }
+    let mut multi_axis_var: Vec<Option<Vec<f64>>> = vec![None; channels];
+    for s in &layout.sensors {
+        let f = layout
+            .sampling
+            .factor(k_eff, s.channels.len())
+            .filter(|_| bias_corrected)
+            .unwrap_or(1.0);
+        for c in 0..s.channels.len() {
+            let a = s.offset + c;
+            if let (Some(v), Some(prod)) = (&mut multi_axis[a], &multi_prod[a]) {
+                let used = s.channels.len();
+                multi_axis_var[a] = Some(
+                    v.iter()
+                        .zip(prod)
+                        .map(|(&n, &p)| variance(n, p, f, used))
+                        .collect(),
+                );
+                v.iter_mut().for_each(|x| *x *= f);
             }
         }
     }
@@ -408,23 +510,32 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         psd,
         three_channel,
         multi_axis,
+        three_channel_var,
+        multi_axis_var,
         ill_conditioned,
         relative,
         matrix: m,
     }
 }
 
-/// Both noise estimates of every channel at bin k.
-#[allow(clippy::too_many_arguments)]
+/// Where [`estimate_bin`] writes.
+struct Outputs<'a> {
+    three_channel: &'a mut [Vec<f64>],
+    three_prod: &'a mut [Vec<f64>],
+    multi_axis: &'a mut [Option<Vec<f64>>],
+    multi_prod: &'a mut [Option<Vec<f64>>],
+    ill_conditioned: &'a mut [Vec<bool>],
+}
+
+/// Both noise estimates of every channel at bin k (uncorrected), with what
+/// their variances need.
 fn estimate_bin(
     bin: Bin,
     k: usize,
     layout: &Layout,
     three_pairs: &[Vec<Vec<(usize, usize)>>],
     multi_pairs: &[Vec<(usize, usize)>],
-    three_channel: &mut [Vec<f64>],
-    multi_axis: &mut [Option<Vec<f64>>],
-    ill_conditioned: &mut [Vec<bool>],
+    out: Outputs,
 ) {
     for (i, s) in layout.sensors.iter().enumerate() {
         for (c, pairs) in three_pairs[i].iter().enumerate() {
@@ -432,39 +543,52 @@ fn estimate_bin(
                 continue;
             }
             let a = s.offset + c;
-            let sum: f64 = pairs
-                .iter()
-                .map(|&(j, l)| {
-                    let b = layout.sensors[j].offset + c;
-                    let d = layout.sensors[l].offset + c;
-                    (bin.get(a, a) - bin.get(a, b) * bin.get(d, a) / bin.get(d, b)).re
-                })
-                .sum();
-            three_channel[a][k] = sum / pairs.len() as f64;
+            let (mut sum, mut prod) = (0.0, 0.0);
+            for &(j, l) in pairs {
+                let b = layout.sensors[j].offset + c;
+                let d = layout.sensors[l].offset + c;
+                sum += (bin.get(a, a) - bin.get(a, b) * bin.get(d, a) / bin.get(d, b)).re;
+                // u = x_a - q x_d, v = x_a - p x_b: N = E[u v*].
+                let q = bin.get(a, b) / bin.get(d, b);
+                let p = (bin.get(d, a) / bin.get(d, b)).conj();
+                let var_u = (bin.get(a, a) - q.conj() * bin.get(a, d) - q * bin.get(d, a)
+                    + q.norm_sqr() * bin.get(d, d))
+                .re;
+                let var_v = (bin.get(a, a) - p.conj() * bin.get(a, b) - p * bin.get(b, a)
+                    + p.norm_sqr() * bin.get(b, b))
+                .re;
+                prod += var_u * var_v;
+            }
+            out.three_channel[a][k] = sum / pairs.len() as f64;
+            out.three_prod[a][k] = prod / pairs.len() as f64;
         }
         let pairs = &multi_pairs[i];
         if pairs.is_empty() {
             continue;
         }
         let n = s.channels.len();
-        let mut est = [0.0f64; 3];
+        let (mut est, mut prod) = ([0.0f64; 3], [0.0f64; 3]);
         for &(j, l) in pairs {
             let (oj, ol) = (layout.sensors[j].offset, layout.sensors[l].offset);
-            let (noise, cond): ([f64; 3], f64) = match n {
+            let (noise, uv, cond): ([f64; 3], [f64; 3], f64) = match n {
                 2 => {
-                    let (x, c) = multi_axis_bin::<2>(bin, s.offset, oj, ol);
-                    ([x[0], x[1], 0.0], c)
+                    let (x, p, c) = multi_axis_bin::<2>(bin, s.offset, oj, ol);
+                    ([x[0], x[1], 0.0], [p[0], p[1], 0.0], c)
                 }
                 _ => multi_axis_bin::<3>(bin, s.offset, oj, ol),
             };
-            ill_conditioned[i][k] |= cond.is_nan() || cond > ILL_CONDITIONED;
-            for (e, v) in est.iter_mut().zip(noise).take(n) {
-                *e += v / pairs.len() as f64;
+            out.ill_conditioned[i][k] |= cond.is_nan() || cond > ILL_CONDITIONED;
+            for c in 0..n {
+                est[c] += noise[c] / pairs.len() as f64;
+                prod[c] += uv[c] / pairs.len() as f64;
             }
         }
-        for (c, e) in est.iter().take(n).enumerate() {
-            if let Some(v) = &mut multi_axis[s.offset + c] {
-                v[k] = *e;
+        for c in 0..n {
+            if let Some(v) = &mut out.multi_axis[s.offset + c] {
+                v[k] = est[c];
+            }
+            if let Some(v) = &mut out.multi_prod[s.offset + c] {
+                v[k] = prod[c];
             }
         }
     }
@@ -594,6 +718,35 @@ fn fit_response(
         bins: good.len(),
         reflection,
     })
+}
+
+/// The 90 % interval of an estimate with this mean and sampling variance,
+/// in the same unit: a scaled chi-square with `nu = 2 mean^2 / var`
+/// degrees of freedom (Satterthwaite), as the PSD itself is. Where the
+/// mean is <= 0 that model does not hold, and the normal one is used.
+pub fn ci90(mean: f64, var: f64) -> Option<[f64; 2]> {
+    if !(mean.is_finite() && var.is_finite() && var > 0.0) {
+        return None;
+    }
+    if mean <= 0.0 {
+        let sd = var.sqrt();
+        return Some([mean - Z95 * sd, mean + Z95 * sd]);
+    }
+    let nu = 2.0 * mean * mean / var;
+    Some([
+        nu * mean / chi2_quantile(nu, Z95),
+        nu * mean / chi2_quantile(nu, -Z95),
+    ])
+}
+
+/// The 95th percentile of the standard normal.
+const Z95: f64 = 1.644_853_626_951_472_2;
+
+/// The chi-square quantile with `nu` degrees of freedom at the normal
+/// quantile z (Wilson-Hilferty; within 1 % from nu = 3 on).
+fn chi2_quantile(nu: f64, z: f64) -> f64 {
+    let a = 2.0 / (9.0 * nu);
+    nu * (1.0 - a + z * a.sqrt()).max(1e-3).powi(3)
 }
 
 /// Magnitude-squared coherence of channels a and b at bin k.

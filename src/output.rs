@@ -191,24 +191,52 @@ pub fn replace_atomically(path: &Path, bytes: &[u8], durable: bool) -> Result<()
 }
 
 /// `freq_hz`, then per channel `.psd`, `.noise_three_channel` and (sensors
-/// with 2-3 channels) `.noise_multi_axis`, in unit^2/Hz; empty where a
-/// method has no estimate.
+/// with 2-3 channels) `.noise_multi_axis`, in unit^2/Hz, each followed by
+/// its 90 % interval (`_lo90`, `_hi90`); empty where a method has no
+/// estimate (or a bound is undefined).
 pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
-    let mut cols: Vec<(String, &[f64])> = Vec::new();
-    let empty: &[f64] = &[];
+    let bounds = |values: &[f64], var: &dyn Fn(usize) -> f64| -> [Vec<f64>; 2] {
+        let mut lo = vec![f64::NAN; values.len()];
+        let mut hi = vec![f64::NAN; values.len()];
+        for (k, &v) in values.iter().enumerate() {
+            if let Some([l, h]) = crate::estimate::ci90(v, var(k)) {
+                (lo[k], hi[k]) = (l, h);
+            }
+        }
+        [lo, hi]
+    };
+    let mut owned: Vec<(String, Vec<f64>)> = Vec::new();
     for s in &layout.sensors {
         let multi = (2..=3).contains(&s.channels.len());
         for (c, ch) in s.channels.iter().enumerate() {
             let a = s.offset + c;
             let id = format!("{}.{ch}", s.name);
-            cols.push((format!("{id}.psd"), &e.psd[a]));
-            cols.push((format!("{id}.noise_three_channel"), &e.three_channel[a]));
+            let mut push = |name: String, values: &[f64], var: &dyn Fn(usize) -> f64| {
+                let [lo, hi] = bounds(values, var);
+                owned.push((format!("{name}_lo90"), lo));
+                owned.push((format!("{name}_hi90"), hi));
+                let at = owned.len() - 2;
+                owned.insert(at, (name, values.to_vec()));
+            };
+            let psd = &e.psd[a];
+            push(format!("{id}.psd"), psd, &|k| psd[k] * psd[k] / e.k_eff);
+            push(
+                format!("{id}.noise_three_channel"),
+                &e.three_channel[a],
+                &|k| e.three_channel_var[a][k],
+            );
             if multi {
-                let m = e.multi_axis[a].as_deref().unwrap_or(empty);
-                cols.push((format!("{id}.noise_multi_axis"), m));
+                match (&e.multi_axis[a], &e.multi_axis_var[a]) {
+                    (Some(m), Some(v)) => push(format!("{id}.noise_multi_axis"), m, &|k| v[k]),
+                    _ => push(format!("{id}.noise_multi_axis"), &[], &|_| f64::NAN),
+                }
             }
         }
     }
+    let cols: Vec<(&str, &[f64])> = owned
+        .iter()
+        .map(|(n, v)| (n.as_str(), v.as_slice()))
+        .collect();
     let mut out = String::with_capacity(e.freqs.len() * (cols.len() + 1) * 24);
     out.push_str("freq_hz");
     for (name, _) in &cols {

@@ -62,6 +62,8 @@ pub struct BandRecord {
     pub psd_db: Option<f64>,
     /// RMS amplitude in the band, unit.
     pub psd_rms: Option<f64>,
+    /// 90 % interval of `psd_db`, dB (see [`interval_db`]).
+    pub psd_ci90_db: Option<[Option<f64>; 2]>,
     pub three_channel: Option<MethodBand>,
     pub multi_axis: Option<MethodBand>,
     /// Mean magnitude-squared coherence with the same channel of each other sensor.
@@ -82,6 +84,9 @@ pub struct MethodBand {
     pub noise_mean: Option<f64>,
     /// Bins whose estimate came out <= 0 (they count in the mean).
     pub nonpositive_bins: usize,
+    /// 90 % interval of the band mean, dB; a bound <= 0 in linear units is
+    /// null (the lower one, or both where the mean itself is <= 0).
+    pub ci90_db: Option<[Option<f64>; 2]>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -149,7 +154,14 @@ fn db(x: f64) -> Option<f64> {
 /// bin, so that bins that came out <= 0 pull the mean down as they should
 /// (dropping them would leave only the upward errors: a floor far too low
 /// made to look high).
-fn method_band(psd: &[f64], noise: &[f64], bins: &[usize], df: f64) -> MethodBand {
+fn method_band(
+    psd: &[f64],
+    noise: &[f64],
+    var: &[f64],
+    bins: &[usize],
+    df: f64,
+    layout: &Layout,
+) -> MethodBand {
     let defined: Vec<usize> = bins
         .iter()
         .copied()
@@ -163,6 +175,7 @@ fn method_band(psd: &[f64], noise: &[f64], bins: &[usize], df: f64) -> MethodBan
             snr_db: None,
             noise_mean: None,
             nonpositive_bins,
+            ci90_db: None,
         };
     }
     let n_sum: f64 = defined.iter().map(|&k| noise[k]).sum();
@@ -180,7 +193,27 @@ fn method_band(psd: &[f64], noise: &[f64], bins: &[usize], df: f64) -> MethodBan
         },
         noise_mean: Some(n_mean),
         nonpositive_bins,
+        ci90_db: (var.len() == noise.len())
+            .then(|| interval_db(n_mean, layout.sampling.band_mean_variance(&defined, var)))
+            .flatten(),
     }
+}
+
+/// "-140.5..-139.9": a 90 % interval in dB for tables ('-' for a bound
+/// <= 0 in linear units).
+pub fn ci_text(ci: Option<[Option<f64>; 2]>) -> String {
+    match ci {
+        Some([lo, hi]) => {
+            let b = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.1}"));
+            format!("{}..{}", b(lo), b(hi))
+        }
+        None => "-".into(),
+    }
+}
+
+/// A 90 % interval in dB: bounds <= 0 in linear units are null.
+pub fn interval_db(mean: f64, var: f64) -> Option<[Option<f64>; 2]> {
+    crate::estimate::ci90(mean, var).map(|[lo, hi]| [db(lo), db(hi)])
 }
 
 /// "3-chan: 692 of 820 bins <= 0" for each method whose band mean is
@@ -280,13 +313,21 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
                         bins: bins.len(),
                         psd_db: db(p_sum / bins.len().max(1) as f64),
                         psd_rms: (!bins.is_empty()).then(|| (p_sum * df).sqrt()),
-                        three_channel: bins
-                            .iter()
-                            .any(|&k| !e.three_channel[a][k].is_nan())
-                            .then(|| method_band(psd, &e.three_channel[a], &bins, df)),
-                        multi_axis: e.multi_axis[a]
-                            .as_ref()
-                            .map(|n| method_band(psd, n, &bins, df)),
+                        psd_ci90_db: {
+                            let var: Vec<f64> = psd.iter().map(|p| p * p / e.k_eff).collect();
+                            let mean = p_sum / bins.len().max(1) as f64;
+                            interval_db(mean, layout.sampling.band_mean_variance(&bins, &var))
+                        },
+                        three_channel: bins.iter().any(|&k| !e.three_channel[a][k].is_nan()).then(
+                            || {
+                                let v = &e.three_channel_var[a];
+                                method_band(psd, &e.three_channel[a], v, &bins, df, layout)
+                            },
+                        ),
+                        multi_axis: e.multi_axis[a].as_ref().map(|n| {
+                            let v = e.multi_axis_var[a].as_deref().unwrap_or(&[]);
+                            method_band(psd, n, v, &bins, df, layout)
+                        }),
                         coherence: coh,
                     }
                 })
@@ -356,13 +397,15 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
             .unwrap_or_default()
     );
     out.push_str(&format!(
-        "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}{}\n",
+        "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>12} {:>15} {:>9}{}\n",
         "channel",
         "band Hz",
         "PSD dB",
         "3-chan dB",
+        "90 % CI",
         "SNR dB",
         "multi dB",
+        "90 % CI",
         "SNR dB",
         if truth.is_some() { "   truth dB" } else { "" }
     ));
@@ -372,13 +415,15 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
             let multi = b.multi_axis.as_ref();
             let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
             out.push_str(&format!(
-                "{:<12} {:>13} {:>9} {:>12} {:>9} {:>12} {:>9}{}{}\n",
+                "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>12} {:>15} {:>9}{}{}\n",
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
                 f(b.psd_db),
                 f(three.and_then(|m| m.noise_db)),
+                ci_text(three.and_then(|m| m.ci90_db)),
                 f(three.and_then(|m| m.snr_db)),
                 f(multi.and_then(|m| m.noise_db)),
+                ci_text(multi.and_then(|m| m.ci90_db)),
                 f(multi.and_then(|m| m.snr_db)),
                 true_db.unwrap_or_default(),
                 missing_note([("3-chan", three), ("multi", multi)], b.bins),
@@ -386,7 +431,7 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
         }
     }
     out.push_str(
-        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band; '-' where that mean is <= 0)\n\nrelative to the first sensor:\n",
+        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0)\n\nrelative to the first sensor:\n",
     );
     for r in &record.relative_response {
         match &r.response {

@@ -206,8 +206,8 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         relative.insert(s, note);
     }
     out += &format!(
-        "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8}\n",
-        "channel", "band Hz", "PSD dB", "3-chan dB", "rms", "multi dB", "rms", "SNR dB"
+        "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>13} {:>9} {:>8}\n",
+        "channel", "band Hz", "PSD dB", "3-chan dB", "rms", "multi dB", "90 % CI", "rms", "SNR dB"
     );
     for c in record["channels"].as_array().into_iter().flatten() {
         for b in c["bands"].as_array().into_iter().flatten() {
@@ -224,14 +224,18 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 (None, Some(_)) => !b["three_channel"].is_null(),
                 _ => false,
             };
+            let ci = b["multi_axis"]["ci90_db"]
+                .as_array()
+                .map(|v| [v.first().and_then(num), v.get(1).and_then(num)]);
             let mut row = format!(
-                "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8}",
+                "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>13} {:>9} {:>8}",
                 text(&c["id"]),
                 band,
                 db(num(&b["psd_db"])),
                 db(three),
                 rms(num(&b["three_channel"]["noise_rms"])),
                 db(multi),
+                crate::report::ci_text(ci),
                 rms(num(&b["multi_axis"]["noise_rms"])),
                 db(snr)
             );

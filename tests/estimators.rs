@@ -492,3 +492,62 @@ fn bias_correction_by_monte_carlo() {
     );
     assert!(multi < -0.8 && three < -0.15, "{three} {multi}");
 }
+
+/// The 90 % band intervals (delta method, Satterthwaite chi-square, with
+/// the window's correlation between neighbouring bins) cover the true band
+/// noise 90 +- 3 % of the time: 200 realizations at 30 and at 300 segments,
+/// both methods, pooled over the nine channels.
+#[test]
+fn band_intervals_cover_the_truth_90_percent_of_the_time() {
+    use huddle::replay::{Speed, replay};
+    use huddle::sim::scenario::Scenario;
+    let tmp = tempfile::tempdir().unwrap();
+    let (seg, band) = (256, [2.0, 45.0]);
+    let mut text = format!(
+        "seed = 1\nduration_s = 60.0\nsample_rate_hz = 100.0\n[motion]\nbackground_psd = [1.0e-10, 0.8e-10, 0.6e-10]\nbackground_corr = 0.3\nbackground_band_hz = [0.5, 48.0]\n[spectra]\nsegment_len = {seg}\noverlap = 0.5\naverage_segments = 1000\nupdate_every_s = 100000.0\n[output]\nbands_hz = [[{}, {}]]\n",
+        band[0], band[1]
+    );
+    for (i, noise) in [1.0e-13, 2.0e-13, 0.5e-13].iter().enumerate() {
+        text += &format!(
+            "[[sensor]]\nname = \"s{}\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nunit = \"m/s^2\"\nformat = \"binary\"\nnoise_psd = {noise:e}\n",
+            i + 1
+        );
+    }
+    let path = tmp.path().join("coverage.toml");
+    std::fs::write(&path, &text).unwrap();
+    for k in [30usize, 300] {
+        let mut scenario = Scenario::from_file(&path).unwrap();
+        scenario.duration_s = (seg + (k - 1) * seg / 2) as f64 / 100.0;
+        let (mut inside, mut total) = ([0usize; 2], 0usize);
+        for r in 0..200 {
+            scenario.seed = 5000 + r as u64;
+            let dir = tmp.path().join(format!("cov-{k}-{r}"));
+            huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
+            let out = replay(&dir, None, Some(&dir.join("out")), Speed::Max).unwrap();
+            let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
+            for c in &out.final_record.channels {
+                let t = truth.band_db(&c.id, band).unwrap();
+                let b = &c.bands[0];
+                for (m, method) in [&b.three_channel, &b.multi_axis].iter().enumerate() {
+                    let [lo, hi] = method.as_ref().unwrap().ci90_db.unwrap();
+                    if lo.is_none_or(|lo| lo <= t) && hi.is_some_and(|hi| t <= hi) {
+                        inside[m] += 1;
+                    }
+                }
+                total += 1;
+            }
+            std::fs::remove_dir_all(&dir).unwrap();
+        }
+        for (m, name) in ["three-channel", "multi-axis"].iter().enumerate() {
+            let coverage = inside[m] as f64 / total as f64;
+            eprintln!(
+                "K = {k}: {name} band intervals cover the truth {:.1} % of {total}",
+                100.0 * coverage
+            );
+            assert!(
+                (0.87..=0.93).contains(&coverage),
+                "K = {k}: {name} coverage {coverage:.3}"
+            );
+        }
+    }
+}

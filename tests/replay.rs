@@ -243,7 +243,7 @@ fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
             let want = direct[a][a][bin].re;
             assert!((psd[bin] / want - 1.0).abs() < 1e-9, "{id} bin {bin}: psd");
             let s = |p: usize, q: usize| direct[p][q][bin];
-            // huddle corrects the finite-sample bias (see estimate::BiasCorrection).
+            // huddle corrects the finite-sample bias (see estimate::Sampling).
             let n = (s(a, a) - s(a, j) * s(k, a) / s(k, j)).re * k_eff / (k_eff - 1.0);
             assert!(
                 (three[bin] - n).abs() < 1e-6 * want,
@@ -279,11 +279,28 @@ fn output_files_and_table() {
         assert!(table.contains(want), "missing {want:?} in\n{table}");
     }
     let csv = read_csv(&out.join("spectra.csv"));
-    assert_eq!(csv.len(), 1 + 9 * 3);
+    // Each value column is followed by its 90 % interval.
+    assert_eq!(csv.len(), 1 + 9 * 3 * 3);
     assert_eq!(csv[0].1.len(), 129);
-    assert_eq!(csv[1].0, "s1.x.psd");
-    assert_eq!(csv[2].0, "s1.x.noise_three_channel");
-    assert_eq!(csv[3].0, "s1.x.noise_multi_axis");
+    let names: Vec<&str> = csv[1..10].iter().map(|c| c.0.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "s1.x.psd",
+            "s1.x.psd_lo90",
+            "s1.x.psd_hi90",
+            "s1.x.noise_three_channel",
+            "s1.x.noise_three_channel_lo90",
+            "s1.x.noise_three_channel_hi90",
+            "s1.x.noise_multi_axis",
+            "s1.x.noise_multi_axis_lo90",
+            "s1.x.noise_multi_axis_hi90"
+        ]
+    );
+    for k in 1..129 {
+        let (p, lo, hi) = (csv[1].1[k], csv[2].1[k], csv[3].1[k]);
+        assert!(lo < p && p < hi, "bin {k}: {lo} {p} {hi}");
+    }
     let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
     let records: Vec<serde_json::Value> = text
         .lines()

@@ -36,6 +36,8 @@ pub struct Curves {
     pub psd: Vec<f64>,
     pub three_channel: Option<Vec<f64>>,
     pub multi_axis: Option<Vec<f64>>,
+    /// The multi-axis estimate's 90 % interval, per bin: (low, high).
+    pub multi_axis_ci: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 /// What a plot shows.
@@ -130,6 +132,8 @@ impl PlotData {
                 psd: col(h).unwrap_or_default(),
                 three_channel: col(&format!("{id}.noise_three_channel")),
                 multi_axis: col(&format!("{id}.noise_multi_axis")),
+                multi_axis_ci: col(&format!("{id}.noise_multi_axis_lo90"))
+                    .zip(col(&format!("{id}.noise_multi_axis_hi90"))),
             });
         }
         let record = std::fs::read_to_string(dir.join(ESTIMATES_FILE))
@@ -158,6 +162,59 @@ impl PlotData {
             title,
         })
     }
+}
+
+/// Outlines (low bound forward, high bound back, in dB, held within the
+/// chart's `y` range: polygons are not clipped) of the runs of bins where
+/// both bounds of an interval are drawable.
+fn interval_runs(
+    freqs: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+    (y_min, y_max): (f64, f64),
+) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    let mut run: Vec<(f64, f64, f64)> = Vec::new();
+    let mut flush = |run: &mut Vec<(f64, f64, f64)>| {
+        if run.len() > 1 {
+            let mut poly: Vec<(f64, f64)> = run.iter().map(|&(f, l, _)| (f, l)).collect();
+            poly.extend(run.iter().rev().map(|&(f, _, h)| (f, h)));
+            out.push(poly);
+        }
+        run.clear();
+    };
+    for k in 1..freqs.len() {
+        match (to_db(lo[k]), to_db(hi[k])) {
+            (Some(l), Some(h)) if freqs[k] > 0.0 => {
+                run.push((freqs[k], l.clamp(y_min, y_max), h.clamp(y_min, y_max)))
+            }
+            _ => flush(&mut run),
+        }
+    }
+    flush(&mut run);
+    out
+}
+
+/// The median of the finite values within f / 2^(w/2) .. f 2^(w/2).
+pub fn smooth_median(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f64> {
+    let half = 2f64.powf(width_octaves / 2.0);
+    freqs
+        .iter()
+        .map(|&f| {
+            let (lo, hi) = (f / half, f * half);
+            let mut inside: Vec<f64> = freqs
+                .iter()
+                .zip(values)
+                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite())
+                .map(|(_, &v)| v)
+                .collect();
+            if inside.is_empty() {
+                return f64::NAN;
+            }
+            inside.sort_by(f64::total_cmp);
+            inside[inside.len() / 2]
+        })
+        .collect()
 }
 
 /// Fractional-octave smoothing: the mean power within f / 2^(w/2) .. f 2^(w/2).
@@ -279,6 +336,12 @@ fn draw<DB: DrawingBackend>(
         Some(w) => smooth(freqs, v, w),
         None => v.to_vec(),
     };
+    // Interval bounds are smoothed by their median: a few bins with an
+    // estimate near 0 have very wide intervals that a mean would spread.
+    let prepare_bound = |v: &[f64]| match opts.smooth {
+        Some(w) => smooth_median(freqs, v, w),
+        None => v.to_vec(),
+    };
     let unit = data.unit.clone().unwrap_or_else(|| "unit".into());
     let models: Option<[Vec<(f64, f64)>; 2]> = data.unit.as_ref().and_then(|u| {
         let line = |m: fn(f64) -> Option<f64>| -> Option<Vec<(f64, f64)>> {
@@ -361,6 +424,18 @@ fn draw<DB: DrawingBackend>(
                     format!("{} multi-axis", members[*i].id),
                 ),
             };
+            if *kind == "multi" {
+                // The 90 % interval, shaded where both bounds are > 0.
+                if let Some((lo, hi)) = &members[*i].multi_axis_ci {
+                    let (lo, hi) = (prepare_bound(lo), prepare_bound(hi));
+                    for band in interval_runs(freqs, &lo, &hi, (y_lo, y_hi)) {
+                        chart.draw_series(std::iter::once(Polygon::new(
+                            band,
+                            color.mix(0.18).filled(),
+                        )))?;
+                    }
+                }
+            }
             for (p, piece) in pieces.iter().enumerate() {
                 let drawn = chart.draw_series(LineSeries::new(piece.clone(), style))?;
                 if p == 0 {
