@@ -137,6 +137,9 @@ pub struct SpectraConfig {
     pub update_every_s: f64,
     /// Correct the estimators' finite-sample bias (see `estimate`).
     pub bias_correction: bool,
+    /// Records are provisional, and relative responses withheld, until an
+    /// estimate averages this many segments.
+    pub min_segments: u64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -189,6 +192,7 @@ impl Default for SpectraConfig {
             average_segments: 180,
             update_every_s: 60.0,
             bias_correction: true,
+            min_segments: 20,
         }
     }
 }
@@ -341,6 +345,7 @@ struct RawSpectra {
     average_segments: Option<Spanned<usize>>,
     update_every_s: Option<Spanned<f64>>,
     bias_correction: Option<bool>,
+    min_segments: Option<Spanned<u64>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -802,6 +807,19 @@ impl RawSpectra {
         }
         if let Some(b) = self.bias_correction {
             out.bias_correction = b;
+        }
+        if let Some(v) = self.min_segments {
+            if !(1..=1_000_000).contains(v.get_ref()) {
+                return Err(at.error(
+                    Some(v.span()),
+                    "spectra.min_segments",
+                    format!(
+                        "{} is out of range; allowed: 1 to 1000000 segments",
+                        v.get_ref()
+                    ),
+                ));
+            }
+            out.min_segments = *v.get_ref();
         }
         Ok(out)
     }

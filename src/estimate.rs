@@ -246,9 +246,16 @@ pub struct RelativeResponse {
     /// Bins averaged (motion-dominated).
     pub bins: usize,
     /// `A_i A_j^-1` holds a reflection: a channel of reversed polarity (or
-    /// too few segments yet); the rotation is the closest proper one.
+    /// too few segments yet).
     pub reflection: bool,
+    /// The channel whose sign flip makes `A_i A_j^-1` a rotation, where a
+    /// reflection was found; the rotation is then that of the flipped matrix.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reversed_channel: Option<String>,
 }
+
+/// Motion-dominated bins below which a relative response is withheld.
+pub const RESPONSE_MIN_BINS: usize = 10;
 
 /// One bin's full cross-spectral matrix (row-major), from a gathered tile.
 #[derive(Clone, Copy)]
@@ -497,9 +504,16 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
     let relative = plans
         .iter()
         .zip(good)
-        .map(|(plan, good)| {
+        .enumerate()
+        .map(|(i, (plan, good))| {
             let p = plan.as_ref()?;
-            fit_response(&m, &layout.sensors[0].name, p.n, good)
+            fit_response(
+                &m,
+                &layout.sensors[0].name,
+                &layout.sensors[i].channels,
+                p.n,
+                good,
+            )
         })
         .collect();
     Estimates {
@@ -630,6 +644,7 @@ fn response_terms(
 fn fit_response(
     m: &CsdMatrix,
     reference: &str,
+    channels: &[String],
     n: usize,
     good: Vec<(usize, Matrix3<Complex64>)>,
 ) -> Option<RelativeResponse> {
@@ -680,17 +695,44 @@ fn fit_response(
     if n == 2 {
         normalised[(2, 2)] = 1.0;
     }
-    let svd = normalised.svd(true, true);
-    let (u, v_t) = (svd.u.unwrap(), svd.v_t.unwrap());
-    // The closest proper rotation: a reflection (a channel of reversed
-    // polarity, or too few segments) is reported, not passed off as a turn.
-    let reflection = (u * v_t).determinant() < 0.0;
-    let mut flip = Matrix3::identity();
+    let proper = |x: &Matrix3<f64>| {
+        let svd = x.svd(true, true);
+        let (u, v_t) = (svd.u.unwrap(), svd.v_t.unwrap());
+        ((u * v_t).determinant() > 0.0, u, v_t, svd.singular_values)
+    };
+    let (is_rotation, u, v_t, singular) = proper(&normalised);
+    // A reflection (a channel of reversed polarity, or too few segments) is
+    // reported, not passed off as a turn: the channel whose sign flip makes
+    // the matrix most nearly a rotation is named, and its rotation reported.
+    let reflection = !is_rotation;
+    let mut reversed_channel = None;
+    let mut closest = u * v_t;
     if reflection {
-        let weakest = svd.singular_values.imin();
-        flip[(weakest, weakest)] = -1.0;
+        // Flipping one channel or another differs by a half turn (reversed
+        // x is reversed y turned 180 degrees about z): sensors in a huddle
+        // stand nearly aligned, so the flip giving the smallest turn wins.
+        let best = (0..n)
+            .filter_map(|c| {
+                let mut flipped = normalised;
+                flipped.row_mut(c).neg_mut();
+                let (ok, u, v_t, _) = proper(&flipped);
+                let rotation = u * v_t;
+                ok.then(|| (-rotation.trace(), c, rotation))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        match best {
+            Some((_, c, rotation)) => {
+                reversed_channel = channels.get(c).cloned();
+                closest = rotation;
+            }
+            None => {
+                let mut flip = Matrix3::identity();
+                let weakest = singular.imin();
+                flip[(weakest, weakest)] = -1.0;
+                closest = u * flip * v_t;
+            }
+        }
     }
-    let closest = u * flip * v_t;
     // M = Q_i Q_j^T maps j's readings to i's; i's orientation relative to
     // j is its transpose.
     let r = closest.transpose();
@@ -717,6 +759,7 @@ fn fit_response(
         time_offset_s: tau,
         bins: good.len(),
         reflection,
+        reversed_channel,
     })
 }
 

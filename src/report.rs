@@ -33,6 +33,9 @@ pub struct Record {
     pub k_eff: f64,
     /// Both noise estimates are corrected for their finite-sample bias.
     pub bias_corrected: bool,
+    /// Fewer than `spectra.min_segments` segments: read with care (early
+    /// records of a run).
+    pub provisional: bool,
     /// Segments dropped so far because they touched a gap.
     pub segments_dropped: u64,
     pub channels: Vec<ChannelRecord>,
@@ -92,6 +95,9 @@ pub struct MethodBand {
 #[derive(Debug, Clone, Serialize)]
 pub struct SensorResponse {
     pub sensor: String,
+    /// Why the response is not given while it is ill-determined.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub withheld: Option<String>,
     #[serde(flatten)]
     pub response: Option<RelativeResponse>,
 }
@@ -211,6 +217,31 @@ pub fn ci_text(ci: Option<[Option<f64>; 2]>) -> String {
     }
 }
 
+/// Why a relative response is not to be trusted yet, if it is not.
+fn withheld_because(
+    r: Option<&RelativeResponse>,
+    segments: u64,
+    min_segments: u64,
+) -> Option<String> {
+    if segments < min_segments {
+        return Some(format!(
+            "provisional: {segments} segments, fewer than min_segments = {min_segments}"
+        ));
+    }
+    match r {
+        None => Some(format!(
+            "no motion-dominated bins (every channel of both sensors needs a multi-axis SNR of {} dB)",
+            10.0 * crate::estimate::RESPONSE_MIN_SNR.log10()
+        )),
+        Some(x) if x.bins < crate::estimate::RESPONSE_MIN_BINS => Some(format!(
+            "only {} motion-dominated bins (needs {})",
+            x.bins,
+            crate::estimate::RESPONSE_MIN_BINS
+        )),
+        Some(_) => None,
+    }
+}
+
 /// A 90 % interval in dB: bounds <= 0 in linear units are null.
 pub fn interval_db(mean: f64, var: f64) -> Option<[Option<f64>; 2]> {
     crate::estimate::ci90(mean, var).map(|[lo, hi]| [db(lo), db(hi)])
@@ -252,6 +283,7 @@ impl Record {
             segments: e.segments,
             k_eff: e.k_eff,
             bias_corrected: e.bias_corrected,
+            provisional: e.segments < config.spectra.min_segments,
             segments_dropped: snap.segments_dropped,
             channels: channel_records(layout, e, &config.output.bands_hz),
             relative_response: layout
@@ -259,9 +291,14 @@ impl Record {
                 .iter()
                 .zip(&e.relative)
                 .skip(1)
-                .map(|(s, r)| SensorResponse {
-                    sensor: s.name.clone(),
-                    response: r.clone(),
+                .map(|(s, r)| {
+                    let withheld =
+                        withheld_because(r.as_ref(), e.segments, config.spectra.min_segments);
+                    SensorResponse {
+                        sensor: s.name.clone(),
+                        response: if withheld.is_some() { None } else { r.clone() },
+                        withheld,
+                    }
                 })
                 .collect(),
             health: layout
@@ -436,7 +473,7 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
     for r in &record.relative_response {
         match &r.response {
             Some(x) => out.push_str(&format!(
-                "{:<10} rotation {:.3} deg (yaw {:.3}, pitch {}, roll {}), gain [{}], time offset {:.6} s over {} bins\n",
+                "{:<10} rotation {:.3} deg (yaw {:.3}, pitch {}, roll {}), gain [{}], time offset {:.6} s over {} bins{}\n",
                 r.sensor,
                 x.rotation_deg,
                 x.yaw_deg,
@@ -444,9 +481,16 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
                 x.roll_deg.map_or("-".into(), |v| format!("{v:.3}")),
                 x.gain.iter().map(|g| format!("{g:.4}")).collect::<Vec<_>>().join(", "),
                 x.time_offset_s,
-                x.bins
+                x.bins,
+                x.reversed_channel
+                    .as_ref()
+                    .map_or(String::new(), |c| format!("; {}.{c} reversed", r.sensor))
             )),
-            None => out.push_str(&format!("{:<10} (not enough motion-dominated bins)\n", r.sensor)),
+            None => out.push_str(&format!(
+                "{:<10} withheld: {}\n",
+                r.sensor,
+                r.withheld.as_deref().unwrap_or("not estimated")
+            )),
         }
     }
     out

@@ -162,7 +162,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
     let mut out = String::new();
     let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
     out += &style.bold(&format!(
-        "huddle {} | {} .. {} | {} segments ({} dropped){}",
+        "huddle {} | {} .. {} | {} segments ({} dropped){}{}",
         record["config"].as_str().unwrap_or(""),
         text(&record["window_start"]),
         text(&record["window_end"]),
@@ -170,6 +170,11 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         record["segments_dropped"],
         if record["final"] == true {
             " | final"
+        } else {
+            ""
+        },
+        if record["provisional"] == true {
+            " | PROVISIONAL (few segments)"
         } else {
             ""
         }
@@ -190,20 +195,31 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
     // lists the others.
     let mut relative = std::collections::HashMap::new();
     let mut others = Vec::new();
+    let mut reversed = Vec::new();
     for r in record["relative_response"].as_array().into_iter().flatten() {
         let s = text(&r["sensor"]);
+        if let Some(c) = r["reversed_channel"].as_str() {
+            reversed.push(format!("{s}.{c} reversed"));
+        }
         let note = match num(&r["rotation_deg"]) {
             Some(rot) => format!(
                 "{s} rotated {rot:.2} deg, time offset {:+.2} ms vs {}",
                 num(&r["time_offset_s"]).unwrap_or(0.0) * 1e3,
                 text(&r["reference"])
             ),
-            None => format!("{s}: relative response unknown"),
+            None => match r["withheld"].as_str() {
+                Some(why) => format!("{s}: relative response withheld, {why}"),
+                None => format!("{s}: relative response unknown"),
+            },
         };
         if let Some(rot) = num(&r["rotation_deg"]) {
             others.push(format!("{s} {rot:.2} deg"));
         }
         relative.insert(s, note);
+    }
+    if !reversed.is_empty() {
+        out += &style.yellow(&format!("polarity: {}", reversed.join(", ")));
+        out.push('\n');
     }
     out += &format!(
         "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>13} {:>9} {:>8}\n",

@@ -149,6 +149,59 @@ fn a_reversed_channel_is_reported_as_a_reflection() {
     assert_eq!(r[1]["reflection"], false, "{}", r[1]);
     let yaw = r[1]["yaw_deg"].as_f64().unwrap();
     assert!((yaw + 2.0).abs() < 0.05, "s3 yaw {yaw}");
+    // The reversed channel is named, and the rotation is that of the
+    // sign-corrected matrix: s2's true yaw of 4 degrees.
+    assert_eq!(r[0]["reversed_channel"], "y", "{}", r[0]);
+    assert!(r[1]["reversed_channel"].is_null());
+    let yaw = r[0]["yaw_deg"].as_f64().unwrap();
+    assert!((yaw - 4.0).abs() < 0.05, "s2 yaw {yaw}");
+    let table = stdout(&huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        tmp.path().join("o2").to_str().unwrap(),
+    ]));
+    assert!(table.contains("s2.y reversed"), "{table}");
+    let out = tmp.path().join("o2");
+    let tail = stdout(&huddle(&["tail", "--once", out.to_str().unwrap()]));
+    assert!(tail.contains("polarity: s2.y reversed"), "{tail}");
+}
+
+/// Early records are provisional and their relative responses withheld
+/// with the reason; the final record of the demo is neither.
+#[test]
+fn early_records_are_provisional_and_withhold_the_response() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let (_, records) = replay(&demo, &tmp.path().join("out"));
+    let first = &records[0];
+    assert_eq!(first["provisional"], true);
+    assert!(first["segments"].as_u64().unwrap() < 20);
+    for r in first["relative_response"].as_array().unwrap() {
+        assert!(r["rotation_deg"].is_null(), "{r}");
+        assert!(
+            r["withheld"].as_str().unwrap().starts_with("provisional: "),
+            "{r}"
+        );
+    }
+    let last = records.last().unwrap();
+    assert_eq!(last["provisional"], false);
+    assert_eq!(last["bias_corrected"], true);
+    for r in last["relative_response"].as_array().unwrap() {
+        assert!(
+            r["withheld"].is_null() && r["rotation_deg"].is_number(),
+            "{r}"
+        );
+    }
+    let early = tmp.path().join("early");
+    std::fs::create_dir(&early).unwrap();
+    std::fs::write(
+        early.join("estimates.jsonl"),
+        serde_json::to_string(first).unwrap() + "\n",
+    )
+    .unwrap();
+    let tail = stdout(&huddle(&["tail", "--once", early.to_str().unwrap()]));
+    assert!(tail.contains("PROVISIONAL"), "{tail}");
 }
 
 /// Band figures are the mean over every bin of the band in spectra.csv,
