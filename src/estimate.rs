@@ -219,6 +219,11 @@ pub struct Estimates {
     /// delta method: see [`estimate`].
     pub three_channel_var: Vec<Vec<f64>>,
     pub multi_axis_var: Vec<Option<Vec<f64>>>,
+    /// Three-channel with the other sensors rotated onto this one by the
+    /// estimated relative responses (the USGS ASL "nine-input" way); None
+    /// where a response is missing. And its variance.
+    pub three_channel_rotated: Vec<Option<Vec<f64>>>,
+    pub three_channel_rotated_var: Vec<Option<Vec<f64>>>,
     /// Per sensor, per bin: `S_kj` ill-conditioned for some pair.
     pub ill_conditioned: Vec<Vec<bool>>,
     /// Per sensor: its response relative to the first sensor (None for the
@@ -252,6 +257,10 @@ pub struct RelativeResponse {
     /// reflection was found; the rotation is then that of the flipped matrix.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reversed_channel: Option<String>,
+    /// `A_i A_j^-1` with the delay taken out (real; for biaxial sensors the
+    /// 2x2 block, padded with 1): what the de-rotated estimate rotates by.
+    #[serde(skip)]
+    pub matrix: Matrix3<f64>,
 }
 
 /// Motion-dominated bins below which a relative response is withheld.
@@ -501,7 +510,7 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         }
     }
 
-    let relative = plans
+    let relative: Vec<Option<RelativeResponse>> = plans
         .iter()
         .zip(good)
         .enumerate()
@@ -516,6 +525,8 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
             )
         })
         .collect();
+    let (three_channel_rotated, three_channel_rotated_var) =
+        rotated_three_channel(&m, layout, wanted, &multi_pairs, &relative, k_eff, three_f);
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,
@@ -526,10 +537,152 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         multi_axis,
         three_channel_var,
         multi_axis_var,
+        three_channel_rotated,
+        three_channel_rotated_var,
         ill_conditioned,
         relative,
         matrix: m,
     }
+}
+
+/// Sleeman's estimate for channel a from channels b and d, `Re(S_aa - S_ab
+/// S_da / S_db)`, and the product `Var(u) Var(v)` its variance needs: the
+/// estimate is `E[u v*]` with u = x_a - q x_d, v = x_a - p x_b.
+fn sleeman(s: impl Fn(usize, usize) -> Complex64, a: usize, b: usize, d: usize) -> (f64, f64) {
+    let n = (s(a, a) - s(a, b) * s(d, a) / s(d, b)).re;
+    let q = s(a, b) / s(d, b);
+    let p = (s(d, a) / s(d, b)).conj();
+    let var_u = (s(a, a) - q.conj() * s(a, d) - q * s(d, a) + q.norm_sqr() * s(d, d)).re;
+    let var_v = (s(a, a) - p.conj() * s(a, b) - p * s(b, a) + p.norm_sqr() * s(b, b)).re;
+    (n, var_u * var_v)
+}
+
+/// The three-channel estimate of every channel of sensor i with the
+/// others rotated onto it (`T_j = M_i M_j^-1`), averaged over pairs, and
+/// what its variance needs; at one bin.
+fn rotated_bin(
+    bin: Bin,
+    layout: &Layout,
+    i: usize,
+    pairs: &[(usize, usize)],
+    turn: &[Matrix3<f64>],
+) -> ([f64; 3], [f64; 3]) {
+    let n = layout.sensors[i].channels.len();
+    // Blocks as 3x3 whatever n (a biaxial sensor's padded with 1 on the
+    // diagonal); multi-axis partners have the same channel count.
+    let blk = |p: usize, q: usize| {
+        let (op, oq) = (layout.sensors[p].offset, layout.sensors[q].offset);
+        Matrix3::<Complex64>::from_fn(|r, c| match (r < n && c < n, r == c) {
+            (true, _) => bin.get(op + r, oq + c),
+            (false, true) => Complex64::new(1.0, 0.0),
+            (false, false) => Complex64::default(),
+        })
+    };
+    let (mut est, mut prod) = ([0.0; 3], [0.0; 3]);
+    for &(j, k) in pairs {
+        let (tj, tk) = (
+            turn[j].map(|x| Complex64::new(x, 0.0)),
+            turn[k].map(|x| Complex64::new(x, 0.0)),
+        );
+        // The 9 blocks of sensors i, j', k' (j and k rotated onto i).
+        let t = [Matrix3::<Complex64>::identity(), tj, tk];
+        let who = [i, j, k];
+        let mut s = [[Matrix3::<Complex64>::zeros(); 3]; 3];
+        for x in 0..3 {
+            for y in 0..3 {
+                s[x][y] = t[x] * blk(who[x], who[y]) * t[y].adjoint();
+            }
+        }
+        for c in 0..n {
+            // Channels: 0..3 sensor i, 3..6 j', 6..9 k'.
+            let get = |p: usize, q: usize| s[p / 3][q / 3][(p % 3, q % 3)];
+            let (v, p) = sleeman(get, c, 3 + c, 6 + c);
+            est[c] += v / pairs.len() as f64;
+            prod[c] += p / pairs.len() as f64;
+        }
+    }
+    (est, prod)
+}
+
+/// The de-rotated three-channel estimate at the bins `wanted`, for every
+/// sensor whose multi-axis partners all have a relative response (the
+/// first sensor's is the identity), bias-corrected by `factor` like the
+/// three-channel one; and its variance.
+#[allow(clippy::type_complexity)]
+fn rotated_three_channel(
+    m: &CsdMatrix,
+    layout: &Layout,
+    wanted: &[usize],
+    multi_pairs: &[Vec<(usize, usize)>],
+    relative: &[Option<RelativeResponse>],
+    k_eff: f64,
+    factor: f64,
+) -> (Vec<Option<Vec<f64>>>, Vec<Option<Vec<f64>>>) {
+    let channels = layout.channels();
+    let bins = m.bins();
+    let (mut est, mut var) = (vec![None; channels], vec![None; channels]);
+    let turn: Vec<Option<Matrix3<f64>>> = relative
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            if i == 0 {
+                Some(Matrix3::identity())
+            } else {
+                r.as_ref().map(|r| r.matrix)
+            }
+        })
+        .collect();
+    // T_j = M_i M_j^-1 for each sensor i, from M = A A_0^-1.
+    let inverse: Vec<Option<Matrix3<f64>>> = turn
+        .iter()
+        .map(|t| t.and_then(|t| t.try_inverse()))
+        .collect();
+    let cc = channels * channels;
+    let mut tile = Vec::new();
+    for (i, s) in layout.sensors.iter().enumerate() {
+        let pairs = &multi_pairs[i];
+        let needed = std::iter::once(i).chain(pairs.iter().flat_map(|&(j, k)| [j, k]));
+        if pairs.is_empty()
+            || needed
+                .clone()
+                .any(|x| turn[x].is_none() || inverse[x].is_none())
+        {
+            continue;
+        }
+        let mi = turn[i].expect("checked");
+        let t: Vec<Matrix3<f64>> = (0..layout.sensors.len())
+            .map(|x| inverse[x].map_or(Matrix3::zeros(), |inv| mi * inv))
+            .collect();
+        let n = s.channels.len();
+        let (mut e, mut p) = (vec![vec![f64::NAN; bins]; n], vec![vec![f64::NAN; bins]; n]);
+        let mut at = 0;
+        while at < wanted.len() {
+            let k0 = wanted[at];
+            let mut end = at;
+            while end < wanted.len() && wanted[end] < k0 + TILE {
+                end += 1;
+            }
+            m.gather(k0, wanted[end - 1] - k0 + 1, &mut tile);
+            for &k in &wanted[at..end] {
+                let bin = Bin {
+                    c: channels,
+                    s: &tile[(k - k0) * cc..(k - k0 + 1) * cc],
+                };
+                let (v, q) = rotated_bin(bin, layout, i, pairs, &t);
+                for c in 0..n {
+                    e[c][k] = v[c] * factor;
+                    p[c][k] =
+                        (q[c] + v[c] * v[c]) * factor * factor / (2.0 * (k_eff - 1.0).max(1.0));
+                }
+            }
+            at = end;
+        }
+        for (c, (ec, pc)) in e.into_iter().zip(p).enumerate() {
+            est[s.offset + c] = Some(ec);
+            var[s.offset + c] = Some(pc);
+        }
+    }
+    (est, var)
 }
 
 /// Where [`estimate_bin`] writes.
@@ -561,17 +714,9 @@ fn estimate_bin(
             for &(j, l) in pairs {
                 let b = layout.sensors[j].offset + c;
                 let d = layout.sensors[l].offset + c;
-                sum += (bin.get(a, a) - bin.get(a, b) * bin.get(d, a) / bin.get(d, b)).re;
-                // u = x_a - q x_d, v = x_a - p x_b: N = E[u v*].
-                let q = bin.get(a, b) / bin.get(d, b);
-                let p = (bin.get(d, a) / bin.get(d, b)).conj();
-                let var_u = (bin.get(a, a) - q.conj() * bin.get(a, d) - q * bin.get(d, a)
-                    + q.norm_sqr() * bin.get(d, d))
-                .re;
-                let var_v = (bin.get(a, a) - p.conj() * bin.get(a, b) - p * bin.get(b, a)
-                    + p.norm_sqr() * bin.get(b, b))
-                .re;
-                prod += var_u * var_v;
+                let (n, p) = sleeman(|x, y| bin.get(x, y), a, b, d);
+                sum += n;
+                prod += p;
             }
             out.three_channel[a][k] = sum / pairs.len() as f64;
             out.three_prod[a][k] = prod / pairs.len() as f64;
@@ -760,6 +905,13 @@ fn fit_response(
         bins: good.len(),
         reflection,
         reversed_channel,
+        matrix: {
+            let mut m = mreal;
+            if n == 2 {
+                m[(2, 2)] = 1.0;
+            }
+            m
+        },
     })
 }
 

@@ -191,7 +191,8 @@ pub fn replace_atomically(path: &Path, bytes: &[u8], durable: bool) -> Result<()
 }
 
 /// `freq_hz`, then per channel `.psd`, `.noise_three_channel` and (sensors
-/// with 2-3 channels) `.noise_multi_axis`, in unit^2/Hz, each followed by
+/// with 2-3 channels) `.noise_three_channel_rotated` and
+/// `.noise_multi_axis`, in unit^2/Hz, each followed by
 /// its 90 % interval (`_lo90`, `_hi90`); empty where a method has no
 /// estimate (or a bound is undefined).
 pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
@@ -226,6 +227,14 @@ pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
                 &|k| e.three_channel_var[a][k],
             );
             if multi {
+                match (&e.three_channel_rotated[a], &e.three_channel_rotated_var[a]) {
+                    (Some(m), Some(v)) => {
+                        push(format!("{id}.noise_three_channel_rotated"), m, &|k| v[k])
+                    }
+                    _ => push(format!("{id}.noise_three_channel_rotated"), &[], &|_| {
+                        f64::NAN
+                    }),
+                }
                 match (&e.multi_axis[a], &e.multi_axis_var[a]) {
                     (Some(m), Some(v)) => push(format!("{id}.noise_multi_axis"), m, &|k| v[k]),
                     _ => push(format!("{id}.noise_multi_axis"), &[], &|_| f64::NAN),

@@ -68,6 +68,9 @@ pub struct BandRecord {
     /// 90 % interval of `psd_db`, dB (see [`interval_db`]).
     pub psd_ci90_db: Option<[Option<f64>; 2]>,
     pub three_channel: Option<MethodBand>,
+    /// Three-channel with the other sensors rotated onto this one by the
+    /// estimated relative responses (as the USGS ASL suite does).
+    pub three_channel_rotated: Option<MethodBand>,
     pub multi_axis: Option<MethodBand>,
     /// Mean magnitude-squared coherence with the same channel of each other sensor.
     pub coherence: BTreeMap<String, f64>,
@@ -361,6 +364,10 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
                                 method_band(psd, &e.three_channel[a], v, &bins, df, layout)
                             },
                         ),
+                        three_channel_rotated: e.three_channel_rotated[a].as_ref().map(|n| {
+                            let v = e.three_channel_rotated_var[a].as_deref().unwrap_or(&[]);
+                            method_band(psd, n, v, &bins, df, layout)
+                        }),
                         multi_axis: e.multi_axis[a].as_ref().map(|n| {
                             let v = e.multi_axis_var[a].as_deref().unwrap_or(&[]);
                             method_band(psd, n, v, &bins, df, layout)
@@ -434,13 +441,14 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
             .unwrap_or_default()
     );
     out.push_str(&format!(
-        "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>12} {:>15} {:>9}{}\n",
+        "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}\n",
         "channel",
         "band Hz",
         "PSD dB",
         "3-chan dB",
         "90 % CI",
         "SNR dB",
+        "rotated dB",
         "multi dB",
         "90 % CI",
         "SNR dB",
@@ -452,13 +460,14 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
             let multi = b.multi_axis.as_ref();
             let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
             out.push_str(&format!(
-                "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>12} {:>15} {:>9}{}{}\n",
+                "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}{}\n",
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
                 f(b.psd_db),
                 f(three.and_then(|m| m.noise_db)),
                 ci_text(three.and_then(|m| m.ci90_db)),
                 f(three.and_then(|m| m.snr_db)),
+                f(b.three_channel_rotated.as_ref().and_then(|m| m.noise_db)),
                 f(multi.and_then(|m| m.noise_db)),
                 ci_text(multi.and_then(|m| m.ci90_db)),
                 f(multi.and_then(|m| m.snr_db)),

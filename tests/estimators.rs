@@ -262,6 +262,22 @@ fn check_multi_axis(run: &Run, label: &str) {
     }
 }
 
+/// The three-channel estimate with the other sensors rotated onto each
+/// by the estimated relative responses: within 0.5 dB at any orientation.
+fn check_rotated_three_channel(run: &Run, label: &str) {
+    for s in 0..3 {
+        for c in 0..3 {
+            let e = median_db_error(run, s, c, "three_channel_rotated");
+            assert!(
+                e.abs() < 0.5,
+                "{label} s{}.{}: rotated three-channel off by {e:.3} dB",
+                s + 1,
+                CHANNELS[c]
+            );
+        }
+    }
+}
+
 #[test]
 fn misaligned_by_one_degree() {
     let tmp = tempfile::tempdir().unwrap();
@@ -285,6 +301,7 @@ fn misaligned_by_five_degrees() {
     }
     .run(tmp.path());
     check_multi_axis(&run, "5 deg");
+    check_rotated_three_channel(&run, "5 deg");
     check_three_channel_bias(&run, "5 deg");
 }
 
@@ -298,6 +315,7 @@ fn random_yaw_pitch_and_roll() {
     }
     .run(tmp.path());
     check_multi_axis(&run, "random");
+    check_rotated_three_channel(&run, "random");
     check_three_channel_bias(&run, "random");
 }
 
@@ -318,6 +336,7 @@ fn multi_axis_holds_at_70_db_snr() {
         .unwrap();
     assert!(snr > 68.0, "band SNR {snr:.1} dB");
     check_multi_axis(&run, "70 dB");
+    check_rotated_three_channel(&run, "70 dB");
 }
 
 #[test]

@@ -280,9 +280,9 @@ fn output_files_and_table() {
     }
     let csv = read_csv(&out.join("spectra.csv"));
     // Each value column is followed by its 90 % interval.
-    assert_eq!(csv.len(), 1 + 9 * 3 * 3);
+    assert_eq!(csv.len(), 1 + 9 * 4 * 3);
     assert_eq!(csv[0].1.len(), 129);
-    let names: Vec<&str> = csv[1..10].iter().map(|c| c.0.as_str()).collect();
+    let names: Vec<&str> = csv[1..13].iter().map(|c| c.0.as_str()).collect();
     assert_eq!(
         names,
         [
@@ -292,6 +292,9 @@ fn output_files_and_table() {
             "s1.x.noise_three_channel",
             "s1.x.noise_three_channel_lo90",
             "s1.x.noise_three_channel_hi90",
+            "s1.x.noise_three_channel_rotated",
+            "s1.x.noise_three_channel_rotated_lo90",
+            "s1.x.noise_three_channel_rotated_hi90",
             "s1.x.noise_multi_axis",
             "s1.x.noise_multi_axis_lo90",
             "s1.x.noise_multi_axis_hi90"

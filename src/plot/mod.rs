@@ -35,6 +35,8 @@ pub struct Curves {
     pub channel: String,
     pub psd: Vec<f64>,
     pub three_channel: Option<Vec<f64>>,
+    /// Three-channel with the others rotated onto this sensor.
+    pub three_channel_rotated: Option<Vec<f64>>,
     pub multi_axis: Option<Vec<f64>>,
     /// The multi-axis estimate's 90 % interval, per bin: (low, high).
     pub multi_axis_ci: Option<(Vec<f64>, Vec<f64>)>,
@@ -131,6 +133,7 @@ impl PlotData {
                 channel: channel.to_string(),
                 psd: col(h).unwrap_or_default(),
                 three_channel: col(&format!("{id}.noise_three_channel")),
+                three_channel_rotated: col(&format!("{id}.noise_three_channel_rotated")),
                 multi_axis: col(&format!("{id}.noise_multi_axis")),
                 multi_axis_ci: col(&format!("{id}.noise_multi_axis_lo90"))
                     .zip(col(&format!("{id}.noise_multi_axis_hi90"))),
@@ -367,6 +370,9 @@ fn draw<DB: DrawingBackend>(
                 if let Some(t) = three {
                     s.push((i, "three", runs(freqs, |k| to_db(t[k]))));
                 }
+                if let Some(r) = c.three_channel_rotated.as_ref().map(|v| prepare(v)) {
+                    s.push((i, "rotated", runs(freqs, |k| to_db(r[k]))));
+                }
                 if let Some(m) = multi {
                     s.push((i, "multi", runs(freqs, |k| to_db(m[k]))));
                 }
@@ -418,6 +424,10 @@ fn draw<DB: DrawingBackend>(
                 "three" => (
                     color.mix(0.7).stroke_width(1),
                     format!("{} 3-channel", members[*i].id),
+                ),
+                "rotated" => (
+                    color.mix(0.55).stroke_width(2),
+                    format!("{} 3-channel rotated", members[*i].id),
                 ),
                 _ => (
                     color.stroke_width(3),
