@@ -219,6 +219,10 @@ pub struct Estimates {
     /// delta method: see [`estimate`].
     pub three_channel_var: Vec<Vec<f64>>,
     pub multi_axis_var: Vec<Option<Vec<f64>>>,
+    /// Where only one other sensor has the channel: the two-sensor
+    /// (Holcomb) estimate `S_aa - |S_ab|`, an upper bound (gain mismatch,
+    /// misalignment and incoherence only add to it); NaN elsewhere.
+    pub two_sensor: Vec<Vec<f64>>,
     /// Three-channel with the other sensors rotated onto this one by the
     /// estimated relative responses (the USGS ASL "nine-input" way); None
     /// where a response is missing. And its variance.
@@ -386,6 +390,7 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         .collect();
 
     let mut three_channel = vec![vec![f64::NAN; bins]; channels];
+    let mut two_sensor = vec![vec![f64::NAN; bins]; channels];
     let mut multi_axis: Vec<Option<Vec<f64>>> = vec![None; channels];
     // `Cov(u) Cov(v)` per channel and bin, for the variances.
     let mut three_prod = vec![vec![f64::NAN; bins]; channels];
@@ -442,6 +447,7 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
                 &multi_pairs,
                 Outputs {
                     three_channel: &mut three_channel,
+                    two_sensor: &mut two_sensor,
                     three_prod: &mut three_prod,
                     multi_axis: &mut multi_axis,
                     multi_prod: &mut multi_prod,
@@ -539,6 +545,7 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         multi_axis_var,
         three_channel_rotated,
         three_channel_rotated_var,
+        two_sensor,
         ill_conditioned,
         relative,
         matrix: m,
@@ -688,6 +695,7 @@ fn rotated_three_channel(
 /// Where [`estimate_bin`] writes.
 struct Outputs<'a> {
     three_channel: &'a mut [Vec<f64>],
+    two_sensor: &'a mut [Vec<f64>],
     three_prod: &'a mut [Vec<f64>],
     multi_axis: &'a mut [Option<Vec<f64>>],
     multi_prod: &'a mut [Option<Vec<f64>>],
@@ -706,10 +714,19 @@ fn estimate_bin(
 ) {
     for (i, s) in layout.sensors.iter().enumerate() {
         for (c, pairs) in three_pairs[i].iter().enumerate() {
+            let a = s.offset + c;
             if pairs.is_empty() {
+                // One other sensor with this channel: Holcomb's two-sensor
+                // estimate, an upper bound.
+                let partners: Vec<usize> = (0..layout.sensors.len())
+                    .filter(|&o| o != i && layout.sensors[o].channels.len() > c)
+                    .collect();
+                if let [o] = partners[..] {
+                    let b = layout.sensors[o].offset + c;
+                    out.two_sensor[a][k] = bin.get(a, a).re - bin.get(a, b).norm();
+                }
                 continue;
             }
-            let a = s.offset + c;
             let (mut sum, mut prod) = (0.0, 0.0);
             for &(j, l) in pairs {
                 let b = layout.sensors[j].offset + c;

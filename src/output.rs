@@ -240,6 +240,12 @@ pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
                     _ => push(format!("{id}.noise_multi_axis"), &[], &|_| f64::NAN),
                 }
             }
+            if e.two_sensor[a].iter().any(|v| !v.is_nan()) {
+                owned.push((
+                    format!("{id}.noise_two_sensor_upper_bound"),
+                    e.two_sensor[a].clone(),
+                ));
+            }
         }
     }
     let cols: Vec<(&str, &[f64])> = owned

@@ -71,6 +71,10 @@ pub struct BandRecord {
     /// Three-channel with the other sensors rotated onto this one by the
     /// estimated relative responses (as the USGS ASL suite does).
     pub three_channel_rotated: Option<MethodBand>,
+    /// Where only two sensors share the channel: Holcomb's two-sensor
+    /// estimate, an upper bound of the noise (no interval).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub two_sensor_upper_bound: Option<MethodBand>,
     pub multi_axis: Option<MethodBand>,
     /// Mean magnitude-squared coherence with the same channel of each other sensor.
     pub coherence: BTreeMap<String, f64>,
@@ -364,6 +368,10 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
                                 method_band(psd, &e.three_channel[a], v, &bins, df, layout)
                             },
                         ),
+                        two_sensor_upper_bound: bins
+                            .iter()
+                            .any(|&k| !e.two_sensor[a][k].is_nan())
+                            .then(|| method_band(psd, &e.two_sensor[a], &[], &bins, df, layout)),
                         three_channel_rotated: e.three_channel_rotated[a].as_ref().map(|n| {
                             let v = e.three_channel_rotated_var[a].as_deref().unwrap_or(&[]);
                             method_band(psd, n, v, &bins, df, layout)
@@ -464,7 +472,10 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
                 f(b.psd_db),
-                f(three.and_then(|m| m.noise_db)),
+                match (three, &b.two_sensor_upper_bound) {
+                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<= {v:.1}")),
+                    _ => f(three.and_then(|m| m.noise_db)),
+                },
                 ci_text(three.and_then(|m| m.ci90_db)),
                 f(three.and_then(|m| m.snr_db)),
                 f(b.three_channel_rotated.as_ref().and_then(|m| m.noise_db)),
@@ -477,7 +488,7 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
         }
     }
     out.push_str(
-        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0)\n\nrelative to the first sensor:\n",
+        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n\nrelative to the first sensor:\n",
     );
     for r in &record.relative_response {
         match &r.response {

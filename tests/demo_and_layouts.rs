@@ -264,3 +264,53 @@ fn band_noise_is_the_mean_over_every_bin() {
     ]));
     assert!(table.contains("3-chan: 692 of 820 bins <= 0"), "{table}");
 }
+
+/// Where only two sensors share a channel (the third is biaxial), that
+/// channel gets Holcomb's two-sensor estimate, reported as an upper bound:
+/// for aligned sensors of equal gain its band mean sits at the truth. (It
+/// scatters by about sqrt(S N / K) per bin, so the check is at 20 dB SNR
+/// and on the mean over every bin, as records report it.)
+#[test]
+fn a_channel_two_sensors_share_gets_the_two_sensor_upper_bound() {
+    let mut scenario = String::from(
+        "seed = 12\nduration_s = 900.0\nsample_rate_hz = 100.0\n[motion]\nbackground_psd = [1.0e-12, 8.0e-13, 6.0e-13]\nbackground_corr = 0.2\nbackground_band_hz = [0.5, 30.0]\n[spectra]\nsegment_len = 512\n[output]\nbands_hz = [[1.0, 10.0]]\n",
+    );
+    let xyz = "[\"x\", \"y\", \"z\"]";
+    scenario += &sensor("s1", xyz, [0.0, 0.0, 0.0], 1.0e-14);
+    scenario += &sensor("s2", xyz, [0.0, 0.0, 0.0], 2.0e-14);
+    scenario += &sensor("s3", "[\"x\", \"y\"]", [0.0, 0.0, 0.0], 1.0e-14);
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(tmp.path(), &scenario);
+    let (csv, records) = replay(&dir, &tmp.path().join("out"));
+    let (_, truth) = read_truth(&dir);
+    for id in ["s1.z", "s2.z"] {
+        let est = column(&csv, &format!("{id}.noise_two_sensor_upper_bound"));
+        let t = column(&truth, id);
+        let f = column(&csv, "freq_hz");
+        let bins: Vec<usize> = (1..f.len())
+            .filter(|&k| f[k] >= 1.0 && f[k] <= 25.0)
+            .collect();
+        let mean = |v: &[f64]| bins.iter().map(|&k| v[k]).sum::<f64>() / bins.len() as f64;
+        let m = db(mean(est) / mean(t));
+        assert!(m.abs() < 0.5, "{id}: two-sensor band mean off by {m:.2} dB");
+    }
+    let last = records.last().unwrap();
+    let z = last["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "s1.z")
+        .unwrap();
+    assert!(z["bands"][0]["three_channel"].is_null());
+    assert!(z["bands"][0]["two_sensor_upper_bound"]["noise_db"].is_number());
+    let x = &last["channels"][0]["bands"][0];
+    assert!(x["two_sensor_upper_bound"].is_null() && x["three_channel"].is_object());
+    let table = stdout(&huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        tmp.path().join("o2").to_str().unwrap(),
+    ]));
+    let row = table.lines().find(|l| l.starts_with("s1.z")).unwrap();
+    assert!(row.contains("<= "), "{row}");
+}
