@@ -308,29 +308,35 @@ where
     let min = pivots.iter().cloned().fold(f64::INFINITY, f64::min);
     let cond = if min > 0.0 { max / min } else { f64::INFINITY };
     let failed = ([f64::NAN; N], [f64::NAN; N], f64::INFINITY);
+    let Some(inv) = lu.try_inverse() else {
+        return failed;
+    };
     let (sii, sij, ski) = (
         block::<N>(m, oi, oi),
         block::<N>(m, oi, oj),
         block::<N>(m, ok, oi),
     );
-    let Some(p) = lu.solve(&ski) else {
-        return failed;
-    };
-    let n = sii - sij * p;
-    // Q = S_ij S_kj^-1, from S_kj^T Q^T = S_ij^T.
-    let Some(qt) = skj.transpose().lu().solve(&sij.transpose()) else {
-        return failed;
-    };
-    let q = qt.transpose();
+    // P = S_kj^-1 S_ki and Q = S_ij S_kj^-1; N = S_ii - S_ij P.
+    let p = inv * ski;
+    let q = sij * inv;
     let (sik, skk) = (block::<N>(m, oi, ok), block::<N>(m, ok, ok));
-    let (sji, sjj) = (block::<N>(m, oj, oi), block::<N>(m, oj, oj));
-    let cov_u = sii - sik * q.adjoint() - q * ski + q * skk * q.adjoint();
-    let cov_v = sii - sij * p - p.adjoint() * sji + p.adjoint() * sjj * p;
-    (
-        std::array::from_fn(|d| n[(d, d)].re),
-        std::array::from_fn(|d| cov_u[(d, d)].re * cov_v[(d, d)].re),
-        cond,
-    )
+    let sjj = block::<N>(m, oj, oj);
+    let mut noise = [0.0; N];
+    let mut uv = [0.0; N];
+    for d in 0..N {
+        // Only the diagonals are used: row d of Q, column d of P.
+        let (qr, pc) = (q.row(d), p.column(d));
+        let n_dd = sii[(d, d)] - (sij.row(d) * pc)[0];
+        // Cov(u) = S_ii - S_ik Q^H - Q S_ki + Q S_kk Q^H, at (d, d).
+        let cov_u =
+            sii[(d, d)] - 2.0 * (sik.row(d) * qr.adjoint())[0].re + (qr * skk * qr.adjoint())[0].re;
+        // Cov(v) = S_ii - S_ij P - P^H S_ji + P^H S_jj P, at (d, d).
+        let cov_v =
+            sii[(d, d)].re - 2.0 * (sij.row(d) * pc)[0].re + (pc.adjoint() * sjj * pc)[0].re;
+        noise[d] = n_dd.re;
+        uv[d] = cov_u.re * cov_v;
+    }
+    (noise, uv, cond)
 }
 
 /// `A_i A_j^-1` at one bin from `S_ik S_jk^-1`, solved as `S_jk^T X = S_ik^T`.
@@ -587,23 +593,30 @@ fn rotated_bin(
     };
     let (mut est, mut prod) = ([0.0; 3], [0.0; 3]);
     for &(j, k) in pairs {
-        let (tj, tk) = (
-            turn[j].map(|x| Complex64::new(x, 0.0)),
-            turn[k].map(|x| Complex64::new(x, 0.0)),
-        );
-        // The 9 blocks of sensors i, j', k' (j and k rotated onto i).
-        let t = [Matrix3::<Complex64>::identity(), tj, tk];
-        let who = [i, j, k];
-        let mut s = [[Matrix3::<Complex64>::zeros(); 3]; 3];
-        for x in 0..3 {
-            for y in 0..3 {
-                s[x][y] = t[x] * blk(who[x], who[y]) * t[y].adjoint();
-            }
-        }
+        let (sii, sij, ski) = (blk(i, i), blk(i, j), blk(k, i));
+        let (skj, skk, sjj) = (blk(k, j), blk(k, k), blk(j, j));
         for c in 0..n {
-            // Channels: 0..3 sensor i, 3..6 j', 6..9 k'.
-            let get = |p: usize, q: usize| s[p / 3][q / 3][(p % 3, q % 3)];
-            let (v, p) = sleeman(get, c, 3 + c, 6 + c);
+            // Row c of T_j and T_k: channel c of the rotated sensors.
+            let tj = turn[j].row(c).map(|x| Complex64::new(x, 0.0));
+            let tk = turn[k].row(c).map(|x| Complex64::new(x, 0.0));
+            let a_b = (sij.row(c) * tj.transpose())[0]; // [S_ij T_j^T]_cc
+            let d_a = (tk * ski.column(c))[0]; // [T_k S_ki]_cc
+            let d_b = (tk * skj * tj.transpose())[0];
+            let d_d = (tk * skk * tk.transpose())[0];
+            let b_b = (tj * sjj * tj.transpose())[0];
+            // Channels 0 = a (sensor i), 1 = b (j rotated), 2 = d (k rotated).
+            let get = |x: usize, y: usize| match (x, y) {
+                (0, 0) => sii[(c, c)],
+                (0, 1) => a_b,
+                (1, 0) => a_b.conj(),
+                (2, 0) => d_a,
+                (0, 2) => d_a.conj(),
+                (2, 1) => d_b,
+                (1, 2) => d_b.conj(),
+                (2, 2) => d_d,
+                _ => b_b,
+            };
+            let (v, p) = sleeman(get, 0, 1, 2);
             est[c] += v / pairs.len() as f64;
             prod[c] += p / pairs.len() as f64;
         }

@@ -341,7 +341,8 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     // (the final record is cumulative; the window only shapes the others).
     let window = ((64e6 / (bins * channels * 16.0)) as usize).clamp(4, 180);
     let seg_s = segment_len as f64 / rate;
-    let update = (common_s / 12.0).max(seg_s).max(60.0).round();
+    // About six rolling records besides the final, cumulative one.
+    let update = (common_s / 6.0).max(seg_s).max(60.0).round();
     let mut toml = format!(
         "name = {:?}\nsample_rate_hz = {rate}\nalign = \"time\"\n\n[spectra]\nsegment_len = {segment_len}\noverlap = {}\nwindow = \"hann\"\ndetrend = \"mean\"\naverage_segments = {window}\nupdate_every_s = {update}\n\n[output]\ndir = \"huddle-out\"\nbands_hz = [{}]\n",
         format!(
