@@ -359,6 +359,31 @@ where
 /// Bins gathered at a time: a tile of 9 channels fits in L2.
 const TILE: usize = 128;
 
+/// Calls `f` for each bin of `wanted` (ascending) with its full matrix,
+/// gathered a tile at a time so that the reads stream through memory.
+fn for_each_bin(m: &CsdMatrix, wanted: &[usize], mut f: impl FnMut(Bin, usize)) {
+    let channels = m.channels();
+    let cc = channels * channels;
+    let mut tile = Vec::new();
+    let mut at = 0;
+    while at < wanted.len() {
+        let k0 = wanted[at];
+        let mut end = at;
+        while end < wanted.len() && wanted[end] < k0 + TILE {
+            end += 1;
+        }
+        m.gather(k0, wanted[end - 1] - k0 + 1, &mut tile);
+        for &k in &wanted[at..end] {
+            let bin = Bin {
+                c: channels,
+                s: &tile[(k - k0) * cc..(k - k0 + 1) * cc],
+            };
+            f(bin, k);
+        }
+        at = end;
+    }
+}
+
 /// What the relative response of sensor i against the first needs.
 struct ResponsePlan {
     n: usize,
@@ -429,47 +454,30 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
     let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
         plans.iter().map(|_| Vec::new()).collect();
 
-    let cc = channels * channels;
-    let mut tile = Vec::new();
-    let mut at = 0;
-    while at < wanted.len() {
-        let k0 = wanted[at];
-        let mut end = at;
-        while end < wanted.len() && wanted[end] < k0 + TILE {
-            end += 1;
-        }
-        let span = wanted[end - 1] - k0 + 1;
-        m.gather(k0, span, &mut tile);
-        for &k in &wanted[at..end] {
-            let bin = Bin {
-                c: channels,
-                s: &tile[(k - k0) * cc..(k - k0 + 1) * cc],
-            };
-            estimate_bin(
-                bin,
-                k,
-                layout,
-                &three_pairs,
-                &multi_pairs,
-                Outputs {
-                    three_channel: &mut three_channel,
-                    two_sensor: &mut two_sensor,
-                    three_prod: &mut three_prod,
-                    multi_axis: &mut multi_axis,
-                    multi_prod: &mut multi_prod,
-                    ill_conditioned: &mut ill_conditioned,
-                },
-            );
-            for (plan, good) in plans.iter().zip(&mut good) {
-                if let Some(p) = plan {
-                    if let Some(x) = response_terms(bin, k, p, &psd, &multi_axis) {
-                        good.push((k, x));
-                    }
+    for_each_bin(&m, wanted, |bin, k| {
+        estimate_bin(
+            bin,
+            k,
+            layout,
+            &three_pairs,
+            &multi_pairs,
+            Outputs {
+                three_channel: &mut three_channel,
+                two_sensor: &mut two_sensor,
+                three_prod: &mut three_prod,
+                multi_axis: &mut multi_axis,
+                multi_prod: &mut multi_prod,
+                ill_conditioned: &mut ill_conditioned,
+            },
+        );
+        for (plan, good) in plans.iter().zip(&mut good) {
+            if let Some(p) = plan {
+                if let Some(x) = response_terms(bin, k, p, &psd, &multi_axis) {
+                    good.push((k, x));
                 }
             }
         }
-        at = end;
-    }
+    });
 
     let k_eff = layout.sampling.k_eff(m.segments);
     let max_n = layout
@@ -657,8 +665,6 @@ fn rotated_three_channel(
         .iter()
         .map(|t| t.and_then(|t| t.try_inverse()))
         .collect();
-    let cc = channels * channels;
-    let mut tile = Vec::new();
     for (i, s) in layout.sensors.iter().enumerate() {
         let pairs = &multi_pairs[i];
         let needed = std::iter::once(i).chain(pairs.iter().flat_map(|&(j, k)| [j, k]));
@@ -675,28 +681,13 @@ fn rotated_three_channel(
             .collect();
         let n = s.channels.len();
         let (mut e, mut p) = (vec![vec![f64::NAN; bins]; n], vec![vec![f64::NAN; bins]; n]);
-        let mut at = 0;
-        while at < wanted.len() {
-            let k0 = wanted[at];
-            let mut end = at;
-            while end < wanted.len() && wanted[end] < k0 + TILE {
-                end += 1;
+        for_each_bin(m, wanted, |bin, k| {
+            let (v, q) = rotated_bin(bin, layout, i, pairs, &t);
+            for c in 0..n {
+                e[c][k] = v[c] * factor;
+                p[c][k] = (q[c] + v[c] * v[c]) * factor * factor / (2.0 * (k_eff - 1.0).max(1.0));
             }
-            m.gather(k0, wanted[end - 1] - k0 + 1, &mut tile);
-            for &k in &wanted[at..end] {
-                let bin = Bin {
-                    c: channels,
-                    s: &tile[(k - k0) * cc..(k - k0 + 1) * cc],
-                };
-                let (v, q) = rotated_bin(bin, layout, i, pairs, &t);
-                for c in 0..n {
-                    e[c][k] = v[c] * factor;
-                    p[c][k] =
-                        (q[c] + v[c] * v[c]) * factor * factor / (2.0 * (k_eff - 1.0).max(1.0));
-                }
-            }
-            at = end;
-        }
+        });
         for (c, (ec, pc)) in e.into_iter().zip(p).enumerate() {
             est[s.offset + c] = Some(ec);
             var[s.offset + c] = Some(pc);

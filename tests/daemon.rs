@@ -484,6 +484,23 @@ fn sighup_reopens_the_output_files_and_recordings_are_flushed_while_running() {
     assert!(old.lines().count() >= 2);
 }
 
+/// Plugs the three boards, starts the daemon, sends every capture, waits
+/// until the daemon has read it all and stops it; returns the boards
+/// (still plugged).
+fn run_to_the_end(t: &Test) -> Vec<Board> {
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(t, &mut boards, 0..PIECES, 10);
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    boards
+}
+
 /// `daemon.mseed_dir`: every count the boards sent is archived as miniSEED
 /// (SDS layout) at the boards' time stamps, next to the raw recording.
 #[test]
@@ -496,16 +513,7 @@ fn the_miniseed_archive_holds_every_count_sent() {
     let sds = tmp.path().join("sds");
     cfg.daemon.mseed_dir = Some(sds.clone());
     std::fs::write(&config_path, cfg.to_toml()).unwrap();
-    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
-    let daemon = t.start();
-    feed(&t, &mut boards, 0..PIECES, 10);
-    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
-    wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
-    });
-    std::thread::sleep(Duration::from_millis(300));
-    t.stop(daemon);
+    let boards = run_to_the_end(&t);
     let last = t.records().pop().unwrap();
     let catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
     assert!(catalog.problems.is_empty());
@@ -575,16 +583,7 @@ fn the_daemon_removes_stationxml_responses() {
         quantity: huddle::config::Quantity::Acceleration,
     });
     std::fs::write(&config_path, cfg.to_toml()).unwrap();
-    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
-    let daemon = t.start();
-    feed(&t, &mut boards, 0..PIECES, 10);
-    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
-    wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
-    });
-    std::thread::sleep(Duration::from_millis(300));
-    t.stop(daemon);
+    let boards = run_to_the_end(&t);
     let last = t.records().pop().unwrap();
     assert_eq!(last["channels"][0]["unit"], "m/s^2");
     assert_eq!(last["channels"][0]["seed_id"], "XX.HUD.00.HNZ");

@@ -24,6 +24,22 @@ fn json(p: &str) -> Value {
     serde_json::from_str(&std::fs::read_to_string(data(p)).unwrap()).unwrap()
 }
 
+/// Copies the ObsPy huddle's miniSEED files (and its StationXML) to `dir`.
+fn copy_huddle(dir: &Path, inventory: bool) {
+    let mut files = vec![
+        "XX.HUD.00.mseed",
+        "XX.HUD.10.mseed",
+        "XX.HUD.20.a.mseed",
+        "XX.HUD.20.b.mseed",
+    ];
+    if inventory {
+        files.push("station.xml");
+    }
+    for f in files {
+        std::fs::copy(data(&format!("huddle/{f}")), dir.join(f)).unwrap();
+    }
+}
+
 /// Every record of a file, decoded and concatenated: (samples, first record).
 fn read_all(path: &Path) -> (Vec<f64>, Vec<huddle::mseed::DataRecord>, usize) {
     let bytes = std::fs::read(path).unwrap();
@@ -550,15 +566,7 @@ fn a_config_naming_miniseed_sensors_replays_like_the_automatic_grouping() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("test");
     std::fs::create_dir(&dir).unwrap();
-    for f in [
-        "XX.HUD.00.mseed",
-        "XX.HUD.10.mseed",
-        "XX.HUD.20.a.mseed",
-        "XX.HUD.20.b.mseed",
-        "station.xml",
-    ] {
-        std::fs::copy(data(&format!("huddle/{f}")), dir.join(f)).unwrap();
-    }
+    copy_huddle(&dir, true);
     let mut text = String::from(
         "name = \"by config\"\nsample_rate_hz = 50.0\n[spectra]\nsegment_len = 1024\noverlap = 0.5\n[output]\nbands_hz = [[1.0, 10.0]]\n[response]\ninventory = \"station.xml\"\n",
     );
@@ -643,14 +651,7 @@ fn state_of_health_and_slower_streams_are_left_out() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("logger");
     std::fs::create_dir(&dir).unwrap();
-    for f in [
-        "XX.HUD.00.mseed",
-        "XX.HUD.10.mseed",
-        "XX.HUD.20.a.mseed",
-        "XX.HUD.20.b.mseed",
-    ] {
-        std::fs::copy(data(&format!("huddle/{f}")), dir.join(f)).unwrap();
-    }
+    copy_huddle(&dir, false);
     let t0 = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
     for (cha, rate) in [
         ("LCE", 1.0),
