@@ -512,12 +512,10 @@ fn bias_correction_by_monte_carlo() {
     assert!(multi < -0.8 && three < -0.15, "{three} {multi}");
 }
 
-/// The 90 % band intervals (delta method, Satterthwaite chi-square, with
-/// the window's correlation between neighbouring bins) cover the true band
-/// noise 90 +- 3 % of the time: 200 realizations at 30 and at 300 segments,
-/// both methods, pooled over the nine channels.
-#[test]
-fn band_intervals_cover_the_truth_90_percent_of_the_time() {
+/// Band-interval coverage of the truth over `realizations`, pooled over
+/// the nine channels, for two of the methods of each band:
+/// [three-channel (or de-rotated), multi-axis].
+fn coverage(k: usize, orientations: [[f64; 3]; 3], rotated: bool, realizations: usize) -> [f64; 2] {
     use huddle::replay::{Speed, replay};
     use huddle::sim::scenario::Scenario;
     let tmp = tempfile::tempdir().unwrap();
@@ -526,47 +524,96 @@ fn band_intervals_cover_the_truth_90_percent_of_the_time() {
         "seed = 1\nduration_s = 60.0\nsample_rate_hz = 100.0\n[motion]\nbackground_psd = [1.0e-10, 0.8e-10, 0.6e-10]\nbackground_corr = 0.3\nbackground_band_hz = [0.5, 48.0]\n[spectra]\nsegment_len = {seg}\noverlap = 0.5\naverage_segments = 1000\nupdate_every_s = 100000.0\n[output]\nbands_hz = [[{}, {}]]\n",
         band[0], band[1]
     );
-    for (i, noise) in [1.0e-13, 2.0e-13, 0.5e-13].iter().enumerate() {
+    for (i, (noise, o)) in [1.0e-13, 2.0e-13, 0.5e-13]
+        .iter()
+        .zip(orientations)
+        .enumerate()
+    {
         text += &format!(
-            "[[sensor]]\nname = \"s{}\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nunit = \"m/s^2\"\nformat = \"binary\"\nnoise_psd = {noise:e}\n",
-            i + 1
+            "[[sensor]]\nname = \"s{}\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nunit = \"m/s^2\"\nformat = \"binary\"\norientation_deg = [{}, {}, {}]\nnoise_psd = {noise:e}\n",
+            i + 1,
+            o[0],
+            o[1],
+            o[2]
         );
     }
     let path = tmp.path().join("coverage.toml");
     std::fs::write(&path, &text).unwrap();
-    for k in [30usize, 300] {
-        let mut scenario = Scenario::from_file(&path).unwrap();
-        scenario.duration_s = (seg + (k - 1) * seg / 2) as f64 / 100.0;
-        let (mut inside, mut total) = ([0usize; 2], 0usize);
-        for r in 0..200 {
-            scenario.seed = 5000 + r as u64;
-            let dir = tmp.path().join(format!("cov-{k}-{r}"));
-            huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
-            let out = replay(&dir, None, Some(&dir.join("out")), Speed::Max).unwrap();
-            let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
-            for c in &out.final_record.channels {
-                let t = truth.band_db(&c.id, band).unwrap();
-                let b = &c.bands[0];
-                for (m, method) in [&b.three_channel, &b.multi_axis].iter().enumerate() {
-                    let [lo, hi] = method.as_ref().unwrap().ci90_db.unwrap();
-                    if lo.is_none_or(|lo| lo <= t) && hi.is_some_and(|hi| t <= hi) {
-                        inside[m] += 1;
-                    }
+    let mut scenario = Scenario::from_file(&path).unwrap();
+    scenario.duration_s = (seg + (k - 1) * seg / 2) as f64 / 100.0;
+    let (mut inside, mut total) = ([0usize; 2], 0usize);
+    for r in 0..realizations {
+        scenario.seed = 5000 + r as u64;
+        let dir = tmp.path().join(format!("cov-{k}-{r}"));
+        huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
+        let out = replay(&dir, None, Some(&dir.join("out")), Speed::Max).unwrap();
+        let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
+        for c in &out.final_record.channels {
+            let t = truth.band_db(&c.id, band).unwrap();
+            let b = &c.bands[0];
+            let first = if rotated {
+                &b.three_channel_rotated
+            } else {
+                &b.three_channel
+            };
+            for (m, method) in [first, &b.multi_axis].iter().enumerate() {
+                let [lo, hi] = method.as_ref().unwrap().ci90_db.unwrap();
+                if lo.is_none_or(|lo| lo <= t) && hi.is_some_and(|hi| t <= hi) {
+                    inside[m] += 1;
                 }
-                total += 1;
             }
-            std::fs::remove_dir_all(&dir).unwrap();
+            total += 1;
         }
-        for (m, name) in ["three-channel", "multi-axis"].iter().enumerate() {
-            let coverage = inside[m] as f64 / total as f64;
-            eprintln!(
-                "K = {k}: {name} band intervals cover the truth {:.1} % of {total}",
-                100.0 * coverage
-            );
-            assert!(
-                (0.87..=0.93).contains(&coverage),
-                "K = {k}: {name} coverage {coverage:.3}"
-            );
-        }
+        std::fs::remove_dir_all(&dir).unwrap();
     }
+    [
+        inside[0] as f64 / total as f64,
+        inside[1] as f64 / total as f64,
+    ]
+}
+
+/// The 90 % band intervals (delta method, Satterthwaite chi-square, with
+/// the window's correlation between neighbouring bins) cover the true band
+/// noise 90 +- 3 % of the time: 200 realizations at 30 and at 300 segments,
+/// both methods, pooled over the nine channels.
+#[test]
+fn band_intervals_cover_the_truth_90_percent_of_the_time() {
+    for k in [30usize, 300] {
+        let [three, multi] = coverage(k, [[0.0; 3]; 3], false, 200);
+        eprintln!(
+            "K = {k}: three-channel {:.1} %, multi-axis {:.1} % of 1800",
+            100.0 * three,
+            100.0 * multi
+        );
+        assert!(
+            (0.87..=0.93).contains(&three),
+            "K = {k}: three-channel coverage {three:.3}"
+        );
+        assert!(
+            (0.87..=0.93).contains(&multi),
+            "K = {k}: multi-axis coverage {multi:.3}"
+        );
+    }
+}
+
+/// The same on misaligned sensors (yaw 20 and -35 degrees, with pitch and
+/// roll), where the multi-axis and de-rotated three-channel estimates are
+/// the ones that hold: 200 realizations at 30 segments.
+#[test]
+fn band_intervals_cover_the_truth_on_misaligned_sensors() {
+    let orientations = [[0.0, 0.0, 0.0], [20.0, 3.0, -2.0], [-35.0, -1.0, 4.0]];
+    let [rotated, multi] = coverage(30, orientations, true, 200);
+    eprintln!(
+        "misaligned, K = 30: de-rotated three-channel {:.1} %, multi-axis {:.1} %",
+        100.0 * rotated,
+        100.0 * multi
+    );
+    assert!(
+        (0.87..=0.93).contains(&rotated),
+        "de-rotated coverage {rotated:.3}"
+    );
+    assert!(
+        (0.87..=0.93).contains(&multi),
+        "multi-axis coverage {multi:.3}"
+    );
 }
