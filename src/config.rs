@@ -140,12 +140,21 @@ pub struct SpectraConfig {
     /// Records are provisional, and relative responses withheld, until an
     /// estimate averages this many segments.
     pub min_segments: u64,
+    /// Leave out segments hit by transients (earthquakes, footsteps): see
+    /// `crate::transient`. Off by default: the estimators assume nothing
+    /// about the motion, and a huddle test should see what happened.
+    pub reject_transients: bool,
+    /// A segment is a transient when some channel's energy exceeds its
+    /// running median by this many dB.
+    pub transient_threshold_db: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OutputConfig {
     pub dir: PathBuf,
     pub bands_hz: Vec<[f64; 2]>,
+    /// Seconds of data per line of `noise-history.jsonl` (0: none).
+    pub history_every_s: f64,
 }
 
 /// How the boards' streams are put side by side.
@@ -181,6 +190,8 @@ pub const DEFAULT_BAUD: u32 = 921_600;
 pub const MAX_CHANNELS: usize = 16;
 pub const MIN_SEGMENT_LEN: usize = 16;
 pub const MAX_SEGMENT_LEN: usize = 1 << 22;
+/// A year: the longest history interval.
+pub const MAX_HISTORY_S: f64 = 3.2e7;
 
 impl Default for SpectraConfig {
     fn default() -> Self {
@@ -193,6 +204,8 @@ impl Default for SpectraConfig {
             update_every_s: 60.0,
             bias_correction: true,
             min_segments: 20,
+            reject_transients: false,
+            transient_threshold_db: 10.0,
         }
     }
 }
@@ -202,6 +215,7 @@ impl Default for OutputConfig {
         Self {
             dir: PathBuf::from("/var/lib/huddle"),
             bands_hz: vec![[0.1, 1.0], [1.0, 10.0]],
+            history_every_s: 3600.0,
         }
     }
 }
@@ -346,6 +360,8 @@ struct RawSpectra {
     update_every_s: Option<Spanned<f64>>,
     bias_correction: Option<bool>,
     min_segments: Option<Spanned<u64>>,
+    reject_transients: Option<bool>,
+    transient_threshold_db: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -353,6 +369,7 @@ struct RawSpectra {
 struct RawOutput {
     dir: Option<Spanned<PathBuf>>,
     bands_hz: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
+    history_every_s: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -821,6 +838,20 @@ impl RawSpectra {
             }
             out.min_segments = *v.get_ref();
         }
+        if let Some(b) = self.reject_transients {
+            out.reject_transients = b;
+        }
+        if let Some(v) = self.transient_threshold_db {
+            let x = *v.get_ref();
+            if !(3.0..=60.0).contains(&x) {
+                return Err(at.error(
+                    Some(v.span()),
+                    "spectra.transient_threshold_db",
+                    format!("{x} is out of range; allowed: 3 to 60 dB (10 is usual)"),
+                ));
+            }
+            out.transient_threshold_db = x;
+        }
         Ok(out)
     }
 }
@@ -830,6 +861,19 @@ impl RawOutput {
         let mut out = OutputConfig::default();
         if let Some(dir) = self.dir {
             out.dir = directory(at, "output.dir", dir, "estimates and spectra")?;
+        }
+        if let Some(v) = self.history_every_s {
+            let x = *v.get_ref();
+            if !(x == 0.0 || (1.0..=MAX_HISTORY_S).contains(&x)) {
+                return Err(at.error(
+                    Some(v.span()),
+                    "output.history_every_s",
+                    format!(
+                        "{x} is out of range; allowed: 0 (no history) or 1 to {MAX_HISTORY_S} seconds (3600 is usual)"
+                    ),
+                ));
+            }
+            out.history_every_s = x;
         }
         let span = self.bands_hz.as_ref().map(|b| b.span());
         if let Some(bands) = self.bands_hz {

@@ -119,6 +119,10 @@ enum Command {
         /// Write SVG instead of PNG (also chosen by a .svg file name).
         #[arg(long)]
         svg: bool,
+        /// Plot the noise over time from noise-history.jsonl instead:
+        /// PPSD-style densities per channel and each band against time.
+        #[arg(long)]
+        history: bool,
         #[arg(long, default_value_t = 1400)]
         width: u32,
         #[arg(long, default_value_t = 900)]
@@ -215,17 +219,24 @@ fn main() -> ExitCode {
             by,
             smooth,
             svg,
+            history,
             width,
             height,
-        } => cmd::plot::run(
-            &input,
-            &out,
-            matches!(by, ByArg::Axis),
-            smooth.as_deref(),
-            svg,
-            width,
-            height,
-        ),
+        } => {
+            if history {
+                cmd::plot::run_history(&input, &out, svg, width, height)
+            } else {
+                cmd::plot::run(
+                    &input,
+                    &out,
+                    matches!(by, ByArg::Axis),
+                    smooth.as_deref(),
+                    svg,
+                    width,
+                    height,
+                )
+            }
+        }
         Command::CheckConfig { config } => cmd::check_config::run(&config),
         Command::Export {
             fixture,

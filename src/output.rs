@@ -12,6 +12,7 @@ use std::thread::JoinHandle;
 
 use crate::error::{IoContext, Result};
 use crate::estimate::{Estimates, Layout, estimate};
+use crate::history::{HISTORY_FILE, HistoryRecord};
 use crate::report::Record;
 use crate::spectra::CsdMatrix;
 
@@ -27,6 +28,8 @@ pub struct Outputs {
     spectra: SpectraWriter,
     /// Also keep `latest.json`, the newest record (the daemon).
     latest: bool,
+    /// noise-history.jsonl, when `output.history_every_s` asks for it.
+    history: Option<File>,
 }
 
 pub const LATEST_FILE: &str = "latest.json";
@@ -36,20 +39,33 @@ impl Outputs {
     /// (replay), otherwise records are appended (the daemon).
     pub fn open(dir: &Path, layout: &Layout, fresh: bool) -> Result<Outputs> {
         std::fs::create_dir_all(dir).at(dir)?;
-        let path = dir.join(ESTIMATES_FILE);
-        let estimates = OpenOptions::new()
-            .create(true)
-            .append(!fresh)
-            .write(true)
-            .truncate(fresh)
-            .open(&path)
-            .at(&path)?;
+        let estimates = open_lines(&dir.join(ESTIMATES_FILE), fresh)?;
         Ok(Outputs {
             dir: dir.to_owned(),
             estimates,
             spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone()),
             latest: false,
+            history: None,
         })
+    }
+
+    /// Keeps noise-history.jsonl too: new (`fresh`) or appended to.
+    pub fn with_history(mut self, fresh: bool) -> Result<Self> {
+        let path = self.dir.join(HISTORY_FILE);
+        self.history = Some(open_lines(&path, fresh)?);
+        Ok(self)
+    }
+
+    /// Appends one history line, in one write.
+    pub fn write_history(&mut self, record: &HistoryRecord) -> Result<()> {
+        let Some(file) = &mut self.history else {
+            return Ok(());
+        };
+        let mut line = serde_json::to_string(record).expect("history lines serialize");
+        line.push('\n');
+        let path = self.dir.join(HISTORY_FILE);
+        file.write_all(line.as_bytes()).at(&path)?;
+        file.flush().at(&path)
     }
 
     /// Keeps `latest.json` too: the newest record, replaced atomically.
@@ -58,14 +74,13 @@ impl Outputs {
         self
     }
 
-    /// Reopens estimates.jsonl (after logrotate moved it away).
+    /// Reopens estimates.jsonl and noise-history.jsonl (after logrotate
+    /// moved them away).
     pub fn reopen(&mut self) -> Result<()> {
-        let path = self.dir.join(ESTIMATES_FILE);
-        self.estimates = OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&path)
-            .at(&path)?;
+        self.estimates = open_lines(&self.dir.join(ESTIMATES_FILE), false)?;
+        if self.history.is_some() {
+            self.history = Some(open_lines(&self.dir.join(HISTORY_FILE), false)?);
+        }
         Ok(())
     }
 
@@ -91,6 +106,17 @@ impl Outputs {
     pub fn finish(self, last: &Arc<CsdMatrix>) -> Result<SpectraStats> {
         self.spectra.finish(Arc::clone(last))
     }
+}
+
+/// A JSON-lines file: truncated (`fresh`) or appended to.
+fn open_lines(path: &Path, fresh: bool) -> Result<File> {
+    OpenOptions::new()
+        .create(true)
+        .append(!fresh)
+        .write(true)
+        .truncate(fresh)
+        .open(path)
+        .at(path)
 }
 
 /// How many spectra.csv versions were written, and how many were replaced

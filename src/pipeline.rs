@@ -16,7 +16,8 @@ use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
-use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
+use crate::spectra::{CsdMatrix, CsdSum, Rolling, Spectrum, Transformer};
+use crate::transient::TransientGate;
 use crate::wire::Block;
 
 /// An estimate and the stretch of data it covers.
@@ -28,10 +29,31 @@ pub struct Snapshot {
     /// Grid positions [start, end) covered by the averaged segments.
     pub start: i64,
     pub end: i64,
-    /// Since the start of the record.
-    pub cumulative: bool,
+    pub kind: SnapshotKind,
     /// Segments dropped so far because they touched a gap.
     pub segments_dropped: u64,
+    /// Segments left out as transients (`spectra.reject_transients`): so
+    /// far, or in the interval for [`SnapshotKind::Interval`].
+    pub segments_transient: u64,
+}
+
+/// What a snapshot averages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SnapshotKind {
+    /// The rolling window: a line of estimates.jsonl.
+    Rolling,
+    /// The segments of one `output.history_every_s` interval only: a line
+    /// of noise-history.jsonl.
+    Interval,
+    /// Every segment since the start: the final record.
+    Cumulative,
+}
+
+impl Snapshot {
+    /// Since the start of the record.
+    pub fn cumulative(&self) -> bool {
+        self.kind == SnapshotKind::Cumulative
+    }
 }
 
 /// What the worker is asked to do, in order.
@@ -45,8 +67,9 @@ enum Work {
 struct Request {
     start: i64,
     end: i64,
-    cumulative: bool,
+    kind: SnapshotKind,
     segments_dropped: u64,
+    segments_transient: u64,
 }
 
 /// FFT bins inside any configured band (DC excluded): what records report.
@@ -64,11 +87,30 @@ pub fn band_bins(config: &Config) -> Vec<usize> {
         .collect()
 }
 
+/// Every bin from the lowest band's start to the highest band's end: what
+/// a history line estimates, for its spectra over the whole range.
+pub fn history_bins(config: &Config) -> Vec<usize> {
+    let bands = &config.output.bands_hz;
+    let lo = bands.iter().map(|b| b[0]).fold(f64::INFINITY, f64::min);
+    let hi = bands.iter().map(|b| b[1]).fold(0.0, f64::max);
+    let len = config.spectra.segment_len;
+    (1..=len / 2)
+        .filter(|&k| {
+            let f = k as f64 * config.sample_rate_hz / len as f64;
+            f >= lo && f <= hi
+        })
+        .collect()
+}
+
 /// The spectral stage: rolling and cumulative sums, estimates.
 struct Worker {
     rolling: Rolling,
     layout: Layout,
     wanted: Vec<usize>,
+    history_wanted: Vec<usize>,
+    /// The cumulative sum when the last history interval ended: the next
+    /// interval's sum is the cumulative sum then less this.
+    history_base: Option<CsdSum>,
     scale: Vec<f64>,
     freqs: Vec<f64>,
     /// Matrices handed out before: one nobody holds any more is refilled
@@ -93,13 +135,20 @@ impl Worker {
                     }
                 }
                 Work::Snapshot(r) => {
-                    let m = self.density(r.cumulative);
+                    let estimates = if r.kind == SnapshotKind::Interval {
+                        let m = self.interval_density();
+                        estimate(m, &self.layout, &self.history_wanted)
+                    } else {
+                        let m = self.density(r.kind == SnapshotKind::Cumulative);
+                        estimate(m, &self.layout, &self.wanted)
+                    };
                     let snap = Snapshot {
-                        estimates: estimate(m, &self.layout, &self.wanted),
+                        estimates,
                         start: r.start,
                         end: r.end,
-                        cumulative: r.cumulative,
+                        kind: r.kind,
                         segments_dropped: r.segments_dropped,
+                        segments_transient: r.segments_transient,
                     };
                     if done.send(snap).is_err() {
                         return;
@@ -107,6 +156,21 @@ impl Worker {
                 }
             }
         }
+    }
+
+    /// The density of the segments since the last history interval.
+    fn interval_density(&mut self) -> Arc<CsdMatrix> {
+        let now = self.rolling.cumulative();
+        let mut sum = now.clone();
+        if let Some(base) = &self.history_base {
+            sum.subtract(base);
+        }
+        self.history_base = Some(now);
+        let mut m = sum.density(&self.scale, &self.freqs);
+        if let Some(r) = &self.responses {
+            m.remove_response(&r.inverse);
+        }
+        Arc::new(m)
     }
 
     fn density(&mut self, cumulative: bool) -> Arc<CsdMatrix> {
@@ -161,6 +225,13 @@ pub struct Pipeline {
     worker: Option<JoinHandle<()>>,
     /// Snapshots asked for and not yet taken.
     outstanding: usize,
+    /// `output.history_every_s` in samples (0: no history).
+    history_every: i64,
+    next_history: Option<i64>,
+    /// First segment start and last segment end of the current interval.
+    interval: Option<(i64, i64)>,
+    transients: Option<TransientGate>,
+    transients_before_interval: u64,
 }
 
 impl Pipeline {
@@ -179,10 +250,13 @@ impl Pipeline {
         let channels = layout.channels();
         let s = &config.spectra;
         let transformer = Transformer::new(s, config.sample_rate_hz, channels);
+        let bins = transformer.bins();
         let worker = Worker {
             rolling: Rolling::new(s.average_segments, transformer.bins(), channels),
             layout: layout.clone(),
             wanted: band_bins(config),
+            history_wanted: history_bins(config),
+            history_base: None,
             scale: transformer.scale().to_vec(),
             freqs: transformer.freqs().to_vec(),
             matrices: Vec::new(),
@@ -212,6 +286,13 @@ impl Pipeline {
             spare: spare_rx,
             worker: Some(handle),
             outstanding: 0,
+            history_every: (config.output.history_every_s * config.sample_rate_hz).round() as i64,
+            next_history: None,
+            interval: None,
+            transients_before_interval: 0,
+            transients: s
+                .reject_transients
+                .then(|| TransientGate::new(s.transient_threshold_db, channels, bins)),
             layout,
             config: config.clone(),
         }
@@ -286,8 +367,16 @@ impl Pipeline {
                 transformer.transform(&seg, &mut spectrum);
                 segments.push((seg.start, spectrum));
             });
+            let len = self.config.spectra.segment_len as i64;
             for (start, spectrum) in segments {
+                if let Some(gate) = &mut self.transients {
+                    if gate.is_transient(&spectrum) {
+                        continue;
+                    }
+                }
                 self.send(Work::Segment(spectrum));
+                let interval = self.interval.get_or_insert((start, start + len));
+                interval.1 = start + len;
                 self.rolling_starts.push_back(start);
                 if self.rolling_starts.len() > capacity {
                     self.rolling_starts.pop_front();
@@ -305,8 +394,39 @@ impl Pipeline {
                 }
                 self.request_rolling();
             }
+            if self.history_every > 0 {
+                let next = *self.next_history.get_or_insert(origin + self.history_every);
+                if end >= next {
+                    while self.next_history.unwrap() <= end {
+                        *self.next_history.as_mut().unwrap() += self.history_every;
+                    }
+                    self.request_interval();
+                }
+            }
         }
         Ok(())
+    }
+
+    /// Segments left out as transients so far.
+    fn transients(&self) -> u64 {
+        self.transients.as_ref().map_or(0, |g| g.rejected)
+    }
+
+    /// Asks for the estimate of the segments since the last interval.
+    fn request_interval(&mut self) {
+        let Some((start, end)) = self.interval.take() else {
+            return;
+        };
+        let transients = self.transients();
+        self.send(Work::Snapshot(Request {
+            start,
+            end,
+            kind: SnapshotKind::Interval,
+            segments_dropped: self.segmenter.dropped(),
+            segments_transient: transients - self.transients_before_interval,
+        }));
+        self.transients_before_interval = transients;
+        self.outstanding += 1;
     }
 
     fn request_rolling(&mut self) {
@@ -318,8 +438,9 @@ impl Pipeline {
         self.send(Work::Snapshot(Request {
             start: first,
             end: last + len,
-            cumulative: false,
+            kind: SnapshotKind::Rolling,
             segments_dropped: self.segmenter.dropped(),
+            segments_transient: self.transients(),
         }));
         self.outstanding += 1;
     }
@@ -343,17 +464,22 @@ impl Pipeline {
         ready
     }
 
-    /// Ends the record: every update still coming, then the cumulative
-    /// estimate since the start (None if no segment was formed).
+    /// Ends the record: every update still coming (with the history of the
+    /// last, partial interval), then the cumulative estimate since the
+    /// start (None if no segment was formed).
     pub fn finish(&mut self) -> (Vec<Snapshot>, Option<Snapshot>) {
+        if self.history_every > 0 {
+            self.request_interval();
+        }
         let len = self.config.spectra.segment_len as i64;
         let cumulative = match (self.first_segment, self.last_segment) {
             (Some(first), Some(last)) => {
                 self.send(Work::Snapshot(Request {
                     start: first,
                     end: last + len,
-                    cumulative: true,
+                    kind: SnapshotKind::Cumulative,
                     segments_dropped: self.segmenter.dropped(),
+                    segments_transient: self.transients(),
                 }));
                 true
             }
@@ -372,7 +498,7 @@ impl Pipeline {
         if let Some(h) = self.worker.take() {
             h.join().expect("the spectral worker ends cleanly");
         }
-        updates.retain(|s| !s.cumulative);
+        updates.retain(|s| !s.cumulative());
         (updates, last)
     }
 }

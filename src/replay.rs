@@ -9,8 +9,9 @@ use std::time::{Duration, Instant};
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::fixture;
+use crate::history::HistoryRecord;
 use crate::output::Outputs;
-use crate::pipeline::Pipeline;
+use crate::pipeline::{Pipeline, SnapshotKind};
 use crate::report::Record;
 use crate::response::ChannelResponses;
 use crate::source::BlockSource;
@@ -69,6 +70,9 @@ pub fn run(
     };
     let mut pipeline = Pipeline::with_responses(config, responses);
     let mut outputs = Outputs::open(&out_dir, pipeline.layout(), true)?;
+    if config.output.history_every_s > 0.0 {
+        outputs = outputs.with_history(true)?;
+    }
     let mut ended = vec![false; sources.len()];
     let started = Instant::now();
     let mut updates = 0;
@@ -147,11 +151,17 @@ fn write_updates(
         return Ok(0);
     }
     let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
+    let mut records = 0;
     for snap in snaps {
+        if snap.kind == SnapshotKind::Interval {
+            outputs.write_history(&HistoryRecord::new(pipeline, snap))?;
+            continue;
+        }
         outputs.write_record(&Record::new(pipeline, snap, &counters, false))?;
         outputs.post_spectra(&snap.estimates.matrix);
+        records += 1;
     }
-    Ok(snaps.len())
+    Ok(records)
 }
 
 /// The earliest first-block time of `sources` (to choose the response

@@ -38,6 +38,8 @@ pub struct Record {
     pub provisional: bool,
     /// Segments dropped so far because they touched a gap.
     pub segments_dropped: u64,
+    /// Segments left out so far as transients (`spectra.reject_transients`).
+    pub segments_transient: u64,
     pub channels: Vec<ChannelRecord>,
     pub relative_response: Vec<SensorResponse>,
     pub health: Vec<SensorHealth>,
@@ -97,6 +99,15 @@ pub struct MethodBand {
     /// 90 % interval of the band mean, dB; a bound <= 0 in linear units is
     /// null (the lower one, or both where the mean itself is <= 0).
     pub ci90_db: Option<[Option<f64>; 2]>,
+    /// The floor follows the motion across the band (see [`motion_limit`]):
+    /// it is set by how coherent the motion is between the sensors, not by
+    /// this sensor, whose own noise is at most `noise_db`.
+    pub coherence_limited: bool,
+    /// Where coherence-limited: how far the floor sits below the PSD, dB.
+    /// Motion whose coherence between the sensors is 1 - 10^(x/10) leaves
+    /// a floor this far below it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub motion_incoherence_db: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -172,9 +183,10 @@ fn method_band(
     noise: &[f64],
     var: &[f64],
     bins: &[usize],
-    df: f64,
+    freqs: &[f64],
     layout: &Layout,
 ) -> MethodBand {
+    let df = freqs.get(1).copied().unwrap_or(0.0);
     let defined: Vec<usize> = bins
         .iter()
         .copied()
@@ -189,6 +201,8 @@ fn method_band(
             noise_mean: None,
             nonpositive_bins,
             ci90_db: None,
+            coherence_limited: false,
+            motion_incoherence_db: None,
         };
     }
     let n_sum: f64 = defined.iter().map(|&k| noise[k]).sum();
@@ -196,7 +210,13 @@ fn method_band(
     let n_mean = n_sum / defined.len() as f64;
     let s_mean = s_sum / defined.len() as f64;
     let positive = n_mean > 0.0;
+    let resolved = positive && s_mean >= MOTION_LIMIT_MIN_SNR * n_mean;
+    let incoherence = resolved
+        .then(|| motion_limit(psd, noise, var, &defined, freqs, layout))
+        .flatten();
     MethodBand {
+        coherence_limited: incoherence.is_some(),
+        motion_incoherence_db: incoherence,
         noise_db: db(n_mean),
         noise_rms: positive.then(|| (n_sum * df).sqrt()),
         snr_db: if positive {
@@ -210,6 +230,86 @@ fn method_band(
             .then(|| interval_db(n_mean, layout.sampling.band_mean_variance(&defined, var)))
             .flatten(),
     }
+}
+
+/// Only a floor this far below the PSD (10 dB) can be told to follow the
+/// motion: nearer, the PSD is mostly the sensor's own noise, which then
+/// follows the PSD trivially.
+const MOTION_LIMIT_MIN_SNR: f64 = 10.0;
+
+/// Whether a floor follows the motion across a band, and if so how far
+/// below the PSD it sits (dB).
+///
+/// Motion that is not fully coherent between the sensors (a wavefield that
+/// changes over the pier, tilt, a loose sensor) leaves each sensor a floor
+/// of `(1 - coherence)` times the motion it feels: a fixed fraction of the
+/// PSD, with the PSD's shape. A sensor's own noise does not know the
+/// motion's shape. So the band is cut into up to eight groups, equal in
+/// log frequency, and the log of each group's mean floor is regressed on
+/// the log of its mean PSD, weighted by the floor's sampling variance (and
+/// a 0.4 dB model error). The floor follows the motion when the slope is
+/// 0.5 or more and above 0 at 95 % confidence. It needs the PSD to vary by
+/// 3 dB or more across the band, and four groups with a positive floor;
+/// without them nothing can be told. A sensor noise whose shape is the
+/// motion's cannot be told from it either.
+fn motion_limit(
+    psd: &[f64],
+    noise: &[f64],
+    var: &[f64],
+    bins: &[usize],
+    freqs: &[f64],
+    layout: &Layout,
+) -> Option<f64> {
+    if var.len() != noise.len() || bins.len() < 16 {
+        return None;
+    }
+    let (lo, hi) = (freqs[bins[0]], freqs[*bins.last()?]);
+    if lo <= 0.0 || hi <= lo {
+        return None;
+    }
+    let groups = (bins.len() / 4).min(8);
+    let mut members = vec![Vec::new(); groups];
+    for &k in bins {
+        let g = (groups as f64 * (freqs[k] / lo).ln() / (hi / lo).ln()) as usize;
+        members[g.min(groups - 1)].push(k);
+    }
+    // (ln S, ln N, weight) per group with a positive floor.
+    let points: Vec<(f64, f64, f64)> = members
+        .iter()
+        .filter(|m| !m.is_empty())
+        .filter_map(|m| {
+            let s = m.iter().map(|&k| psd[k]).sum::<f64>() / m.len() as f64;
+            let n = m.iter().map(|&k| noise[k]).sum::<f64>() / m.len() as f64;
+            let v = layout.sampling.band_mean_variance(m, var);
+            (n > 0.0 && s > 0.0 && v.is_finite())
+                .then(|| (s.ln(), n.ln(), 1.0 / (v / (n * n) + 0.01)))
+        })
+        .collect();
+    if points.len() < 4 {
+        return None;
+    }
+    let (x_min, x_max) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.0), b.max(p.0))
+        });
+    if x_max - x_min < 0.3 * std::f64::consts::LN_10 {
+        return None;
+    }
+    let w: f64 = points.iter().map(|p| p.2).sum();
+    let x_bar = points.iter().map(|p| p.2 * p.0).sum::<f64>() / w;
+    let y_bar = points.iter().map(|p| p.2 * p.1).sum::<f64>() / w;
+    let sxx: f64 = points.iter().map(|p| p.2 * (p.0 - x_bar).powi(2)).sum();
+    let sxy: f64 = points
+        .iter()
+        .map(|p| p.2 * (p.0 - x_bar) * (p.1 - y_bar))
+        .sum();
+    let slope = sxy / sxx;
+    let se = sxx.sqrt().recip();
+    (slope >= 0.5 && slope - 1.645 * se > 0.0).then(|| {
+        let ratio = points.iter().map(|p| p.2 * (p.1 - p.0)).sum::<f64>() / w;
+        10.0 * ratio / std::f64::consts::LN_10
+    })
 }
 
 /// "-140.5..-139.9": a 90 % interval in dB for tables ('-' for a bound
@@ -282,7 +382,7 @@ impl Record {
         Record {
             config: config.name.clone(),
             is_final,
-            cumulative: snap.cumulative,
+            cumulative: snap.cumulative(),
             window_start: pipeline.position_time_ns(snap.start).map(utc),
             window_end: pipeline.position_time_ns(snap.end).map(utc),
             window_start_s: (snap.start - origin) as f64 / fs,
@@ -292,6 +392,7 @@ impl Record {
             bias_corrected: e.bias_corrected,
             provisional: e.segments < config.spectra.min_segments,
             segments_dropped: snap.segments_dropped,
+            segments_transient: snap.segments_transient,
             channels: channel_records(layout, e, &config.output.bands_hz),
             relative_response: layout
                 .sensors
@@ -324,8 +425,13 @@ impl Record {
     }
 }
 
-fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<ChannelRecord> {
+pub(crate) fn channel_records(
+    layout: &Layout,
+    e: &Estimates,
+    bands: &[[f64; 2]],
+) -> Vec<ChannelRecord> {
     let df = e.freqs.get(1).copied().unwrap_or(0.0);
+    let freqs = &e.freqs;
     let mut out = Vec::new();
     for s in &layout.sensors {
         for (c, ch) in s.channels.iter().enumerate() {
@@ -365,20 +471,20 @@ fn channel_records(layout: &Layout, e: &Estimates, bands: &[[f64; 2]]) -> Vec<Ch
                         three_channel: bins.iter().any(|&k| !e.three_channel[a][k].is_nan()).then(
                             || {
                                 let v = &e.three_channel_var[a];
-                                method_band(psd, &e.three_channel[a], v, &bins, df, layout)
+                                method_band(psd, &e.three_channel[a], v, &bins, freqs, layout)
                             },
                         ),
                         two_sensor_upper_bound: bins
                             .iter()
                             .any(|&k| !e.two_sensor[a][k].is_nan())
-                            .then(|| method_band(psd, &e.two_sensor[a], &[], &bins, df, layout)),
+                            .then(|| method_band(psd, &e.two_sensor[a], &[], &bins, freqs, layout)),
                         three_channel_rotated: e.three_channel_rotated[a].as_ref().map(|n| {
                             let v = e.three_channel_rotated_var[a].as_deref().unwrap_or(&[]);
-                            method_band(psd, n, v, &bins, df, layout)
+                            method_band(psd, n, v, &bins, freqs, layout)
                         }),
                         multi_axis: e.multi_axis[a].as_ref().map(|n| {
                             let v = e.multi_axis_var[a].as_deref().unwrap_or(&[]);
-                            method_band(psd, n, v, &bins, df, layout)
+                            method_band(psd, n, v, &bins, freqs, layout)
                         }),
                         coherence: coh,
                     }
@@ -511,6 +617,37 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
                 r.sensor,
                 r.withheld.as_deref().unwrap_or("not estimated")
             )),
+        }
+    }
+    let limited = coherence_notes(record);
+    if !limited.is_empty() {
+        out.push_str("\ncoherence-limited (the floor follows the motion: the sensor's own noise is at most the value shown):\n");
+        out.push_str(&limited);
+    }
+    out
+}
+
+/// One line per channel, band and method whose floor follows the motion.
+fn coherence_notes(record: &Record) -> String {
+    let mut out = String::new();
+    for ch in &record.channels {
+        for b in &ch.bands {
+            let methods = [
+                ("multi-axis", &b.multi_axis),
+                ("3-chan", &b.three_channel),
+                ("3-chan rotated", &b.three_channel_rotated),
+            ];
+            for (label, m) in methods {
+                let Some(m) = m else { continue };
+                if let (true, Some(x), Some(n)) =
+                    (m.coherence_limited, m.motion_incoherence_db, m.noise_db)
+                {
+                    out.push_str(&format!(
+                        "{:<20} {:>6}-{:<6} {label}: <= {n:.1} dB, {:.1} dB below the PSD throughout\n",
+                        ch.id, b.band_hz[0], b.band_hz[1], -x
+                    ));
+                }
+            }
         }
     }
     out

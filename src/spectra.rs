@@ -316,6 +316,19 @@ impl CsdSum {
         self.count += other.count;
     }
 
+    /// Takes away a sum of the same shape taken earlier (the segments since).
+    pub fn subtract(&mut self, earlier: &CsdSum) {
+        self.re
+            .iter_mut()
+            .zip(&earlier.re)
+            .for_each(|(a, b)| *a -= b);
+        self.im
+            .iter_mut()
+            .zip(&earlier.im)
+            .for_each(|(a, b)| *a -= b);
+        self.count -= earlier.count;
+    }
+
     /// The averaged density matrix, written into `out` when it has this
     /// shape (reusing its memory), else into a new one.
     pub fn density_into(&self, scale: &[f64], freqs: &[f64], out: &mut CsdMatrix) {

@@ -6,6 +6,7 @@
 
 mod common;
 
+use common::huddle as huddle_cmd;
 use common::*;
 use huddle::sim::model::MotionModel;
 use nalgebra::{Matrix3, Vector3};
@@ -20,6 +21,13 @@ struct Huddle {
     motion_psd: f64,
     incoherence: f64,
     duration_s: f64,
+    /// The 8 Hz mode's peak PSD over `motion_psd`.
+    mode_peak: f64,
+    /// More `[spectra]` and `[output]` keys, and any top-level tables
+    /// (`[[transient]]`), as TOML.
+    spectra_keys: String,
+    output_keys: String,
+    tables: String,
 }
 
 impl Default for Huddle {
@@ -32,6 +40,10 @@ impl Default for Huddle {
             motion_psd: 1.0e-10,
             incoherence: 0.0,
             duration_s: 1800.0,
+            mode_peak: 2.0,
+            spectra_keys: String::new(),
+            output_keys: String::new(),
+            tables: String::new(),
         }
     }
 }
@@ -60,14 +72,20 @@ direction = [1.0, -0.5, 0.3]
 [spectra]
 segment_len = {SEG}
 update_every_s = 300.0
+{}
 [output]
 bands_hz = [[1.0, 10.0]]
+{}
+{}
 "#,
             self.duration_s,
             self.incoherence,
             0.7 * m,
             0.5 * m,
-            2.0 * m
+            self.mode_peak * m,
+            self.spectra_keys,
+            self.output_keys,
+            self.tables,
         );
         for i in 0..3 {
             let [y, p, r] = self.orientations[i];
@@ -374,6 +392,169 @@ fn spatial_incoherence_bias_of_the_three_channel_method() {
             );
         }
     }
+}
+
+/// `coherence_limited` on every multi-axis band of the final record, and
+/// the incoherence it reports.
+fn coherence_flags(run: &Run, method: &str) -> Vec<(String, bool, Option<f64>)> {
+    let last = run.records.last().unwrap();
+    let mut out = Vec::new();
+    for ch in last["channels"].as_array().unwrap() {
+        let m = &ch["bands"][0][method];
+        out.push((
+            ch["id"].as_str().unwrap().to_string(),
+            m["coherence_limited"].as_bool().unwrap(),
+            m["motion_incoherence_db"].as_f64(),
+        ));
+    }
+    out
+}
+
+#[test]
+fn a_floor_set_by_incoherent_motion_is_flagged_and_a_sensor_floor_is_not() {
+    let tmp = tempfile::tempdir().unwrap();
+    // Motion 40 dB above the sensors, 1 % of it incoherent between them:
+    // every floor is the motion's -20 dB, not the sensor's. A strong 8 Hz
+    // mode gives the PSD the shape the rule needs to see.
+    let limited = Huddle {
+        incoherence: 0.01,
+        mode_peak: 20.0,
+        orientations: [[0.0; 3], [25.0, 3.0, -2.0], [-60.0, 1.0, 4.0]],
+        ..Default::default()
+    }
+    .run(&tmp.path().join("limited"));
+    for (id, flagged, incoherence) in coherence_flags(&limited, "multi_axis") {
+        assert!(flagged, "{id}: not flagged");
+        let x = incoherence.unwrap();
+        assert!(
+            (x + 20.0).abs() < 1.5,
+            "{id}: incoherence {x:.2} dB, truth -20"
+        );
+    }
+    // The same huddle, coherent: the floors are the sensors' own.
+    let sensor = Huddle {
+        mode_peak: 20.0,
+        orientations: [[0.0; 3], [25.0, 3.0, -2.0], [-60.0, 1.0, 4.0]],
+        ..Default::default()
+    }
+    .run(&tmp.path().join("sensor"));
+    for (id, flagged, _) in coherence_flags(&sensor, "multi_axis") {
+        assert!(!flagged, "{id}: flagged although its floor is its own");
+    }
+}
+
+/// The history lines of a run's output directory.
+fn history(tmp: &std::path::Path) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(tmp.join("out/noise-history.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn noise_history_per_interval_and_transients_left_out() {
+    let tmp = tempfile::tempdir().unwrap();
+    // Three hours in six half-hour intervals; in the second and fifth, two
+    // 20 s bursts 40 dB above the background at 3 Hz, as from footsteps.
+    let bursts: String = [2000.0, 2500.0, 7500.0, 8000.0]
+        .iter()
+        .map(|t| {
+            format!(
+                "[[transient]]\nat_s = {t}\nduration_s = 20.0\nfreq_hz = 3.0\namplitude = 3.0e-3\ndirection = [1.0, 0.5, 1.0]\n"
+            )
+        })
+        .collect();
+    let huddle = |reject: bool| Huddle {
+        duration_s: 10800.0,
+        spectra_keys: format!("reject_transients = {reject}"),
+        output_keys: "history_every_s = 1800.0".into(),
+        tables: bursts.clone(),
+        ..Default::default()
+    };
+    let kept = huddle(false).run(&tmp.path().join("kept"));
+    let left_out = huddle(true).run(&tmp.path().join("left-out"));
+    let (kept_h, left_h) = (
+        history(&tmp.path().join("kept")),
+        history(&tmp.path().join("left-out")),
+    );
+    assert_eq!(kept_h.len(), 6, "six half-hour intervals");
+    assert_eq!(left_h.len(), 6);
+    let band = |line: &serde_json::Value, ch: usize, key: &str| -> f64 {
+        let b = &line["channels"][ch]["bands"][0];
+        match key {
+            "psd" => b["psd_db"].as_f64().unwrap(),
+            m => b[m]["noise_db"].as_f64().unwrap(),
+        }
+    };
+    // Every interval's multi-axis floor is the truth's (each interval is
+    // an estimate of its own, ~700 segments), and covered by its interval.
+    let freqs = left_out.freqs().to_vec();
+    let truth_db = |ch: usize| {
+        let id = format!("s{}.{}", ch / 3 + 1, CHANNELS[ch % 3]);
+        let t = column(&left_out.truth, &id);
+        let bins: Vec<usize> = (1..freqs.len())
+            .filter(|&k| (1.0..=10.0).contains(&freqs[k]))
+            .collect();
+        db(bins.iter().map(|&k| t[k]).sum::<f64>() / bins.len() as f64)
+    };
+    for (i, line) in left_h.iter().enumerate() {
+        let transients = line["segments_transient"].as_u64().unwrap();
+        let hit = i == 1 || i == 4;
+        assert_eq!(hit, transients > 0, "interval {i}: {transients} transients");
+        if hit {
+            // Two 20 s bursts, Hann-tapered, among 2.56 s steps: up to 10
+            // segments touch each; those that catch only an edge stay.
+            assert!(
+                (10..=22).contains(&transients),
+                "interval {i}: {transients}"
+            );
+        }
+        for ch in 0..9 {
+            let err = band(line, ch, "multi_axis") - truth_db(ch);
+            assert!(err.abs() < 0.5, "interval {i} channel {ch}: {err:.2} dB");
+            // Without the bursts, the PSD is the background's.
+            let psd_gap = band(line, ch, "psd") - band(&left_h[0], ch, "psd");
+            assert!(
+                psd_gap.abs() < 0.5,
+                "interval {i} channel {ch}: PSD {psd_gap:+.2} dB"
+            );
+        }
+        assert_eq!(
+            line["freqs_hz"].as_array().unwrap().len(),
+            line["channels"][0]["noise_db"].as_array().unwrap().len()
+        );
+    }
+    // Kept, the bursts raise the PSD of their intervals far above the others.
+    for i in [1, 4] {
+        let raised = band(&kept_h[i], 2, "psd") - band(&kept_h[0], 2, "psd");
+        assert!(raised > 6.0, "interval {i}: PSD only {raised:+.1} dB");
+        assert_eq!(kept_h[i]["segments_transient"], 0);
+    }
+    let total = left_out.records.last().unwrap()["segments_transient"]
+        .as_u64()
+        .unwrap();
+    assert!((20..=44).contains(&total), "{total} transients in all");
+    assert_eq!(kept.records.last().unwrap()["segments_transient"], 0);
+
+    // The history plot draws from the file, at the size asked for.
+    let png = tmp.path().join("history.png");
+    let o = huddle_cmd(&[
+        "plot",
+        tmp.path().join("left-out/out").to_str().unwrap(),
+        "--history",
+        "-o",
+        png.to_str().unwrap(),
+        "--width",
+        "900",
+        "--height",
+        "700",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("6 intervals"), "{}", stdout(&o));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&png).unwrap()));
+    let info = decoder.read_info().unwrap();
+    assert_eq!((info.info().width, info.info().height), (900, 700));
 }
 
 #[test]

@@ -48,3 +48,16 @@ pub fn run(
     println!("wrote {}", out.display());
     Ok(())
 }
+
+/// `huddle plot --history`.
+pub fn run_history(input: &Path, out: &Path, svg: bool, width: u32, height: u32) -> Result<()> {
+    let lines = huddle::history::load(input)?;
+    let svg = svg || out.extension().is_some_and(|e| e == "svg");
+    let title = lines[0]
+        .config
+        .clone()
+        .unwrap_or_else(|| input.display().to_string());
+    huddle::plot::history::plot_history(&lines, &title, out, (width, height), svg)?;
+    println!("wrote {} ({} intervals)", out.display(), lines.len());
+    Ok(())
+}

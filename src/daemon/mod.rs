@@ -116,7 +116,10 @@ pub fn run(config_path: &Path) -> Result<()> {
         }
         None => None,
     };
-    let outputs = Outputs::open(out, &Layout::new(&config), false)?.with_latest();
+    let mut outputs = Outputs::open(out, &Layout::new(&config), false)?.with_latest();
+    if config.output.history_every_s > 0.0 {
+        outputs = outputs.with_history(false)?;
+    }
     std::fs::create_dir_all(&config.daemon.record_dir).at(&config.daemon.record_dir)?;
     if let Some(dir) = &config.daemon.mseed_dir {
         std::fs::create_dir_all(dir).at(dir)?;

@@ -14,8 +14,9 @@ use super::notify;
 use super::reader::{SensorBlock, SharedStatus};
 use crate::config::Config;
 use crate::error::Result;
+use crate::history::HistoryRecord;
 use crate::output::Outputs;
-use crate::pipeline::{Pipeline, Snapshot};
+use crate::pipeline::{Pipeline, Snapshot, SnapshotKind};
 use crate::report::Record;
 use crate::response::ChannelResponses;
 
@@ -53,6 +54,11 @@ impl Processor {
 
     fn write(&mut self, snaps: Vec<Snapshot>) -> Result<()> {
         for snap in &snaps {
+            if snap.kind == SnapshotKind::Interval {
+                self.outputs
+                    .write_history(&HistoryRecord::new(&self.pipeline, snap))?;
+                continue;
+            }
             let record = self.record(snap, false);
             self.outputs.write_record(&record)?;
             self.outputs.post_spectra(&snap.estimates.matrix);

@@ -3,6 +3,7 @@
 //! velocity, Peterson's NLNM and NHNM. PNG or SVG through plotters, text in
 //! an embedded font so it renders the same on any machine.
 
+pub mod history;
 pub mod noise_models;
 
 use std::path::{Path, PathBuf};
@@ -243,13 +244,16 @@ pub fn smooth(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f64> {
         .collect()
 }
 
-const COLORS: [RGBColor; 6] = [
+const COLORS: [RGBColor; 9] = [
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
 ];
 pub const MODEL_COLOR: RGBColor = RGBColor(110, 110, 110);
 

@@ -103,6 +103,15 @@ pub fn simulate_scenario(scenario: &Scenario, path: &Path, out: &Path) -> Result
             }
             let cpu = sc.counts_per_unit[c];
             let mut x = grid.to_series(bins);
+            for t in &scenario.transients {
+                let first = ((t.at_s * grid.fs).floor().max(0.0) as usize).min(grid.n);
+                let last =
+                    (((t.at_s + t.duration_s) * grid.fs).ceil().max(0.0) as usize).min(grid.n);
+                for (n, v) in x.iter_mut().enumerate().take(last).skip(first) {
+                    let m = t.at(n as f64 / grid.fs);
+                    *v += sensor.gain[c] * (0..3).map(|a| m[a] * u[a]).sum::<f64>();
+                }
+            }
             for (n, v) in x.iter_mut().enumerate() {
                 let raw = *v * cpu;
                 *v = if format.is_integer() {

@@ -29,6 +29,9 @@ pub struct Scenario {
     pub incoherence: f64,
     #[serde(default)]
     pub motion: Option<MotionModel>,
+    /// Bursts of motion every sensor feels (an earthquake, footsteps).
+    #[serde(default, rename = "transient")]
+    pub transients: Vec<Transient>,
     pub sensor: Vec<SensorSpec>,
     // Keys passed through to the fixture's huddle.toml.
     pub name: Option<String>,
@@ -36,6 +39,39 @@ pub struct Scenario {
     pub align: Option<Value>,
     pub spectra: Option<Table>,
     pub output: Option<Table>,
+}
+
+/// A Hann-tapered sine of motion along `direction`, from `at_s` for
+/// `duration_s`, peak `amplitude` in the sensors' unit.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transient {
+    pub at_s: f64,
+    pub duration_s: f64,
+    pub freq_hz: f64,
+    pub amplitude: f64,
+    #[serde(default = "vertical")]
+    pub direction: [f64; 3],
+}
+
+fn vertical() -> [f64; 3] {
+    [0.0, 0.0, 1.0]
+}
+
+impl Transient {
+    /// The motion vector at `t_s` seconds from the start.
+    pub fn at(&self, t_s: f64) -> [f64; 3] {
+        let x = (t_s - self.at_s) / self.duration_s;
+        if !(0.0..=1.0).contains(&x) {
+            return [0.0; 3];
+        }
+        let norm = self.direction.iter().map(|d| d * d).sum::<f64>().sqrt();
+        let taper = (std::f64::consts::PI * x).sin().powi(2);
+        let v = self.amplitude
+            * taper
+            * (2.0 * std::f64::consts::PI * self.freq_hz * (t_s - self.at_s)).sin();
+        self.direction.map(|d| v * d / norm)
+    }
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -240,6 +276,20 @@ impl Scenario {
         }
         if let Err(e) = self.motion().validate() {
             return bad(e);
+        }
+        for t in &self.transients {
+            let ok = [t.at_s, t.duration_s, t.freq_hz, t.amplitude]
+                .iter()
+                .all(|v| v.is_finite())
+                && t.duration_s > 0.0
+                && t.freq_hz > 0.0
+                && t.direction.iter().any(|d| *d != 0.0);
+            if !ok {
+                return bad(format!(
+                    "transient at {} s: give a finite at_s, duration_s > 0, freq_hz > 0, amplitude and a non-zero direction",
+                    t.at_s
+                ));
+            }
         }
         if let Some(s) = self.sensor.iter().find(|s| s.format == WireFormat::Mseed) {
             return bad(format!(
