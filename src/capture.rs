@@ -49,12 +49,44 @@ pub struct ReadOptions {
 
 /// Formats ns since 1970 as RFC 3339 UTC.
 pub fn utc(ns: i64) -> String {
-    let t = if ns >= 0 {
-        std::time::UNIX_EPOCH + std::time::Duration::from_nanos(ns as u64)
-    } else {
-        std::time::UNIX_EPOCH - std::time::Duration::from_nanos(ns.unsigned_abs())
-    };
-    humantime::format_rfc3339_nanos(t).to_string()
+    // By hand: every i64 has a date (1677 to 2262), where SystemTime
+    // formatting panics outside 1970 to 9999 or on overflow.
+    const DAY_NS: i64 = 86_400_000_000_000;
+    let (days, in_day) = (ns.div_euclid(DAY_NS), ns.rem_euclid(DAY_NS));
+    let (year, doy) = crate::mseed::year_doy(days);
+    let leap = crate::mseed::days_from_year_doy(year + 1, 1)
+        - crate::mseed::days_from_year_doy(year, 1)
+        == 366;
+    let lengths = [
+        31,
+        if leap { 29 } else { 28 },
+        31,
+        30,
+        31,
+        30,
+        31,
+        31,
+        30,
+        31,
+        30,
+        31,
+    ];
+    let (mut month, mut day) = (1, doy);
+    for len in lengths {
+        if day <= len {
+            break;
+        }
+        day -= len;
+        month += 1;
+    }
+    let secs = in_day / 1_000_000_000;
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}.{:09}Z",
+        secs / 3600,
+        secs / 60 % 60,
+        secs % 60,
+        in_day % 1_000_000_000
+    )
 }
 
 /// Time of sample `s` of a block, when the block's time is valid.
@@ -220,4 +252,25 @@ fn ascii_channel_guess(path: &Path) -> Option<usize> {
             .flatten()
             .map(|l| l.values.len())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::utc;
+
+    #[test]
+    fn utc_formats_every_i64_without_panicking() {
+        assert_eq!(utc(0), "1970-01-01T00:00:00.000000000Z");
+        assert_eq!(
+            utc(951_782_400_000_000_001),
+            "2000-02-29T00:00:00.000000001Z"
+        );
+        assert_eq!(utc(-1), "1969-12-31T23:59:59.999999999Z");
+        assert_eq!(utc(i64::MAX), "2262-04-11T23:47:16.854775807Z");
+        assert_eq!(utc(i64::MIN), "1677-09-21T00:12:43.145224192Z");
+        assert_eq!(
+            utc(1_781_352_000_000_000_000),
+            "2026-06-13T12:00:00.000000000Z"
+        );
+    }
 }

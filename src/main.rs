@@ -163,7 +163,29 @@ enum FormatArg {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let usage = e.use_stderr();
+            let _ = e.print();
+            // sysexits.h EX_USAGE, like every other command-line mistake.
+            return if usage {
+                ExitCode::from(64)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    if !matches!(cli.command, Command::Run { .. }) {
+        // `huddle tail --once | head`: a closed pipe ends the command
+        // quietly, as for any Unix tool, rather than panicking in println!.
+        // The daemon keeps ignoring SIGPIPE: it has sockets to look after.
+        // SAFETY: setting a signal's disposition to the default, before
+        // any thread is started.
+        unsafe {
+            libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+        }
+    }
     let result = match cli.command {
         Command::Inspect {
             capture,

@@ -37,17 +37,11 @@ pub struct ReplayResult {
     pub out_dir: PathBuf,
 }
 
-/// Replays the fixture at `dir`.
-pub fn replay(
-    dir: &Path,
-    config: Option<&Path>,
-    out: Option<&Path>,
-    speed: Speed,
-) -> Result<ReplayResult> {
+/// Replays the fixture at `dir` into `out`.
+pub fn replay(dir: &Path, config: Option<&Path>, out: &Path, speed: Speed) -> Result<ReplayResult> {
     let config = fixture::load_config(dir, config)?;
     let sources = open_sources(dir, &config)?;
-    let out_dir = out.map_or_else(|| config.output.dir.clone(), Path::to_owned);
-    run(&config, sources, &out_dir, speed, dir)
+    run(&config, sources, out, speed, dir)
 }
 
 /// Runs `sources` (one per sensor of `config`) through the pipeline;

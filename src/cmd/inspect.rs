@@ -13,9 +13,12 @@ pub fn run(
     sample_rate_hz: Option<f64>,
 ) -> Result<()> {
     if ascii && !(1..=16).contains(&channels) {
-        return Err(Error::Invalid(format!(
+        return Err(Error::Usage(format!(
             "--channels {channels}: allowed 1 to 16"
         )));
+    }
+    if let Some(out) = samples {
+        super::refuse_overwriting(out, &[path])?;
     }
     let opts = ReadOptions {
         format: if ascii {

@@ -14,9 +14,9 @@ fn parse_fraction(s: &str) -> Result<f64> {
             .map(|(a, b)| a / b),
         None => s.parse().ok(),
     };
-    value.filter(|v| v.is_finite() && *v > 0.0).ok_or_else(|| {
-        Error::Invalid(format!(
-            "--smooth {s:?}: give a fraction of an octave such as 1/3 or 1/6"
+    value.filter(|v| v.is_finite() && *v > 0.0 && *v <= 10.0).ok_or_else(|| {
+        Error::Usage(format!(
+            "--smooth {s:?}: give a fraction of an octave such as 1/3 or 1/6 (at most 10 octaves)"
         ))
     })
 }
@@ -31,6 +31,11 @@ pub fn run(
     width: u32,
     height: u32,
 ) -> Result<()> {
+    check_size(width, height)?;
+    let smooth = smooth.map(parse_fraction).transpose()?;
+    let csv = input.join(huddle::output::SPECTRA_FILE);
+    let jsonl = input.join(huddle::output::ESTIMATES_FILE);
+    super::refuse_overwriting(out, &[input, &csv, &jsonl])?;
     let data = PlotData::load(input)?;
     let svg = svg || out.extension().is_some_and(|e| e == "svg");
     let opts = PlotOptions {
@@ -39,7 +44,7 @@ pub fn run(
         } else {
             GroupBy::Sensor
         },
-        smooth: smooth.map(parse_fraction).transpose()?,
+        smooth,
         width,
         height,
         svg,
@@ -51,6 +56,9 @@ pub fn run(
 
 /// `huddle plot --history`.
 pub fn run_history(input: &Path, out: &Path, svg: bool, width: u32, height: u32) -> Result<()> {
+    check_size(width, height)?;
+    let history = input.join(huddle::history::HISTORY_FILE);
+    super::refuse_overwriting(out, &[input, &history])?;
     let lines = huddle::history::load(input)?;
     let svg = svg || out.extension().is_some_and(|e| e == "svg");
     let title = lines[0]
@@ -59,5 +67,21 @@ pub fn run_history(input: &Path, out: &Path, svg: bool, width: u32, height: u32)
         .unwrap_or_else(|| input.display().to_string());
     huddle::plot::history::plot_history(&lines, &title, out, (width, height), svg)?;
     println!("wrote {} ({} intervals)", out.display(), lines.len());
+    Ok(())
+}
+
+/// Plots smaller than this have no room for their axes (plotters loops
+/// forever laying them out); larger ones take gigabytes.
+const MIN_SIZE: u32 = 200;
+const MAX_SIZE: u32 = 10_000;
+
+fn check_size(width: u32, height: u32) -> Result<()> {
+    for (name, v) in [("--width", width), ("--height", height)] {
+        if !(MIN_SIZE..=MAX_SIZE).contains(&v) {
+            return Err(Error::Usage(format!(
+                "{name} {v}: allowed {MIN_SIZE} to {MAX_SIZE} pixels"
+            )));
+        }
+    }
     Ok(())
 }

@@ -10,7 +10,7 @@ pub fn parse_speed(s: &str) -> Result<Speed> {
     }
     match s.parse::<f64>() {
         Ok(x) if x > 0.0 && x.is_finite() => Ok(Speed::Factor(x)),
-        _ => Err(Error::Invalid(format!(
+        _ => Err(Error::Usage(format!(
             "--speed {s:?}: give a factor of real time > 0 (1 paces like live hardware) or \"max\""
         ))),
     }
@@ -91,7 +91,9 @@ pub fn run(
         let fixture = &fixture;
         let mut cfg = huddle::fixture::load_config(fixture, config.or(config_file.as_deref()))?;
         overrides.apply(&mut cfg)?;
-        let out_dir = out.map_or_else(|| cfg.output.dir.clone(), Path::to_owned);
+        // Never the config's output.dir: that may be a live daemon's.
+        let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);
+        println!("output: {}", out_dir.display());
         let sources = replay::open_sources(fixture, &cfg)?;
         let r = replay::run(&cfg, sources, &out_dir, speed, fixture)?;
         let truth = huddle::report::Truth::read(&fixture.join(huddle::fixture::TRUTH_CSV), r.bins);

@@ -201,7 +201,12 @@ pub fn days_from_year_doy(year: i64, doy: i64) -> i64 {
 
 /// The (year, day of year) of a day count since 1970.
 pub fn year_doy(days: i64) -> (i64, i64) {
-    let mut year = 1970 + days.div_euclid(366);
+    // At or below the year (366-day years ahead, 365-day ones behind).
+    let mut year = if days >= 0 {
+        1970 + days / 366
+    } else {
+        1970 + days.div_euclid(365) - 1
+    };
     while days_from_year_doy(year + 1, 1) <= days {
         year += 1;
     }
@@ -222,7 +227,7 @@ mod tests {
         assert_eq!(days_from_year_doy(1970, 1), 0);
         assert_eq!(days_from_year_doy(2000, 60), 11_016); // 2000-02-29
         assert_eq!(days_from_year_doy(2017, 238), 17_404); // 2017-08-26
-        for d in [-800, 0, 365, 11_016, 17_404, 20_000, 80_000] {
+        for d in [-106_752, -800, -1, 0, 365, 11_016, 17_404, 20_000, 80_000] {
             let (y, doy) = year_doy(d);
             assert_eq!(days_from_year_doy(y, doy), d);
             assert!((1..=366).contains(&doy));
