@@ -30,7 +30,7 @@ fn peak_rss_kb() -> u64 {
 
 fn child(fixture: &Path, out: &Path) {
     let t = Instant::now();
-    replay(fixture, None, Some(out), Speed::Max).expect("replay");
+    replay(fixture, None, out, Speed::Max).expect("replay");
     println!("{} {}", t.elapsed().as_secs_f64(), peak_rss_kb());
 }
 

@@ -646,7 +646,7 @@ fn bias_correction_by_monte_carlo() {
             scenario.seed = 1000 + r as u64;
             let dir = tmp.path().join(format!("mc-{k}-{r}"));
             huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
-            let out = replay(&dir, None, Some(&dir.join("out")), Speed::Max).unwrap();
+            let out = replay(&dir, None, &dir.join("out"), Speed::Max).unwrap();
             let rec = &out.final_record;
             assert_eq!(rec.segments as usize, k);
             assert_eq!(rec.bias_corrected, correct);
@@ -727,7 +727,7 @@ fn coverage(k: usize, orientations: [[f64; 3]; 3], rotated: bool, realizations: 
         scenario.seed = 5000 + r as u64;
         let dir = tmp.path().join(format!("cov-{k}-{r}"));
         huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
-        let out = replay(&dir, None, Some(&dir.join("out")), Speed::Max).unwrap();
+        let out = replay(&dir, None, &dir.join("out"), Speed::Max).unwrap();
         let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
         for c in &out.final_record.channels {
             let t = truth.band_db(&c.id, band).unwrap();
