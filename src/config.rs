@@ -190,6 +190,17 @@ pub const DEFAULT_BAUD: u32 = 921_600;
 pub const MAX_CHANNELS: usize = 16;
 pub const MIN_SEGMENT_LEN: usize = 16;
 pub const MAX_SEGMENT_LEN: usize = 1 << 22;
+/// The longest sensor, channel or config name.
+pub const MAX_NAME_LEN: usize = 64;
+/// The highest sample rate, Hz (a binary frame states up to 4.29 MHz).
+pub const MAX_SAMPLE_RATE_HZ: f64 = 1.0e6;
+/// The most segments a rolling window may hold.
+pub const MAX_AVERAGE_SEGMENTS: usize = 1_000_000;
+/// The most memory the rolling window's transforms may take, bytes.
+pub const MAX_WINDOW_BYTES: f64 = 16.0 * (1u64 << 30) as f64;
+/// Units the outputs know; Peterson's models exist for the first two.
+pub const UNITS: [&str; 5] = ["m/s^2", "m/s", "m", "counts", "V"];
+pub const LOG_LEVELS: [&str; 5] = ["error", "warn", "info", "debug", "trace"];
 /// A year: the longest history interval.
 pub const MAX_HISTORY_S: f64 = 3.2e7;
 
@@ -390,7 +401,7 @@ impl RawDaemon {
         }
         if let Some(r) = self.record_rotate {
             match humantime::parse_duration(r.get_ref()) {
-                Ok(d) if d.as_secs_f64() >= 1.0 => {
+                Ok(d) if (1.0..=31.0 * 86_400.0).contains(&d.as_secs_f64()) => {
                     out.record_rotate_s = d.as_secs_f64();
                     out.record_rotate = r.into_inner();
                 }
@@ -399,7 +410,7 @@ impl RawDaemon {
                         Some(r.span()),
                         "daemon.record_rotate",
                         format!(
-                            "{:?} is not allowed; give a duration of a second or more, e.g. \"1h\" or \"30min\"",
+                            "{:?} is not allowed; give a duration from a second to 31 days, e.g. \"1h\" or \"30min\"",
                             r.get_ref()
                         ),
                     ));
@@ -407,9 +418,19 @@ impl RawDaemon {
             }
         }
         if let Some(v) = self.max_stall_s {
-            out.max_stall_s = positive(at, "daemon.max_stall_s", &v)?;
+            out.max_stall_s = bounded(at, "daemon.max_stall_s", &v, 1e-3, 86_400.0)?;
         }
         if let Some(l) = self.log_level {
+            if !LOG_LEVELS.contains(&l.as_str()) {
+                return Err(at.error(
+                    None,
+                    "daemon.log_level",
+                    format!(
+                        "{l:?} is not allowed; allowed: {} (RUST_LOG takes finer filters)",
+                        LOG_LEVELS.join(", ")
+                    ),
+                ));
+            }
             out.log_level = l;
         }
         if let Some(dir) = self.mseed_dir {
@@ -472,6 +493,7 @@ impl<'de> Deserialize<'de> for OneOrMany {
 /// (`<sensor>.<channel>`), so they are kept to a safe alphabet.
 fn check_name(at: &Locator, what: &str, name: &Spanned<String>) -> Result<(), ConfigError> {
     let ok = !name.get_ref().is_empty()
+        && name.get_ref().len() <= MAX_NAME_LEN
         && name
             .get_ref()
             .bytes()
@@ -483,7 +505,7 @@ fn check_name(at: &Locator, what: &str, name: &Spanned<String>) -> Result<(), Co
             Some(name.span()),
             what,
             format!(
-                "{:?} is not allowed; use letters, digits, '_' and '-' (no dots: names form `<sensor>.<channel>` columns)",
+                "{:?} is not allowed; use 1 to {MAX_NAME_LEN} letters, digits, '_' and '-' (no dots: names form `<sensor>.<channel>` columns)",
                 name.get_ref()
             ),
         ))
@@ -549,6 +571,80 @@ fn directory(
     Ok(dir.into_inner())
 }
 
+fn bounded(
+    at: &Locator,
+    key: &str,
+    v: &Spanned<f64>,
+    lo: f64,
+    hi: f64,
+) -> Result<f64, ConfigError> {
+    let x = *v.get_ref();
+    if x.is_finite() && (lo..=hi).contains(&x) {
+        Ok(x)
+    } else {
+        Err(at.error(
+            Some(v.span()),
+            key,
+            format!("{x} is out of range; allowed: {lo} to {hi}"),
+        ))
+    }
+}
+
+/// The least line rate (bit/s, 8N1) that carries `channels` at `rate_hz`:
+/// binary frames of 2-byte samples with no overhead, ASCII lines of a
+/// 1-digit index and 2-character values. Anything below cannot work.
+pub fn min_line_rate(format: WireFormat, channels: usize, rate_hz: f64) -> f64 {
+    let bytes = match format {
+        WireFormat::Binary => 2.0 * channels as f64,
+        WireFormat::Ascii => 3.0 * channels as f64 + 3.0,
+        WireFormat::Mseed => 0.0,
+    };
+    bytes * rate_hz * 10.0
+}
+
+/// A typical line rate: binary frames of 4-byte samples with a 40-byte
+/// frame overhead every 32 samples, ASCII lines of 10-character values.
+pub fn typical_line_rate(format: WireFormat, channels: usize, rate_hz: f64) -> f64 {
+    let bytes = match format {
+        WireFormat::Binary => 4.0 * channels as f64 + 40.0 / 32.0,
+        WireFormat::Ascii => 11.0 * channels as f64 + 12.0,
+        WireFormat::Mseed => 0.0,
+    };
+    bytes * rate_hz * 10.0
+}
+
+impl Config {
+    /// Bytes the rolling window's transforms take (f64 real and imaginary
+    /// parts per channel and bin, per segment).
+    pub fn window_bytes(&self) -> f64 {
+        let channels: usize = self.sensor.iter().map(|s| s.channels.len()).sum();
+        let bins = (self.spectra.segment_len / 2 + 1) as f64;
+        self.spectra.average_segments as f64 * bins * channels as f64 * 16.0
+    }
+
+    /// What `check-config` can foresee: a line rate near the baud, a unit
+    /// with no Peterson model.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for s in &self.sensor {
+            let typical = typical_line_rate(s.format, s.channels.len(), self.sample_rate_hz);
+            if s.format != WireFormat::Mseed && typical > 0.9 * s.baud as f64 {
+                out.push(format!(
+                    "sensor {:?}: {} bit/s is tight for {} channels at {} Hz (typically {typical:.0} bit/s with 4-byte samples); frames may be lost",
+                    s.name, s.baud, s.channels.len(), self.sample_rate_hz
+                ));
+            }
+            if !matches!(s.unit.as_str(), "m/s^2" | "m/s") {
+                out.push(format!(
+                    "sensor {:?}: unit {:?} has no Peterson noise model; plots show none (give counts_per_unit for m/s^2, or a [response] inventory)",
+                    s.name, s.unit
+                ));
+            }
+        }
+        out
+    }
+}
+
 fn positive(at: &Locator, key: &str, v: &Spanned<f64>) -> Result<f64, ConfigError> {
     let x = *v.get_ref();
     if x.is_finite() && x > 0.0 {
@@ -565,6 +661,26 @@ fn positive(at: &Locator, key: &str, v: &Spanned<f64>) -> Result<f64, ConfigErro
 impl RawConfig {
     fn validate(self, at: &Locator) -> Result<Config, ConfigError> {
         let sample_rate_hz = positive(at, "sample_rate_hz", &self.sample_rate_hz)?;
+        if sample_rate_hz > MAX_SAMPLE_RATE_HZ || sample_rate_hz < 1e-3 {
+            return Err(at.error(
+                Some(self.sample_rate_hz.span()),
+                "sample_rate_hz",
+                format!(
+                    "{sample_rate_hz} is out of range; allowed: 0.001 to {MAX_SAMPLE_RATE_HZ} Hz"
+                ),
+            ));
+        }
+        if let Some(n) = &self.name {
+            if n.len() > MAX_NAME_LEN || n.chars().any(|c| c.is_control()) {
+                return Err(at.error(
+                    None,
+                    "name",
+                    format!(
+                        "{n:?} is not allowed; give at most {MAX_NAME_LEN} printable characters"
+                    ),
+                ));
+            }
+        }
         let sensors = self.sensor.get_ref();
         if sensors.len() < 3 {
             return Err(at.error(
@@ -646,8 +762,35 @@ impl RawConfig {
                         "empty; give the physical unit, e.g. \"m/s^2\"".into(),
                     ));
                 }
+                Some(u) if u.get_ref() == "g" => {
+                    return Err(at.error(
+                        Some(u.span()),
+                        &key("unit"),
+                        "\"g\" is not allowed; give unit = \"m/s^2\" and counts_per_unit in counts per m/s^2 (counts per g / 9.80665), so that Peterson's models and physical PSDs apply".into(),
+                    ));
+                }
+                Some(u) if !UNITS.contains(&u.get_ref().as_str()) => {
+                    return Err(at.error(
+                        Some(u.span()),
+                        &key("unit"),
+                        format!(
+                            "{:?} is not allowed; allowed: {}",
+                            u.get_ref(),
+                            UNITS.map(|x| format!("{x:?}")).join(", ")
+                        ),
+                    ));
+                }
                 Some(u) => u.get_ref().clone(),
             };
+            if s.format == WireFormat::Binary
+                && ((sample_rate_hz * 1000.0).round() - sample_rate_hz * 1000.0).abs() > 1e-6
+            {
+                return Err(at.error(
+                    Some(self.sample_rate_hz.span()),
+                    "sample_rate_hz",
+                    format!("{sample_rate_hz} Hz cannot be stated by a binary frame, which gives the rate in whole millihertz; give the board's rate to 0.001 Hz"),
+                ));
+            }
             let port = match &s.port {
                 Some(p) if p.get_ref().is_empty() => {
                     return Err(at.error(
@@ -669,6 +812,17 @@ impl RawConfig {
                 Some(b) => *b.get_ref(),
                 None => DEFAULT_BAUD,
             };
+            let needed = min_line_rate(s.format, channels.len(), sample_rate_hz);
+            if s.format != WireFormat::Mseed && needed > baud as f64 {
+                return Err(at.error(
+                    s.baud.as_ref().map(|b| b.span()),
+                    &key("baud"),
+                    format!(
+                        "{baud} bit/s cannot carry {} channels at {sample_rate_hz} Hz: that takes at least {needed:.0} bit/s; raise baud (or lower the board's rate)",
+                        channels.len()
+                    ),
+                ));
+            }
             let paths = match (&s.paths, s.format) {
                 (Some(p), WireFormat::Mseed) if !p.get_ref().is_empty() => {
                     let base = at.path.parent().unwrap_or(Path::new(""));
@@ -727,6 +881,24 @@ impl RawConfig {
             }
         }
         let spectra = self.spectra.validate(at)?;
+        let channels: usize = sensor.iter().map(|s| s.channels.len()).sum();
+        let window = spectra.average_segments as f64
+            * (spectra.segment_len / 2 + 1) as f64
+            * channels as f64
+            * 16.0;
+        if window > MAX_WINDOW_BYTES {
+            return Err(at.error(
+                None,
+                "spectra.average_segments",
+                format!(
+                    "{} segments of {} samples for {channels} channels take {:.1} GB; allowed: up to {:.0} GB; lower average_segments or segment_len",
+                    spectra.average_segments,
+                    spectra.segment_len,
+                    window / 1e9,
+                    MAX_WINDOW_BYTES / 1e9
+                ),
+            ));
+        }
         let output = self.output.validate(at, sample_rate_hz / 2.0)?;
         let daemon = self.daemon.validate(at)?;
         if align == Align::Index {
@@ -817,10 +989,20 @@ impl RawSpectra {
                     "0 is out of range; allowed: 1 or more segments".into(),
                 ));
             }
+            if *v.get_ref() > MAX_AVERAGE_SEGMENTS {
+                return Err(at.error(
+                    Some(v.span()),
+                    "spectra.average_segments",
+                    format!(
+                        "{} is out of range; allowed: 1 to {MAX_AVERAGE_SEGMENTS} segments",
+                        v.get_ref()
+                    ),
+                ));
+            }
             out.average_segments = *v.get_ref();
         }
         if let Some(v) = self.update_every_s {
-            out.update_every_s = positive(at, "spectra.update_every_s", &v)?;
+            out.update_every_s = bounded(at, "spectra.update_every_s", &v, 1e-3, 1e7)?;
         }
         if let Some(b) = self.bias_correction {
             out.bias_correction = b;

@@ -233,3 +233,85 @@ fn unreadable_file_names_the_path() {
         "{e}"
     );
 }
+
+#[test]
+fn every_numeric_key_is_bounded_for_memory_and_time() {
+    for (key, value) in [
+        ("average_segments = 180", "average_segments = 1000000000000"),
+        (
+            "average_segments = 180",
+            "average_segments = 4611686018427387904",
+        ),
+        ("update_every_s = 60.0", "update_every_s = 1e300"),
+    ] {
+        assert!(EXAMPLE.contains(key), "{key}");
+        let text = EXAMPLE.replace(key, value);
+        let e = error_of(&text);
+        assert!(
+            e.key.as_deref().unwrap().starts_with("spectra."),
+            "{value}: {e}"
+        );
+        assert!(e.message.contains("allowed"), "{value}: {e}");
+    }
+    // Within the count but too big for memory: the size is named.
+    let e = error_of(&EXAMPLE.replace("average_segments = 180", "average_segments = 900000"));
+    assert!(e.message.contains("GB"), "{e}");
+    let e = error_of(&EXAMPLE.replace("sample_rate_hz = ", "sample_rate_hz = 1e12 #"));
+    assert_eq!(e.key.as_deref(), Some("sample_rate_hz"));
+}
+
+#[test]
+fn units_log_levels_and_names_come_from_known_sets() {
+    let e = error_of(&minimal("", &[&format!("{S1}\nunit = \"g\""), S2, S3]));
+    assert_eq!(e.key.as_deref(), Some("sensor[0].unit"));
+    assert!(e.message.contains("9.80665"), "{e}");
+    let e = error_of(&minimal(
+        "",
+        &[&format!("{S1}\nunit = \"furlongs\""), S2, S3],
+    ));
+    assert!(e.message.contains("m/s^2"), "{e}");
+    let e = error_of(&minimal("[daemon]\nlog_level = \"loud\"", &[S1, S2, S3]));
+    assert_eq!(e.key.as_deref(), Some("daemon.log_level"));
+    let long = "n".repeat(65);
+    let e = error_of(&minimal(
+        "",
+        &[S1, S2, &S3.replace("\"c\"", &format!("{long:?}"))],
+    ));
+    assert!(e.message.contains("64"), "{e}");
+}
+
+#[test]
+fn a_rate_the_line_or_the_frame_cannot_carry_is_refused() {
+    // Three channels at 1 kHz need at least 60 kbit/s.
+    let slow = format!("{S1}\nbaud = 9600");
+    let e = error_of(
+        &minimal("", &[&slow, S2, S3]).replace("sample_rate_hz = 100.0", "sample_rate_hz = 1000.0"),
+    );
+    assert_eq!(e.key.as_deref(), Some("sensor[0].baud"));
+    assert!(e.message.contains("bit/s"), "{e}");
+    // Binary frames state the rate in whole millihertz.
+    let e = error_of(&minimal("", &[S1, S2, S3]).replace("100.0", "100.0001"));
+    assert_eq!(e.key.as_deref(), Some("sample_rate_hz"));
+    assert!(e.message.contains("millihertz"), "{e}");
+}
+
+#[test]
+fn check_config_warns_of_what_it_can_foresee() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("c.toml");
+    let tight = format!("{S1}\nbaud = 57600\nunit = \"counts\"");
+    std::fs::write(
+        &path,
+        minimal("", &[&tight, S2, S3]).replace("sample_rate_hz = 100.0", "sample_rate_hz = 1000.0"),
+    )
+    .unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_huddle"))
+        .args(["check-config", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{text}");
+    assert!(text.contains("MB of transforms"), "{text}");
+    assert!(text.contains("tight"), "{text}");
+    assert!(text.contains("no Peterson noise model"), "{text}");
+}

@@ -38,5 +38,12 @@ pub fn run(path: &Path) -> Result<()> {
         s.update_every_s,
         c.output.dir.display()
     );
+    println!(
+        "  the rolling window holds {:.1} MB of transforms",
+        c.window_bytes() / 1e6
+    );
+    for w in c.warnings() {
+        println!("  warning: {w}");
+    }
     Ok(())
 }

@@ -13,6 +13,9 @@ use crate::error::{Error, IoContext, Result};
 use crate::wire::WireFormat;
 use crate::wire::binary::{MAX_PAYLOAD, MAX_SAMPLES_PER_CHANNEL, SampleFormat};
 
+/// The most samples per channel a scenario may ask for.
+pub const MAX_SAMPLES: f64 = 5.0e7;
+
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
@@ -267,6 +270,15 @@ impl Scenario {
         }
         if self.samples() < 2 {
             return bad("duration_s holds fewer than two samples".into());
+        }
+        // The simulator holds every sensor's whole series in memory.
+        if self.duration_s * self.sample_rate_hz > MAX_SAMPLES {
+            return bad(format!(
+                "duration_s = {} at {} Hz is {:.3e} samples; allowed: up to {MAX_SAMPLES:.0e} (14 h at 1 kHz); simulate several shorter fixtures",
+                self.duration_s,
+                self.sample_rate_hz,
+                self.duration_s * self.sample_rate_hz
+            ));
         }
         if !(0.0..=1.0).contains(&self.incoherence) {
             return bad(format!(
