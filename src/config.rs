@@ -661,7 +661,7 @@ fn positive(at: &Locator, key: &str, v: &Spanned<f64>) -> Result<f64, ConfigErro
 impl RawConfig {
     fn validate(self, at: &Locator) -> Result<Config, ConfigError> {
         let sample_rate_hz = positive(at, "sample_rate_hz", &self.sample_rate_hz)?;
-        if sample_rate_hz > MAX_SAMPLE_RATE_HZ || sample_rate_hz < 1e-3 {
+        if !(1e-3..=MAX_SAMPLE_RATE_HZ).contains(&sample_rate_hz) {
             return Err(at.error(
                 Some(self.sample_rate_hz.span()),
                 "sample_rate_hz",
