@@ -43,6 +43,18 @@ pub struct LaneHealth {
     /// grid, in samples (time alignment only).
     pub mean_time_offset_samples: f64,
     pub max_time_offset_samples: f64,
+    /// Times the board's stamps (or index) jumped by more than a frame
+    /// with no lost frames to explain it.
+    pub time_jumps: u64,
+    /// New timelines taken up: after `reanchor_frames` frames agreed on
+    /// the jumped times, or (index alignment) after a restart.
+    pub reanchors: u64,
+    /// Samples of mis-stamped frames, put where their sample count says.
+    pub misstamped_samples: u64,
+    /// Samples of frames that agreed with no timeline, given up.
+    pub unplaced_samples: u64,
+    /// Samples with a NaN or infinite value: a gap.
+    pub nonfinite_samples: u64,
     #[serde(skip)]
     offset_sum: f64,
     #[serde(skip)]
@@ -73,6 +85,29 @@ struct Lane {
     scale: Vec<f64>,
     runs: VecDeque<Run>,
     health: LaneHealth,
+    /// The position the next block should start at.
+    expected: Option<i64>,
+    /// Frames after a jump, awaiting agreement: (start, samples in counts).
+    pending: Vec<(i64, Vec<f64>)>,
+    /// Index alignment: added to the board's index (moved on a restart).
+    offset: i64,
+}
+
+/// The highest grid position taken: far beyond any real index or time
+/// (2^62 samples is 146 years at 1 MHz), and far from overflow.
+const MAX_POSITION: i64 = 1 << 62;
+
+/// Whether the stream itself explains a discontinuity: frames lost by
+/// sequence number, the board's own overflow, the stream's first block,
+/// or a timed source's record times (miniSEED), which are the reference.
+fn explained(block: &Block) -> bool {
+    let c = &block.continuity;
+    c.first
+        || c.frames_lost > 0
+        || block
+            .header()
+            .is_some_and(|h| h.flags.0 & crate::wire::binary::Flags::OVERFLOW != 0)
+        || matches!(block.record, crate::wire::Record::Series(_))
 }
 
 /// The merger of all sensors' streams.
@@ -85,6 +120,7 @@ pub struct Aligner {
     /// Next position to emit, once every lane has had data.
     cursor: Option<i64>,
     channels: usize,
+    reanchor_frames: usize,
 }
 
 impl Aligner {
@@ -97,9 +133,13 @@ impl Aligner {
                 scale: s.counts_per_unit.iter().map(|c| 1.0 / c).collect(),
                 runs: VecDeque::new(),
                 health: LaneHealth::default(),
+                expected: None,
+                pending: Vec::new(),
+                offset: 0,
             })
             .collect();
         Self {
+            reanchor_frames: config.reanchor_frames.max(1),
             mode: config.align,
             rate_mhz: (config.sample_rate_hz * 1000.0).round() as i128,
             sample_rate_hz: config.sample_rate_hz,
@@ -163,62 +203,165 @@ impl Aligner {
             }
         }
         let len = block.len();
-        let mut start = match self.mode {
-            Align::Index => block.first_index() as i64,
+        let start = match self.mode {
+            Align::Index => {
+                let index = block.first_index().min(MAX_POSITION as u64) as i64;
+                let lane = &mut self.lanes[sensor];
+                // Boards on one clock: a restart, or an index that jumps
+                // with no frames lost, continues where the board left off.
+                if let Some(e) = lane.expected {
+                    let jumped = (index + lane.offset - e).abs() > (len as i64).max(2);
+                    if block.continuity.restart || (jumped && !explained(block)) {
+                        lane.offset = e - index;
+                        lane.health.reanchors += 1;
+                        if !block.continuity.restart {
+                            lane.health.time_jumps += 1;
+                        }
+                    }
+                }
+                (index + lane.offset).clamp(0, MAX_POSITION)
+            }
             Align::Time => match timed {
                 Some((pos, frac)) => {
-                    let h = &mut lane.health;
+                    let h = &mut self.lanes[sensor].health;
                     h.offset_sum += frac;
                     h.offset_count += 1;
                     h.mean_time_offset_samples = h.offset_sum / h.offset_count as f64;
                     if frac.abs() > h.max_time_offset_samples.abs() {
                         h.max_time_offset_samples = frac;
                     }
-                    pos
+                    pos.clamp(-MAX_POSITION, MAX_POSITION)
                 }
                 None => {
-                    lane.health.untimed_samples += len as u64;
+                    self.lanes[sensor].health.untimed_samples += len as u64;
                     return Ok(());
                 }
             },
         };
-        let mut samples = block.samples();
+        if self.mode == Align::Time {
+            return self.place_timed(sensor, block, start);
+        }
+        self.place(sensor, start, block.samples());
+        Ok(())
+    }
+
+    /// Time alignment: a block whose stamps jump by more than a frame, with
+    /// nothing in the stream to explain it, waits until `reanchor_frames`
+    /// blocks agree on the new times; if the old times come back first, the
+    /// odd blocks go where their sample count puts them.
+    fn place_timed(&mut self, sensor: usize, block: &Block, start: i64) -> Result<(), Mismatch> {
+        let len = block.len() as i64;
+        let lane = &mut self.lanes[sensor];
+        let near = |a: i64, b: i64| (a - b).abs() <= len.max(2);
+        let Some(expected) = lane.expected else {
+            self.place(sensor, start, block.samples());
+            return Ok(());
+        };
+        let held: i64 = lane
+            .pending
+            .iter()
+            .map(|(_, v)| (v.len() / lane.channels) as i64)
+            .sum();
+        if !lane.pending.is_empty() {
+            let (p_start, _) = lane.pending[0];
+            if near(start, expected + held) {
+                // The old times go on: the odd blocks were mis-stamped.
+                lane.health.misstamped_samples += held as u64;
+                let pending = std::mem::take(&mut lane.pending);
+                let mut at = expected;
+                for (_, v) in pending {
+                    let n = (v.len() / self.lanes[sensor].channels) as i64;
+                    self.place(sensor, at, &v);
+                    at += n;
+                }
+                self.place(sensor, start, block.samples());
+                return Ok(());
+            }
+            if near(start, p_start + held) {
+                lane.pending.push((start, block.samples().to_vec()));
+                if lane.pending.len() >= self.reanchor_frames {
+                    lane.health.reanchors += 1;
+                    for (at, v) in std::mem::take(&mut lane.pending) {
+                        self.place(sensor, at, &v);
+                    }
+                }
+                return Ok(());
+            }
+            // Neither: what waited is given up; this block starts over.
+            lane.health.unplaced_samples += held as u64;
+            lane.pending.clear();
+        }
+        if near(start, expected) || explained(block) {
+            self.place(sensor, start, block.samples());
+        } else {
+            lane.health.time_jumps += 1;
+            lane.pending.push((start, block.samples().to_vec()));
+            if self.reanchor_frames == 1 {
+                lane.health.reanchors += 1;
+                let (at, v) = lane.pending.pop().unwrap();
+                self.place(sensor, at, &v);
+            }
+        }
+        Ok(())
+    }
+
+    /// Puts `samples` (counts, sample-major) of `sensor` at `start`: late
+    /// positions are dropped, non-finite rows are a gap, the rest is
+    /// scaled to units and joins or starts a run.
+    fn place(&mut self, sensor: usize, mut start: i64, mut samples: &[f64]) {
+        let lane = &mut self.lanes[sensor];
+        let c = lane.channels;
+        let len = samples.len() / c;
+        lane.expected = Some(start + len as i64);
         // Positions already emitted or already held are late: dropped.
         let held = lane
             .runs
             .back()
-            .map(|r| r.end(lane.channels))
+            .map(|r| r.end(c))
             .into_iter()
             .chain(self.cursor)
             .max();
         if let Some(held) = held {
             if start < held {
-                let late = ((held - start) as usize).min(len);
+                let late = (held - start).min(len as i64) as usize;
                 lane.health.late_samples += late as u64;
-                samples = &samples[late * lane.channels..];
-                start = held;
+                samples = &samples[late * c..];
+                start += late as i64;
             }
         }
-        if samples.is_empty() {
-            return Ok(());
-        }
-        let run = match lane.runs.back_mut() {
-            Some(run) if run.end(lane.channels) == start => run,
-            _ => {
-                lane.runs.push_back(Run {
-                    start,
-                    data: Vec::with_capacity(samples.len()),
-                    consumed: 0,
-                });
-                lane.runs.back_mut().unwrap()
+        let mut at = start;
+        let rows: Vec<&[f64]> = samples.chunks_exact(c).collect();
+        let mut i = 0;
+        while i < rows.len() {
+            if !rows[i].iter().all(|v| v.is_finite()) {
+                lane.health.nonfinite_samples += 1;
+                i += 1;
+                at += 1;
+                continue;
             }
-        };
-        let at = run.data.len();
-        run.data.extend_from_slice(samples);
-        for row in run.data[at..].chunks_exact_mut(lane.channels) {
-            row.iter_mut().zip(&lane.scale).for_each(|(v, s)| *v *= s);
+            let first = i;
+            while i < rows.len() && rows[i].iter().all(|v| v.is_finite()) {
+                i += 1;
+            }
+            let run_start = at;
+            at += (i - first) as i64;
+            let run = match lane.runs.back_mut() {
+                Some(run) if run.end(c) == run_start => run,
+                _ => {
+                    lane.runs.push_back(Run {
+                        start: run_start,
+                        data: Vec::with_capacity((i - first) * c),
+                        consumed: 0,
+                    });
+                    lane.runs.back_mut().unwrap()
+                }
+            };
+            let from = run.data.len();
+            run.data.extend_from_slice(&samples[first * c..i * c]);
+            for row in run.data[from..].chunks_exact_mut(c) {
+                row.iter_mut().zip(&lane.scale).for_each(|(v, s)| *v *= s);
+            }
         }
-        Ok(())
     }
 
     /// Sensors with nothing buffered: what alignment is waiting for.

@@ -20,6 +20,9 @@ pub struct Config {
     pub name: Option<String>,
     pub sample_rate_hz: f64,
     pub align: Align,
+    /// A board's time stamps that jump (not explained by lost frames) are
+    /// trusted once this many consecutive frames agree on the new times.
+    pub reanchor_frames: usize,
     pub sensor: Vec<SensorConfig>,
     pub spectra: SpectraConfig,
     pub output: OutputConfig,
@@ -190,6 +193,7 @@ pub const DEFAULT_BAUD: u32 = 921_600;
 pub const MAX_CHANNELS: usize = 16;
 pub const MIN_SEGMENT_LEN: usize = 16;
 pub const MAX_SEGMENT_LEN: usize = 1 << 22;
+pub const DEFAULT_REANCHOR_FRAMES: usize = 3;
 /// The longest sensor, channel or config name.
 pub const MAX_NAME_LEN: usize = 64;
 /// The highest sample rate, Hz (a binary frame states up to 4.29 MHz).
@@ -329,6 +333,7 @@ struct RawConfig {
     name: Option<String>,
     sample_rate_hz: Spanned<f64>,
     align: Option<Spanned<Align>>,
+    reanchor_frames: Option<Spanned<usize>>,
     sensor: Spanned<Vec<Spanned<RawSensor>>>,
     #[serde(default)]
     spectra: RawSpectra,
@@ -939,11 +944,23 @@ impl RawConfig {
                 ));
             }
         }
+        let reanchor_frames = match &self.reanchor_frames {
+            None => DEFAULT_REANCHOR_FRAMES,
+            Some(v) if (1..=1000).contains(v.get_ref()) => *v.get_ref(),
+            Some(v) => {
+                return Err(at.error(
+                    Some(v.span()),
+                    "reanchor_frames",
+                    format!("{} is out of range; allowed: 1 to 1000 frames", v.get_ref()),
+                ));
+            }
+        };
         Ok(Config {
             response,
             name: self.name,
             sample_rate_hz,
             align,
+            reanchor_frames,
             sensor,
             spectra,
             output,

@@ -16,7 +16,7 @@ use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
-use crate::spectra::{CsdMatrix, CsdSum, Rolling, Spectrum, Transformer};
+use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
 use crate::transient::TransientGate;
 use crate::wire::Block;
 
@@ -72,6 +72,13 @@ struct Request {
     segments_transient: u64,
 }
 
+/// The first of `next`, `next + every`, ... after `end`, in one step: the
+/// data may jump far ahead (a board's index), and a loop would spin.
+fn next_after(next: i64, end: i64, every: i64) -> i64 {
+    let steps = (end - next) / every + 1;
+    next.saturating_add(steps.saturating_mul(every))
+}
+
 /// FFT bins inside any configured band (DC excluded): what records report.
 pub fn band_bins(config: &Config) -> Vec<usize> {
     let len = config.spectra.segment_len;
@@ -108,9 +115,6 @@ struct Worker {
     layout: Layout,
     wanted: Vec<usize>,
     history_wanted: Vec<usize>,
-    /// The cumulative sum when the last history interval ended: the next
-    /// interval's sum is the cumulative sum then less this.
-    history_base: Option<CsdSum>,
     scale: Vec<f64>,
     freqs: Vec<f64>,
     /// Matrices handed out before: one nobody holds any more is refilled
@@ -160,12 +164,7 @@ impl Worker {
 
     /// The density of the segments since the last history interval.
     fn interval_density(&mut self) -> Arc<CsdMatrix> {
-        let now = self.rolling.cumulative();
-        let mut sum = now.clone();
-        if let Some(base) = &self.history_base {
-            sum.subtract(base);
-        }
-        self.history_base = Some(now);
+        let sum = self.rolling.take_interval();
         let mut m = sum.density(&self.scale, &self.freqs);
         if let Some(r) = &self.responses {
             m.remove_response(&r.inverse);
@@ -256,7 +255,6 @@ impl Pipeline {
             layout: layout.clone(),
             wanted: band_bins(config),
             history_wanted: history_bins(config),
-            history_base: None,
             scale: transformer.scale().to_vec(),
             freqs: transformer.freqs().to_vec(),
             matrices: Vec::new(),
@@ -389,17 +387,13 @@ impl Pipeline {
             let origin = self.segmenter.origin().unwrap_or(chunk.start);
             let next = *self.next_update.get_or_insert(origin + self.update_every);
             if end >= next {
-                while self.next_update.unwrap() <= end {
-                    *self.next_update.as_mut().unwrap() += self.update_every;
-                }
+                self.next_update = Some(next_after(next, end, self.update_every));
                 self.request_rolling();
             }
             if self.history_every > 0 {
                 let next = *self.next_history.get_or_insert(origin + self.history_every);
                 if end >= next {
-                    while self.next_history.unwrap() <= end {
-                        *self.next_history.as_mut().unwrap() += self.history_every;
-                    }
+                    self.next_history = Some(next_after(next, end, self.history_every));
                     self.request_interval();
                 }
             }

@@ -218,16 +218,16 @@ macro_rules! dispatch {
 }
 
 dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, x: &Spectrum));
-dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, departed: &mut CsdSum));
+dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, interval: &mut CsdSum));
 
 /// One pass for a full window: `window += P(new) - P(old)`,
-/// `departed += P(old)`, P the outer products.
+/// `interval += P(new)`, P the outer products.
 #[inline(always)]
 fn roll_products_kernel(
     new: &Spectrum,
     old: &Spectrum,
     window: &mut CsdSum,
-    departed: &mut CsdSum,
+    interval: &mut CsdSum,
 ) {
     let (c, bins) = (window.channels, window.bins);
     fn part(x: &Spectrum, a: usize, bins: usize) -> (&[f64], &[f64]) {
@@ -241,19 +241,19 @@ fn roll_products_kernel(
             let ((nbr, nbi), (obr, obi)) = (part(new, b, bins), part(old, b, bins));
             let r = p * bins..(p + 1) * bins;
             let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r.clone()]);
-            let (dr, di) = (&mut departed.re[r.clone()], &mut departed.im[r]);
+            let (ir, ii) = (&mut interval.re[r.clone()], &mut interval.im[r]);
             for k in 0..bins {
-                let or = oar[k] * obr[k] + oai[k] * obi[k];
-                let oi = oai[k] * obr[k] - oar[k] * obi[k];
-                wr[k] += nar[k] * nbr[k] + nai[k] * nbi[k] - or;
-                wi[k] += nai[k] * nbr[k] - nar[k] * nbi[k] - oi;
-                dr[k] += or;
-                di[k] += oi;
+                let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
+                let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
+                wr[k] += nr - (oar[k] * obr[k] + oai[k] * obi[k]);
+                wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
+                ir[k] += nr;
+                ii[k] += ni;
             }
             p += 1;
         }
     }
-    departed.count += 1;
+    interval.count += 1;
 }
 
 /// `sum += X_a X_b*` for every pair.
@@ -314,19 +314,6 @@ impl CsdSum {
         self.re.iter_mut().zip(&other.re).for_each(|(a, b)| *a += b);
         self.im.iter_mut().zip(&other.im).for_each(|(a, b)| *a += b);
         self.count += other.count;
-    }
-
-    /// Takes away a sum of the same shape taken earlier (the segments since).
-    pub fn subtract(&mut self, earlier: &CsdSum) {
-        self.re
-            .iter_mut()
-            .zip(&earlier.re)
-            .for_each(|(a, b)| *a -= b);
-        self.im
-            .iter_mut()
-            .zip(&earlier.im)
-            .for_each(|(a, b)| *a -= b);
-        self.count -= earlier.count;
     }
 
     /// The averaged density matrix, written into `out` when it has this
@@ -455,16 +442,31 @@ impl CsdMatrix {
     }
 }
 
-/// The rolling sum over the newest `capacity` segments, and the sum of the
-/// segments that have left it: together the cumulative sum. It keeps the
-/// window's transforms (10x smaller than their outer products for nine
-/// channels); a leaving segment's products move from one sum to the other.
+/// The rolling sum over the newest `capacity` segments, and the sums since
+/// the start: of the current history interval, and of the intervals before
+/// (together the cumulative sum). It keeps the window's transforms (10x
+/// smaller than their outer products for nine channels); a leaving
+/// segment's products are taken out of the window.
+///
+/// Taking a segment out cancels what adding it put in, exactly only in
+/// exact arithmetic: a segment a million times louder than the window
+/// (a spike) leaves rounding errors of 1e-16 of itself, which are 1e-10 of
+/// what stays. So when a segment leaves whose power in some bin exceeds
+/// the window's by [`RESUM_RATIO`], the window is summed afresh from the
+/// transforms it holds.
 pub struct Rolling {
     capacity: usize,
     held: VecDeque<Spectrum>,
     window: CsdSum,
-    departed: CsdSum,
+    interval: CsdSum,
+    completed: CsdSum,
+    /// Times the window was summed afresh.
+    pub resums: u64,
 }
+
+/// A leaving segment this much louder than the window, in any bin, makes
+/// the window be summed afresh.
+pub const RESUM_RATIO: f64 = 1e5;
 
 impl Rolling {
     pub fn new(capacity: usize, bins: usize, channels: usize) -> Self {
@@ -472,7 +474,9 @@ impl Rolling {
             capacity,
             held: VecDeque::with_capacity(capacity + 1),
             window: CsdSum::new(bins, channels),
-            departed: CsdSum::new(bins, channels),
+            interval: CsdSum::new(bins, channels),
+            completed: CsdSum::new(bins, channels),
+            resums: 0,
         }
     }
 
@@ -480,13 +484,42 @@ impl Rolling {
     pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
         if self.held.len() < self.capacity {
             self.window.add(&spectrum);
+            self.interval.add(&spectrum);
             self.held.push_back(spectrum);
             return None;
         }
         let old = self.held.pop_front().unwrap();
-        roll_products(&spectrum, &old, &mut self.window, &mut self.departed);
+        roll_products(&spectrum, &old, &mut self.window, &mut self.interval);
         self.held.push_back(spectrum);
+        if self.outweighs_window(&old) {
+            self.resum();
+        }
         Some(old)
+    }
+
+    /// Whether `x`'s power in some bin of some channel exceeds the
+    /// window's by [`RESUM_RATIO`].
+    fn outweighs_window(&self, x: &Spectrum) -> bool {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        (0..c).any(|a| {
+            let p = pair_index(c, a, a) * bins;
+            let w = &self.window.re[p..p + bins];
+            let (re, im) = (
+                &x.re[a * bins..(a + 1) * bins],
+                &x.im[a * bins..(a + 1) * bins],
+            );
+            (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
+        })
+    }
+
+    /// Sums the window afresh from the transforms it holds.
+    fn resum(&mut self) {
+        let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
+        for x in &self.held {
+            fresh.add(x);
+        }
+        self.window = fresh;
+        self.resums += 1;
     }
 
     pub fn capacity(&self) -> usize {
@@ -500,9 +533,18 @@ impl Rolling {
 
     /// The sum over every segment so far.
     pub fn cumulative(&self) -> CsdSum {
-        let mut all = self.departed.clone();
-        all.add_sum(&self.window);
+        let mut all = self.completed.clone();
+        all.add_sum(&self.interval);
         all
+    }
+
+    /// Ends the current history interval: its sum, which joins the
+    /// completed ones.
+    pub fn take_interval(&mut self) -> CsdSum {
+        let fresh = CsdSum::new(self.interval.bins, self.interval.channels);
+        let interval = std::mem::replace(&mut self.interval, fresh);
+        self.completed.add_sum(&interval);
+        interval
     }
 }
 
@@ -523,6 +565,64 @@ mod tests {
     }
 
     /// The rolling sums equal plain sums over the window and over everything.
+    #[test]
+    fn a_spike_that_leaves_the_window_leaves_no_error_behind() {
+        let (bins, channels, capacity) = (64, 3, 10);
+        let spectrum = |seed: usize, scale: f64| {
+            let v = |i: usize| (((seed * 7919 + i * 104_729) % 1000) as f64 / 500.0 - 1.0) * scale;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 7)).collect(),
+            }
+        };
+        for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
+            let mut rolling = Rolling::new(capacity, bins, channels);
+            for n in 0..40 {
+                rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
+            }
+            let mut direct = CsdSum::new(bins, channels);
+            for n in 30..40 {
+                direct.add(&spectrum(n, 1.0));
+            }
+            let w = rolling.window();
+            for (x, y) in
+                w.re.iter()
+                    .zip(&direct.re)
+                    .chain(w.im.iter().zip(&direct.im))
+            {
+                assert!((x - y).abs() <= 1e-9 * y.abs().max(1e-3), "{x} vs {y}");
+            }
+            assert_eq!(rolling.resums, 1);
+        }
+    }
+
+    #[test]
+    fn history_intervals_partition_the_cumulative_sum() {
+        let (bins, channels) = (4, 2);
+        let spectrum = |seed: usize| Spectrum {
+            re: (0..bins * channels).map(|i| (seed + i) as f64).collect(),
+            im: (0..bins * channels)
+                .map(|i| (seed * i) as f64 * 0.5)
+                .collect(),
+        };
+        let mut rolling = Rolling::new(3, bins, channels);
+        let mut intervals = Vec::new();
+        for n in 0..20 {
+            rolling.push(spectrum(n));
+            if n % 7 == 6 {
+                intervals.push(rolling.take_interval());
+            }
+        }
+        assert_eq!(
+            intervals.iter().map(|i| i.count).collect::<Vec<_>>(),
+            [7, 7]
+        );
+        let mut second = CsdSum::new(bins, channels);
+        (7..14).for_each(|n| second.add(&spectrum(n)));
+        assert_eq!(intervals[1].re, second.re);
+        assert_eq!(rolling.cumulative().count, 20);
+    }
+
     #[test]
     fn rolling_window_and_cumulative_match_direct_sums() {
         let (bins, channels) = (5, 3);

@@ -130,3 +130,186 @@ fn a_closed_pipe_ends_a_command_quietly() {
     child.wait().unwrap();
     assert!(!err.contains("panicked"), "{err}");
 }
+
+/// Three triaxial f32 boards at 100 Hz for 20 minutes; `faults` is the
+/// `[sensor.faults]` body of the second.
+fn boards(faults: &str, align: &str, format: &str) -> String {
+    let mut s = format!(
+        r#"
+seed = 5
+duration_s = 1200.0
+sample_rate_hz = 100.0
+align = "{align}"
+[motion]
+background_psd = [1e-10, 1e-10, 1e-10]
+background_band_hz = [0.5, 30.0]
+[spectra]
+segment_len = 512
+average_segments = 50
+update_every_s = 60.0
+[output]
+bands_hz = [[1.0, 10.0]]
+history_every_s = 0
+"#
+    );
+    for i in 1..=3 {
+        s += &format!(
+            r#"
+[[sensor]]
+name = "s{i}"
+channels = ["x", "y", "z"]
+counts_per_unit = 1.0e9
+unit = "m/s^2"
+format = "{format}"
+sample_format = "f32"
+noise_psd = 1e-13
+"#
+        );
+        if i == 2 && !faults.is_empty() {
+            s += &format!("[sensor.faults]\n{faults}\n");
+        }
+    }
+    s
+}
+
+struct Faulted {
+    records: Vec<serde_json::Value>,
+}
+
+impl Faulted {
+    fn run(tmp: &Path, name: &str, scenario: &str) -> Faulted {
+        let dir = simulate(&tmp.join(name), scenario);
+        let (_, records) = replay(&dir, &tmp.join(name).join("out"));
+        Faulted { records }
+    }
+    fn last(&self) -> &serde_json::Value {
+        self.records.last().unwrap()
+    }
+    /// The second board's alignment figures in the final record.
+    fn alignment(&self, key: &str) -> u64 {
+        self.last()["health"][1]["alignment"][key].as_u64().unwrap()
+    }
+    fn band(&self, record: usize, ch: usize, key: &str) -> f64 {
+        let b = &self.records[record]["channels"][ch]["bands"][0];
+        match key {
+            "psd" => b["psd_db"].as_f64().unwrap(),
+            m => b[m]["noise_db"].as_f64().unwrap(),
+        }
+    }
+}
+
+#[test]
+fn a_frame_stamped_a_day_ahead_costs_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = Faulted::run(tmp.path(), "clean", &boards("", "time", "binary"));
+    let odd = Faulted::run(
+        tmp.path(),
+        "odd",
+        &boards("misstamp_frames = [500]", "time", "binary"),
+    );
+    assert_eq!(odd.alignment("time_jumps"), 1);
+    assert_eq!(odd.alignment("misstamped_samples"), 100);
+    assert_eq!(odd.records.len(), clean.records.len());
+    assert_eq!(odd.last()["segments"], clean.last()["segments"]);
+    // Put back where its sample count says: the same data, the same numbers.
+    for ch in 0..9 {
+        assert!(
+            (odd.band(odd.records.len() - 1, ch, "multi_axis")
+                - clean.band(clean.records.len() - 1, ch, "multi_axis"))
+            .abs()
+                < 1e-9
+        );
+    }
+}
+
+#[test]
+fn a_clock_that_jumps_and_stays_is_believed_after_three_frames() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Faulted::run(
+        tmp.path(),
+        "step",
+        &boards(
+            "time_step_before_frames = [600]\ntime_step_s = 30.0",
+            "time",
+            "binary",
+        ),
+    );
+    assert_eq!(run.alignment("time_jumps"), 1);
+    assert_eq!(run.alignment("reanchors"), 1);
+    assert_eq!(run.alignment("unplaced_samples"), 0);
+    // Estimates go on to the end: the last rolling record covers the end.
+    let rolling = &run.records[run.records.len() - 2];
+    assert!(
+        rolling["window_end_s"].as_f64().unwrap() > 1100.0,
+        "{}",
+        rolling["window_end_s"]
+    );
+    assert!(rolling["segments"].as_u64().unwrap() >= 40);
+}
+
+#[test]
+fn non_finite_samples_are_a_gap_and_poison_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Faulted::run(
+        tmp.path(),
+        "nan",
+        &boards("nonfinite_frames = [100, 700]", "time", "binary"),
+    );
+    assert_eq!(run.alignment("nonfinite_samples"), 2);
+    for r in [run.records.len() - 2, run.records.len() - 1] {
+        for ch in 0..9 {
+            assert!(
+                run.band(r, ch, "multi_axis").is_finite(),
+                "record {r} channel {ch}"
+            );
+        }
+    }
+    assert!(run.last()["segments_dropped"].as_u64().unwrap() >= 2);
+}
+
+#[test]
+fn a_huge_spike_leaves_no_trace_once_it_leaves_the_window() {
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = Faulted::run(tmp.path(), "clean", &boards("", "time", "binary"));
+    for spike in ["1e20", "3e38"] {
+        let run = Faulted::run(
+            tmp.path(),
+            spike,
+            &boards(
+                &format!("spike_frames = [100]\nspike_counts = {spike}"),
+                "time",
+                "binary",
+            ),
+        );
+        // The window is 50 segments (128 s); the spike was at 100 s.
+        let r = run.records.len() - 2;
+        assert!(run.records[r]["window_start_s"].as_f64().unwrap() > 110.0);
+        for ch in 0..9 {
+            for key in ["psd", "multi_axis", "three_channel"] {
+                let (a, b) = (run.band(r, ch, key), clean.band(r, ch, key));
+                assert!(
+                    (a - b).abs() < 1e-8,
+                    "spike {spike} channel {ch} {key}: {a} vs {b}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_board_restart_under_index_alignment_costs_only_its_gap() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = Faulted::run(
+        tmp.path(),
+        "reset",
+        &boards("restart_before_frames = [40000]", "index", "ascii"),
+    );
+    assert_eq!(run.alignment("reanchors"), 1);
+    let rolling = &run.records[run.records.len() - 2];
+    assert!(
+        rolling["window_end_s"].as_f64().unwrap() > 1100.0,
+        "{}",
+        rolling["window_end_s"]
+    );
+    assert!(rolling["segments"].as_u64().unwrap() >= 40);
+}

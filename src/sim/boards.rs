@@ -83,6 +83,22 @@ pub fn encode_stream(
         for s in start..start + len {
             samples.extend(counts.iter().map(|c| c[s]));
         }
+        if faults.nonfinite_frames.contains(&k) && !spec.sample_format.is_integer() {
+            samples[0] = f64::NAN;
+        }
+        if faults.spike_frames.contains(&k) {
+            let (lo, hi) = spec.sample_format.range();
+            samples[0] = faults.spike_counts.clamp(lo, hi);
+        }
+        let steps = faults
+            .time_step_before_frames
+            .iter()
+            .filter(|&&f| f <= k)
+            .count();
+        let mut shift_s = steps as f64 * faults.time_step_s;
+        if faults.misstamp_frames.contains(&k) {
+            shift_s += faults.misstamp_s;
+        }
         let at = out.len();
         match spec.format {
             WireFormat::Binary => {
@@ -97,7 +113,8 @@ pub fn encode_stream(
                     flags |= Flags::OVERFLOW;
                     injected.overflow_frames += 1;
                 }
-                let offset_ns = (start as f64 * 1e9 / timing.sample_rate_hz).round() as i64;
+                let offset_ns =
+                    ((start as f64 / timing.sample_rate_hz + shift_s) * 1e9).round() as i64;
                 let frame = Frame {
                     header: FrameHeader {
                         board_id: sensor.board_id,

@@ -142,6 +142,30 @@ pub struct Faults {
     pub junk_before_frames: Vec<u64>,
     #[serde(default = "default_junk_len")]
     pub junk_len: usize,
+    /// Frames stamped `misstamp_s` off their true time (the others right).
+    #[serde(default)]
+    pub misstamp_frames: Vec<u64>,
+    #[serde(default = "a_day")]
+    pub misstamp_s: f64,
+    /// From these frames on, every time stamp is `time_step_s` later (a
+    /// clock that jumps and stays there).
+    #[serde(default)]
+    pub time_step_before_frames: Vec<u64>,
+    #[serde(default)]
+    pub time_step_s: f64,
+    /// Frames whose first sample of channel 0 is NaN (float formats).
+    #[serde(default)]
+    pub nonfinite_frames: Vec<u64>,
+    /// Frames whose first sample of channel 0 is `spike_counts`, saturated
+    /// to the format's range.
+    #[serde(default)]
+    pub spike_frames: Vec<u64>,
+    #[serde(default)]
+    pub spike_counts: f64,
+}
+
+fn a_day() -> f64 {
+    86_400.0
 }
 
 fn one() -> u64 {
