@@ -7,8 +7,10 @@ use std::fs::{File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use std::collections::VecDeque;
 use std::sync::{Arc, Condvar, Mutex};
 use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 use crate::error::{IoContext, Result};
 use crate::estimate::{Estimates, Layout, estimate};
@@ -24,48 +26,198 @@ pub const MIN_REWRITE: std::time::Duration = std::time::Duration::from_secs(1);
 
 pub struct Outputs {
     dir: PathBuf,
-    estimates: File,
+    estimates: JsonLines,
     spectra: SpectraWriter,
     /// Also keep `latest.json`, the newest record (the daemon).
     latest: bool,
     /// noise-history.jsonl, when `output.history_every_s` asks for it.
-    history: Option<File>,
+    history: Option<JsonLines>,
+    /// Absorb write failures (the daemon) rather than return them (replay).
+    resilient: bool,
+    latest_failing: bool,
 }
 
 pub const LATEST_FILE: &str = "latest.json";
+
+/// Lines kept in memory per file while it cannot be written.
+pub const MAX_PENDING_BYTES: usize = 64 << 20;
+/// The longest wait between two attempts at a failing output.
+pub const MAX_BACKOFF: Duration = Duration::from_secs(60);
+
+/// A JSON-lines file written one whole line at a time. A line that fails
+/// is cut off again (a torn tail is cut at the next open too), so readers
+/// never see half a line. When `resilient`, failures are logged once per
+/// episode, lines wait in memory (the oldest dropped past
+/// [`MAX_PENDING_BYTES`], counted) and are written when the disk takes
+/// them again, tried with backoff.
+struct JsonLines {
+    path: PathBuf,
+    file: Option<File>,
+    fresh: bool,
+    resilient: bool,
+    pending: VecDeque<String>,
+    pending_bytes: usize,
+    dropped: u64,
+    retry_at: Option<Instant>,
+    backoff: Duration,
+}
+
+impl JsonLines {
+    fn open(path: PathBuf, fresh: bool, resilient: bool) -> Result<JsonLines> {
+        let mut lines = JsonLines {
+            path,
+            file: None,
+            fresh,
+            resilient,
+            pending: VecDeque::new(),
+            pending_bytes: 0,
+            dropped: 0,
+            retry_at: None,
+            backoff: Duration::from_secs(1),
+        };
+        if let Err(e) = lines.reopen() {
+            if !resilient {
+                return Err(e);
+            }
+            lines.failed(&e);
+        }
+        Ok(lines)
+    }
+
+    /// Opens the file again (first open, logrotate, or after a failure),
+    /// cutting a torn last line.
+    fn reopen(&mut self) -> Result<()> {
+        self.file = None;
+        if let Some(dir) = self.path.parent() {
+            std::fs::create_dir_all(dir).at(dir)?;
+        }
+        let file = open_lines(&self.path, self.fresh)?;
+        self.fresh = false;
+        cut_torn_tail(&file).at(&self.path)?;
+        self.file = Some(file);
+        Ok(())
+    }
+
+    fn failed(&mut self, e: &crate::error::Error) {
+        if self.retry_at.is_none() {
+            tracing::error!("{e}: estimates are kept in memory and written when it works again");
+        }
+        self.file = None;
+        self.retry_at = Some(Instant::now() + self.backoff);
+        self.backoff = (self.backoff * 2).min(MAX_BACKOFF);
+    }
+
+    /// Writes `line` (and whatever waits before it), or keeps it.
+    fn append(&mut self, mut line: String) -> Result<()> {
+        line.push('\n');
+        self.pending_bytes += line.len();
+        self.pending.push_back(line);
+        while self.pending_bytes > MAX_PENDING_BYTES {
+            let old = self.pending.pop_front().expect("bytes are pending");
+            self.pending_bytes -= old.len();
+            self.dropped += 1;
+        }
+        if self.retry_at.is_some_and(|t| Instant::now() < t) {
+            return Ok(());
+        }
+        match self.flush_pending() {
+            Ok(()) => {
+                if self.retry_at.take().is_some() {
+                    tracing::info!(
+                        "{}: writable again; caught up{}",
+                        self.path.display(),
+                        if self.dropped > 0 {
+                            format!(", {} lines lost while it was not", self.dropped)
+                        } else {
+                            String::new()
+                        }
+                    );
+                    self.backoff = Duration::from_secs(1);
+                }
+                Ok(())
+            }
+            Err(e) if self.resilient => {
+                self.failed(&e);
+                Ok(())
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    fn flush_pending(&mut self) -> Result<()> {
+        if self.file.is_none() {
+            self.reopen()?;
+        }
+        let file = self.file.as_mut().expect("just opened");
+        while let Some(line) = self.pending.front() {
+            let before = file.metadata().at(&self.path)?.len();
+            if let Err(e) = file.write_all(line.as_bytes()).and_then(|_| file.flush()) {
+                // All or nothing: take back what part of the line went in.
+                let _ = file.set_len(before);
+                return Err(e).at(&self.path);
+            }
+            let line = self.pending.pop_front().expect("a line is pending");
+            self.pending_bytes -= line.len();
+        }
+        Ok(())
+    }
+}
+
+/// Cuts `file` after its last newline: a line torn by a crash or a full
+/// disk is not left for readers, nor joined to the next one.
+fn cut_torn_tail(file: &File) -> std::io::Result<()> {
+    use std::io::{Read, Seek, SeekFrom};
+    let len = file.metadata()?.len();
+    if len == 0 {
+        return Ok(());
+    }
+    let mut f = file;
+    let mut back = 0u64;
+    let mut buf = [0u8; 4096];
+    loop {
+        let step = (buf.len() as u64).min(len - back);
+        if step == 0 {
+            break;
+        }
+        f.seek(SeekFrom::Start(len - back - step))?;
+        f.read_exact(&mut buf[..step as usize])?;
+        if let Some(i) = buf[..step as usize].iter().rposition(|&b| b == b'\n') {
+            let keep = len - back - step + i as u64 + 1;
+            if keep < len {
+                file.set_len(keep)?;
+            }
+            return Ok(());
+        }
+        back += step;
+    }
+    file.set_len(0)
+}
 
 impl Outputs {
     /// Opens the output directory; `fresh` starts a new estimates.jsonl
     /// (replay), otherwise records are appended (the daemon).
     pub fn open(dir: &Path, layout: &Layout, fresh: bool) -> Result<Outputs> {
         std::fs::create_dir_all(dir).at(dir)?;
-        let estimates = open_lines(&dir.join(ESTIMATES_FILE), fresh)?;
+        Self::build(dir, layout, fresh, false)
+    }
+
+    /// The daemon's outputs: nothing that fails to write stops it (see
+    /// [`JsonLines`]); the directory may not even exist yet.
+    pub fn open_resilient(dir: &Path, layout: &Layout) -> Result<Outputs> {
+        Self::build(dir, layout, false, true)
+    }
+
+    fn build(dir: &Path, layout: &Layout, fresh: bool, resilient: bool) -> Result<Outputs> {
+        let estimates = JsonLines::open(dir.join(ESTIMATES_FILE), fresh, resilient)?;
         Ok(Outputs {
             dir: dir.to_owned(),
             estimates,
             spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone()),
             latest: false,
             history: None,
+            resilient,
+            latest_failing: false,
         })
-    }
-
-    /// Keeps noise-history.jsonl too: new (`fresh`) or appended to.
-    pub fn with_history(mut self, fresh: bool) -> Result<Self> {
-        let path = self.dir.join(HISTORY_FILE);
-        self.history = Some(open_lines(&path, fresh)?);
-        Ok(self)
-    }
-
-    /// Appends one history line, in one write.
-    pub fn write_history(&mut self, record: &HistoryRecord) -> Result<()> {
-        let Some(file) = &mut self.history else {
-            return Ok(());
-        };
-        let mut line = serde_json::to_string(record).expect("history lines serialize");
-        line.push('\n');
-        let path = self.dir.join(HISTORY_FILE);
-        file.write_all(line.as_bytes()).at(&path)?;
-        file.flush().at(&path)
     }
 
     /// Keeps `latest.json` too: the newest record, replaced atomically.
@@ -74,37 +226,67 @@ impl Outputs {
         self
     }
 
+    /// Keeps noise-history.jsonl too: new (`fresh`) or appended to.
+    pub fn with_history(mut self, fresh: bool) -> Result<Self> {
+        let path = self.dir.join(HISTORY_FILE);
+        self.history = Some(JsonLines::open(path, fresh, self.resilient)?);
+        Ok(self)
+    }
+
+    /// Appends one history line, in one write.
+    pub fn write_history(&mut self, record: &HistoryRecord) -> Result<()> {
+        match &mut self.history {
+            Some(h) => h.append(serde_json::to_string(record).expect("history lines serialize")),
+            None => Ok(()),
+        }
+    }
+
     /// Reopens estimates.jsonl and noise-history.jsonl (after logrotate
     /// moved them away).
     pub fn reopen(&mut self) -> Result<()> {
-        self.estimates = open_lines(&self.dir.join(ESTIMATES_FILE), false)?;
-        if self.history.is_some() {
-            self.history = Some(open_lines(&self.dir.join(HISTORY_FILE), false)?);
+        for lines in std::iter::once(&mut self.estimates).chain(self.history.as_mut()) {
+            if let Err(e) = lines.reopen() {
+                if !self.resilient {
+                    return Err(e);
+                }
+                lines.failed(&e);
+            }
         }
         Ok(())
     }
 
     /// Appends one record as one line, in one write.
     pub fn write_record(&mut self, record: &Record) -> Result<()> {
-        let mut line = serde_json::to_string(record).expect("records serialize");
-        line.push('\n');
-        let path = self.dir.join(ESTIMATES_FILE);
-        self.estimates.write_all(line.as_bytes()).at(&path)?;
-        self.estimates.flush().at(&path)?;
+        let line = serde_json::to_string(record).expect("records serialize");
         if self.latest {
-            replace_atomically(&self.dir.join(LATEST_FILE), line.as_bytes(), false)?;
+            let path = self.dir.join(LATEST_FILE);
+            match replace_atomically(&path, format!("{line}\n").as_bytes(), false) {
+                Ok(()) => self.latest_failing = false,
+                Err(e) if self.resilient => {
+                    if !self.latest_failing {
+                        tracing::error!("{e}: latest.json is not up to date");
+                    }
+                    self.latest_failing = true;
+                }
+                Err(e) => return Err(e),
+            }
         }
-        Ok(())
+        self.estimates.append(line)
+    }
+
+    /// Lines lost while estimates.jsonl could not be written.
+    pub fn lines_dropped(&self) -> u64 {
+        self.estimates.dropped
     }
 
     /// Hands the newest spectra to the writer thread (never waits on disk).
-    pub fn post_spectra(&self, m: &Arc<CsdMatrix>) {
-        self.spectra.post(Arc::clone(m));
+    pub fn post_spectra(&self, m: &Arc<CsdMatrix>, layout: &Layout) {
+        self.spectra.post(Arc::clone(m), layout);
     }
 
     /// Writes the last spectra and waits until they are on disk.
-    pub fn finish(self, last: &Arc<CsdMatrix>) -> Result<SpectraStats> {
-        self.spectra.finish(Arc::clone(last))
+    pub fn finish(self, last: &Arc<CsdMatrix>, layout: &Layout) -> Result<SpectraStats> {
+        self.spectra.finish(Arc::clone(last), layout)
     }
 }
 
@@ -113,6 +295,7 @@ fn open_lines(path: &Path, fresh: bool) -> Result<File> {
     OpenOptions::new()
         .create(true)
         .append(!fresh)
+        .read(true)
         .write(true)
         .truncate(fresh)
         .open(path)
@@ -129,7 +312,7 @@ pub struct SpectraStats {
 
 #[derive(Default)]
 struct Slot {
-    latest: Option<Arc<CsdMatrix>>,
+    latest: Option<(Arc<CsdMatrix>, Layout)>,
     closing: bool,
     stats: SpectraStats,
 }
@@ -144,7 +327,7 @@ struct SpectraWriter {
 }
 
 impl SpectraWriter {
-    fn spawn(path: PathBuf, layout: Layout) -> Self {
+    fn spawn(path: PathBuf, _layout: Layout) -> Self {
         let shared = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
         let theirs = Arc::clone(&shared);
         let handle = std::thread::Builder::new()
@@ -153,8 +336,9 @@ impl SpectraWriter {
                 let (slot, ready) = &*theirs;
                 // The first version waits too: a fast replay writes only its last.
                 let mut last_write = std::time::Instant::now();
+                let mut final_error: Result<()> = Ok(());
                 loop {
-                    let m = {
+                    let (m, layout) = {
                         let mut s = slot.lock().unwrap();
                         loop {
                             let due = last_write + MIN_REWRITE;
@@ -166,33 +350,50 @@ impl SpectraWriter {
                                 None => s = ready.wait(s).unwrap(),
                             }
                         }
+                        let closing = s.closing;
                         match s.latest.take() {
                             Some(m) => m,
-                            None => return Ok(()),
+                            None if closing => return final_error,
+                            None => continue,
                         }
                     };
                     let wanted: Vec<usize> = (0..m.bins()).collect();
                     let e = estimate(m, &layout, &wanted);
-                    replace_atomically(&path, spectra_csv(&layout, &e).as_bytes(), true)?;
                     last_write = std::time::Instant::now();
-                    slot.lock().unwrap().stats.written += 1;
+                    // A failing disk skips this version; the next is tried
+                    // (the file is whole either way, old or new).
+                    match replace_atomically(&path, spectra_csv(&layout, &e).as_bytes(), true) {
+                        Ok(()) => {
+                            if final_error.is_err() {
+                                tracing::info!("{}: written again", path.display());
+                            }
+                            final_error = Ok(());
+                            slot.lock().unwrap().stats.written += 1;
+                        }
+                        Err(e) => {
+                            if final_error.is_ok() {
+                                tracing::error!("{e}: spectra.csv is not up to date");
+                            }
+                            final_error = Err(e);
+                        }
+                    }
                 }
             })
             .expect("the spectra writer thread starts");
         Self { shared, handle }
     }
 
-    fn post(&self, m: Arc<CsdMatrix>) {
+    fn post(&self, m: Arc<CsdMatrix>, layout: &Layout) {
         let (slot, ready) = &*self.shared;
         let mut s = slot.lock().unwrap();
-        if s.latest.replace(m).is_some() {
+        if s.latest.replace((m, layout.clone())).is_some() {
             s.stats.superseded += 1;
         }
         ready.notify_one();
     }
 
-    fn finish(self, last: Arc<CsdMatrix>) -> Result<SpectraStats> {
-        self.post(last);
+    fn finish(self, last: Arc<CsdMatrix>, layout: &Layout) -> Result<SpectraStats> {
+        self.post(last, layout);
         self.shared.0.lock().unwrap().closing = true;
         self.shared.1.notify_one();
         self.handle

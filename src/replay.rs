@@ -125,7 +125,7 @@ pub fn run(
     let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
     let final_record = Record::new(&pipeline, &snap, &counters, true);
     outputs.write_record(&final_record)?;
-    outputs.finish(&snap.estimates.matrix)?;
+    outputs.finish(&snap.estimates.matrix, pipeline.layout())?;
     Ok(ReplayResult {
         final_record,
         bins: config.spectra.segment_len / 2 + 1,
@@ -152,7 +152,7 @@ fn write_updates(
             continue;
         }
         outputs.write_record(&Record::new(pipeline, snap, &counters, false))?;
-        outputs.post_spectra(&snap.estimates.matrix);
+        outputs.post_spectra(&snap.estimates.matrix, pipeline.layout());
         records += 1;
     }
     Ok(records)

@@ -626,3 +626,46 @@ fn the_daemon_removes_stationxml_responses() {
     }
     drop(boards);
 }
+
+/// A full disk under the outputs (estimates.jsonl on /dev/full, which
+/// fails every write with ENOSPC): the daemon logs it at once, keeps
+/// estimating, and when space returns every record is written, in order,
+/// with no torn line; a torn line from before the start is cut.
+#[test]
+fn a_full_disk_costs_no_estimate_and_leaves_no_torn_line() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors = three_binary_sensors();
+    let t = Test::new(tmp.path(), &sensors, 10.0);
+    let out = t.dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let history = out.join("noise-history.jsonl");
+    std::fs::write(&history, "{\"whole\":1}\n{\"torn\":").unwrap();
+    std::os::unix::fs::symlink("/dev/full", out.join("estimates.jsonl")).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES / 2, 20);
+    wait_until("the failure logged", Duration::from_secs(10), || {
+        t.log().contains("No space left on device")
+    });
+    assert_eq!(std::fs::read_to_string(&history).unwrap(), "{\"whole\":1}\n");
+    // latest.json is another file: it goes on.
+    let during = t.latest().expect("latest.json while estimates.jsonl fails");
+    // Space returns.
+    std::fs::remove_file(out.join("estimates.jsonl")).unwrap();
+    feed(&t, &mut boards, PIECES / 2..PIECES, 20);
+    wait_until("the catch-up", Duration::from_secs(10), || {
+        t.log().contains("writable again")
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    let records = t.records();
+    let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    assert!(text.ends_with('\n'));
+    assert_eq!(log_lines(&t.log(), &["No space left on device"]), 1, "{}", t.log());
+    // Every update since the start is there, in order: none lost.
+    let ends: Vec<f64> = records.iter().map(|r| r["window_end_s"].as_f64().unwrap()).collect();
+    assert!(ends.windows(2).all(|w| w[0] <= w[1]), "{ends:?}");
+    assert!(ends[0] <= during["window_end_s"].as_f64().unwrap());
+    assert!(records.len() >= 10, "{} records", records.len());
+    assert_eq!(records.last().unwrap()["final"], true);
+}

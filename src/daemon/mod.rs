@@ -25,7 +25,7 @@ pub use processor::status_line;
 pub use reader::{BACKOFF_MAX, BACKOFF_START};
 
 use crate::config::{Config, ConfigError};
-use crate::error::{Error, IoContext, Result};
+use crate::error::{Error, Result};
 use crate::estimate::Layout;
 use crate::output::Outputs;
 use crate::wire::BoardDecoder;
@@ -116,13 +116,16 @@ pub fn run(config_path: &Path) -> Result<()> {
         }
         None => None,
     };
-    let mut outputs = Outputs::open(out, &Layout::new(&config), false)?.with_latest();
+    let mut outputs = Outputs::open_resilient(out, &Layout::new(&config))?.with_latest();
     if config.output.history_every_s > 0.0 {
         outputs = outputs.with_history(false)?;
     }
-    std::fs::create_dir_all(&config.daemon.record_dir).at(&config.daemon.record_dir)?;
-    if let Some(dir) = &config.daemon.mseed_dir {
-        std::fs::create_dir_all(dir).at(dir)?;
+    // A directory that cannot be made yet is retried by its writer, with
+    // backoff: a full or read-only disk must not keep estimates from running.
+    for dir in std::iter::once(&config.daemon.record_dir).chain(&config.daemon.mseed_dir) {
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            tracing::error!(dir = %dir.display(), "cannot create: {e}; retried while running");
+        }
     }
     tracing::info!(config = %config_path.display(), output = %out.display(), "huddle run starting");
 

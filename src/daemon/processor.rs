@@ -61,7 +61,7 @@ impl Processor {
             }
             let record = self.record(snap, false);
             self.outputs.write_record(&record)?;
-            self.outputs.post_spectra(&snap.estimates.matrix);
+            self.outputs.post_spectra(&snap.estimates.matrix, self.pipeline.layout());
             notify::status(&status_line(&record));
             self.check_offsets(&record);
         }
@@ -137,7 +137,7 @@ impl Processor {
             Some(snap) => {
                 let record = self.record(&snap, true);
                 self.outputs.write_record(&record)?;
-                self.outputs.finish(&snap.estimates.matrix)?;
+                self.outputs.finish(&snap.estimates.matrix, self.pipeline.layout())?;
             }
             None => {
                 tracing::warn!("stopped before a single segment was complete: no final estimate")

@@ -28,7 +28,13 @@ struct Recorder {
     statuses: Vec<SharedStatus>,
     period: Option<Period>,
     failing: bool,
+    /// While no period can be opened: when to try again, and the next wait.
+    retry_at: Option<Instant>,
+    backoff: Duration,
 }
+
+/// The longest wait between two attempts to open a recording period.
+const MAX_BACKOFF: Duration = Duration::from_secs(60);
 
 fn now_s() -> f64 {
     SystemTime::now()
@@ -59,16 +65,25 @@ impl Recorder {
         }
         std::fs::create_dir_all(&dir)?;
         let header = "# Recorded by `huddle run`: the config this recording was made with.\n";
-        std::fs::write(
+        let files = std::fs::write(
             dir.join(fixture::CONFIG_FILE),
             header.to_string() + &self.config.to_toml(),
-        )?;
-        let files = self
-            .config
-            .sensor
-            .iter()
-            .map(|s| File::create(fixture::capture_path(&dir, s)).map(BufWriter::new))
-            .collect::<std::io::Result<Vec<_>>>()?;
+        )
+        .and_then(|()| {
+            self.config
+                .sensor
+                .iter()
+                .map(|s| File::create(fixture::capture_path(&dir, s)).map(BufWriter::new))
+                .collect::<std::io::Result<Vec<_>>>()
+        });
+        let files = match files {
+            Ok(f) => f,
+            Err(e) => {
+                // Leave no empty directory behind for each attempt.
+                let _ = std::fs::remove_dir_all(&dir);
+                return Err(e);
+            }
+        };
         tracing::info!(dir = %dir.display(), "recording");
         Ok(Period {
             dir,
@@ -79,12 +94,20 @@ impl Recorder {
 
     fn write(&mut self, chunk: Chunk) {
         let rotate = self.period.as_ref().is_none_or(|p| now_s() >= p.ends_at);
-        if rotate {
+        let waiting = self.period.is_none() && self.retry_at.is_some_and(|t| Instant::now() < t);
+        if rotate && !waiting {
             self.flush();
             self.period = match self.open_period() {
-                Ok(p) => Some(p),
+                Ok(p) => {
+                    self.retry_at = None;
+                    self.backoff = Duration::from_secs(1);
+                    Some(p)
+                }
                 Err(e) => {
                     self.fail(&self.config.daemon.record_dir.clone(), &e);
+                    // Tried again later, not for every chunk.
+                    self.retry_at = Some(Instant::now() + self.backoff);
+                    self.backoff = (self.backoff * 2).min(MAX_BACKOFF);
                     None
                 }
             };
@@ -94,7 +117,12 @@ impl Recorder {
             None => Err(std::io::Error::other("no recording directory")),
         };
         match result {
-            Ok(()) => self.failing = false,
+            Ok(()) => {
+                if self.failing {
+                    tracing::info!("recording again");
+                }
+                self.failing = false
+            }
             Err(e) => {
                 let dir = self
                     .period
@@ -144,6 +172,8 @@ pub fn spawn(
                 statuses,
                 period: None,
                 failing: false,
+                retry_at: None,
+                backoff: Duration::from_secs(1),
             };
             let mut last_flush = Instant::now();
             loop {
