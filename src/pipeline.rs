@@ -231,7 +231,23 @@ pub struct Pipeline {
     interval: Option<(i64, i64)>,
     transients: Option<TransientGate>,
     transients_before_interval: u64,
+    /// The config as given, and which of its sensors the pipeline uses
+    /// (all but those excluded for data that cannot fit, see [`Self::push`]).
+    full: Config,
+    active: Vec<usize>,
+    excluded: Vec<Excluded>,
+    all_responses: Option<ChannelResponses>,
 }
+
+/// A sensor left out of the estimates, and why.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Excluded {
+    pub sensor: String,
+    pub reason: String,
+}
+
+/// The fewest sensors estimates need.
+pub const MIN_SENSORS: usize = 3;
 
 impl Pipeline {
     pub fn new(config: &Config) -> Self {
@@ -240,6 +256,13 @@ impl Pipeline {
 
     /// A pipeline whose spectra have `responses` removed (physical units).
     pub fn with_responses(config: &Config, responses: Option<ChannelResponses>) -> Self {
+        let mut p = Self::build(config, responses.clone());
+        p.all_responses = responses;
+        p
+    }
+
+    /// The pipeline for `config`'s sensors, all of them active.
+    fn build(config: &Config, responses: Option<ChannelResponses>) -> Self {
         let mut layout = Layout::new(config);
         if let Some(r) = &responses {
             for s in &mut layout.sensors {
@@ -293,7 +316,73 @@ impl Pipeline {
                 .then(|| TransientGate::new(s.transient_threshold_db, channels, bins)),
             layout,
             config: config.clone(),
+            full: config.clone(),
+            active: (0..config.sensor.len()).collect(),
+            excluded: Vec::new(),
+            all_responses: None,
         }
+    }
+
+    /// Leaves config sensor `sensor` out from now on: the estimates start
+    /// again with the others (a window of mixed layouts would mean nothing).
+    fn exclude(&mut self, sensor: usize, reason: String) {
+        let active: Vec<usize> = self
+            .active
+            .iter()
+            .copied()
+            .filter(|&s| s != sensor)
+            .collect();
+        let mut reduced = self.full.clone();
+        reduced.sensor = active
+            .iter()
+            .map(|&s| self.full.sensor[s].clone())
+            .collect();
+        let responses = self.all_responses.as_ref().map(|r| {
+            let mut offset = 0;
+            let mut keep = Vec::new();
+            for (i, s) in self.full.sensor.iter().enumerate() {
+                if active.contains(&i) {
+                    keep.extend(r.inverse[offset..offset + s.channels.len()].iter().cloned());
+                }
+                offset += s.channels.len();
+            }
+            ChannelResponses {
+                inverse: keep,
+                quantity: r.quantity,
+            }
+        });
+        let mut fresh = Self::build(&reduced, responses);
+        fresh.full = std::mem::replace(&mut self.full, reduced);
+        fresh.active = active;
+        fresh.all_responses = self.all_responses.take();
+        fresh.excluded = std::mem::take(&mut self.excluded);
+        fresh.excluded.push(Excluded {
+            sensor: fresh.full.sensor[sensor].label().to_string(),
+            reason,
+        });
+        // The old worker ends when its queue closes; what it still had to
+        // say was about the old layout.
+        *self = fresh;
+    }
+
+    /// Whether config sensor `sensor` has been left out.
+    pub fn lane_is_excluded(&self, sensor: usize) -> bool {
+        self.lane(sensor).is_none()
+    }
+
+    /// Sensors left out of the estimates so far.
+    pub fn excluded(&self) -> &[Excluded] {
+        &self.excluded
+    }
+
+    /// The config sensor of each sensor of the layout.
+    pub fn active(&self) -> &[usize] {
+        &self.active
+    }
+
+    /// The lane of config sensor `sensor`, if it is active.
+    fn lane(&self, sensor: usize) -> Option<usize> {
+        self.active.iter().position(|&s| s == sensor)
     }
 
     pub fn config(&self) -> &Config {
@@ -304,13 +393,19 @@ impl Pipeline {
         &self.layout
     }
 
+    /// Alignment figures of config sensor `sensor` (none once excluded).
     pub fn lane_health(&self, sensor: usize) -> LaneHealth {
-        self.aligner.health(sensor)
+        self.lane(sensor)
+            .map_or_else(LaneHealth::default, |l| self.aligner.health(l))
     }
 
-    /// Where `sensor`'s data end so far (replay feeds the one furthest behind).
+    /// Where config sensor `sensor`'s data end so far (replay feeds the one
+    /// furthest behind); an excluded sensor is never waited for.
     pub fn buffered_end(&self, sensor: usize) -> Option<i64> {
-        self.aligner.buffered_end(sensor)
+        match self.lane(sensor) {
+            Some(l) => self.aligner.buffered_end(l),
+            None => Some(i64::MAX),
+        }
     }
 
     /// Aligned positions seen, from the first to the newest.
@@ -349,13 +444,24 @@ impl Pipeline {
             .expect("the spectral worker runs");
     }
 
-    /// Adds a decoded block of `sensor` and processes whatever becomes
-    /// aligned; updates that fall due are collected by [`Self::take_updates`].
+    /// Adds a decoded block of config sensor `sensor` and processes
+    /// whatever becomes aligned; updates that fall due are collected by
+    /// [`Self::take_updates`]. A block that cannot fit the config (channel
+    /// count, rate) is refused; its sensor is then left out, if enough
+    /// others remain, so that one bad board does not stop the rest.
     pub fn push(&mut self, sensor: usize, block: &Block) -> Result<(), Mismatch> {
-        if self.time_base.is_none() && self.config.align == Align::Index && sensor == 0 {
+        let Some(lane) = self.lane(sensor) else {
+            return Ok(());
+        };
+        if self.time_base.is_none() && self.config.align == Align::Index && lane == 0 {
             self.time_base = block.time_ns().map(|t| (block.first_index() as i64, t));
         }
-        self.aligner.push(sensor, block)?;
+        if let Err(m) = self.aligner.push(lane, block) {
+            if self.active.len() > MIN_SENSORS {
+                self.exclude(sensor, m.to_string());
+            }
+            return Err(m);
+        }
         while let Some(chunk) = self.aligner.pop() {
             let capacity = self.config.spectra.average_segments;
             let mut segments = Vec::new();
@@ -439,9 +545,13 @@ impl Pipeline {
         self.outstanding += 1;
     }
 
-    /// Sensors alignment is waiting for (nothing buffered).
+    /// Config sensors alignment is waiting for (nothing buffered).
     pub fn waiting_for(&self) -> Vec<usize> {
-        self.aligner.waiting_for()
+        self.aligner
+            .waiting_for()
+            .into_iter()
+            .map(|l| self.active[l])
+            .collect()
     }
 
     /// Lets the other sensors go on when one has stalled for more than

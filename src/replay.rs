@@ -73,7 +73,7 @@ pub fn run(
     loop {
         // Read from the sensor furthest behind; stop when one has ended,
         // since nothing more can be aligned after that.
-        if ended.iter().any(|&e| e) {
+        if (0..sources.len()).any(|i| ended[i] && !pipeline.lane_is_excluded(i)) {
             break;
         }
         let next = (0..sources.len())
@@ -85,6 +85,15 @@ pub fn run(
         };
         if let Err(m) = pipeline.push(next, &block) {
             let src = &sources[next];
+            if pipeline.lane_is_excluded(next) {
+                eprintln!(
+                    "warning: {}: {m}; sensor {:?} is left out, the other {} go on",
+                    src.describe(),
+                    config.sensor[next].name,
+                    pipeline.active().len()
+                );
+                continue;
+            }
             return Err(Error::Invalid(format!(
                 "{}: {m}; {}",
                 src.describe(),

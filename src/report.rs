@@ -43,6 +43,9 @@ pub struct Record {
     pub channels: Vec<ChannelRecord>,
     pub relative_response: Vec<SensorResponse>,
     pub health: Vec<SensorHealth>,
+    /// Sensors left out of the estimates (data that cannot fit the config).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub excluded: Vec<crate::pipeline::Excluded>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -416,11 +419,15 @@ impl Record {
                 .map(|(i, s)| SensorHealth {
                     sensor: s.name.clone(),
                     link: None,
-                    stream: streams.get(i).copied().unwrap_or_default(),
-                    alignment: pipeline.lane_health(i),
+                    stream: streams
+                        .get(pipeline.active()[i])
+                        .copied()
+                        .unwrap_or_default(),
+                    alignment: pipeline.lane_health(pipeline.active()[i]),
                     ill_conditioned_bins: e.ill_conditioned[i].iter().filter(|&&b| b).count(),
                 })
                 .collect(),
+            excluded: pipeline.excluded().to_vec(),
         }
     }
 }

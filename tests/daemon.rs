@@ -647,7 +647,10 @@ fn a_full_disk_costs_no_estimate_and_leaves_no_torn_line() {
     wait_until("the failure logged", Duration::from_secs(10), || {
         t.log().contains("No space left on device")
     });
-    assert_eq!(std::fs::read_to_string(&history).unwrap(), "{\"whole\":1}\n");
+    assert_eq!(
+        std::fs::read_to_string(&history).unwrap(),
+        "{\"whole\":1}\n"
+    );
     // latest.json is another file: it goes on.
     let during = t.latest().expect("latest.json while estimates.jsonl fails");
     // Space returns.
@@ -661,9 +664,17 @@ fn a_full_disk_costs_no_estimate_and_leaves_no_torn_line() {
     let records = t.records();
     let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
     assert!(text.ends_with('\n'));
-    assert_eq!(log_lines(&t.log(), &["No space left on device"]), 1, "{}", t.log());
+    assert_eq!(
+        log_lines(&t.log(), &["No space left on device"]),
+        1,
+        "{}",
+        t.log()
+    );
     // Every update since the start is there, in order: none lost.
-    let ends: Vec<f64> = records.iter().map(|r| r["window_end_s"].as_f64().unwrap()).collect();
+    let ends: Vec<f64> = records
+        .iter()
+        .map(|r| r["window_end_s"].as_f64().unwrap())
+        .collect();
     assert!(ends.windows(2).all(|w| w[0] <= w[1]), "{ends:?}");
     assert!(ends[0] <= during["window_end_s"].as_f64().unwrap());
     assert!(records.len() >= 10, "{} records", records.len());

@@ -313,3 +313,55 @@ fn a_board_restart_under_index_alignment_costs_only_its_gap() {
     );
     assert!(rolling["segments"].as_u64().unwrap() >= 40);
 }
+
+#[test]
+fn a_board_with_the_wrong_channel_count_is_left_out_and_the_others_go_on() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut scenario = boards("", "time", "binary");
+    scenario += "\n[[sensor]]\nname = \"s4\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nunit = \"m/s^2\"\nformat = \"binary\"\nsample_format = \"f32\"\nnoise_psd = 1e-13\n";
+    let dir = simulate(&tmp.path().join("four"), &scenario);
+    // The config says two channels; the board sends three.
+    let config = std::fs::read_to_string(dir.join("huddle.toml")).unwrap();
+    let at = config.find("name = \"s4\"").unwrap();
+    let (head, tail) = config.split_at(at);
+    let tail = tail.replacen(
+        "channels = [\"x\", \"y\", \"z\"]",
+        "channels = [\"x\", \"y\"]",
+        1,
+    );
+    let tail = tail.replacen(
+        "counts_per_unit = [1000000000.0, 1000000000.0, 1000000000.0]",
+        "counts_per_unit = 1000000000.0",
+        1,
+    );
+    std::fs::write(dir.join("huddle.toml"), format!("{head}{tail}")).unwrap();
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("s4") && stderr(&o).contains("left out"),
+        "{}",
+        stderr(&o)
+    );
+    let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let last: serde_json::Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    assert_eq!(last["excluded"][0]["sensor"], "s4");
+    assert_eq!(last["channels"].as_array().unwrap().len(), 9);
+    assert!(
+        last["segments"].as_u64().unwrap() > 400,
+        "{}",
+        last["segments"]
+    );
+    for ch in last["channels"].as_array().unwrap() {
+        assert!(
+            ch["bands"][0]["multi_axis"]["noise_db"].as_f64().is_some(),
+            "{}",
+            ch["id"]
+        );
+    }
+}

@@ -46,8 +46,8 @@ impl Processor {
             .collect();
         let counters: Vec<_> = links.iter().map(|(_, c)| *c).collect();
         let mut record = Record::new(&self.pipeline, snap, &counters, is_final);
-        for (h, (link, _)) in record.health.iter_mut().zip(&links) {
-            h.link = Some(*link);
+        for (h, &s) in record.health.iter_mut().zip(self.pipeline.active()) {
+            h.link = Some(links[s].0);
         }
         record
     }
@@ -61,7 +61,8 @@ impl Processor {
             }
             let record = self.record(snap, false);
             self.outputs.write_record(&record)?;
-            self.outputs.post_spectra(&snap.estimates.matrix, self.pipeline.layout());
+            self.outputs
+                .post_spectra(&snap.estimates.matrix, self.pipeline.layout());
             notify::status(&status_line(&record));
             self.check_offsets(&record);
         }
@@ -86,7 +87,12 @@ impl Processor {
             let i = item.sensor;
             if !self.mismatch_logged[i] {
                 self.mismatch_logged[i] = true;
-                tracing::error!(sensor = %self.config.sensor[i].name, "blocks ignored: {m}; fix the config or the board");
+                let name = &self.config.sensor[i].name;
+                if self.pipeline.lane_is_excluded(i) {
+                    tracing::error!(sensor = %name, "left out of the estimates: {m}; the other {} sensors go on (fix the config or the board, then restart)", self.pipeline.active().len());
+                } else {
+                    tracing::error!(sensor = %name, "blocks ignored: {m}; fix the config or the board");
+                }
             }
         }
     }
@@ -137,7 +143,8 @@ impl Processor {
             Some(snap) => {
                 let record = self.record(&snap, true);
                 self.outputs.write_record(&record)?;
-                self.outputs.finish(&snap.estimates.matrix, self.pipeline.layout())?;
+                self.outputs
+                    .finish(&snap.estimates.matrix, self.pipeline.layout())?;
             }
             None => {
                 tracing::warn!("stopped before a single segment was complete: no final estimate")
