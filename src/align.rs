@@ -36,9 +36,12 @@ pub struct LaneHealth {
     pub late_samples: u64,
     /// Samples without a valid time stamp under `align = "time"`.
     pub untimed_samples: u64,
-    /// Samples given up because another board stalled for longer than
-    /// `max_stall_s` (live runs only).
+    /// Samples of this board given up because another board stalled for
+    /// longer than `max_stall_s` (live runs only): the others' fault.
     pub stall_dropped_samples: u64,
+    /// Times this board was the one that stalled (had nothing when a gap
+    /// was declared).
+    pub stalls: u64,
     /// Mean and largest offset of the board's time stamps from the sample
     /// grid, in samples (time alignment only).
     pub mean_time_offset_samples: f64,
@@ -392,6 +395,11 @@ impl Aligner {
         let before = self.cursor.unwrap_or(i64::MIN);
         if floor <= before {
             return 0;
+        }
+        for lane in &mut self.lanes {
+            if lane.runs.is_empty() {
+                lane.health.stalls += 1;
+            }
         }
         for lane in &mut self.lanes {
             let c = lane.channels;

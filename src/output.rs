@@ -259,19 +259,32 @@ impl Outputs {
     pub fn write_record(&mut self, record: &Record) -> Result<()> {
         let line = serde_json::to_string(record).expect("records serialize");
         if self.latest {
-            let path = self.dir.join(LATEST_FILE);
-            match replace_atomically(&path, format!("{line}\n").as_bytes(), false) {
-                Ok(()) => self.latest_failing = false,
-                Err(e) if self.resilient => {
-                    if !self.latest_failing {
-                        tracing::error!("{e}: latest.json is not up to date");
-                    }
-                    self.latest_failing = true;
-                }
-                Err(e) => return Err(e),
-            }
+            self.replace_latest(&line)?;
         }
         self.estimates.append(line)
+    }
+
+    /// Rewrites latest.json alone (a board's link changed between updates).
+    pub fn write_latest(&mut self, record: &Record) {
+        if self.latest {
+            let line = serde_json::to_string(record).expect("records serialize");
+            let _ = self.replace_latest(&line);
+        }
+    }
+
+    fn replace_latest(&mut self, line: &str) -> Result<()> {
+        let path = self.dir.join(LATEST_FILE);
+        match replace_atomically(&path, format!("{line}\n").as_bytes(), false) {
+            Ok(()) => self.latest_failing = false,
+            Err(e) if self.resilient => {
+                if !self.latest_failing {
+                    tracing::error!("{e}: latest.json is not up to date");
+                }
+                self.latest_failing = true;
+            }
+            Err(e) => return Err(e),
+        }
+        Ok(())
     }
 
     /// Lines lost while estimates.jsonl could not be written.

@@ -296,12 +296,15 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             n("frames_lost"),
             n("restarts")
         );
+        let stalls = h["alignment"]["stalls"].as_u64().unwrap_or(0);
         let mut line = format!("  {:<10} {:<8} {}", text(&h["sensor"]), state, figures);
-        if stalled > 0 {
-            line += &format!(", stalled ({stalled} samples given up)");
+        if stalls > 0 {
+            line += &format!(", STALLED {stalls}x");
+        } else if stalled > 0 {
+            line += &format!(", {stalled} samples given up waiting for a stalled board");
         }
         let bad = matches!(state, "down" | "connecting")
-            || stalled > 0
+            || stalls > 0
             || n("index_gaps") > 0
             || n("crc_failures") > 0
             || n("frames_lost") > 0;

@@ -291,7 +291,29 @@ fn a_board_unplugged_and_plugged_back() {
     let (out_at, back_at) = (20, 35);
     for k in 0..PIECES {
         if k == out_at {
+            wait_until("a first record", Duration::from_secs(10), || {
+                t.latest().is_some()
+            });
             unplug(boards[1].take().unwrap(), &t.link(1));
+            // latest.json says so within a second, not at the next update.
+            let shown = std::panic::catch_unwind(|| {
+                wait_until(
+                    "s2 down in latest.json",
+                    Duration::from_millis(1000),
+                    || {
+                        t.latest()
+                            .is_some_and(|l| l["health"][1]["link"]["state"] == "down")
+                    },
+                )
+            });
+            assert!(
+                shown.is_ok(),
+                "{:?}",
+                t.latest().map(|l| l["health"].clone())
+            );
+            let l = t.latest().unwrap();
+            assert_eq!(l["health"][0]["link"]["state"], "up");
+            assert_eq!(l["health"][2]["link"]["state"], "up");
             // Long enough for reopening to fail at least once (first try after 0.5 s).
             std::thread::sleep(Duration::from_millis(1500));
         }
@@ -324,6 +346,15 @@ fn a_board_unplugged_and_plugged_back() {
         "the gap is counted: {s2}"
     );
     assert!(last["segments_dropped"].as_u64().unwrap() > 0);
+    // The stall is the unplugged board's, not the others'.
+    assert!(s2["alignment"]["stalls"].as_u64().unwrap() >= 1, "{s2}");
+    for i in [0, 2] {
+        assert_eq!(
+            last["health"][i]["alignment"]["stalls"], 0,
+            "{}",
+            last["health"][i]
+        );
+    }
     // Estimates went on after the board came back.
     let after: Vec<&Value> = records
         .iter()

@@ -31,6 +31,7 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
     let mut latest: Option<(serde_json::Value, Instant)> = None;
     let mut last_draw = Instant::now();
     let mut previous_end: Option<f64> = None;
+    let mut latest_seen: Option<SystemTime> = None;
     loop {
         let poll = follower.poll();
         for note in &poll.notes {
@@ -75,6 +76,30 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
                 .unwrap_or_else(Instant::now);
             latest = Some((record, seen));
             fresh = true;
+        }
+        // The daemon rewrites latest.json alone when a board's link changes
+        // between updates: show that at once.
+        let latest_path = dir.join(huddle::output::LATEST_FILE);
+        let modified = std::fs::metadata(&latest_path)
+            .and_then(|m| m.modified())
+            .ok();
+        if modified.is_some() && modified != latest_seen {
+            latest_seen = modified;
+            let live = std::fs::read_to_string(&latest_path)
+                .ok()
+                .and_then(|t| parse_record(t.trim_end()));
+            if let (Some(live), Some((record, _))) = (live, &mut latest) {
+                if live["window_end_s"] == record["window_end_s"]
+                    && live["health"] != record["health"]
+                {
+                    record["health"] = live["health"].clone();
+                    if !style.color {
+                        let stale = 2.0 * update_s.unwrap_or(DEFAULT_UPDATE_S);
+                        println!("{}", render(record, None, stale, style));
+                    }
+                    fresh = true;
+                }
+            }
         }
         // A terminal: the newest record, redrawn in place (and every second,
         // so the age and staleness stay true).

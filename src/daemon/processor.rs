@@ -17,7 +17,7 @@ use crate::error::Result;
 use crate::history::HistoryRecord;
 use crate::output::Outputs;
 use crate::pipeline::{Pipeline, Snapshot, SnapshotKind};
-use crate::report::Record;
+use crate::report::{LinkState, Record};
 use crate::response::ChannelResponses;
 
 const TICK: Duration = Duration::from_millis(100);
@@ -32,6 +32,10 @@ struct Processor {
     mismatch_logged: Vec<bool>,
     stalled: bool,
     offset_warned: Vec<bool>,
+    /// The newest record, and the link states it was last shown with: a
+    /// link that changes is in latest.json and STATUS= within a tick.
+    last_record: Option<Record>,
+    shown_links: Vec<LinkState>,
 }
 
 impl Processor {
@@ -61,10 +65,16 @@ impl Processor {
             }
             let record = self.record(snap, false);
             self.outputs.write_record(&record)?;
+            self.shown_links = record
+                .health
+                .iter()
+                .filter_map(|h| h.link.map(|l| l.state))
+                .collect();
             self.outputs
                 .post_spectra(&snap.estimates.matrix, self.pipeline.layout());
             notify::status(&status_line(&record));
             self.check_offsets(&record);
+            self.last_record = Some(record);
         }
         Ok(())
     }
@@ -114,8 +124,32 @@ impl Processor {
         self.stalled = released > 0 || (self.stalled && !waiting.is_empty());
         let snaps = self.pipeline.take_updates();
         self.write(snaps)?;
+        self.show_link_changes();
         notify::watchdog();
         Ok(())
+    }
+
+    /// Rewrites latest.json and STATUS= when a board's link changed since
+    /// the newest record: an unplugged board shows at once, not at the
+    /// next update.
+    fn show_link_changes(&mut self) {
+        let Some(record) = &mut self.last_record else {
+            return;
+        };
+        let active = self.pipeline.active();
+        let now: Vec<LinkState> = active
+            .iter()
+            .map(|&s| self.statuses[s].lock().unwrap().link.state)
+            .collect();
+        if now == self.shown_links || record.health.len() != now.len() {
+            return;
+        }
+        for (h, &s) in record.health.iter_mut().zip(active) {
+            h.link = Some(self.statuses[s].lock().unwrap().link);
+        }
+        self.outputs.write_latest(record);
+        notify::status(&status_line(record));
+        self.shown_links = now;
     }
 
     fn run(mut self, blocks: Receiver<SensorBlock>) -> Result<()> {
@@ -213,6 +247,8 @@ pub fn spawn(
                 reopen,
                 mismatch_logged: vec![false; n],
                 stalled: false,
+                last_record: None,
+                shown_links: Vec::new(),
                 offset_warned: vec![false; n],
             }
             .run(blocks)
