@@ -213,7 +213,8 @@ impl Aligner {
                 // Boards on one clock: a restart, or an index that jumps
                 // with no frames lost, continues where the board left off.
                 if let Some(e) = lane.expected {
-                    let jumped = (index + lane.offset - e).abs() > (len as i64).max(2);
+                    let jumped = index.saturating_add(lane.offset).saturating_sub(e).abs()
+                        > (len as i64).max(2);
                     if block.continuity.restart || (jumped && !explained(block)) {
                         lane.offset = e - index;
                         lane.health.reanchors += 1;
@@ -222,7 +223,7 @@ impl Aligner {
                         }
                     }
                 }
-                (index + lane.offset).clamp(0, MAX_POSITION)
+                index.saturating_add(lane.offset).clamp(0, MAX_POSITION)
             }
             Align::Time => match timed {
                 Some((pos, frac)) => {

@@ -431,7 +431,10 @@ impl Pipeline {
         match self.config.align {
             Align::Time => Some(self.aligner.position_to_time_ns(pos)),
             Align::Index => self.time_base.map(|(p0, t0)| {
-                t0 + ((pos - p0) as f64 * 1e9 / self.config.sample_rate_hz).round() as i64
+                t0.saturating_add(
+                    (pos.saturating_sub(p0) as f64 * 1e9 / self.config.sample_rate_hz).round()
+                        as i64,
+                )
             }),
         }
     }
@@ -454,7 +457,9 @@ impl Pipeline {
             return Ok(());
         };
         if self.time_base.is_none() && self.config.align == Align::Index && lane == 0 {
-            self.time_base = block.time_ns().map(|t| (block.first_index() as i64, t));
+            self.time_base = block
+                .time_ns()
+                .map(|t| (block.first_index().min(1 << 62) as i64, t));
         }
         if let Err(m) = self.aligner.push(lane, block) {
             if self.active.len() > MIN_SENSORS {

@@ -10,7 +10,7 @@
 //! ObsPy (libmseed) writes the test fixtures this reader is checked on.
 
 pub mod pack;
-mod parse;
+pub mod parse;
 pub mod steim;
 
 pub use parse::{RecordError, Scanned, parse_header, parse_record, scan};

@@ -109,7 +109,11 @@ pub fn parse_time_ns(s: &str) -> Option<i64> {
         [h, m] => (h, m, 0),
         _ => return None,
     };
-    if !(1..=12).contains(&mo) || !(1..=31).contains(&da) {
+    // Years a nanosecond count since 1970 can hold (i64: 1677 to 2262).
+    if !(1..=12).contains(&mo) || !(1..=31).contains(&da) || !(1678..=2261).contains(&y) {
+        return None;
+    }
+    if !(0..24).contains(&h) || !(0..60).contains(&mi) || !(0..=60).contains(&se) {
         return None;
     }
     let frac_ns: i64 = if frac.is_empty() {
@@ -146,7 +150,12 @@ pub fn parse_time_ns(s: &str) -> Option<i64> {
 /// Reads every channel epoch of a StationXML file.
 pub fn read(path: &Path) -> Result<Vec<ChannelEpoch>> {
     let text = std::fs::read_to_string(path).at(path)?;
-    let doc = roxmltree::Document::parse(&text).map_err(|e| {
+    parse(&text, path)
+}
+
+/// Parses StationXML text (`path` names it in errors).
+pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
+    let doc = roxmltree::Document::parse(text).map_err(|e| {
         Error::Invalid(format!(
             "{}: not valid XML ({e}); give an FDSN StationXML file",
             path.display()

@@ -131,7 +131,7 @@ impl ContinuityTracker {
                     if ahead == 0 {
                     } else if ahead < 1 << 31 {
                         c.frames_lost = ahead as u64;
-                        counters.frames_lost += ahead as u64;
+                        counters.frames_lost = counters.frames_lost.saturating_add(ahead as u64);
                     } else {
                         c.repeated = true;
                         counters.frames_repeated += 1;
@@ -140,18 +140,20 @@ impl ContinuityTracker {
                 if first_index > last.next_index {
                     c.gap_samples = first_index - last.next_index;
                     counters.index_gaps += 1;
-                    counters.gap_samples += c.gap_samples;
+                    counters.gap_samples = counters.gap_samples.saturating_add(c.gap_samples);
                 } else if first_index < last.next_index {
                     c.overlap_samples = last.next_index - first_index;
                     counters.index_overlaps += 1;
-                    counters.overlap_samples += c.overlap_samples;
+                    counters.overlap_samples =
+                        counters.overlap_samples.saturating_add(c.overlap_samples);
                 }
             }
         }
         self.last = Some(Last {
             boot_id,
             seq,
-            next_index: first_index + len,
+            // An index near the end of u64 must not wrap to a small one.
+            next_index: first_index.saturating_add(len),
         });
         c
     }
