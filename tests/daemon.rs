@@ -142,11 +142,16 @@ impl Test {
     }
 
     fn start(&self) -> Daemon {
+        self.start_with(&[])
+    }
+
+    fn start_with(&self, env: &[(&str, &str)]) -> Daemon {
         let config = self.dir.join("huddle.toml");
         Daemon(
             Command::new(env!("CARGO_BIN_EXE_huddle"))
                 .args(["run", "--config", config.to_str().unwrap()])
                 .env("RUST_LOG", "huddle=debug")
+                .envs(env.iter().copied())
                 .stdout(Stdio::null())
                 .stderr(File::create(self.dir.join("daemon.log")).unwrap())
                 .spawn()
@@ -710,4 +715,28 @@ fn a_full_disk_costs_no_estimate_and_leaves_no_torn_line() {
     assert!(ends[0] <= during["window_end_s"].as_f64().unwrap());
     assert!(records.len() >= 10, "{} records", records.len());
     assert_eq!(records.last().unwrap()["final"], true);
+}
+
+/// Under systemd (JOURNAL_STREAM set), log lines carry a `<priority>`
+/// prefix for the journal and no timestamp of their own.
+#[test]
+fn journal_lines_have_priorities_and_no_second_timestamp() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    // No board plugged: each port's failure to open is logged.
+    let daemon = t.start_with(&[("JOURNAL_STREAM", "8:12345")]);
+    wait_until("the start logged", Duration::from_secs(10), || {
+        t.log().contains("huddle run starting") && t.log().contains("board")
+    });
+    t.stop(daemon);
+    let log = t.log();
+    for line in log.lines() {
+        assert!(line.starts_with('<'), "{line}");
+        assert!(!line.contains("2026-") && !line.contains("Z "), "{line}");
+    }
+    assert!(
+        log.lines()
+            .any(|l| l.starts_with("<6>huddle") && l.contains("huddle run starting")),
+        "{log}"
+    );
 }
