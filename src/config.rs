@@ -86,6 +86,11 @@ pub struct DaemonConfig {
     /// If set, every channel is also archived as miniSEED here (SDS layout).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mseed_dir: Option<PathBuf>,
+    /// Recordings older than this many days are deleted (0: kept).
+    pub record_keep_days: f64,
+    /// The oldest recordings are deleted while all of them take more than
+    /// this many bytes (0: no limit).
+    pub record_max_bytes: u64,
 }
 
 impl Default for DaemonConfig {
@@ -97,6 +102,8 @@ impl Default for DaemonConfig {
             max_stall_s: 10.0,
             log_level: "info".into(),
             mseed_dir: None,
+            record_keep_days: 0.0,
+            record_max_bytes: 0,
         }
     }
 }
@@ -396,6 +403,8 @@ struct RawDaemon {
     max_stall_s: Option<Spanned<f64>>,
     log_level: Option<String>,
     mseed_dir: Option<Spanned<PathBuf>>,
+    record_keep_days: Option<Spanned<f64>>,
+    record_max_bytes: Option<Spanned<u64>>,
 }
 
 impl RawDaemon {
@@ -437,6 +446,26 @@ impl RawDaemon {
                 ));
             }
             out.log_level = l;
+        }
+        if let Some(v) = self.record_keep_days {
+            out.record_keep_days = if *v.get_ref() == 0.0 {
+                0.0
+            } else {
+                bounded(at, "daemon.record_keep_days", &v, 0.01, 36_500.0)?
+            };
+        }
+        if let Some(v) = self.record_max_bytes {
+            if *v.get_ref() != 0 && *v.get_ref() < 1 << 20 {
+                return Err(at.error(
+                    Some(v.span()),
+                    "daemon.record_max_bytes",
+                    format!(
+                        "{} is out of range; allowed: 0 (no limit) or 1048576 bytes or more",
+                        v.get_ref()
+                    ),
+                ));
+            }
+            out.record_max_bytes = *v.get_ref();
         }
         if let Some(dir) = self.mseed_dir {
             out.mseed_dir = Some(directory(

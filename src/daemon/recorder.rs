@@ -85,6 +85,7 @@ impl Recorder {
             }
         };
         tracing::info!(dir = %dir.display(), "recording");
+        prune(root, &dir, &self.config.daemon);
         Ok(Period {
             dir,
             ends_at: ((now / rotate).floor() + 1.0) * rotate,
@@ -193,4 +194,91 @@ pub fn spawn(
             }
         })
         .expect("the recorder thread starts")
+}
+
+/// Deletes the oldest recording periods under `root` (never `current`)
+/// that are older than `record_keep_days`, or while all of them together
+/// exceed `record_max_bytes`. Period names are their UTC start, so their
+/// order is their age.
+fn prune(root: &Path, current: &Path, d: &crate::config::DaemonConfig) {
+    if d.record_keep_days == 0.0 && d.record_max_bytes == 0 {
+        return;
+    }
+    let Ok(entries) = std::fs::read_dir(root) else {
+        return;
+    };
+    let mut periods: Vec<(std::path::PathBuf, u64)> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.is_dir() && p != current)
+        .map(|p| {
+            let size = std::fs::read_dir(&p)
+                .into_iter()
+                .flatten()
+                .filter_map(|e| e.ok()?.metadata().ok())
+                .map(|m| m.len())
+                .sum();
+            (p, size)
+        })
+        .collect();
+    periods.sort();
+    let mut total: u64 = periods.iter().map(|p| p.1).sum();
+    let oldest_kept = now_s() - d.record_keep_days * 86_400.0;
+    for (path, size) in periods {
+        let too_old = d.record_keep_days > 0.0
+            && std::fs::metadata(&path)
+                .and_then(|m| m.modified())
+                .ok()
+                .and_then(|t| t.duration_since(UNIX_EPOCH).ok())
+                .is_some_and(|t| t.as_secs_f64() < oldest_kept);
+        let too_big = d.record_max_bytes > 0 && total > d.record_max_bytes;
+        if !(too_old || too_big) {
+            continue;
+        }
+        match std::fs::remove_dir_all(&path) {
+            Ok(()) => {
+                total -= size;
+                tracing::info!(dir = %path.display(), bytes = size, "old recording deleted (record_keep_days / record_max_bytes)");
+            }
+            Err(e) => tracing::warn!(dir = %path.display(), "cannot delete an old recording: {e}"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_oldest_periods_go_first_and_the_current_one_never() {
+        let root = std::env::temp_dir().join(format!("huddle-prune-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        for (name, bytes) in [
+            ("20260101T000000Z", 600_000),
+            ("20260101T010000Z", 600_000),
+            ("20260101T020000Z", 600_000),
+        ] {
+            std::fs::create_dir_all(root.join(name)).unwrap();
+            std::fs::write(root.join(name).join("s1.bin"), vec![0u8; bytes]).unwrap();
+        }
+        let current = root.join("20260101T030000Z");
+        std::fs::create_dir_all(&current).unwrap();
+        std::fs::write(current.join("s1.bin"), vec![0u8; 2_000_000]).unwrap();
+        let d = crate::config::DaemonConfig {
+            record_max_bytes: 1 << 20,
+            ..Default::default()
+        };
+        prune(&root, &current, &d);
+        let left: Vec<String> = {
+            let mut v: Vec<String> = std::fs::read_dir(&root)
+                .unwrap()
+                .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect();
+            v.sort();
+            v
+        };
+        // 1.8 MB of old periods over a 1 MiB limit: the two oldest go.
+        assert_eq!(left, ["20260101T020000Z", "20260101T030000Z"]);
+        std::fs::remove_dir_all(&root).unwrap();
+    }
 }
