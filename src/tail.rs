@@ -119,6 +119,34 @@ pub fn parse_record(line: &str) -> Option<Value> {
 #[derive(Debug, Clone, Copy)]
 pub struct Style {
     pub color: bool,
+    /// Columns to fit (80 at least).
+    pub width: usize,
+}
+
+impl Style {
+    /// For stdout: colour on a terminal, its width (else `COLUMNS`, else 80).
+    pub fn for_stdout() -> Style {
+        use std::io::IsTerminal;
+        let color = std::io::stdout().is_terminal();
+        let mut size = libc::winsize {
+            ws_row: 0,
+            ws_col: 0,
+            ws_xpixel: 0,
+            ws_ypixel: 0,
+        };
+        // SAFETY: TIOCGWINSZ writes a winsize into the struct we pass.
+        let terminal =
+            color && unsafe { libc::ioctl(libc::STDOUT_FILENO, libc::TIOCGWINSZ, &mut size) } == 0;
+        let width = if terminal && size.ws_col > 0 {
+            size.ws_col as usize
+        } else {
+            std::env::var("COLUMNS")
+                .ok()
+                .and_then(|c| c.parse().ok())
+                .unwrap_or(80)
+        };
+        Style { color, width }
+    }
 }
 
 impl Style {
@@ -158,27 +186,49 @@ fn rms(v: Option<f64>) -> String {
 
 /// Renders one record. `age_s` is the time since it was written and
 /// `stale_after_s` when that counts as stale (twice `update_every_s`).
+/// Rows fit `style.width` columns (80 at least): a compact row per channel
+/// and band, the RMS columns where there is room, and the reasons for the
+/// marks below the table, once per sensor.
 pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Style) -> String {
+    let width = style.width.max(80);
+    let clip = |line: String| -> String {
+        if line.chars().count() <= width {
+            line
+        } else {
+            let mut cut: String = line.chars().take(width - 1).collect();
+            cut.push('~');
+            cut
+        }
+    };
     let mut out = String::new();
     let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
-    out += &style.bold(&format!(
-        "huddle {} | {} .. {} | {} segments ({} dropped){}{}",
+    // "2026-06-01 00:00:00..00:09:53" (the date once when it is one day).
+    let (start, end) = (text(&record["window_start"]), text(&record["window_end"]));
+    let short = |t: &str| t.get(11..19).unwrap_or(t).to_string();
+    let span = if start.get(..10) == end.get(..10) && start.len() >= 19 {
+        format!("{} {}..{}Z", &start[..10], short(&start), short(&end))
+    } else {
+        format!("{start}..{end}")
+    };
+    out += &style.bold(&clip(format!(
+        "huddle {} | {span} | {} segments{}{}{}",
         record["config"].as_str().unwrap_or(""),
-        text(&record["window_start"]),
-        text(&record["window_end"]),
         record["segments"],
-        record["segments_dropped"],
+        match record["segments_dropped"].as_u64() {
+            Some(d) if d > 0 => format!(", {d} dropped"),
+            _ => String::new(),
+        },
         if record["final"] == true {
             " | final"
         } else {
             ""
         },
         if record["provisional"] == true {
-            " | PROVISIONAL (few segments)"
+            " | PROVISIONAL"
         } else {
             ""
         }
-    ));
+    )));
     out.push('\n');
     if let Some(age) = age_s {
         let line = format!("last record {age:.0} s ago");
@@ -191,15 +241,16 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         };
         out.push('\n');
     }
-    // Relative response per sensor, for the marks; the reference's mark
-    // lists the others.
+    // Relative response per sensor, for the marks' reasons.
     let mut relative = std::collections::HashMap::new();
     let mut others = Vec::new();
-    let mut reversed = Vec::new();
+    let mut polarity = Vec::new();
     for r in record["relative_response"].as_array().into_iter().flatten() {
         let s = text(&r["sensor"]);
         if let Some(c) = r["reversed_channel"].as_str() {
-            reversed.push(format!("{s}.{c} reversed"));
+            polarity.push(format!("{s}.{c} reversed"));
+        } else if r["reflection"] == true {
+            polarity.push(format!("{s} mirrored (a reflection)"));
         }
         let note = match num(&r["rotation_deg"]) {
             Some(rot) => format!(
@@ -217,14 +268,33 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         }
         relative.insert(s, note);
     }
-    if !reversed.is_empty() {
-        out += &style.yellow(&format!("polarity: {}", reversed.join(", ")));
+    if !polarity.is_empty() {
+        out += &style.yellow(&clip(format!("polarity: {}", polarity.join(", "))));
         out.push('\n');
     }
-    out += &format!(
-        "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>13} {:>9} {:>8}\n",
-        "channel", "band Hz", "PSD dB", "3-chan dB", "rms", "multi dB", "90 % CI", "rms", "SNR dB"
-    );
+    // Wide terminals get the RMS columns too.
+    let wide = width >= 110;
+    let header = if wide {
+        format!(
+            "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7} {:>8} {:>8} marks",
+            "channel", "band Hz", "PSD", "multi", "90 % CI", "SNR", "3-chan", "rms mul", "rms 3ch"
+        )
+    } else {
+        format!(
+            "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7} marks",
+            "channel", "band Hz", "PSD", "multi", "90 % CI", "SNR", "3-chan"
+        )
+    };
+    out += &clip(header);
+    out.push('\n');
+    let mut reasons: Vec<String> = Vec::new();
+    let mut note = |r: String| {
+        if !reasons.contains(&r) {
+            reasons.push(r);
+        }
+    };
+    // Bands whose mean is <= 0, per method and channel: "n/N" bins each.
+    let mut nonpositive: Vec<(String, Vec<String>)> = Vec::new();
     for c in record["channels"].as_array().into_iter().flatten() {
         for b in c["bands"].as_array().into_iter().flatten() {
             let band = format!(
@@ -243,38 +313,82 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             let ci = b["multi_axis"]["ci90_db"]
                 .as_array()
                 .map(|v| [v.first().and_then(num), v.get(1).and_then(num)]);
-            let mut row = format!(
-                "{:<12} {:>11} {:>8} {:>9} {:>9} {:>9} {:>13} {:>9} {:>8}",
-                text(&c["id"]),
-                band,
-                db(num(&b["psd_db"])),
-                db(three),
-                rms(num(&b["three_channel"]["noise_rms"])),
-                db(multi),
-                crate::report::ci_text(ci),
-                rms(num(&b["multi_axis"]["noise_rms"])),
-                db(snr)
-            );
+            let mut marks = String::new();
             for (label, m) in [("3-chan", &b["three_channel"]), ("multi", &b["multi_axis"])] {
                 let bad = m["nonpositive_bins"].as_u64().unwrap_or(0);
                 if m.is_object() && m["noise_db"].is_null() && bad > 0 {
-                    row += &format!(
-                        "  {label}: {bad} of {} bins <= 0",
-                        b["bins"].as_u64().unwrap_or(0)
-                    );
+                    marks.push('-');
+                    let key = format!("{label} of {}", text(&c["id"]));
+                    let n = format!("{bad}/{}", b["bins"].as_u64().unwrap_or(0));
+                    match nonpositive.iter_mut().find(|(k, _)| *k == key) {
+                        Some((_, v)) => v.push(n),
+                        None => nonpositive.push((key, vec![n])),
+                    }
+                }
+                if m["coherence_limited"] == true {
+                    marks.push('c');
+                    note(format!(
+                        "c {label} of {} {band} Hz: coherence-limited, the floor follows the motion ({:.1} dB below it): an upper bound",
+                        text(&c["id"]),
+                        -num(&m["motion_incoherence_db"]).unwrap_or(0.0)
+                    ));
                 }
             }
             if disagree {
+                marks.push('!');
                 let sensor = text(&c["sensor"]);
                 let why = relative
                     .get(&sensor)
                     .cloned()
                     .unwrap_or_else(|| format!("{sensor} is the reference; {}", others.join(", ")));
-                row += &style.yellow(&format!("  ! methods differ > {DISAGREE_DB} dB ({why})"));
+                note(format!(
+                    "! {sensor}: methods differ > {DISAGREE_DB} dB: {why}"
+                ));
             }
-            out += &row;
+            let row = if wide {
+                format!(
+                    "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7} {:>8} {:>8} {marks}",
+                    text(&c["id"]),
+                    band,
+                    db(num(&b["psd_db"])),
+                    db(multi),
+                    crate::report::ci_text(ci),
+                    snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
+                    db(three),
+                    rms(num(&b["multi_axis"]["noise_rms"])),
+                    rms(num(&b["three_channel"]["noise_rms"])),
+                )
+            } else {
+                format!(
+                    "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7} {marks}",
+                    text(&c["id"]),
+                    band,
+                    db(num(&b["psd_db"])),
+                    db(multi),
+                    crate::report::ci_text(ci),
+                    snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
+                    db(three),
+                )
+            };
+            let row = clip(row.trim_end().to_string());
+            out += &if marks.contains('!') {
+                style.yellow(&row)
+            } else {
+                row
+            };
             out.push('\n');
         }
+    }
+    for (key, counts) in &nonpositive {
+        out += &clip(format!(
+            "- {key}: band mean <= 0 ({} bins <= 0)",
+            counts.join(", ")
+        ));
+        out.push('\n');
+    }
+    for r in &reasons {
+        out += &clip(r.clone());
+        out.push('\n');
     }
     out += &format!(
         "unit: {} (dB re 1 unit^2/Hz)\n",
@@ -289,22 +403,27 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             .as_u64()
             .unwrap_or(0);
         let figures = format!(
-            "frames {}, gaps {}, crc errors {}, lost frames {}, restarts {}",
+            "frames {} gaps {} crc {} lost {} restarts {} clipped {} overflow {}",
             n("frames"),
             n("index_gaps"),
             n("crc_failures"),
             n("frames_lost"),
-            n("restarts")
+            n("restarts"),
+            n("clipped_frames"),
+            n("overflow_frames")
         );
         let stalls = h["alignment"]["stalls"].as_u64().unwrap_or(0);
-        let mut line = format!("  {:<10} {:<8} {}", text(&h["sensor"]), state, figures);
+        let mut line = format!("  {:<6} {:<4} {}", text(&h["sensor"]), state, figures);
         if stalls > 0 {
             line += &format!(", STALLED {stalls}x");
         } else if stalled > 0 {
             line += &format!(", {stalled} samples given up waiting for a stalled board");
         }
+        let line = clip(line);
         let bad = matches!(state, "down" | "connecting")
             || stalls > 0
+            || n("clipped_frames") > 0
+            || n("overflow_frames") > 0
             || n("index_gaps") > 0
             || n("crc_failures") > 0
             || n("frames_lost") > 0;

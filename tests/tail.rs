@@ -29,13 +29,25 @@ fn once_matches_the_snapshot() {
         data("tail-record.jsonl"),
     )
     .unwrap();
-    let o = huddle(&["tail", "--once", tmp.path().to_str().unwrap()]);
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_huddle"))
+        .args(["tail", "--once", tmp.path().to_str().unwrap()])
+        .env_remove("COLUMNS")
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     assert!(
         out.lines().nth(1).unwrap().starts_with("last record "),
         "{out}"
     );
+    // Piped with no COLUMNS: 80 columns.
+    for line in out.lines() {
+        assert!(
+            line.chars().count() <= 80,
+            "{} columns: {line}",
+            line.chars().count()
+        );
+    }
     let without_age: String = out
         .lines()
         .filter(|l| !l.starts_with("last record "))
@@ -63,7 +75,15 @@ fn marks_colours_and_staleness() {
     let mut record = parse_record(data("tail-record.jsonl").trim()).unwrap();
     record["health"][1]["link"] = serde_json::json!({"state": "down", "reconnects": 2});
     record["health"][2]["stream"]["crc_failures"] = serde_json::json!(4);
-    let colour = render(&record, Some(500.0), 120.0, Style { color: true });
+    let colour = render(
+        &record,
+        Some(500.0),
+        120.0,
+        Style {
+            color: true,
+            width: 80,
+        },
+    );
     let line = |text: &str, key: &str| text.lines().find(|l| l.contains(key)).unwrap().to_string();
     assert!(
         line(&colour, "  s2 ").starts_with("\x1b[31;1m") && line(&colour, "  s2 ").contains("down")
@@ -74,17 +94,39 @@ fn marks_colours_and_staleness() {
     );
     assert!(!line(&colour, "  s1 ").contains('\x1b'));
     assert!(colour.contains("STALE"));
-    let plain = render(&record, Some(10.0), 120.0, Style { color: false });
+    let plain = render(
+        &record,
+        Some(10.0),
+        120.0,
+        Style {
+            color: false,
+            width: 80,
+        },
+    );
     assert!(!plain.contains("STALE") && !plain.contains('\x1b'));
     // The yawed sensor's horizontal rows are marked, with its rotation.
     let s2x = plain
         .lines()
         .find(|l| l.starts_with("s2.x") && l.contains("1-10"))
         .unwrap();
+    assert!(s2x.ends_with('!'), "{s2x}");
     assert!(
-        s2x.contains("! methods differ > 3 dB (s2 rotated 3.01 deg"),
-        "{s2x}"
+        plain
+            .lines()
+            .any(|l| l.starts_with("! s2: methods differ > 3 dB: s2 rotated 3.01 deg")),
+        "{plain}"
     );
+    // Wider terminals get the RMS columns.
+    let wide = render(
+        &record,
+        Some(10.0),
+        120.0,
+        Style {
+            color: false,
+            width: 140,
+        },
+    );
+    assert!(wide.contains("rms mul") && !plain.contains("rms mul"));
     let s2z = plain
         .lines()
         .find(|l| l.starts_with("s2.z") && l.contains("1-10"))
@@ -163,7 +205,8 @@ fn follows_a_growing_file_across_rotation_and_truncation() {
         })
         .collect();
     for (h, end) in headers.iter().zip(&ends) {
-        assert!(h.contains(end.as_str()), "{h} vs {end}");
+        // The header gives the end as HH:MM:SS.
+        assert!(h.contains(&end[11..19]), "{h} vs {end}");
     }
     let _ = Instant::now();
 }

@@ -1,4 +1,3 @@
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant, SystemTime};
 
@@ -20,9 +19,7 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
         (None, None) => PathBuf::from("/var/lib/huddle"),
     };
     let path = dir.join(ESTIMATES_FILE);
-    let style = Style {
-        color: std::io::stdout().is_terminal(),
-    };
+    let style = Style::for_stdout();
     let mut update_s = config.as_ref().map(|c| c.spectra.update_every_s);
     if once {
         return print_once(&path, json, update_s.unwrap_or(DEFAULT_UPDATE_S), style);
