@@ -223,13 +223,16 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         } else {
             ""
         },
-        if record["provisional"] == true {
-            " | PROVISIONAL"
-        } else {
-            ""
-        }
+        ""
     )));
     out.push('\n');
+    if record["provisional"] == true {
+        out += &style.yellow(&clip(format!(
+            "PROVISIONAL: only {} segments so far; read with care",
+            record["segments"]
+        )));
+        out.push('\n');
+    }
     if let Some(age) = age_s {
         let line = format!("last record {age:.0} s ago");
         out += &if age > stale_after_s {
