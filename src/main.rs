@@ -119,6 +119,13 @@ enum Command {
         /// Write SVG instead of PNG (also chosen by a .svg file name).
         #[arg(long)]
         svg: bool,
+        /// The x axis: frequency (Hz) or period (s).
+        #[arg(long, value_enum, default_value_t = XArg::Frequency)]
+        x: XArg,
+        /// Overlay the true noise of a simulated fixture (its directory or
+        /// truth.csv); found by itself when truth.csv is beside the spectra.
+        #[arg(long, value_name = "PATH")]
+        truth: Option<PathBuf>,
         /// Plot the noise over time from noise-history.jsonl instead:
         /// PPSD-style densities per channel and each band against time.
         #[arg(long)]
@@ -148,6 +155,12 @@ enum QuantityArg {
     Acceleration,
     Velocity,
     Displacement,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum XArg {
+    Frequency,
+    Period,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -242,6 +255,8 @@ fn main() -> ExitCode {
             smooth,
             svg,
             history,
+            x,
+            truth,
             width,
             height,
         } => {
@@ -251,11 +266,15 @@ fn main() -> ExitCode {
                 cmd::plot::run(
                     &input,
                     &out,
-                    matches!(by, ByArg::Axis),
-                    smooth.as_deref(),
-                    svg,
-                    width,
-                    height,
+                    cmd::plot::Args {
+                        by_axis: matches!(by, ByArg::Axis),
+                        smooth: smooth.as_deref(),
+                        svg,
+                        width,
+                        height,
+                        period: matches!(x, XArg::Period),
+                        truth: truth.as_deref(),
+                    },
                 )
             }
         }

@@ -535,6 +535,11 @@ impl Truth {
         })
     }
 
+    /// A channel's true noise per bin.
+    pub fn column(&self, id: &str) -> Option<&[f64]> {
+        self.columns.get(id).map(Vec::as_slice)
+    }
+
     /// 10 log10 of the true noise's band mean.
     pub fn band_db(&self, id: &str, [lo, hi]: [f64; 2]) -> Option<f64> {
         let col = self.columns.get(id)?;

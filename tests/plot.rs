@@ -124,3 +124,38 @@ fn peterson_models_match_the_tables() {
     ));
     assert_eq!(in_unit_db(-160.0, 1.0, "counts"), None);
 }
+
+#[test]
+fn period_axis_and_truth_overlay() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let out = tmp.path().join("out");
+    replay(&demo, &out);
+    let png = tmp.path().join("period.png");
+    let plot = |extra: &[&str]| {
+        let mut args = vec![
+            "plot",
+            out.to_str().unwrap(),
+            "-o",
+            png.to_str().unwrap(),
+            "--width",
+            "1200",
+            "--height",
+            "800",
+        ];
+        args.extend_from_slice(extra);
+        huddle(&args)
+    };
+    let o = plot(&["--x", "period", "--truth", demo.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (_, _, px) = read_png(&png);
+    // The truth is drawn in black, one line per channel.
+    let black = px.iter().filter(|&&p| p == [0, 0, 0]).count();
+    assert!(black > 3000, "{black} black pixels");
+    // A truth.csv on other bins is refused, naming the file.
+    let other = tmp.path().join("truth.csv");
+    std::fs::write(&other, "freq_hz,s1.x\n0,1\n1,1\n").unwrap();
+    let o = plot(&["--truth", other.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("truth.csv"), "{}", stderr(&o));
+}

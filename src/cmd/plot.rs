@@ -1,7 +1,7 @@
 use std::path::Path;
 
 use huddle::error::{Error, Result};
-use huddle::plot::{GroupBy, PlotData, PlotOptions, plot};
+use huddle::plot::{GroupBy, PlotData, PlotOptions, XAxis, plot};
 
 /// "1/3" or "0.333": octaves.
 fn parse_fraction(s: &str) -> Result<f64> {
@@ -21,28 +21,47 @@ fn parse_fraction(s: &str) -> Result<f64> {
     })
 }
 
-#[allow(clippy::too_many_arguments)]
-pub fn run(
-    input: &Path,
-    out: &Path,
-    by_axis: bool,
-    smooth: Option<&str>,
-    svg: bool,
-    width: u32,
-    height: u32,
-) -> Result<()> {
+/// `huddle plot`'s options.
+pub struct Args<'a> {
+    pub by_axis: bool,
+    pub smooth: Option<&'a str>,
+    pub svg: bool,
+    pub width: u32,
+    pub height: u32,
+    pub period: bool,
+    pub truth: Option<&'a Path>,
+}
+
+pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
+    let Args {
+        by_axis,
+        smooth,
+        svg,
+        width,
+        height,
+        period,
+        truth,
+    } = args;
     check_size(width, height)?;
     let smooth = smooth.map(parse_fraction).transpose()?;
     let csv = input.join(huddle::output::SPECTRA_FILE);
     let jsonl = input.join(huddle::output::ESTIMATES_FILE);
     super::refuse_overwriting(out, &[input, &csv, &jsonl])?;
-    let data = PlotData::load(input)?;
+    let mut data = PlotData::load(input)?;
+    if let Some(t) = truth {
+        data = data.with_truth(t)?;
+    }
     let svg = svg || out.extension().is_some_and(|e| e == "svg");
     let opts = PlotOptions {
         by: if by_axis {
             GroupBy::Axis
         } else {
             GroupBy::Sensor
+        },
+        x: if period {
+            XAxis::Period
+        } else {
+            XAxis::Frequency
         },
         smooth,
         width,

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Once;
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
@@ -41,6 +42,8 @@ pub struct Curves {
     pub multi_axis: Option<Vec<f64>>,
     /// The multi-axis estimate's 90 % interval, per bin: (low, high).
     pub multi_axis_ci: Option<(Vec<f64>, Vec<f64>)>,
+    /// The simulator's true noise, where a truth.csv was given or found.
+    pub truth: Option<Vec<f64>>,
 }
 
 /// What a plot shows.
@@ -59,9 +62,18 @@ pub enum GroupBy {
     Axis,
 }
 
+/// What the x axis shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum XAxis {
+    Frequency,
+    /// Period, s (1/f), as seismologists read noise models.
+    Period,
+}
+
 #[derive(Debug, Clone, Copy)]
 pub struct PlotOptions {
     pub by: GroupBy,
+    pub x: XAxis,
     /// Fractional-octave smoothing width (1/3 for third-octave), if any.
     pub smooth: Option<f64>,
     pub width: u32,
@@ -138,6 +150,7 @@ impl PlotData {
                 multi_axis: col(&format!("{id}.noise_multi_axis")),
                 multi_axis_ci: col(&format!("{id}.noise_multi_axis_lo90"))
                     .zip(col(&format!("{id}.noise_multi_axis_hi90"))),
+                truth: None,
             });
         }
         let record = std::fs::read_to_string(dir.join(ESTIMATES_FILE))
@@ -148,23 +161,61 @@ impl PlotData {
             v.as_str()
                 .map_or("?".to_string(), |t| format!("{}Z", &t[..t.len().min(19)]))
         };
+        let df = cols[0].get(1).copied().unwrap_or(0.0);
         let title = match &record {
             Some(r) => format!(
-                "{}   {} .. {}   {} segments",
+                "{}   {} .. {}   {} segments (K_eff {:.0}), {:.4} Hz bins{}",
                 r["config"].as_str().unwrap_or("huddle"),
                 when(&r["window_start"]),
                 when(&r["window_end"]),
-                r["segments"]
+                r["segments"],
+                r["k_eff"].as_f64().unwrap_or(0.0),
+                df,
+                if r["bias_corrected"] == true {
+                    ", bias-corrected"
+                } else {
+                    ""
+                }
             ),
             None => csv.display().to_string(),
         };
         let unit = record.and_then(|r| r["channels"][0]["unit"].as_str().map(String::from));
+        // A truth.csv beside the spectra (a simulated fixture's), if any.
+        if let Some(t) =
+            crate::report::Truth::read(&dir.join(crate::fixture::TRUTH_CSV), cols[0].len())
+        {
+            for c in &mut channels {
+                c.truth = t.column(&c.id).map(<[f64]>::to_vec);
+            }
+        }
         Ok(PlotData {
             freqs: cols[0].clone(),
             channels,
             unit,
             title,
         })
+    }
+}
+
+impl PlotData {
+    /// Overlays the truth.csv at `path` (a file or a fixture directory).
+    pub fn with_truth(mut self, path: &Path) -> Result<PlotData> {
+        let file = if path.is_dir() {
+            path.join(crate::fixture::TRUTH_CSV)
+        } else {
+            path.to_owned()
+        };
+        let t = crate::report::Truth::read(&file, self.freqs.len()).ok_or_else(|| {
+            Error::Invalid(format!(
+                "{}: not a truth.csv on the spectra's {} bins (a simulated fixture's, made with the same segment_len)",
+                file.display(),
+                self.freqs.len()
+            ))
+        })?;
+        for c in &mut self.channels {
+            c.truth = t.column(&c.id).map(<[f64]>::to_vec);
+        }
+        Ok(self)
     }
 }
 
@@ -296,6 +347,75 @@ pub fn plot(data: &PlotData, out: &Path, opts: &PlotOptions) -> Result<()> {
     }
 }
 
+/// How a curve is drawn: publications tell methods apart by dash, not only
+/// by width or colour (which print and colour-blind readers may lose).
+#[derive(Clone, Copy, PartialEq)]
+enum Dash {
+    Solid,
+    Dashed,
+    DashDot,
+    Dotted,
+}
+
+/// One legend entry: label, colour, width, dash.
+type LegendEntry = (String, RGBColor, u32, Dash);
+
+/// Draws `line` in `dash` style on `chart`.
+fn draw_line<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<LogCoord<f64>, RangedCoordf64>>,
+    line: Vec<(f64, f64)>,
+    color: RGBColor,
+    width: u32,
+    dash: Dash,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let style = color.stroke_width(width);
+    match dash {
+        Dash::Solid => chart.draw_series(LineSeries::new(line, style)).map(|_| ()),
+        Dash::Dashed => chart
+            .draw_series(DashedLineSeries::new(line, 8, 5, style))
+            .map(|_| ()),
+        Dash::DashDot => chart
+            .draw_series(DashedLineSeries::new(line, 12, 4, style))
+            .map(|_| ()),
+        Dash::Dotted => chart
+            .draw_series(DashedLineSeries::new(line, 2, 3, style))
+            .map(|_| ()),
+    }
+}
+
+/// The legend in its own strip beside the axes: it never covers data.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = ("sans-serif", 12).into_font();
+    for (i, (label, color, width, dash)) in entries.iter().enumerate() {
+        let y = 40 + i as i32 * 17;
+        let style = color.stroke_width(*width);
+        let pts = [(6, y), (34, y)];
+        match dash {
+            Dash::Solid => area.draw(&PathElement::new(pts.to_vec(), style))?,
+            _ => {
+                let (on, off) = match dash {
+                    Dash::Dashed => (8, 5),
+                    Dash::DashDot => (12, 4),
+                    _ => (2, 3),
+                };
+                let mut x = 6;
+                while x < 34 {
+                    area.draw(&PathElement::new(
+                        vec![(x, y), ((x + on).min(34), y)],
+                        style,
+                    ))?;
+                    x += on + off;
+                }
+            }
+        }
+        area.draw(&Text::new(label.clone(), (40, y - 6), font.clone()))?;
+    }
+    Ok(())
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     data: &PlotData,
@@ -303,7 +423,7 @@ fn draw<DB: DrawingBackend>(
 ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let (top, body) = root.split_vertically(44);
-    top.titled(&data.title, ("sans-serif", 22).into_font())?;
+    top.titled(&data.title, ("sans-serif", 18).into_font())?;
     let groups: Vec<(String, Vec<&Curves>)> = {
         let mut keys: Vec<String> = Vec::new();
         for c in &data.channels {
@@ -335,10 +455,19 @@ fn draw<DB: DrawingBackend>(
     let noise_panels = upper.split_evenly((1, n));
     let snr_panels = lower.split_evenly((1, n));
     let freqs = &data.freqs;
+    // x: frequency, or period (1/f): every point is mapped by `x`.
+    let x = |f: f64| match opts.x {
+        XAxis::Frequency => f,
+        XAxis::Period => 1.0 / f,
+    };
     let (f_lo, f_hi) = (
         freqs.get(1).copied().unwrap_or(0.01),
         freqs.last().copied().unwrap_or(1.0),
     );
+    let (x_lo, x_hi, x_desc) = match opts.x {
+        XAxis::Frequency => (f_lo, f_hi, "frequency, Hz"),
+        XAxis::Period => (1.0 / f_hi, 1.0 / f_lo, "period, s"),
+    };
     let prepare = |v: &[f64]| match opts.smooth {
         Some(w) => smooth(freqs, v, w),
         None => v.to_vec(),
@@ -355,30 +484,38 @@ fn draw<DB: DrawingBackend>(
             let pts: Vec<(f64, f64)> = freqs
                 .iter()
                 .skip(1)
-                .filter_map(|&f| noise_models::in_unit_db(m(1.0 / f)?, f, u).map(|y| (f, y)))
+                .filter_map(|&f| noise_models::in_unit_db(m(1.0 / f)?, f, u).map(|y| (x(f), y)))
                 .collect();
             (pts.len() > 1).then_some(pts)
         };
         Some([line(noise_models::nlnm_db)?, line(noise_models::nhnm_db)?])
     });
+    let to_x = |pieces: Vec<Line>| -> Vec<Line> {
+        pieces
+            .into_iter()
+            .map(|p| p.into_iter().map(|(f, y)| (x(f), y)).collect())
+            .collect()
+    };
 
     for (g, (name, members)) in groups.iter().enumerate() {
+        // (member, kind, pieces): kinds psd, three, rotated, multi, truth.
         let series: Vec<(usize, &str, Vec<Line>)> = members
             .iter()
             .enumerate()
             .flat_map(|(i, c)| {
                 let psd = prepare(&c.psd);
-                let three = c.three_channel.as_ref().map(|v| prepare(v));
-                let multi = c.multi_axis.as_ref().map(|v| prepare(v));
-                let mut s = vec![(i, "psd", runs(freqs, |k| to_db(psd[k])))];
-                if let Some(t) = three {
-                    s.push((i, "three", runs(freqs, |k| to_db(t[k]))));
+                let mut s = vec![(i, "psd", to_x(runs(freqs, |k| to_db(psd[k]))))];
+                if let Some(t) = c.three_channel.as_ref().map(|v| prepare(v)) {
+                    s.push((i, "three", to_x(runs(freqs, |k| to_db(t[k])))));
                 }
                 if let Some(r) = c.three_channel_rotated.as_ref().map(|v| prepare(v)) {
-                    s.push((i, "rotated", runs(freqs, |k| to_db(r[k]))));
+                    s.push((i, "rotated", to_x(runs(freqs, |k| to_db(r[k])))));
                 }
-                if let Some(m) = multi {
-                    s.push((i, "multi", runs(freqs, |k| to_db(m[k]))));
+                if let Some(m) = c.multi_axis.as_ref().map(|v| prepare(v)) {
+                    s.push((i, "multi", to_x(runs(freqs, |k| to_db(m[k])))));
+                }
+                if let Some(t) = c.truth.as_ref().map(|v| prepare(v)) {
+                    s.push((i, "truth", to_x(runs(freqs, |k| to_db(t[k])))));
                 }
                 s
             })
@@ -394,7 +531,10 @@ fn draw<DB: DrawingBackend>(
         if !y_lo.is_finite() {
             (y_lo, y_hi) = (-200.0, -100.0);
         }
-        let mut chart = ChartBuilder::on(&noise_panels[g])
+        let panel_width = noise_panels[g].dim_in_pixel().0;
+        let (plot_area, legend_area) = noise_panels[g]
+            .split_horizontally(panel_width.saturating_sub(190).max(panel_width / 2));
+        let mut chart = ChartBuilder::on(&plot_area)
             .caption(
                 format!("{name}  (dB re 1 ({unit})^2/Hz)"),
                 ("sans-serif", 16),
@@ -402,47 +542,36 @@ fn draw<DB: DrawingBackend>(
             .margin(8)
             .x_label_area_size(30)
             .y_label_area_size(48)
-            .build_cartesian_2d((f_lo..f_hi).log_scale(), (y_lo - 5.0)..(y_hi + 5.0))?;
+            .build_cartesian_2d((x_lo..x_hi).log_scale(), (y_lo - 5.0)..(y_hi + 5.0))?;
         chart
             .configure_mesh()
-            .x_desc("Hz")
+            .x_desc(x_desc)
             .label_style(("sans-serif", 12))
             .draw()?;
+        let mut legend: Vec<LegendEntry> = Vec::new();
         if let Some([nlnm, nhnm]) = &models {
-            for (pts, label) in [(nlnm, "NLNM"), (nhnm, "NHNM")] {
-                chart
-                    .draw_series(LineSeries::new(pts.clone(), MODEL_COLOR.stroke_width(2)))?
-                    .label(label)
-                    .legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 16, y)], MODEL_COLOR.stroke_width(2))
-                    });
+            for pts in [nlnm, nhnm] {
+                draw_line(&mut chart, pts.clone(), MODEL_COLOR, 2, Dash::Solid)?;
             }
+            legend.push(("NLNM, NHNM".into(), MODEL_COLOR, 2, Dash::Solid));
         }
         for (i, kind, pieces) in &series {
             let color = channel_color(*i);
-            let (style, label) = match *kind {
-                "psd" => (
-                    color.mix(0.35).stroke_width(1),
-                    format!("{} PSD", members[*i].id),
-                ),
-                "three" => (
-                    color.mix(0.7).stroke_width(1),
-                    format!("{} 3-channel", members[*i].id),
-                ),
-                "rotated" => (
-                    color.mix(0.55).stroke_width(2),
-                    format!("{} 3-channel rotated", members[*i].id),
-                ),
-                _ => (
-                    color.stroke_width(3),
-                    format!("{} multi-axis", members[*i].id),
-                ),
+            let id = &members[*i].id;
+            let (color, width, dash, label) = match *kind {
+                "psd" => (color, 1, Dash::Dotted, format!("{id} PSD")),
+                "three" => (color, 1, Dash::Dashed, format!("{id} 3-channel")),
+                "rotated" => (color, 2, Dash::DashDot, format!("{id} 3-ch. rotated")),
+                "truth" => (BLACK, 1, Dash::Solid, format!("{id} truth")),
+                _ => (color, 2, Dash::Solid, format!("{id} multi-axis")),
             };
             if *kind == "multi" {
                 // The 90 % interval, shaded where both bounds are > 0.
                 if let Some((lo, hi)) = &members[*i].multi_axis_ci {
                     let (lo, hi) = (prepare_bound(lo), prepare_bound(hi));
                     for band in interval_runs(freqs, &lo, &hi, (y_lo, y_hi)) {
+                        let band: Vec<(f64, f64)> =
+                            band.into_iter().map(|(f, y)| (x(f), y)).collect();
                         chart.draw_series(std::iter::once(Polygon::new(
                             band,
                             color.mix(0.18).filled(),
@@ -450,22 +579,20 @@ fn draw<DB: DrawingBackend>(
                     }
                 }
             }
-            for (p, piece) in pieces.iter().enumerate() {
-                let drawn = chart.draw_series(LineSeries::new(piece.clone(), style))?;
-                if p == 0 {
-                    drawn
-                        .label(label.clone())
-                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], style));
-                }
+            for piece in pieces {
+                draw_line(&mut chart, piece.clone(), color, width, dash)?;
+            }
+            if !pieces.is_empty() {
+                legend.push((label, color, width, dash));
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .label_font(("sans-serif", 11))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
+        legend.push((
+            "shaded: multi-axis 90 %".into(),
+            RGBColor(200, 200, 200),
+            6,
+            Dash::Solid,
+        ));
+        draw_legend(&legend_area, &legend)?;
 
         // SNR by the multi-axis method where it applies, else three-channel.
         let mut snr_chart = ChartBuilder::on(&snr_panels[g])
@@ -473,10 +600,10 @@ fn draw<DB: DrawingBackend>(
             .margin(8)
             .x_label_area_size(30)
             .y_label_area_size(48)
-            .build_cartesian_2d((f_lo..f_hi).log_scale(), -10.0..90.0)?;
+            .build_cartesian_2d((x_lo..x_hi).log_scale(), -10.0..90.0)?;
         snr_chart
             .configure_mesh()
-            .x_desc("Hz")
+            .x_desc(x_desc)
             .label_style(("sans-serif", 12))
             .draw()?;
         for (i, c) in members.iter().enumerate() {
@@ -484,9 +611,9 @@ fn draw<DB: DrawingBackend>(
                 continue;
             };
             let (psd, noise) = (prepare(&c.psd), prepare(noise));
-            for piece in runs(freqs, |k| {
+            for piece in to_x(runs(freqs, |k| {
                 to_db((psd[k] - noise[k]) / noise[k]).map(|v| v.clamp(-10.0, 90.0))
-            }) {
+            })) {
                 snr_chart.draw_series(LineSeries::new(piece, channel_color(i).stroke_width(2)))?;
             }
         }
