@@ -353,7 +353,7 @@ pub fn plot(data: &PlotData, out: &Path, opts: &PlotOptions) -> Result<()> {
 enum Dash {
     Solid,
     Dashed,
-    LongDash,
+    Long,
     Dotted,
 }
 
@@ -374,7 +374,7 @@ fn draw_line<DB: DrawingBackend>(
         Dash::Dashed => chart
             .draw_series(DashedLineSeries::new(line, 8, 5, style))
             .map(|_| ()),
-        Dash::LongDash => chart
+        Dash::Long => chart
             .draw_series(DashedLineSeries::new(line, 12, 4, style))
             .map(|_| ()),
         Dash::Dotted => chart
@@ -398,7 +398,7 @@ fn draw_legend<DB: DrawingBackend>(
             _ => {
                 let (on, off) = match dash {
                     Dash::Dashed => (8, 5),
-                    Dash::LongDash => (12, 4),
+                    Dash::Long => (12, 4),
                     _ => (2, 3),
                 };
                 let mut x = 6;
@@ -561,7 +561,7 @@ fn draw<DB: DrawingBackend>(
             let (color, width, dash, label) = match *kind {
                 "psd" => (color, 1, Dash::Dotted, format!("{id} PSD")),
                 "three" => (color, 1, Dash::Dashed, format!("{id} 3-channel")),
-                "rotated" => (color, 2, Dash::LongDash, format!("{id} 3-ch. rotated")),
+                "rotated" => (color, 2, Dash::Long, format!("{id} 3-ch. rotated")),
                 "truth" => (BLACK, 1, Dash::Solid, format!("{id} truth")),
                 _ => (color, 2, Dash::Solid, format!("{id} multi-axis")),
             };
