@@ -54,23 +54,7 @@ pub fn utc(ns: i64) -> String {
     const DAY_NS: i64 = 86_400_000_000_000;
     let (days, in_day) = (ns.div_euclid(DAY_NS), ns.rem_euclid(DAY_NS));
     let (year, doy) = crate::mseed::year_doy(days);
-    let leap = crate::mseed::days_from_year_doy(year + 1, 1)
-        - crate::mseed::days_from_year_doy(year, 1)
-        == 366;
-    let lengths = [
-        31,
-        if leap { 29 } else { 28 },
-        31,
-        30,
-        31,
-        30,
-        31,
-        31,
-        30,
-        31,
-        30,
-        31,
-    ];
+    let lengths = crate::mseed::month_lengths(year);
     let (mut month, mut day) = (1, doy);
     for len in lengths {
         if day <= len {

@@ -348,31 +348,24 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                     "! {sensor}: methods differ > {DISAGREE_DB} dB: {why}"
                 ));
             }
-            let row = if wide {
-                format!(
-                    "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7} {:>8} {:>8} {marks}",
-                    text(&c["id"]),
-                    band,
-                    db(num(&b["psd_db"])),
-                    db(multi),
-                    crate::report::ci_text(ci),
-                    snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
-                    db(three),
+            let mut row = format!(
+                "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7}",
+                text(&c["id"]),
+                band,
+                db(num(&b["psd_db"])),
+                db(multi),
+                crate::report::ci_text(ci),
+                snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
+                db(three),
+            );
+            if wide {
+                row += &format!(
+                    " {:>8} {:>8}",
                     rms(num(&b["multi_axis"]["noise_rms"])),
-                    rms(num(&b["three_channel"]["noise_rms"])),
-                )
-            } else {
-                format!(
-                    "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7} {marks}",
-                    text(&c["id"]),
-                    band,
-                    db(num(&b["psd_db"])),
-                    db(multi),
-                    crate::report::ci_text(ci),
-                    snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
-                    db(three),
-                )
-            };
+                    rms(num(&b["three_channel"]["noise_rms"]))
+                );
+            }
+            row += &format!(" {marks}");
             let row = clip(row.trim_end().to_string());
             out += &if marks.contains('!') {
                 style.yellow(&row)

@@ -189,6 +189,15 @@ impl Faulted {
     fn alignment(&self, key: &str) -> u64 {
         self.last()["health"][1]["alignment"][key].as_u64().unwrap()
     }
+    /// Estimates went on to the end: the last rolling record covers the
+    /// last 100 s with a nearly full window.
+    fn assert_estimates_to_the_end(&self) {
+        let rolling = &self.records[self.records.len() - 2];
+        let end = rolling["window_end_s"].as_f64().unwrap();
+        assert!(end > 1100.0, "the last rolling record ends at {end} s");
+        assert!(rolling["segments"].as_u64().unwrap() >= 40);
+    }
+
     fn band(&self, record: usize, ch: usize, key: &str) -> f64 {
         let b = &self.records[record]["channels"][ch]["bands"][0];
         match key {
@@ -237,14 +246,7 @@ fn a_clock_that_jumps_and_stays_is_believed_after_three_frames() {
     assert_eq!(run.alignment("time_jumps"), 1);
     assert_eq!(run.alignment("reanchors"), 1);
     assert_eq!(run.alignment("unplaced_samples"), 0);
-    // Estimates go on to the end: the last rolling record covers the end.
-    let rolling = &run.records[run.records.len() - 2];
-    assert!(
-        rolling["window_end_s"].as_f64().unwrap() > 1100.0,
-        "{}",
-        rolling["window_end_s"]
-    );
-    assert!(rolling["segments"].as_u64().unwrap() >= 40);
+    run.assert_estimates_to_the_end();
 }
 
 #[test]
@@ -305,13 +307,7 @@ fn a_board_restart_under_index_alignment_costs_only_its_gap() {
         &boards("restart_before_frames = [40000]", "index", "ascii"),
     );
     assert_eq!(run.alignment("reanchors"), 1);
-    let rolling = &run.records[run.records.len() - 2];
-    assert!(
-        rolling["window_end_s"].as_f64().unwrap() > 1100.0,
-        "{}",
-        rolling["window_end_s"]
-    );
-    assert!(rolling["segments"].as_u64().unwrap() >= 40);
+    run.assert_estimates_to_the_end();
 }
 
 #[test]

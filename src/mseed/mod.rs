@@ -199,6 +199,13 @@ pub fn days_from_year_doy(year: i64, doy: i64) -> i64 {
     days_before + doy - 1
 }
 
+/// Days in each month of `year` (Gregorian).
+pub fn month_lengths(year: i64) -> [i64; 12] {
+    let leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+    let feb = if leap { 29 } else { 28 };
+    [31, feb, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31]
+}
+
 /// The (year, day of year) of a day count since 1970.
 pub fn year_doy(days: i64) -> (i64, i64) {
     // At or below the year (366-day years ahead, 365-day ones behind).

@@ -126,22 +126,7 @@ pub fn parse_time_ns(s: &str) -> Option<i64> {
             .collect();
         format!("{digits:0<9}").parse().ok()?
     };
-    // Day of year from the month table.
-    let leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
-    let month_days = [
-        31,
-        if leap { 29 } else { 28 },
-        31,
-        30,
-        31,
-        30,
-        31,
-        31,
-        30,
-        31,
-        30,
-        31,
-    ];
+    let month_days = crate::mseed::month_lengths(y);
     let doy = month_days[..(mo - 1) as usize].iter().sum::<i64>() + da;
     let days = crate::mseed::days_from_year_doy(y, doy);
     Some(((days * 24 + h) * 60 + mi) * 60_000_000_000 + se * 1_000_000_000 + frac_ns)
