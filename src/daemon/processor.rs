@@ -36,6 +36,8 @@ struct Processor {
     /// link that changes is in latest.json and STATUS= within a tick.
     last_record: Option<Record>,
     shown_links: Vec<LinkState>,
+    /// Per config sensor: the fault counts last logged.
+    faults_logged: Vec<[u64; 4]>,
 }
 
 impl Processor {
@@ -125,8 +127,36 @@ impl Processor {
         let snaps = self.pipeline.take_updates();
         self.write(snaps)?;
         self.show_link_changes();
+        self.log_alignment_changes();
         notify::watchdog();
         Ok(())
+    }
+
+    /// Logs each board's alignment faults once per change of their counts
+    /// (at most once a tick): time jumps, new timelines, non-finite samples.
+    fn log_alignment_changes(&mut self) {
+        self.faults_logged.resize(self.config.sensor.len(), [0; 4]);
+        for &s in &self.pipeline.active().to_vec() {
+            let h = self.pipeline.lane_health(s);
+            let now = [
+                h.time_jumps,
+                h.reanchors,
+                h.nonfinite_samples,
+                h.unplaced_samples,
+            ];
+            if now != self.faults_logged[s] {
+                self.faults_logged[s] = now;
+                tracing::warn!(
+                    sensor = %self.config.sensor[s].name,
+                    time_jumps = h.time_jumps,
+                    reanchors = h.reanchors,
+                    misstamped_samples = h.misstamped_samples,
+                    unplaced_samples = h.unplaced_samples,
+                    nonfinite_samples = h.nonfinite_samples,
+                    "time stamps or samples that do not fit: only this board's segments are affected"
+                );
+            }
+        }
     }
 
     /// Rewrites latest.json and STATUS= when a board's link changed since
@@ -249,6 +279,7 @@ pub fn spawn(
                 stalled: false,
                 last_record: None,
                 shown_links: Vec::new(),
+                faults_logged: Vec::new(),
                 offset_warned: vec![false; n],
             }
             .run(blocks)
