@@ -740,3 +740,81 @@ fn journal_lines_have_priorities_and_no_second_timestamp() {
         "{log}"
     );
 }
+
+/// Faults in one board's stream under the daemon: a frame stamped a day
+/// ahead on s2, NaN samples on s3 (f32), and a fourth board whose channel
+/// count does not fit the config. The daemon estimates to the end with
+/// the three good sensors, counts each fault on its own board, and logs it.
+#[test]
+fn one_bad_board_or_frame_costs_only_its_own_segments() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sensors = vec![
+        sensor("s1", "binary", ""),
+        sensor("s2", "binary", "[sensor.faults]\nmisstamp_frames = [40]"),
+        sensor(
+            "s3",
+            "binary",
+            "sample_format = \"f32\"\n[sensor.faults]\nnonfinite_frames = [60]",
+        ),
+        sensor("s4", "binary", ""),
+    ];
+    let t = Test::new(tmp.path(), &sensors, 2.0);
+    // The config says s4 has two channels; the board sends three.
+    let path = t.dir.join("huddle.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let at = text.find("name = \"s4\"").unwrap();
+    let (head, tail) = text.split_at(at);
+    let tail = tail
+        .replacen(
+            "channels = [\"x\", \"y\", \"z\"]",
+            "channels = [\"x\", \"y\"]",
+            1,
+        )
+        .replacen(
+            "counts_per_unit = [1000000000.0, 1000000000.0, 1000000000.0]",
+            "counts_per_unit = 1000000000.0",
+            1,
+        );
+    // By the boards' time stamps, where a mis-stamped frame matters.
+    let head = head.replacen("align = \"index\"", "align = \"time\"", 1);
+    assert!(head.contains("align = \"time\""));
+    std::fs::write(&path, format!("{head}{tail}")).unwrap();
+    let mut boards: Vec<Board> = (0..4).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 10);
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    let records = t.records();
+    let last = records.last().unwrap();
+    assert_eq!(last["final"], true);
+    assert_eq!(last["excluded"][0]["sensor"], "s4", "{}", last["excluded"]);
+    assert_eq!(last["channels"].as_array().unwrap().len(), 9);
+    assert_eq!(last["health"][1]["alignment"]["time_jumps"], 1);
+    assert_eq!(last["health"][1]["alignment"]["misstamped_samples"], 50);
+    assert_eq!(last["health"][2]["alignment"]["nonfinite_samples"], 1);
+    // Rolling records to the end of the minute of data.
+    let ends: Vec<f64> = records
+        .iter()
+        .map(|r| r["window_end_s"].as_f64().unwrap())
+        .collect();
+    assert!(ends.iter().any(|&e| e > 50.0), "{ends:?}");
+    for ch in last["channels"].as_array().unwrap() {
+        assert!(
+            ch["bands"][0]["multi_axis"]["noise_db"].as_f64().is_some(),
+            "{}",
+            ch["id"]
+        );
+    }
+    let log = t.log();
+    assert_eq!(
+        log_lines(&log, &["left out of the estimates", "sensor=s4"]),
+        1,
+        "{log}"
+    );
+    assert!(log_lines(&log, &["do not fit", "sensor=s2"]) >= 1, "{log}");
+}
