@@ -3,6 +3,7 @@
 //! simulated capture into the master side, and the daemon opens the slave
 //! through tokio-serial by a symlink, as /dev/serial/by-id names are.
 
+#[path = "integration/common/mod.rs"]
 mod common;
 
 use std::fs::File;

@@ -1,9 +1,7 @@
 //! The bundled demo fixture, and huddles other than three triaxial sensors:
 //! four sensors (estimates averaged over pairs) and biaxial sensors.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 /// 10 log10 of the median over the bins in [lo, hi] Hz of estimate / truth
 /// (NaN when most estimates came out <= 0).

@@ -1,9 +1,7 @@
 //! `huddle inspect` through the binary: summaries, counters that equal the
 //! injected faults, the samples CSV, and clear errors for non-captures.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use serde_json::Value;
 
 const FAULTY: &str = r#"

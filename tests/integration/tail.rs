@@ -2,14 +2,12 @@
 //! missing start, malformed and partial lines, rotation and truncation, and
 //! the marks and colours of the table.
 
-mod common;
-
 use std::io::Write;
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::*;
+use crate::common::*;
 use huddle::tail::{Style, parse_record, render};
 
 fn data(name: &str) -> String {

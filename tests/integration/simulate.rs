@@ -1,9 +1,7 @@
 //! `huddle simulate`: the fixture layout, determinism, and spectra that
 //! match the truth it writes.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use huddle::sim::model::{MotionModel, orientation};
 use nalgebra::Vector3;
 

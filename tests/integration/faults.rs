@@ -2,13 +2,11 @@
 //! lost or poisoned estimates, unsafe defaults), each through the binary
 //! or the library as the review reached it.
 
-mod common;
-
 use std::io::Read;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use common::*;
+use crate::common::*;
 
 fn demo() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/demo"))

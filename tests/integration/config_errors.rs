@@ -6,7 +6,7 @@ use std::path::Path;
 use huddle::config::{Align, Config, ConfigError, Detrend, Window};
 use huddle::wire::WireFormat;
 
-const EXAMPLE: &str = include_str!("../config/huddle.toml");
+const EXAMPLE: &str = include_str!("../../config/huddle.toml");
 
 fn parse(text: &str) -> Result<Config, ConfigError> {
     Config::parse(text, Path::new("test.toml"))

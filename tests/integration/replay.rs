@@ -4,11 +4,9 @@
 // Channel and bin indices address several arrays at once here.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
-
 use std::path::Path;
 
-use common::*;
+use crate::common::*;
 use huddle::config::{Config, Detrend, Window};
 use huddle::pipeline::Pipeline;
 use huddle::source::BlockSource;

@@ -4,10 +4,8 @@
 // Sensor and channel indices address several arrays at once here.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
-
-use common::huddle as huddle_cmd;
-use common::*;
+use crate::common::huddle as huddle_cmd;
+use crate::common::*;
 use huddle::sim::model::MotionModel;
 use nalgebra::{Matrix3, Vector3};
 

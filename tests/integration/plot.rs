@@ -2,11 +2,9 @@
 //! whose pixels show the curves, the noise models and the title; SVG; and
 //! Peterson's NLNM and NHNM against the published tables.
 
-mod common;
-
 use std::path::Path;
 
-use common::*;
+use crate::common::*;
 use huddle::plot::noise_models::{in_unit_db, nhnm_db, nlnm_db};
 
 /// Decodes a PNG into (width, height, RGB rows).

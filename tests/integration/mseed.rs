@@ -5,11 +5,9 @@
 //! computed independently (scipy + numpy). `tests/data/mseed/make_fixtures.py`
 //! wrote them all.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 
-use common::{column, huddle, read_csv, stderr, stdout};
+use crate::common::{column, huddle, read_csv, stderr, stdout};
 use huddle::config::Quantity;
 use huddle::mseed::{Samples, parse_record, scan};
 use serde_json::Value;
@@ -552,7 +550,7 @@ fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
                 .map(|k| 10.0 * (noise[k] / truth).log10())
                 .filter(|e| e.is_finite())
                 .collect();
-            let med = common::median(errs);
+            let med = crate::common::median(errs);
             assert!(med.abs() < 0.6, ".V{v}..{ch}: median error {med:.2} dB");
         }
     }
