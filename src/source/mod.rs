@@ -5,6 +5,7 @@
 
 pub mod capture;
 pub mod mseed;
+pub mod seedlink;
 
 use crate::error::Result;
 use crate::wire::{Block, StreamCounters};

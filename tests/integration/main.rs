@@ -15,6 +15,7 @@ mod inspect;
 mod mseed;
 mod plot;
 mod replay;
+mod ringserver;
 mod simulate;
 mod tail;
 mod wire_props;
