@@ -211,7 +211,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         format!("{start}..{end}")
     };
     out += &style.bold(&clip(format!(
-        "huddle {} | {span} | {} segments{}{}{}",
+        "huddle {} | {span} | {} segments{}{}",
         record["config"].as_str().unwrap_or(""),
         record["segments"],
         match record["segments_dropped"].as_u64() {
@@ -223,7 +223,6 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         } else {
             ""
         },
-        ""
     )));
     out.push('\n');
     if record["provisional"] == true {
