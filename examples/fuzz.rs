@@ -234,7 +234,7 @@ fn pipeline_case(rng: &mut Rng) -> Vec<u8> {
         if rng.chance(10) {
             let _ = pipeline.release_stall(0.5);
         }
-        let updates = pipeline_updates(&mut pipeline);
+        let updates = pipeline.take_updates();
         records += serialize(&pipeline, updates, &readers);
     }
     let (rest, last) = pipeline.finish();
@@ -244,10 +244,6 @@ fn pipeline_case(rng: &mut Rng) -> Vec<u8> {
     }
     std::hint::black_box(records);
     saved
-}
-
-fn pipeline_updates(p: &mut Pipeline) -> Vec<huddle::pipeline::Snapshot> {
-    p.take_updates()
 }
 
 fn serialize(

@@ -525,13 +525,18 @@ fn sighup_reopens_the_output_files_and_recordings_are_flushed_while_running() {
 /// until the daemon has read it all and stops it; returns the boards
 /// (still plugged).
 fn run_to_the_end(t: &Test) -> Vec<Board> {
-    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let mut boards: Vec<Board> = (0..t.captures.len())
+        .map(|i| Board::plug(&t.link(i)))
+        .collect();
     let daemon = t.start();
     feed(t, &mut boards, 0..PIECES, 10);
     let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    // Every board the records show (a board left out shows no more).
     wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+        t.latest().is_some_and(|l| {
+            let shown = l["health"].as_array().map_or(0, Vec::len);
+            (0..shown).all(|i| consumed(&l, i) + 5000 >= total[i])
+        })
     });
     std::thread::sleep(Duration::from_millis(300));
     t.stop(daemon);
@@ -780,16 +785,7 @@ fn one_bad_board_or_frame_costs_only_its_own_segments() {
     let head = head.replacen("align = \"index\"", "align = \"time\"", 1);
     assert!(head.contains("align = \"time\""));
     std::fs::write(&path, format!("{head}{tail}")).unwrap();
-    let mut boards: Vec<Board> = (0..4).map(|i| Board::plug(&t.link(i))).collect();
-    let daemon = t.start();
-    feed(&t, &mut boards, 0..PIECES, 10);
-    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
-    wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
-    });
-    std::thread::sleep(Duration::from_millis(300));
-    t.stop(daemon);
+    run_to_the_end(&t);
     let records = t.records();
     let last = records.last().unwrap();
     assert_eq!(last["final"], true);

@@ -17,7 +17,7 @@ use crate::error::Result;
 use crate::history::HistoryRecord;
 use crate::output::Outputs;
 use crate::pipeline::{Pipeline, Snapshot, SnapshotKind};
-use crate::report::{LinkState, Record};
+use crate::report::{LinkHealth, LinkState, Record};
 use crate::response::ChannelResponses;
 
 const TICK: Duration = Duration::from_millis(100);
@@ -136,7 +136,7 @@ impl Processor {
     /// (at most once a tick): time jumps, new timelines, non-finite samples.
     fn log_alignment_changes(&mut self) {
         self.faults_logged.resize(self.config.sensor.len(), [0; 4]);
-        for &s in &self.pipeline.active().to_vec() {
+        for &s in self.pipeline.active() {
             let h = self.pipeline.lane_health(s);
             let now = [
                 h.time_jumps,
@@ -166,16 +166,18 @@ impl Processor {
         let Some(record) = &mut self.last_record else {
             return;
         };
-        let active = self.pipeline.active();
-        let now: Vec<LinkState> = active
+        let links: Vec<LinkHealth> = self
+            .pipeline
+            .active()
             .iter()
-            .map(|&s| self.statuses[s].lock().unwrap().link.state)
+            .map(|&s| self.statuses[s].lock().unwrap().link)
             .collect();
+        let now: Vec<LinkState> = links.iter().map(|l| l.state).collect();
         if now == self.shown_links || record.health.len() != now.len() {
             return;
         }
-        for (h, &s) in record.health.iter_mut().zip(active) {
-            h.link = Some(self.statuses[s].lock().unwrap().link);
+        for (h, link) in record.health.iter_mut().zip(links) {
+            h.link = Some(link);
         }
         self.outputs.write_latest(record);
         notify::status(&status_line(record));

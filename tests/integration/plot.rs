@@ -21,14 +21,9 @@ fn read_png(path: &Path) -> (u32, u32, Vec<[u8; 3]>) {
     (info.width, info.height, pixels)
 }
 
-#[test]
-fn the_demo_plot_shows_its_curves() {
-    let tmp = tempfile::tempdir().unwrap();
-    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
-    let out = tmp.path().join("out");
-    replay(&demo, &out);
-    let png = tmp.path().join("noise.png");
-    let o = huddle(&[
+/// `huddle plot OUT -o PNG` at 1200 x 800, with `extra` arguments.
+fn plot_demo(out: &Path, png: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
         "plot",
         out.to_str().unwrap(),
         "-o",
@@ -37,9 +32,19 @@ fn the_demo_plot_shows_its_curves() {
         "1200",
         "--height",
         "800",
-        "--smooth",
-        "1/3",
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    huddle(&args)
+}
+
+#[test]
+fn the_demo_plot_shows_its_curves() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let out = tmp.path().join("out");
+    replay(&demo, &out);
+    let png = tmp.path().join("noise.png");
+    let o = plot_demo(&out, &png, &["--smooth", "1/3"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (w, h, px) = read_png(&png);
     assert_eq!((w, h), (1200, 800));
@@ -130,20 +135,7 @@ fn period_axis_and_truth_overlay() {
     let out = tmp.path().join("out");
     replay(&demo, &out);
     let png = tmp.path().join("period.png");
-    let plot = |extra: &[&str]| {
-        let mut args = vec![
-            "plot",
-            out.to_str().unwrap(),
-            "-o",
-            png.to_str().unwrap(),
-            "--width",
-            "1200",
-            "--height",
-            "800",
-        ];
-        args.extend_from_slice(extra);
-        huddle(&args)
-    };
+    let plot = |extra: &[&str]| plot_demo(&out, &png, extra);
     let o = plot(&["--x", "period", "--truth", demo.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (_, _, px) = read_png(&png);
