@@ -4,6 +4,7 @@
 //! their channels' records on the sample grid.
 
 pub mod capture;
+pub mod merge;
 pub mod mseed;
 pub mod seedlink;
 

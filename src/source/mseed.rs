@@ -6,17 +6,18 @@
 //! Gaps and overlaps follow from the record times; a gap in any channel is
 //! a gap of the sensor (never filled), an overlap is dropped and counted.
 
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::BTreeMap;
 use std::fs::File;
 use std::os::unix::fs::FileExt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::BlockSource;
+use super::merge::ChannelMerger;
 use crate::capture::utc;
 use crate::error::{Error, IoContext, Result};
-use crate::mseed::{RecordError, Samples, SeedId, parse_record, scan};
-use crate::wire::{Block, Continuity, Record, Series, StreamCounters};
+use crate::mseed::{RecordError, SeedId, parse_record, scan};
+use crate::wire::{Block, StreamCounters};
 
 /// A record that could not be used: where, and why.
 #[derive(Debug, Clone)]
@@ -342,8 +343,9 @@ impl Catalog {
 
     /// Opens sensor `channels` for reading at `rate`.
     pub fn open(&self, name: &str, channels: &[SeedId], rate: f64) -> MseedSensor {
-        let rate_mhz = (rate * 1000.0).round() as i128;
         let refused: u64 = channels.iter().filter_map(|c| self.refused.get(c)).sum();
+        let mut merger = ChannelMerger::new(channels.len(), rate);
+        merger.counters.crc_failures = refused;
         MseedSensor {
             name: name.to_string(),
             files: Arc::clone(&self.files),
@@ -354,42 +356,24 @@ impl Catalog {
                     id: id.clone(),
                     entries: self.channels.get(id).cloned().unwrap_or_default(),
                     next: 0,
-                    expected: None,
-                    runs: VecDeque::new(),
                 })
                 .collect(),
-            rate,
-            rate_mhz,
-            counters: StreamCounters {
-                crc_failures: refused,
-                ..Default::default()
-            },
+            merger,
             problems: Vec::new(),
             buf: Vec::new(),
-            first: true,
         }
     }
 }
 
-/// One channel's records and what has been decoded but not yet emitted.
+/// One channel's records, and the next to decode.
 struct Lane {
     id: SeedId,
     entries: Vec<Entry>,
     next: usize,
-    /// Grid position right after the last decoded sample.
-    expected: Option<i64>,
-    /// Contiguous decoded stretches: (first position, values).
-    runs: VecDeque<(i64, Vec<f64>)>,
 }
 
 /// Samples each channel is decoded ahead of what has been emitted.
 const AHEAD: usize = 4096;
-
-impl Lane {
-    fn buffered(&self) -> usize {
-        self.runs.iter().map(|(_, v)| v.len()).sum()
-    }
-}
 
 /// A sensor's channels from miniSEED records, as blocks on the sample grid.
 pub struct MseedSensor {
@@ -397,26 +381,14 @@ pub struct MseedSensor {
     files: Arc<Vec<PathBuf>>,
     handles: Vec<Option<Arc<File>>>,
     lanes: Vec<Lane>,
-    rate: f64,
-    rate_mhz: i128,
-    counters: StreamCounters,
+    merger: ChannelMerger,
     /// Records that failed to decode (also counted as `crc_failures`).
     pub problems: Vec<Problem>,
     buf: Vec<u8>,
-    first: bool,
 }
 
 impl MseedSensor {
-    fn position(&self, t_ns: i64) -> i64 {
-        let scaled = t_ns as i128 * self.rate_mhz;
-        (scaled + 500_000_000_000).div_euclid(1_000_000_000_000) as i64
-    }
-
-    fn time_of(&self, pos: i64) -> i64 {
-        (pos as i128 * 1_000_000_000_000 / self.rate_mhz) as i64
-    }
-
-    /// Decodes lane `l`'s next record into its runs; false at its end.
+    /// Decodes lane `l`'s next record into the merger; false at its end.
     fn decode_next(&mut self, l: usize) -> Result<bool> {
         let Some(&e) = self.lanes[l].entries.get(self.lanes[l].next) else {
             return Ok(false);
@@ -429,11 +401,13 @@ impl MseedSensor {
         let file = self.handles[e.file].as_ref().expect("opened above");
         self.buf.resize(e.length, 0);
         file.read_exact_at(&mut self.buf, e.offset).at(path)?;
-        self.counters.bytes += e.length as u64;
-        let record = match parse_record(&self.buf) {
-            Ok(r) => r,
+        self.merger.counters.bytes += e.length as u64;
+        match parse_record(&self.buf) {
+            Ok(record) => self
+                .merger
+                .push(l, record.header.start_ns, &record.samples),
             Err(err) => {
-                self.counters.crc_failures += 1;
+                self.merger.counters.crc_failures += 1;
                 if self.problems.len() < 100 {
                     self.problems.push(Problem {
                         path: path.clone(),
@@ -441,41 +415,7 @@ impl MseedSensor {
                         message: format!("{}: {err}", self.lanes[l].id),
                     });
                 }
-                return Ok(true);
             }
-        };
-        self.counters.frames += 1;
-        let pos = self.position(record.header.start_ns);
-        let lane = &mut self.lanes[l];
-        let n = record.samples.len();
-        // Samples before what this channel already has are an overlap.
-        let mut skip = 0;
-        if let Some(exp) = lane.expected {
-            if pos > exp {
-                self.counters.index_gaps += 1;
-                self.counters.gap_samples += (pos - exp) as u64;
-            } else if pos < exp {
-                skip = ((exp - pos) as usize).min(n);
-                self.counters.index_overlaps += 1;
-                self.counters.overlap_samples += skip as u64;
-            }
-        }
-        if skip == n {
-            return Ok(true);
-        }
-        let start = pos + skip as i64;
-        let end = pos + n as i64;
-        lane.expected = Some(lane.expected.map_or(end, |x| x.max(end)));
-        let run = match lane.runs.back_mut() {
-            Some((s, v)) if *s + v.len() as i64 == start => v,
-            _ => {
-                lane.runs.push_back((start, Vec::with_capacity(n - skip)));
-                &mut lane.runs.back_mut().expect("just pushed").1
-            }
-        };
-        match &record.samples {
-            Samples::Int(v) => run.extend(v[skip..].iter().map(|&x| x as f64)),
-            Samples::Float(v) => run.extend_from_slice(&v[skip..]),
         }
         Ok(true)
     }
@@ -490,9 +430,9 @@ impl BlockSource for MseedSensor {
             // stages after it the same.
             let mut ended = false;
             for l in 0..self.lanes.len() {
-                while self.lanes[l].buffered() < AHEAD {
+                while self.merger.buffered(l) < AHEAD {
                     if !self.decode_next(l)? {
-                        ended |= self.lanes[l].runs.is_empty();
+                        ended |= self.merger.buffered(l) == 0;
                         break;
                     }
                 }
@@ -500,71 +440,14 @@ impl BlockSource for MseedSensor {
             if ended {
                 return Ok(None);
             }
-            let start = self
-                .lanes
-                .iter()
-                .map(|l| l.runs[0].0)
-                .max()
-                .expect("a channel");
-            // Drop what lies before `start`; a channel left empty must refill.
-            let mut refill = false;
-            for lane in &mut self.lanes {
-                while let Some((s, v)) = lane.runs.front_mut() {
-                    let end = *s + v.len() as i64;
-                    if end <= start {
-                        lane.runs.pop_front();
-                    } else {
-                        if *s < start {
-                            v.drain(..(start - *s) as usize);
-                            *s = start;
-                        }
-                        break;
-                    }
-                }
-                refill |= lane.runs.is_empty() || lane.runs[0].0 > start;
+            if let Some(block) = self.merger.next_block() {
+                return Ok(Some(block));
             }
-            if refill {
-                continue;
-            }
-            let end = self
-                .lanes
-                .iter()
-                .map(|l| l.runs[0].0 + l.runs[0].1.len() as i64)
-                .min()
-                .expect("a channel");
-            let len = (end - start) as usize;
-            let c = self.lanes.len();
-            let mut samples = vec![0.0; len * c];
-            for (ch, lane) in self.lanes.iter_mut().enumerate() {
-                let (s, v) = lane.runs.front_mut().expect("checked above");
-                for (i, x) in v.drain(..len).enumerate() {
-                    samples[i * c + ch] = x;
-                }
-                *s += len as i64;
-                if v.is_empty() {
-                    lane.runs.pop_front();
-                }
-            }
-            self.counters.samples += len as u64;
-            let first = std::mem::replace(&mut self.first, false);
-            return Ok(Some(Block {
-                record: Record::Series(Series {
-                    time_ns: self.time_of(start),
-                    sample_rate_hz: self.rate,
-                    channels: c,
-                    first_index: start.max(0) as u64,
-                    samples,
-                }),
-                continuity: Continuity {
-                    first,
-                    ..Default::default()
-                },
-            }));
         }
     }
 
     fn counters(&self) -> StreamCounters {
-        self.counters
+        self.merger.counters
     }
 
     fn describe(&self) -> String {
