@@ -191,7 +191,7 @@ fn not_a_capture(path: &Path, opts: &ReadOptions, c: &StreamCounters) -> String 
         return format!("{p}: the file is empty; a capture holds the bytes a board sent");
     }
     match opts.format {
-        WireFormat::Mseed => {
+        WireFormat::Mseed | WireFormat::Seedlink => {
             format!("{p}: miniSEED is not a board capture; replay it with `huddle replay {p}`")
         }
         WireFormat::Binary => {

@@ -91,6 +91,19 @@ pub struct DaemonConfig {
     /// The oldest recordings are deleted while all of them take more than
     /// this many bytes (0: no limit).
     pub record_max_bytes: u64,
+    /// What must survive a restart: SeedLink sequence numbers, the
+    /// DataLink spool. Under it, one directory per group (config file).
+    pub state_dir: PathBuf,
+    /// A SeedLink or DataLink server silent this long is asked if it is
+    /// there, and after as long again the link is dropped and reopened.
+    pub link_timeout_s: f64,
+    /// If set (`host:port`), every archived miniSEED record is also sent
+    /// to this DataLink server (ringserver), acknowledged.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub datalink: Option<String>,
+    /// Bytes the DataLink spool may hold while the server is away; then
+    /// the oldest records are dropped (counted).
+    pub datalink_spool_bytes: u64,
 }
 
 impl Default for DaemonConfig {
@@ -104,6 +117,10 @@ impl Default for DaemonConfig {
             mseed_dir: None,
             record_keep_days: 0.0,
             record_max_bytes: 0,
+            state_dir: PathBuf::from("/var/lib/huddle/state"),
+            link_timeout_s: 30.0,
+            datalink: None,
+            datalink_spool_bytes: 256 << 20,
         }
     }
 }
@@ -128,6 +145,34 @@ pub struct SensorConfig {
     /// `format = "mseed"`: the miniSEED files or directories to read.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub paths: Vec<PathBuf>,
+    /// `format = "seedlink"`: the server, `host:port`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub server: Option<String>,
+    /// `format = "seedlink"`: where the first start begins; later starts
+    /// resume after the last packet kept.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start: Option<LinkStart>,
+}
+
+/// Where a SeedLink sensor's first start begins.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LinkStart {
+    /// With the next packet the server receives.
+    Now,
+    /// With the oldest the server's ring holds.
+    Ring,
+    /// With the first record ending after this time (ns since 1970).
+    Time(i64),
+}
+
+impl Serialize for LinkStart {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            LinkStart::Now => s.serialize_str("now"),
+            LinkStart::Ring => s.serialize_str("ring"),
+            LinkStart::Time(t) => s.serialize_str(&crate::capture::utc(*t)),
+        }
+    }
 }
 
 impl SensorConfig {
@@ -370,6 +415,8 @@ struct RawSensor {
     format: WireFormat,
     port: Option<Spanned<String>>,
     baud: Option<Spanned<u32>>,
+    server: Option<Spanned<String>>,
+    start: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -405,6 +452,10 @@ struct RawDaemon {
     mseed_dir: Option<Spanned<PathBuf>>,
     record_keep_days: Option<Spanned<f64>>,
     record_max_bytes: Option<Spanned<u64>>,
+    state_dir: Option<Spanned<PathBuf>>,
+    link_timeout_s: Option<Spanned<f64>>,
+    datalink: Option<Spanned<String>>,
+    datalink_spool_bytes: Option<Spanned<u64>>,
 }
 
 impl RawDaemon {
@@ -474,6 +525,28 @@ impl RawDaemon {
                 dir,
                 "the miniSEED archive",
             )?);
+        }
+        if let Some(dir) = self.state_dir {
+            out.state_dir = directory(at, "daemon.state_dir", dir, "SeedLink and DataLink state")?;
+        }
+        if let Some(v) = self.link_timeout_s {
+            out.link_timeout_s = bounded(at, "daemon.link_timeout_s", &v, 0.1, 3600.0)?;
+        }
+        if let Some(s) = self.datalink {
+            out.datalink = Some(server_address(at, "daemon.datalink", &s)?);
+        }
+        if let Some(v) = self.datalink_spool_bytes {
+            if *v.get_ref() < 1 << 16 {
+                return Err(at.error(
+                    Some(v.span()),
+                    "daemon.datalink_spool_bytes",
+                    format!(
+                        "{} is out of range; allowed: 65536 bytes or more",
+                        v.get_ref()
+                    ),
+                ));
+            }
+            out.datalink_spool_bytes = *v.get_ref();
         }
         Ok(out)
     }
@@ -589,6 +662,26 @@ pub fn is_seed_sensor_id(id: &str) -> bool {
 }
 
 /// A directory key: any path but an empty one.
+/// A server's `host:port`.
+fn server_address(at: &Locator, key: &str, s: &Spanned<String>) -> Result<String, ConfigError> {
+    let ok = s
+        .get_ref()
+        .rsplit_once(':')
+        .is_some_and(|(host, port)| !host.is_empty() && port.parse::<u16>().is_ok_and(|p| p > 0));
+    if ok {
+        Ok(s.get_ref().clone())
+    } else {
+        Err(at.error(
+            Some(s.span()),
+            key,
+            format!(
+                "{:?} is not a server address; give host:port, e.g. \"ringserver.example.org:18000\"",
+                s.get_ref()
+            ),
+        ))
+    }
+}
+
 fn directory(
     at: &Locator,
     key: &str,
@@ -631,7 +724,7 @@ pub fn min_line_rate(format: WireFormat, channels: usize, rate_hz: f64) -> f64 {
     let bytes = match format {
         WireFormat::Binary => 2.0 * channels as f64,
         WireFormat::Ascii => 3.0 * channels as f64 + 3.0,
-        WireFormat::Mseed => 0.0,
+        WireFormat::Mseed | WireFormat::Seedlink => 0.0,
     };
     bytes * rate_hz * 10.0
 }
@@ -642,7 +735,7 @@ pub fn typical_line_rate(format: WireFormat, channels: usize, rate_hz: f64) -> f
     let bytes = match format {
         WireFormat::Binary => 4.0 * channels as f64 + 40.0 / 32.0,
         WireFormat::Ascii => 11.0 * channels as f64 + 12.0,
-        WireFormat::Mseed => 0.0,
+        WireFormat::Mseed | WireFormat::Seedlink => 0.0,
     };
     bytes * rate_hz * 10.0
 }
@@ -878,6 +971,7 @@ impl RawConfig {
                 }
                 (None, _) => Vec::new(),
             };
+            let (server, start) = seedlink_keys(at, i, s, raw.span())?;
             if s.format == WireFormat::Mseed && s.id.is_none() {
                 return Err(at.error(
                     Some(raw.span()),
@@ -895,6 +989,8 @@ impl RawConfig {
                 format: s.format,
                 port,
                 baud,
+                server,
+                start,
             });
         }
         let align = self
@@ -936,13 +1032,16 @@ impl RawConfig {
         let output = self.output.validate(at, sample_rate_hz / 2.0)?;
         let daemon = self.daemon.validate(at)?;
         if align == Align::Index {
-            if let Some(s) = sensor.iter().find(|s| s.format == WireFormat::Mseed) {
+            if let Some(s) = sensor
+                .iter()
+                .find(|s| matches!(s.format, WireFormat::Mseed | WireFormat::Seedlink))
+            {
                 return Err(at.error(
                     self.align.as_ref().map(|a| a.span()),
                     "align",
                     format!(
-                        "\"index\" but sensor {:?} is miniSEED, aligned by its record times; set align = \"time\"",
-                        s.name
+                        "\"index\" but sensor {:?} is {}, aligned by its record times; set align = \"time\"",
+                        s.name, s.format
                     ),
                 ));
             }
@@ -1136,4 +1235,96 @@ impl RawOutput {
         }
         Ok(out)
     }
+}
+
+/// A SeedLink sensor's `server` and `start` (and the keys it needs); both
+/// refused on other sensors.
+fn seedlink_keys(
+    at: &Locator,
+    i: usize,
+    s: &RawSensor,
+    whole: std::ops::Range<usize>,
+) -> Result<(Option<String>, Option<LinkStart>), ConfigError> {
+    let key = |k: &str| format!("sensor[{i}].{k}");
+    if s.format != WireFormat::Seedlink {
+        if let Some(x) = s
+            .server
+            .as_ref()
+            .map(|x| x.span())
+            .or(s.start.as_ref().map(|x| x.span()))
+        {
+            return Err(at.error(
+                Some(x),
+                &key("server"),
+                "server and start are for format = \"seedlink\"".into(),
+            ));
+        }
+        return Ok((None, None));
+    }
+    let Some(server) = &s.server else {
+        return Err(at.error(
+            Some(whole),
+            &key("server"),
+            "format = \"seedlink\" needs server = \"host:port\" (ringserver listens on 18000)"
+                .into(),
+        ));
+    };
+    let server = server_address(at, &key("server"), server)?;
+    let id_ok = s.id.as_ref().is_some_and(|id| {
+        let parts: Vec<&str> = id.get_ref().split('.').collect();
+        parts.len() == 3 && !parts[0].is_empty() && !parts[1].is_empty()
+    });
+    if !id_ok {
+        return Err(at.error(
+            s.id.as_ref().map(|x| x.span()).or(Some(whole)),
+            &key("id"),
+            "format = \"seedlink\" needs id = \"NET.STA.LOC\" (LOC may be empty: \"IU.ANMO.\"): it selects the station".into(),
+        ));
+    }
+    if let Some(c) =
+        s.channels.get_ref().iter().find(|c| {
+            c.get_ref().len() != 3 || !c.get_ref().chars().all(|x| x.is_ascii_alphanumeric())
+        })
+    {
+        return Err(at.error(
+            Some(c.span()),
+            &key("channels"),
+            format!(
+                "{:?} is not a SEED channel code; give three letters or digits, e.g. \"HHZ\"",
+                c.get_ref()
+            ),
+        ));
+    }
+    if let Some(p) = s
+        .port
+        .as_ref()
+        .map(|p| p.span())
+        .or(s.baud.as_ref().map(|b| b.span()))
+    {
+        return Err(at.error(
+            Some(p),
+            &key("port"),
+            "a SeedLink sensor has no port or baud; it is read from its server".into(),
+        ));
+    }
+    let start = match &s.start {
+        None => LinkStart::Now,
+        Some(v) => match v.get_ref().as_str() {
+            "now" => LinkStart::Now,
+            "ring" => LinkStart::Ring,
+            t => match crate::response::stationxml::parse_time_ns(t) {
+                Some(ns) => LinkStart::Time(ns),
+                None => {
+                    return Err(at.error(
+                        Some(v.span()),
+                        &key("start"),
+                        format!(
+                            "{t:?} is not allowed; give \"now\", \"ring\" (all the server holds) or a UTC time, e.g. \"2026-06-01T00:00:00Z\""
+                        ),
+                    ));
+                }
+            },
+        },
+    };
+    Ok((Some(server), Some(start)))
 }

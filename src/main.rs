@@ -80,9 +80,14 @@ enum Command {
     },
     /// Run the live daemon: read the boards' serial ports, record every
     /// byte, keep the estimates up to date; until SIGTERM or SIGINT.
+    ///
+    /// With --config-dir, every *.toml in DIR is a huddle group of its
+    /// own (its own sensors and output directory), all on one runtime.
     Run {
         #[arg(long, value_name = "FILE", default_value = "/etc/huddle/huddle.toml")]
         config: PathBuf,
+        #[arg(long, value_name = "DIR", conflicts_with = "config")]
+        config_dir: Option<PathBuf>,
     },
     /// Follow estimates.jsonl in DIR and show each record as a table:
     /// noise floors by both methods, SNR, relative response, board health.
@@ -241,7 +246,12 @@ fn main() -> ExitCode {
             out.as_deref(),
             &speed,
         ),
-        Command::Run { config } => huddle::daemon::run(&config),
+        Command::Run { config, config_dir } => match config_dir {
+            Some(dir) => {
+                huddle::daemon::configs_in(&dir).and_then(|p| huddle::daemon::run_groups(&p))
+            }
+            None => huddle::daemon::run(&config),
+        },
         Command::Tail {
             dir,
             config,

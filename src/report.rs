@@ -46,6 +46,9 @@ pub struct Record {
     /// Sensors left out of the estimates (data that cannot fit the config).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub excluded: Vec<crate::pipeline::Excluded>,
+    /// The DataLink sink of a live run, when there is one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub datalink: Option<DatalinkHealth>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -138,6 +141,20 @@ pub struct LinkHealth {
     /// Blocks decoded but not archived as miniSEED (archive queue full or
     /// disk failing), with `daemon.mseed_dir`.
     pub blocks_not_archived: u64,
+}
+
+/// What records show of the DataLink sink (`daemon.datalink`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct DatalinkHealth {
+    pub state: LinkState,
+    /// Records acknowledged by the server.
+    pub sent: u64,
+    /// Records waiting in the spool.
+    pub spooled: u64,
+    /// Records dropped unsent: the spool was full, or a record the server
+    /// cannot take.
+    pub dropped: u64,
+    pub reconnects: u64,
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
@@ -428,6 +445,7 @@ impl Record {
                 })
                 .collect(),
             excluded: pipeline.excluded().to_vec(),
+            datalink: None,
         }
     }
 }

@@ -591,7 +591,7 @@ fn the_miniseed_archive_holds_every_count_sent() {
     let o = huddle(&["run", "--config", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(78));
     assert!(
-        stderr(&o).contains("mseed_dir archives by board time"),
+        stderr(&o).contains("take records by time, and sensor \"s1\" is ASCII"),
         "{}",
         stderr(&o)
     );

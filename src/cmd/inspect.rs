@@ -57,6 +57,7 @@ fn text(s: &CaptureSummary) -> String {
                 WireFormat::Binary => format!("binary ({})", join(&s.sample_formats)),
                 WireFormat::Ascii => "ascii".into(),
                 WireFormat::Mseed => "mseed".into(),
+                WireFormat::Seedlink => "seedlink".into(),
             },
         ),
         (

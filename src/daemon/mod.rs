@@ -7,10 +7,12 @@
 //! output files.
 
 mod archiver;
+mod datalink;
 mod notify;
 mod processor;
 mod reader;
 mod recorder;
+mod seedlink;
 pub mod source;
 
 use std::path::Path;
@@ -38,26 +40,25 @@ const RECORDER_QUEUE: usize = 4096;
 const PROCESSOR_QUEUE: usize = 16384;
 const ARCHIVE_QUEUE: usize = 16384;
 
-/// Loads and checks the config for a live run (every sensor needs a port).
+/// Loads and checks the config for a live run (every sensor is a board on
+/// a port or a SeedLink station).
 pub fn load_config(path: &Path) -> Result<Config> {
     let config = Config::from_file(path)?;
-    if let Some((i, s)) = config
-        .sensor
-        .iter()
-        .enumerate()
-        .find(|(_, s)| s.port.is_none())
-    {
+    let live = |s: &crate::config::SensorConfig| {
+        s.port.is_some() || s.format == crate::wire::WireFormat::Seedlink
+    };
+    if let Some((i, s)) = config.sensor.iter().enumerate().find(|(_, s)| !live(s)) {
         return Err(Error::Config(ConfigError {
             path: path.to_owned(),
             line: None,
             key: Some(format!("sensor[{i}].port")),
             message: format!(
-                "sensor {:?} has no port; huddle run reads every board from its serial port, e.g. port = \"/dev/serial/by-id/...\"",
+                "sensor {:?} has no port; huddle run reads every board from its serial port, e.g. port = \"/dev/serial/by-id/...\", or a station from SeedLink (format = \"seedlink\")",
                 s.name
             ),
         }));
     }
-    if config.daemon.mseed_dir.is_some() {
+    if config.daemon.mseed_dir.is_some() || config.daemon.datalink.is_some() {
         let problem = |i: usize, message: String| {
             Error::Config(ConfigError {
                 path: path.to_owned(),
@@ -67,12 +68,12 @@ pub fn load_config(path: &Path) -> Result<Config> {
             })
         };
         for (i, s) in config.sensor.iter().enumerate() {
-            if s.format != crate::wire::WireFormat::Binary {
+            if s.format == crate::wire::WireFormat::Ascii {
                 return Err(problem(
                     i,
                     format!(
-                        "daemon.mseed_dir archives by board time, and sensor {:?} is {}, whose lines carry none; archive binary boards only, or leave mseed_dir unset",
-                        s.name, s.format
+                        "daemon.mseed_dir and daemon.datalink take records by time, and sensor {:?} is ASCII, whose lines carry none; archive binary boards and SeedLink stations only, or leave both unset",
+                        s.name
                     ),
                 ));
             }
@@ -130,50 +131,137 @@ where
     }
 }
 
-/// Runs the daemon until SIGTERM or SIGINT.
-pub fn run(config_path: &Path) -> Result<()> {
-    let config = load_config(config_path)?;
-    init_logging(&config.daemon.log_level);
-    let out = &config.output.dir;
-    // Live data are now: the response epoch is the one valid at start.
-    let responses = match &config.response {
-        Some(r) => {
-            let now = std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.as_nanos() as i64);
-            Some(crate::response::ChannelResponses::for_config(
-                &config,
-                r,
-                Some(now),
-            )?)
-        }
-        None => None,
-    };
-    let mut outputs = Outputs::open_resilient(out, &Layout::new(&config))?.with_latest();
-    if config.output.history_every_s > 0.0 {
-        outputs = outputs.with_history(false)?;
-    }
-    // A directory that cannot be made yet is retried by its writer, with
-    // backoff: a full or read-only disk must not keep estimates from running.
-    for dir in std::iter::once(&config.daemon.record_dir).chain(&config.daemon.mseed_dir) {
-        if let Err(e) = std::fs::create_dir_all(dir) {
-            tracing::error!(dir = %dir.display(), "cannot create: {e}; retried while running");
-        }
-    }
-    tracing::info!(config = %config_path.display(), output = %out.display(), "huddle run starting");
+/// One huddle group of a run: its config (named after its file) and
+/// outputs.
+struct Group {
+    name: String,
+    config: Config,
+    outputs: Outputs,
+    responses: Option<crate::response::ChannelResponses>,
+}
 
+impl Group {
+    fn open(config_path: &Path, config: Config) -> Result<Group> {
+        let out = &config.output.dir;
+        // Live data are now: the response epoch is the one valid at start.
+        let responses = match &config.response {
+            Some(r) => {
+                let now = std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map_or(0, |d| d.as_nanos() as i64);
+                Some(crate::response::ChannelResponses::for_config(
+                    &config,
+                    r,
+                    Some(now),
+                )?)
+            }
+            None => None,
+        };
+        let mut outputs = Outputs::open_resilient(out, &Layout::new(&config))?.with_latest();
+        if config.output.history_every_s > 0.0 {
+            outputs = outputs.with_history(false)?;
+        }
+        // A directory that cannot be made yet is retried by its writer, with
+        // backoff: a full or read-only disk must not keep estimates from running.
+        let has_boards = config.sensor.iter().any(|s| s.port.is_some());
+        let dirs = has_boards
+            .then_some(&config.daemon.record_dir)
+            .into_iter()
+            .chain(&config.daemon.mseed_dir);
+        for dir in dirs {
+            if let Err(e) = std::fs::create_dir_all(dir) {
+                tracing::error!(dir = %dir.display(), "cannot create: {e}; retried while running");
+            }
+        }
+        let name = config_path
+            .file_stem()
+            .map_or("huddle".into(), |s| s.to_string_lossy().into_owned());
+        tracing::info!(group = %name, config = %config_path.display(), output = %out.display(), "huddle group starting");
+        Ok(Group {
+            name,
+            config,
+            outputs,
+            responses,
+        })
+    }
+}
+
+/// Runs the daemon on one config until SIGTERM or SIGINT.
+pub fn run(config_path: &Path) -> Result<()> {
+    run_groups(&[config_path.to_owned()])
+}
+
+/// The configs of `--config-dir`: every `*.toml` in it, by name.
+pub fn configs_in(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
+    use crate::error::IoContext;
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .at(dir)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml") && p.is_file())
+        .collect();
+    paths.sort();
+    if paths.is_empty() {
+        return Err(Error::Usage(format!(
+            "{}: no *.toml config in it; --config-dir takes a directory with one config per huddle group",
+            dir.display()
+        )));
+    }
+    Ok(paths)
+}
+
+/// Runs every group on one runtime until SIGTERM or SIGINT. Groups must
+/// not share an output directory.
+pub fn run_groups(config_paths: &[std::path::PathBuf]) -> Result<()> {
+    let configs = config_paths
+        .iter()
+        .map(|p| load_config(p))
+        .collect::<Result<Vec<_>>>()?;
+    init_logging(&configs[0].daemon.log_level);
+    tracing::info!(groups = configs.len(), "huddle run starting");
+    for (i, c) in configs.iter().enumerate() {
+        if let Some(j) = configs[..i]
+            .iter()
+            .position(|o| o.output.dir == c.output.dir)
+        {
+            return Err(Error::Usage(format!(
+                "{} and {} both write to {}; give each group its own output.dir",
+                config_paths[j].display(),
+                config_paths[i].display(),
+                c.output.dir.display()
+            )));
+        }
+    }
+    let groups = config_paths
+        .iter()
+        .zip(configs)
+        .map(|(p, c)| Group::open(p, c))
+        .collect::<Result<Vec<_>>>()?;
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .map_err(|e| Error::Invalid(format!("cannot start the runtime: {e}")))?;
-    runtime.block_on(serve(config, outputs, responses))
+    runtime.block_on(serve(groups))
 }
 
-async fn serve(
-    config: Config,
-    outputs: Outputs,
-    responses: Option<crate::response::ChannelResponses>,
-) -> Result<()> {
+/// What runs for one group, to be stopped and joined.
+struct Running {
+    readers: Vec<tokio::task::JoinHandle<()>>,
+    links: Vec<std::thread::JoinHandle<()>>,
+    threads: std::thread::JoinHandle<Result<()>>,
+}
+
+fn start(
+    group: Group,
+    reopen: &Arc<AtomicBool>,
+    stop_rx: &watch::Receiver<bool>,
+    stop_links: &Arc<AtomicBool>,
+) -> Running {
+    let Group {
+        name,
+        config,
+        outputs,
+        responses,
+    } = group;
     let statuses: Vec<_> = config
         .sensor
         .iter()
@@ -181,28 +269,56 @@ async fn serve(
         .collect();
     let (chunk_tx, chunk_rx) = sync_channel(RECORDER_QUEUE);
     let (block_tx, block_rx) = sync_channel(PROCESSOR_QUEUE);
-    let reopen = Arc::new(AtomicBool::new(false));
     let recorder = recorder::spawn(config.clone(), statuses.clone(), chunk_rx);
-    let (archive_tx, archiver) = match &config.daemon.mseed_dir {
-        Some(dir) => {
-            let (tx, rx) = sync_channel(ARCHIVE_QUEUE);
-            let handle = archiver::spawn(&config, dir.clone(), statuses.clone(), rx);
-            (Some(tx), Some(handle))
-        }
-        None => (None, None),
+    let archiving = config.daemon.mseed_dir.is_some() || config.daemon.datalink.is_some();
+    let datalink = config
+        .daemon
+        .datalink
+        .as_ref()
+        .map(|_| Arc::new(Mutex::new(crate::report::DatalinkHealth::default())));
+    let (archive_tx, archiver) = if archiving {
+        let (tx, rx) = sync_channel(ARCHIVE_QUEUE);
+        let handle = archiver::spawn(
+            &config,
+            &name,
+            statuses.clone(),
+            datalink.clone().unwrap_or_default(),
+            rx,
+        );
+        (Some(tx), Some(handle))
+    } else {
+        (None, None)
     };
     let processor = processor::spawn(
         config.clone(),
         outputs,
         statuses.clone(),
-        Arc::clone(&reopen),
+        Arc::clone(reopen),
         block_rx,
         responses,
+        datalink,
     );
-
-    let (stop_tx, stop_rx) = watch::channel(false);
     let mut readers = Vec::new();
+    let mut links = Vec::new();
     for (i, s) in config.sensor.iter().enumerate() {
+        if s.format == crate::wire::WireFormat::Seedlink {
+            let link = seedlink::StationLink::new(
+                i,
+                &config,
+                &name,
+                Arc::clone(&statuses[i]),
+                block_tx.clone(),
+                archive_tx.clone(),
+            );
+            let stop = Arc::clone(stop_links);
+            links.push(
+                std::thread::Builder::new()
+                    .name(format!("huddle-sl-{}", s.name))
+                    .spawn(move || link.run(stop))
+                    .expect("a link thread starts"),
+            );
+            continue;
+        }
         let reader = Reader {
             sensor: i,
             name: s.name.clone(),
@@ -218,8 +334,37 @@ async fn serve(
         };
         readers.push(tokio::spawn(reader.run(stop_rx.clone())));
     }
-    // Only the readers hold senders now: when they end, the threads drain.
+    // Only the readers and links hold senders now: when they end, the
+    // threads drain.
     drop((chunk_tx, block_tx, archive_tx));
+    let threads = std::thread::Builder::new()
+        .name("huddle-join".into())
+        .spawn(move || {
+            let processed = processor
+                .join()
+                .expect("the processing thread ends cleanly");
+            recorder.join().expect("the recorder thread ends cleanly");
+            if let Some(a) = archiver {
+                a.join().expect("the archiver thread ends cleanly");
+            }
+            processed
+        })
+        .expect("a thread starts");
+    Running {
+        readers,
+        links,
+        threads,
+    }
+}
+
+async fn serve(groups: Vec<Group>) -> Result<()> {
+    let reopen = Arc::new(AtomicBool::new(false));
+    let (stop_tx, stop_rx) = watch::channel(false);
+    let stop_links = Arc::new(AtomicBool::new(false));
+    let running: Vec<Running> = groups
+        .into_iter()
+        .map(|g| start(g, &reopen, &stop_rx, &stop_links))
+        .collect();
     notify::ready();
 
     let signal_error = |e: std::io::Error| Error::Invalid(format!("cannot handle signals: {e}"));
@@ -236,22 +381,25 @@ async fn serve(
     tracing::info!("stopping: draining, then the final estimate");
     notify::stopping();
     let _ = stop_tx.send(true);
-    for r in readers {
-        let _ = r.await;
-    }
-    let joined = tokio::task::spawn_blocking(move || {
-        let processed = processor
-            .join()
-            .expect("the processing thread ends cleanly");
-        recorder.join().expect("the recorder thread ends cleanly");
-        if let Some(a) = archiver {
-            a.join().expect("the archiver thread ends cleanly");
+    stop_links.store(true, Ordering::Relaxed);
+    let mut result = Ok(());
+    for r in running {
+        for reader in r.readers {
+            let _ = reader.await;
         }
-        processed
-    })
-    .await
-    .expect("joining the threads");
-    joined?;
+        let joined = tokio::task::spawn_blocking(move || {
+            for l in r.links {
+                l.join().expect("a SeedLink link ends cleanly");
+            }
+            r.threads.join().expect("the group's threads end cleanly")
+        })
+        .await
+        .expect("joining the threads");
+        if let Err(e) = joined {
+            tracing::error!("a group ended with an error: {e}");
+            result = Err(e);
+        }
+    }
     tracing::info!("stopped");
-    Ok(())
+    result
 }

@@ -10,6 +10,7 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
+use super::datalink::SharedDatalink;
 use super::notify;
 use super::reader::{SensorBlock, SharedStatus};
 use crate::config::Config;
@@ -38,6 +39,8 @@ struct Processor {
     shown_links: Vec<LinkState>,
     /// Per config sensor: the fault counts last logged.
     faults_logged: Vec<[u64; 4]>,
+    /// The DataLink sink, when the group has one.
+    datalink: Option<SharedDatalink>,
 }
 
 impl Processor {
@@ -55,6 +58,7 @@ impl Processor {
         for (h, &s) in record.health.iter_mut().zip(self.pipeline.active()) {
             h.link = Some(links[s].0);
         }
+        record.datalink = self.datalink.as_ref().map(|d| *d.lock().unwrap());
         record
     }
 
@@ -266,6 +270,7 @@ pub fn spawn(
     reopen: Arc<AtomicBool>,
     blocks: Receiver<SensorBlock>,
     responses: Option<ChannelResponses>,
+    datalink: Option<SharedDatalink>,
 ) -> JoinHandle<Result<()>> {
     std::thread::Builder::new()
         .name("huddle-process".into())
@@ -282,6 +287,7 @@ pub fn spawn(
                 last_record: None,
                 shown_links: Vec::new(),
                 faults_logged: Vec::new(),
+                datalink,
                 offset_warned: vec![false; n],
             }
             .run(blocks)

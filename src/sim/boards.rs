@@ -50,7 +50,7 @@ pub fn encode_stream(
     let channels = counts.len();
     let frame_len = match spec.format {
         WireFormat::Binary => spec.frame_len as usize,
-        WireFormat::Ascii | WireFormat::Mseed => 1,
+        WireFormat::Ascii | WireFormat::Mseed | WireFormat::Seedlink => 1,
     };
     let mut out = Vec::new();
     let mut injected = Injected::default();
@@ -132,7 +132,7 @@ pub fn encode_stream(
                 };
                 binary::encode(&frame, &mut out);
             }
-            WireFormat::Ascii | WireFormat::Mseed => {
+            WireFormat::Ascii | WireFormat::Mseed | WireFormat::Seedlink => {
                 let line = ascii::Line {
                     sample_index: (start - index_base) as u64,
                     values: samples,
@@ -144,7 +144,7 @@ pub fn encode_stream(
             // Binary: a payload byte; ASCII: the last digit before `*` or `\n`.
             let i = match spec.format {
                 WireFormat::Binary => at + binary::HEADER_LEN + (out.len() - at - 40) / 2,
-                WireFormat::Ascii | WireFormat::Mseed => {
+                WireFormat::Ascii | WireFormat::Mseed | WireFormat::Seedlink => {
                     let line = &out[at..];
                     at + line
                         .iter()
@@ -155,7 +155,7 @@ pub fn encode_stream(
             };
             out[i] ^= match spec.format {
                 WireFormat::Binary => 0xFF,
-                WireFormat::Ascii | WireFormat::Mseed => 0x01,
+                WireFormat::Ascii | WireFormat::Mseed | WireFormat::Seedlink => 0x01,
             };
             injected.corrupt_frames += 1;
         }

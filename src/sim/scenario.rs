@@ -327,10 +327,14 @@ impl Scenario {
                 ));
             }
         }
-        if let Some(s) = self.sensor.iter().find(|s| s.format == WireFormat::Mseed) {
+        if let Some(s) = self
+            .sensor
+            .iter()
+            .find(|s| matches!(s.format, WireFormat::Mseed | WireFormat::Seedlink))
+        {
             return bad(format!(
-                "sensor {:?}: format = \"mseed\"; the simulator writes board captures (binary or ascii); `huddle export` turns a fixture into miniSEED",
-                s.name
+                "sensor {:?}: format = \"{}\"; the simulator writes board captures (binary or ascii); `huddle export` turns a fixture into miniSEED",
+                s.name, s.format
             ));
         }
         let mut out = Vec::new();

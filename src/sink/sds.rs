@@ -47,8 +47,21 @@ struct ChannelArchive {
 
 /// The SDS archive of a set of channels.
 pub struct SdsArchive {
-    root: PathBuf,
+    /// None: records are only handed on (to DataLink), not written.
+    root: Option<PathBuf>,
     channels: Vec<ChannelArchive>,
+    /// With `tap`, every record packed, for the caller to take.
+    tap: Option<Vec<PackedRecord>>,
+}
+
+/// One record as packed, with what a DataLink WRITE states of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PackedRecord {
+    pub id: SeedId,
+    pub start_ns: i64,
+    /// The time of its last sample.
+    pub last_ns: i64,
+    pub bytes: Vec<u8>,
 }
 
 /// The SEED ids a sensor's channels are archived under: its `id` and
@@ -89,6 +102,17 @@ impl SdsArchive {
     /// An archive under `root` for `channels` at `rate` Hz; integer
     /// channels are Steim-2 encoded, the others float32.
     pub fn new(root: &Path, channels: Vec<(SeedId, bool)>, rate: f64) -> Result<Self> {
+        Self::with_tap(Some(root), channels, rate, false)
+    }
+
+    /// As [`SdsArchive::new`]; with `root` None nothing is written, and
+    /// with `tap` every record is also kept for [`SdsArchive::take_packed`].
+    pub fn with_tap(
+        root: Option<&Path>,
+        channels: Vec<(SeedId, bool)>,
+        rate: f64,
+        tap: bool,
+    ) -> Result<Self> {
         for (id, _) in &channels {
             check_v2_id(id)?;
         }
@@ -98,7 +122,8 @@ impl SdsArchive {
             )));
         }
         Ok(Self {
-            root: root.to_owned(),
+            root: root.map(Path::to_owned),
+            tap: tap.then(Vec::new),
             channels: channels
                 .into_iter()
                 .map(|(id, integer)| ChannelArchive {
@@ -140,6 +165,11 @@ impl SdsArchive {
         n
     }
 
+    /// The records packed since the last call (with a tap).
+    pub fn take_packed(&mut self) -> Vec<PackedRecord> {
+        self.tap.as_mut().map(std::mem::take).unwrap_or_default()
+    }
+
     /// Records written so far, per channel.
     pub fn records(&self) -> Vec<u64> {
         self.channels.iter().map(|c| c.records).collect()
@@ -161,6 +191,8 @@ impl SdsArchive {
         let c = self.channels.len();
         let n = samples.len() / c.max(1);
         let root = self.root.clone();
+        let root = root.as_deref();
+        let tap = &mut self.tap;
         for (ch, arc) in self.channels.iter_mut().enumerate() {
             let rate = arc.spec.sample_rate_hz;
             let half = (0.5e9 / rate) as i64;
@@ -168,7 +200,7 @@ impl SdsArchive {
                 .next_ns
                 .is_some_and(|t| (time_ns - t).abs() <= half && !restart);
             if !continues {
-                arc.write_pending(&root, true)?;
+                arc.write_pending(root, tap, true)?;
                 arc.start_ns = time_ns;
                 arc.previous = None;
             }
@@ -177,7 +209,7 @@ impl SdsArchive {
                 // A record never spans midnight UTC.
                 if arc.pending.len() > 0 && t.div_euclid(DAY_NS) != arc.start_ns.div_euclid(DAY_NS)
                 {
-                    arc.write_pending(&root, true)?;
+                    arc.write_pending(root, tap, true)?;
                     arc.start_ns = t;
                 }
                 let v = samples[i * c + ch];
@@ -189,7 +221,7 @@ impl SdsArchive {
                 }
             }
             arc.next_ns = Some(time_ns + (n as f64 * 1e9 / rate).round() as i64);
-            arc.write_pending(&root, false)?;
+            arc.write_pending(root, tap, false)?;
         }
         Ok(())
     }
@@ -198,10 +230,11 @@ impl SdsArchive {
     /// flushes the files.
     pub fn flush(&mut self) -> Result<()> {
         let root = self.root.clone();
+        let root = root.as_deref();
         for arc in &mut self.channels {
-            arc.write_pending(&root, true)?;
-            if let Some((_, f)) = &mut arc.file {
-                f.flush().at(&root)?;
+            arc.write_pending(root, &mut self.tap, true)?;
+            if let (Some((_, f)), Some(root)) = (&mut arc.file, root) {
+                f.flush().at(root)?;
             }
         }
         Ok(())
@@ -210,7 +243,12 @@ impl SdsArchive {
 
 impl ChannelArchive {
     /// Packs full records (or, with `all`, everything pending).
-    fn write_pending(&mut self, root: &Path, all: bool) -> Result<()> {
+    fn write_pending(
+        &mut self,
+        root: Option<&Path>,
+        tap: &mut Option<Vec<PackedRecord>>,
+        all: bool,
+    ) -> Result<()> {
         // A 512-byte Steim-2 record holds at most 7 frames x 15 words x 7.
         let full = match self.pending {
             Pending::Int(_) => 7 * 15 * 7,
@@ -229,23 +267,18 @@ impl ChannelArchive {
                 self.previous,
             )
             .ok_or_else(|| Error::Invalid(format!("{}: cannot pack a record", self.spec.id)))?;
-            let day = self.start_ns.div_euclid(DAY_NS);
-            let file = match &mut self.file {
-                Some((d, f)) if *d == day => f,
-                _ => {
-                    let path = SdsArchive::day_path(root, &self.spec.id, day);
-                    if let Some(dir) = path.parent() {
-                        std::fs::create_dir_all(dir).at(dir)?;
-                    }
-                    let f = OpenOptions::new()
-                        .create(true)
-                        .append(true)
-                        .open(&path)
-                        .at(&path)?;
-                    &mut self.file.insert((day, f)).1
-                }
-            };
-            file.write_all(&record).at(root)?;
+            if let Some(root) = root {
+                self.write_record(root, &record)?;
+            }
+            if let Some(tap) = tap {
+                let rate = self.spec.sample_rate_hz;
+                tap.push(PackedRecord {
+                    id: self.spec.id.clone(),
+                    start_ns: self.start_ns,
+                    last_ns: self.start_ns + ((used - 1) as f64 * 1e9 / rate).round() as i64,
+                    bytes: record,
+                });
+            }
             self.records += 1;
             self.sequence = self.sequence % 999_999 + 1;
             self.start_ns += (used as f64 * 1e9 / self.spec.sample_rate_hz).round() as i64;
@@ -260,6 +293,27 @@ impl ChannelArchive {
             }
         }
         Ok(())
+    }
+
+    /// Appends one record to its day's file.
+    fn write_record(&mut self, root: &Path, record: &[u8]) -> Result<()> {
+        let day = self.start_ns.div_euclid(DAY_NS);
+        let file = match &mut self.file {
+            Some((d, f)) if *d == day => f,
+            _ => {
+                let path = SdsArchive::day_path(root, &self.spec.id, day);
+                if let Some(dir) = path.parent() {
+                    std::fs::create_dir_all(dir).at(dir)?;
+                }
+                let f = OpenOptions::new()
+                    .create(true)
+                    .append(true)
+                    .open(&path)
+                    .at(&path)?;
+                &mut self.file.insert((day, f)).1
+            }
+        };
+        file.write_all(record).at(root)
     }
 }
 

@@ -85,6 +85,12 @@ impl ChannelMerger {
         self.lanes[lane].expected
     }
 
+    /// Channel `lane` continues after `end_ns` (a link resumed): earlier
+    /// samples are overlaps, later ones after a gap.
+    pub fn resume(&mut self, lane: usize, end_ns: i64) {
+        self.lanes[lane].expected = Some(self.position(end_ns));
+    }
+
     /// Takes one record of channel `lane` starting at `start_ns`.
     pub fn push(&mut self, lane: usize, start_ns: i64, samples: &Samples) {
         self.counters.frames += 1;

@@ -403,9 +403,7 @@ impl MseedSensor {
         file.read_exact_at(&mut self.buf, e.offset).at(path)?;
         self.merger.counters.bytes += e.length as u64;
         match parse_record(&self.buf) {
-            Ok(record) => self
-                .merger
-                .push(l, record.header.start_ns, &record.samples),
+            Ok(record) => self.merger.push(l, record.header.start_ns, &record.samples),
             Err(err) => {
                 self.merger.counters.crc_failures += 1;
                 if self.problems.len() < 100 {

@@ -5,12 +5,13 @@
 //! thread. Resuming asks for the packet after the last one kept (checked
 //! against ringserver: nothing again, nothing lost).
 //!
-//! This is the first layer of the SeedLink source (issue #11): what turns
-//! its records into sensor blocks, and the daemon's links, build on it.
+//! A read that times out mid-packet keeps what it has: the next read
+//! continues it. `INFO ID` is the keepalive; its answers (SLINFO packets)
+//! show the server is there and are otherwise skipped.
 
 use std::io::{self, BufRead, BufReader, Read, Write};
 use std::net::{TcpStream, ToSocketAddrs};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// A SeedLink 3 data packet's record length.
 pub const RECORD_LEN: usize = 512;
@@ -50,6 +51,10 @@ pub struct Client {
     reader: BufReader<TcpStream>,
     /// The server's two HELLO lines (software and organisation).
     pub server: [String; 2],
+    /// A packet read in part (a read timed out in the middle of it).
+    partial: Vec<u8>,
+    /// When the server last sent anything.
+    heard: Instant,
 }
 
 fn protocol_error(what: String) -> io::Error {
@@ -86,6 +91,8 @@ impl Client {
         let mut client = Client {
             reader: BufReader::new(stream),
             server: [String::new(), String::new()],
+            partial: Vec::with_capacity(HEADER_LEN + RECORD_LEN),
+            heard: Instant::now(),
         };
         client.send("HELLO")?;
         client.server = [client.line()?, client.line()?];
@@ -141,23 +148,67 @@ impl Client {
         self.send("END")
     }
 
+    /// How long each wait for data may take from now on (short waits let
+    /// a link thread look up to see if it should stop).
+    pub fn set_wait(&mut self, wait: Duration) -> io::Result<()> {
+        self.reader.get_ref().set_read_timeout(Some(wait))
+    }
+
+    /// Time since the server last sent anything.
+    pub fn silent_for(&self) -> Duration {
+        self.heard.elapsed()
+    }
+
+    /// Asks the server to say something (`INFO ID`): the keepalive of a
+    /// quiet link.
+    pub fn ping(&mut self) -> io::Result<()> {
+        self.send("INFO ID")
+    }
+
     /// The next data packet. A read timeout is `ErrorKind::WouldBlock` or
-    /// `TimedOut`: nothing came within the timeout, the link may be fine.
+    /// `TimedOut`: nothing came within the timeout, the link may be fine,
+    /// and what was read of a packet is kept for the next call.
     pub fn next_packet(&mut self) -> io::Result<Packet> {
-        let mut header = [0u8; HEADER_LEN];
-        self.reader.read_exact(&mut header)?;
-        if &header[..2] != b"SL" {
-            return Err(protocol_error(format!(
-                "a packet header {:?}, not \"SL\" and a sequence number",
-                String::from_utf8_lossy(&header)
-            )));
+        loop {
+            let want = HEADER_LEN + RECORD_LEN;
+            while self.partial.len() < want {
+                let have = self.partial.len();
+                self.partial.resize(want, 0);
+                let n = match self.reader.read(&mut self.partial[have..]) {
+                    Ok(n) => n,
+                    Err(e) => {
+                        self.partial.truncate(have);
+                        return Err(e);
+                    }
+                };
+                self.partial.truncate(have + n);
+                if n == 0 {
+                    return Err(io::Error::new(
+                        io::ErrorKind::UnexpectedEof,
+                        "the server closed the link",
+                    ));
+                }
+                self.heard = Instant::now();
+            }
+            let header = &self.partial[..HEADER_LEN];
+            if header.starts_with(b"SLINFO") {
+                self.partial.clear();
+                continue;
+            }
+            if &header[..2] != b"SL" {
+                return Err(protocol_error(format!(
+                    "a packet header {:?}, not \"SL\" and a sequence number",
+                    String::from_utf8_lossy(header)
+                )));
+            }
+            let hex = std::str::from_utf8(&header[2..]).unwrap_or("");
+            let sequence = u32::from_str_radix(hex, 16).map_err(|_| {
+                protocol_error(format!("a packet sequence number {hex:?} is not hex"))
+            })?;
+            let record = self.partial[HEADER_LEN..].to_vec();
+            self.partial.clear();
+            return Ok(Packet { sequence, record });
         }
-        let hex = std::str::from_utf8(&header[2..]).unwrap_or("");
-        let sequence = u32::from_str_radix(hex, 16)
-            .map_err(|_| protocol_error(format!("a packet sequence number {hex:?} is not hex")))?;
-        let mut record = vec![0u8; RECORD_LEN];
-        self.reader.read_exact(&mut record)?;
-        Ok(Packet { sequence, record })
     }
 }
 

@@ -158,7 +158,7 @@ impl Decoder for BoardDecoder {
         Ok(match self.format {
             WireFormat::Binary => self.decode_binary(buf),
             WireFormat::Ascii => self.decode_ascii(buf),
-            WireFormat::Mseed => {
+            WireFormat::Mseed | WireFormat::Seedlink => {
                 return Err(io::Error::new(
                     io::ErrorKind::InvalidInput,
                     "miniSEED is read record by record (the miniSEED source), not as a board stream",
@@ -178,7 +178,7 @@ impl Decoder for BoardDecoder {
             match (self.format, buf.is_empty()) {
                 (_, true) => return Ok(None),
                 (WireFormat::Binary, false) => self.skip(buf, 1),
-                (WireFormat::Ascii | WireFormat::Mseed, false) => {
+                (WireFormat::Ascii | WireFormat::Mseed | WireFormat::Seedlink, false) => {
                     let n = buf.len();
                     self.skip(buf, n);
                 }

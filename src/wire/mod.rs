@@ -20,6 +20,8 @@ pub enum WireFormat {
     Ascii,
     /// miniSEED records (files in a config's `paths`), not a board's stream.
     Mseed,
+    /// miniSEED records from a SeedLink server, live.
+    Seedlink,
 }
 
 impl WireFormat {
@@ -28,7 +30,7 @@ impl WireFormat {
         match self {
             WireFormat::Binary => "bin",
             WireFormat::Ascii => "txt",
-            WireFormat::Mseed => "mseed",
+            WireFormat::Mseed | WireFormat::Seedlink => "mseed",
         }
     }
 }
@@ -39,6 +41,7 @@ impl std::fmt::Display for WireFormat {
             WireFormat::Binary => "binary",
             WireFormat::Ascii => "ascii",
             WireFormat::Mseed => "mseed",
+            WireFormat::Seedlink => "seedlink",
         })
     }
 }
