@@ -1295,16 +1295,11 @@ fn seedlink_keys(
             ),
         ));
     }
-    if let Some(p) = s
-        .port
-        .as_ref()
-        .map(|p| p.span())
-        .or(s.baud.as_ref().map(|b| b.span()))
-    {
+    if let Some(p) = &s.port {
         return Err(at.error(
-            Some(p),
+            Some(p.span()),
             &key("port"),
-            "a SeedLink sensor has no port or baud; it is read from its server".into(),
+            "a SeedLink sensor has no port; it is read from its server".into(),
         ));
     }
     let start = match &s.start {

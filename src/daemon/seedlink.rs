@@ -235,6 +235,7 @@ impl StationLink {
         rate_logged: &mut bool,
     ) -> Ended {
         let mut saved = Instant::now();
+        let mut dirty = false;
         let mut pinged = false;
         loop {
             if stop.load(Ordering::Relaxed) {
@@ -248,6 +249,11 @@ impl StationLink {
                         io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut
                     ) =>
                 {
+                    // A quiet link saves where it got to, too.
+                    if dirty && saved.elapsed() >= SAVE_EVERY {
+                        self.save(position);
+                        (saved, dirty) = (Instant::now(), false);
+                    }
                     let silent = client.silent_for();
                     if silent >= self.timeout * 2 {
                         return Ended::Lost(format!("no answer for {:.0} s", silent.as_secs_f64()));
@@ -265,9 +271,10 @@ impl StationLink {
             pinged = false;
             self.take(&packet.record, merger, position, rate_logged);
             position.sequence = Some(packet.sequence);
+            dirty = true;
             if saved.elapsed() >= SAVE_EVERY {
                 self.save(position);
-                saved = Instant::now();
+                (saved, dirty) = (Instant::now(), false);
             }
         }
     }

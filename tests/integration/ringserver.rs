@@ -3,69 +3,13 @@
 //! plain `cargo test`; `.ci/run` runs them with
 //! `cargo test --test integration -- --ignored ringserver`.
 
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
+
+use crate::common::ringserver::Ringserver;
 
 use huddle::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
 use huddle::mseed::{Samples, SeedId};
 use huddle::source::seedlink::{Client, Selection, Start, sequence_distance};
-
-/// A ringserver on 127.0.0.1 with a fresh ring, fed by scanning `scan`.
-struct Ringserver {
-    child: Child,
-    port: u16,
-    scan: PathBuf,
-}
-
-impl Drop for Ringserver {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-impl Ringserver {
-    fn start(dir: &Path) -> Ringserver {
-        let bin = std::env::var("HUDDLE_RINGSERVER")
-            .expect("HUDDLE_RINGSERVER: the ringserver binary (.ci/build-ringserver prints it)");
-        let port = std::net::TcpListener::bind("127.0.0.1:0")
-            .unwrap()
-            .local_addr()
-            .unwrap()
-            .port();
-        let (ring, scan) = (dir.join("ring"), dir.join("scan"));
-        std::fs::create_dir_all(&ring).unwrap();
-        std::fs::create_dir_all(&scan).unwrap();
-        let child = Command::new(bin)
-            .args(["-Rd", ring.to_str().unwrap(), "-Rs", "50000000", "-L"])
-            .arg(port.to_string())
-            .args(["-STDERR", "-MSSCAN"])
-            .arg(format!(
-                "{} StateFile={}",
-                scan.display(),
-                dir.join("scan.state").display()
-            ))
-            .stdout(Stdio::null())
-            .stderr(std::fs::File::create(dir.join("ringserver.log")).unwrap())
-            .spawn()
-            .unwrap();
-        let server = Ringserver { child, port, scan };
-        let t = Instant::now();
-        while std::net::TcpStream::connect(server.addr()).is_err() {
-            assert!(
-                t.elapsed() < Duration::from_secs(10),
-                "ringserver did not listen"
-            );
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        server
-    }
-
-    fn addr(&self) -> String {
-        format!("127.0.0.1:{}", self.port)
-    }
-}
 
 const START_NS: i64 = 1_780_272_000_000_000_000; // 2026-06-01
 
@@ -194,4 +138,390 @@ fn ringserver_seedlink_delivers_every_record_and_resumes_after_a_sequence_number
     let later = receive(&mut client, expected.len());
     let later: Vec<&Vec<u8>> = later.iter().map(|l| &l.1).collect();
     assert_eq!(later, expected);
+}
+
+/// The demo's three boards as SEED stations XX.HS1.00 to XX.HS3.00
+/// (HN1, HN2, HNZ): a hidden huddle whose estimates huddle must find the
+/// same live as from the file.
+struct Hidden {
+    dir: std::path::PathBuf,
+    config: huddle::config::Config,
+    /// Every record of the archive in time order: (id, start, last, bytes).
+    records: Vec<(SeedId, i64, i64, Vec<u8>)>,
+    /// The replay's final record.
+    file_final: serde_json::Value,
+    /// Per channel (`NET.STA.LOC.CHA`): ns after its last sample.
+    ends: std::collections::BTreeMap<String, i64>,
+}
+
+fn last_record(path: &std::path::Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap();
+    serde_json::from_str(text.lines().last().expect("a record")).unwrap()
+}
+
+fn hidden_huddle(dir: &std::path::Path) -> Hidden {
+    use crate::common::{huddle, stderr};
+    use huddle::wire::WireFormat;
+    let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let mut config = huddle::config::Config::from_file(&demo.join("huddle.toml")).unwrap();
+    for (i, s) in config.sensor.iter_mut().enumerate() {
+        s.id = Some(format!("XX.HS{}.00", i + 1));
+        s.channels = vec!["HN1".into(), "HN2".into(), "HNZ".into()];
+    }
+    let named = dir.join("named.toml");
+    std::fs::write(&named, config.to_toml()).unwrap();
+    let sds = dir.join("sds");
+    let o = huddle(&[
+        "export",
+        demo.to_str().unwrap(),
+        "--config",
+        named.to_str().unwrap(),
+        "--mseed",
+        sds.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The file's estimates.
+    let mut file = config.clone();
+    for s in &mut file.sensor {
+        s.format = WireFormat::Mseed;
+        s.port = None;
+        s.paths = vec![sds.clone()];
+    }
+    let replay_config = dir.join("replay.toml");
+    std::fs::write(&replay_config, file.to_toml()).unwrap();
+    let out = dir.join("file-out");
+    let o = huddle(&[
+        "replay",
+        sds.to_str().unwrap(),
+        "--config",
+        replay_config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let file_final = last_record(&out.join("estimates.jsonl"));
+    // Every record, as a digitizer would send them: in time order.
+    let mut records = Vec::new();
+    let mut ends = std::collections::BTreeMap::new();
+    let mut stack = vec![sds.clone()];
+    while let Some(p) = stack.pop() {
+        if p.is_dir() {
+            stack.extend(std::fs::read_dir(&p).unwrap().map(|e| e.unwrap().path()));
+            continue;
+        }
+        let bytes = std::fs::read(&p).unwrap();
+        for chunk in bytes.chunks(512) {
+            let r = huddle::mseed::parse::parse_record(chunk).unwrap();
+            let h = &r.header;
+            let step = 1e9 / h.sample_rate_hz;
+            let last = h.start_ns + ((h.samples - 1) as f64 * step).round() as i64;
+            let end = h.start_ns + (h.samples as f64 * step).round() as i64;
+            let e = ends.entry(h.id.to_string()).or_insert(end);
+            *e = (*e).max(end);
+            records.push((h.id.clone(), h.start_ns, last, chunk.to_vec()));
+        }
+    }
+    records.sort_by_key(|r| (r.1, r.0.to_string()));
+    Hidden {
+        dir: dir.to_owned(),
+        config,
+        records,
+        file_final,
+        ends,
+    }
+}
+
+/// Writes `records` to the server over DataLink, each acknowledged.
+fn feed(server: &str, records: &[(SeedId, i64, i64, Vec<u8>)]) {
+    let mut link =
+        huddle::sink::datalink::DataLink::connect(server, Duration::from_secs(5)).unwrap();
+    for (id, start, last, bytes) in records {
+        link.write(id, *start, *last, bytes).unwrap();
+    }
+}
+
+/// huddle run following the hidden huddle's stations from `server`.
+struct LiveRun {
+    config_path: std::path::PathBuf,
+    out: std::path::PathBuf,
+    state: std::path::PathBuf,
+    child: Option<std::process::Child>,
+    starts: usize,
+}
+
+impl Drop for LiveRun {
+    fn drop(&mut self) {
+        if let Some(c) = &mut self.child {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+impl LiveRun {
+    fn new(hidden: &Hidden, server: &str) -> LiveRun {
+        use huddle::config::LinkStart;
+        use huddle::wire::WireFormat;
+        let mut c = hidden.config.clone();
+        for s in &mut c.sensor {
+            s.format = WireFormat::Seedlink;
+            s.port = None;
+            s.server = Some(server.to_string());
+            s.start = Some(LinkStart::Ring);
+        }
+        let out = hidden.dir.join("live-out");
+        let state = hidden.dir.join("state");
+        c.output.dir = out.clone();
+        c.daemon.state_dir = state.clone();
+        c.daemon.record_dir = hidden.dir.join("rec");
+        c.daemon.link_timeout_s = 1.0;
+        c.daemon.max_stall_s = 120.0;
+        let config_path = hidden.dir.join("live.toml");
+        std::fs::write(&config_path, c.to_toml()).unwrap();
+        LiveRun {
+            config_path,
+            out,
+            state,
+            child: None,
+            starts: 0,
+        }
+    }
+
+    fn start(&mut self) {
+        let log = self
+            .config_path
+            .with_file_name(format!("daemon-{}.log", self.starts));
+        self.starts += 1;
+        self.child = Some(
+            std::process::Command::new(env!("CARGO_BIN_EXE_huddle"))
+                .args(["run", "--config", self.config_path.to_str().unwrap()])
+                .env("RUST_LOG", "huddle=debug")
+                .stdout(std::process::Stdio::null())
+                .stderr(std::fs::File::create(log).unwrap())
+                .spawn()
+                .unwrap(),
+        );
+    }
+
+    /// Waits until each of the three links has connected `n` times in all.
+    fn wait_connected(&self, n: usize) {
+        let t = Instant::now();
+        while self.log().matches("SeedLink connected").count() < 3 * n {
+            assert!(t.elapsed() < Duration::from_secs(20), "{}", self.log());
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    fn log(&self) -> String {
+        (0..self.starts)
+            .map(|i| {
+                std::fs::read_to_string(self.config_path.with_file_name(format!("daemon-{i}.log")))
+                    .unwrap_or_default()
+            })
+            .collect()
+    }
+
+    /// Per channel, the saved end of what the links took.
+    fn saved_ends(&self) -> std::collections::BTreeMap<String, i64> {
+        let mut out = std::collections::BTreeMap::new();
+        let Ok(dir) = std::fs::read_dir(self.state.join("live")) else {
+            return out;
+        };
+        for e in dir {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            let Some(label) = name
+                .strip_prefix("seedlink-")
+                .and_then(|n| n.strip_suffix(".json"))
+            else {
+                continue;
+            };
+            let Ok(text) = std::fs::read_to_string(&p) else {
+                continue;
+            };
+            let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+            for (ch, end) in v["ends_ns"].as_object().unwrap() {
+                out.insert(format!("{label}.{ch}"), end.as_i64().unwrap());
+            }
+        }
+        out
+    }
+
+    /// Waits until the saved ends reach `want` (every channel).
+    fn wait_for(&self, want: &std::collections::BTreeMap<String, i64>, what: &str) {
+        let t = Instant::now();
+        loop {
+            let got = self.saved_ends();
+            if want.iter().all(|(k, v)| got.get(k).is_some_and(|g| g >= v)) {
+                return;
+            }
+            assert!(
+                t.elapsed() < Duration::from_secs(60),
+                "{what}: the links took {got:?}, not {want:?}\n{}",
+                self.log()
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    fn signal(&mut self, signal: nix::sys::signal::Signal) {
+        let child = self.child.as_mut().expect("running");
+        nix::sys::signal::kill(nix::unistd::Pid::from_raw(child.id() as i32), signal).unwrap();
+        let status = child.wait().unwrap();
+        if signal == nix::sys::signal::Signal::SIGTERM {
+            assert!(status.success(), "exit {status:?}\n{}", self.log());
+        }
+        self.child = None;
+    }
+
+    fn final_record(&self) -> serde_json::Value {
+        let r = last_record(&self.out.join("estimates.jsonl"));
+        assert_eq!(r["final"], true);
+        r
+    }
+}
+
+/// Per channel, the end of the records before index `n`.
+fn ends_of(
+    records: &[(SeedId, i64, i64, Vec<u8>)],
+    rate: f64,
+) -> std::collections::BTreeMap<String, i64> {
+    let mut out = std::collections::BTreeMap::new();
+    for (id, _, last, _) in records {
+        let end = last + (1e9 / rate).round() as i64;
+        let e = out.entry(id.to_string()).or_insert(end);
+        *e = (*e).max(end);
+    }
+    out
+}
+
+fn assert_same_as_the_file(live: &serde_json::Value, hidden: &Hidden) {
+    let file = &hidden.file_final;
+    assert_eq!(
+        live["segments"], file["segments"],
+        "segments: live and file"
+    );
+    assert_eq!(live["segments_dropped"], 0);
+    assert_eq!(file["segments_dropped"], 0);
+    for h in live["health"].as_array().unwrap() {
+        let s = &h["stream"];
+        assert_eq!(s["gap_samples"], 0, "{}: nothing lost", h["sensor"]);
+        assert_eq!(s["overlap_samples"], 0, "{}: nothing doubled", h["sensor"]);
+    }
+    // The same numbers, not only the same count.
+    let noise = |r: &serde_json::Value| -> Vec<f64> {
+        r["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|c| c["bands"].as_array().unwrap().clone())
+            .filter_map(|b| b["multi_axis"]["noise_db"].as_f64())
+            .collect()
+    };
+    let (a, b) = (noise(live), noise(file));
+    assert_eq!(a.len(), b.len());
+    assert!(!a.is_empty());
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() < 1e-9, "live {x} dB, file {y} dB");
+    }
+}
+
+/// The done-when of #11: a hidden huddle streamed through a ringserver that
+/// is stopped and started again mid-stream gives the same segments and the
+/// same estimates as the file, with no gap and no duplicate.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_restarted_mid_stream_costs_no_segment() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let mut server = Ringserver::start(&tmp.path().join("rs"));
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    live.start();
+    live.wait_connected(1);
+    let half = hidden.records.len() / 2;
+    feed(&server.addr(), &hidden.records[..half]);
+    live.wait_for(&ends_of(&hidden.records[..half], 200.0), "the first half");
+    server.stop();
+    std::thread::sleep(Duration::from_millis(1500));
+    server.start_again();
+    feed(&server.addr(), &hidden.records[half..]);
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let log = live.log();
+    assert!(log.contains("SeedLink lost"), "{log}");
+    assert_same_as_the_file(&live.final_record(), &hidden);
+}
+
+/// A hung server (SIGSTOP) for longer than the timeouts: the links see it
+/// silent, drop it, retry until it answers, and resume: nothing lost.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_frozen_longer_than_the_timeouts_costs_no_segment() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    live.start();
+    live.wait_connected(1);
+    let third = hidden.records.len() / 3;
+    feed(&server.addr(), &hidden.records[..third]);
+    live.wait_for(&ends_of(&hidden.records[..third], 200.0), "the first third");
+    server.freeze(true);
+    // link_timeout_s = 1: asked at 1 s, dropped at 2 s, then retried.
+    std::thread::sleep(Duration::from_secs(4));
+    server.freeze(false);
+    live.wait_connected(2);
+    feed(&server.addr(), &hidden.records[third..]);
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let log = live.log();
+    assert!(log.contains("SeedLink lost (no answer for"), "{log}");
+    assert_same_as_the_file(&live.final_record(), &hidden);
+}
+
+/// huddle killed (SIGKILL) and started again while the stream goes on: it
+/// resumes after the packet it saved, and takes every later sample once.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_huddle_killed_and_restarted_resumes_from_its_saved_sequence() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    live.start();
+    live.wait_connected(1);
+    let half = hidden.records.len() / 2;
+    feed(&server.addr(), &hidden.records[..half]);
+    live.wait_for(&ends_of(&hidden.records[..half], 200.0), "the first half");
+    live.signal(nix::sys::signal::Signal::SIGKILL);
+    let saved = live.saved_ends();
+    // The stream goes on while huddle is down.
+    feed(&server.addr(), &hidden.records[half..]);
+    live.start();
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let log = live.log();
+    assert_eq!(log.matches("resuming after packet").count(), 3, "{log}");
+    let last = live.final_record();
+    for (i, h) in last["health"].as_array().unwrap().iter().enumerate() {
+        let label = format!("XX.HS{}.00.", i + 1);
+        let of = |m: &std::collections::BTreeMap<String, i64>| -> Vec<i64> {
+            m.iter()
+                .filter(|(k, _)| k.starts_with(&label))
+                .map(|(_, v)| *v)
+                .collect()
+        };
+        // From the latest saved end of its channels to the earliest last one.
+        let from = *of(&saved).iter().max().unwrap();
+        let to = *of(&hidden.ends).iter().min().unwrap();
+        let want = (to - from) / 5_000_000;
+        let s = &h["stream"];
+        assert_eq!(
+            s["samples"], want,
+            "{label}: every sample after the saved ones, once"
+        );
+        assert_eq!(s["gap_samples"], 0);
+        assert_eq!(s["overlap_samples"], 0);
+    }
+    assert!(last["segments"].as_u64().unwrap() > 20);
 }

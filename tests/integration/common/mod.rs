@@ -2,6 +2,8 @@
 //! scenarios, reading fixtures back, and an independent Welch estimate.
 #![allow(dead_code)]
 
+pub mod ringserver;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
