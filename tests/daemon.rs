@@ -815,3 +815,168 @@ fn one_bad_board_or_frame_costs_only_its_own_segments() {
     );
     assert!(log_lines(&log, &["do not fit", "sensor=s2"]) >= 1, "{log}");
 }
+
+/// Every packet a SeedLink server holds of `station` until it has been
+/// quiet for a second: the records, parsed. (Not the ring's very first
+/// packet: ringserver cannot serve that one over SeedLink 3.)
+fn read_ring(server: &str, network: &str, station: &str) -> Vec<huddle::mseed::DataRecord> {
+    use huddle::source::seedlink::{Client, Selection, Start};
+    let mut client = Client::connect(server, Duration::from_secs(1)).unwrap();
+    let selection = Selection {
+        network: network.into(),
+        station: station.into(),
+        selectors: vec!["00HN?.D".into()],
+    };
+    client.subscribe(&selection, Start::Time(0)).unwrap();
+    let mut out = Vec::new();
+    loop {
+        match client.next_packet() {
+            Ok(p) => out.push(huddle::mseed::parse::parse_record(&p.record).unwrap()),
+            Err(e)
+                if matches!(
+                    e.kind(),
+                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+                ) =>
+            {
+                return out;
+            }
+            Err(e) => panic!("{e}"),
+        }
+    }
+}
+
+/// Boards -> huddle run -> DataLink -> ringserver -> SeedLink gives back
+/// exactly the samples the boards sent, each once, though the server was
+/// away for a while in the middle (a minute by default;
+/// `HUDDLE_DATALINK_DOWN_S` shortens it): the records waited in the spool
+/// and were sent in order when it came back.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
+    use common::ringserver::Ringserver;
+    use huddle::source::BlockSource;
+    let down_s: u64 = std::env::var("HUDDLE_DATALINK_DOWN_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60);
+    let tmp = tempfile::tempdir().unwrap();
+    let mut server = Ringserver::start(&tmp.path().join("rs"));
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let config_path = tmp.path().join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    for (i, s) in cfg.sensor.iter_mut().enumerate() {
+        s.id = Some(format!("XX.B{}.00", i + 1));
+        s.channels = vec!["HN1".into(), "HN2".into(), "HNZ".into()];
+    }
+    cfg.daemon.datalink = Some(server.addr());
+    cfg.daemon.state_dir = tmp.path().join("state");
+    cfg.daemon.link_timeout_s = 1.0;
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    // A ring already in use: its first packet, which SeedLink 3 cannot
+    // read back from ringserver, is another station's.
+    let other = huddle::mseed::pack::pack_record(
+        &huddle::mseed::pack::ChannelSpec {
+            id: huddle::mseed::SeedId::parse("XX.OTHER.00.HNZ").unwrap(),
+            sample_rate_hz: 100.0,
+            record_len: 512,
+        },
+        1,
+        0,
+        huddle::mseed::pack::SampleSlice::Int(&[1, 2, 3]),
+        None,
+    )
+    .unwrap()
+    .0;
+    huddle::sink::datalink::DataLink::connect(&server.addr(), Duration::from_secs(5))
+        .unwrap()
+        .write(
+            &huddle::mseed::SeedId::parse("XX.OTHER.00.HNZ").unwrap(),
+            0,
+            20_000_000,
+            &other,
+        )
+        .unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    let datalink = |field: &str| -> u64 {
+        t.latest()
+            .and_then(|l| l["datalink"][field].as_u64())
+            .unwrap_or(0)
+    };
+    feed(&t, &mut boards, 0..PIECES / 2, 10);
+    wait_until("records sent", Duration::from_secs(30), || {
+        datalink("sent") > 0
+    });
+    server.stop();
+    feed(&t, &mut boards, PIECES / 2..PIECES, 10);
+    std::thread::sleep(Duration::from_secs(down_s));
+    wait_until("records spooled", Duration::from_secs(30), || {
+        datalink("spooled") > 0
+    });
+    let latest = t.latest().unwrap();
+    assert_eq!(latest["datalink"]["state"], "down", "{latest}");
+    let spooled = datalink("spooled");
+    server.start_again();
+    wait_until("the spool drained", Duration::from_secs(60), || {
+        t.latest()
+            .is_some_and(|l| l["datalink"]["spooled"] == 0 && l["datalink"]["state"] == "up")
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    let log = t.log();
+    assert!(
+        log.contains("DataLink lost") || log.contains("cannot reach the DataLink server"),
+        "{log}"
+    );
+    assert!(log.contains("DataLink connected"), "{log}");
+    let last = t.records().pop().unwrap();
+    assert_eq!(last["datalink"]["dropped"], 0);
+    assert!(last["datalink"]["sent"].as_u64().unwrap() >= spooled);
+    for (i, s) in cfg.sensor.iter().enumerate() {
+        // What the board sent, decoded.
+        let path = tmp.path().join(format!("capture-{i}.bin"));
+        std::fs::write(&path, &t.captures[i]).unwrap();
+        let mut sent =
+            huddle::source::capture::CaptureFile::open(&path, huddle::wire::BoardDecoder::binary())
+                .unwrap();
+        let (mut want, mut t0) = (Vec::new(), None);
+        while let Some(b) = sent.next_block().unwrap() {
+            t0.get_or_insert(b.time_ns().expect("simulated boards are timed"));
+            want.extend_from_slice(b.samples());
+        }
+        // What the ring holds, put back on the grid.
+        let records = read_ring(&server.addr(), "XX", &format!("B{}", i + 1));
+        let mut merger = huddle::source::merge::ChannelMerger::new(3, cfg.sample_rate_hz);
+        let mut sorted: Vec<_> = records.iter().collect();
+        sorted.sort_by_key(|r| r.header.start_ns);
+        for r in sorted {
+            let lane = s
+                .channels
+                .iter()
+                .position(|c| *c == r.header.id.channel)
+                .unwrap();
+            merger.push(lane, r.header.start_ns, &r.samples);
+        }
+        let (mut got, mut g0) = (Vec::new(), None);
+        while let Some(b) = merger.next_block() {
+            g0.get_or_insert(b.time_ns().unwrap());
+            got.extend_from_slice(b.samples());
+        }
+        assert_eq!(
+            merger.counters.overlap_samples, 0,
+            "{}: each sample once",
+            s.name
+        );
+        assert_eq!(merger.counters.gap_samples, 0, "{}: none lost", s.name);
+        assert_eq!(g0, t0, "{}: at the board's time", s.name);
+        assert_eq!(
+            got.len(),
+            want.len(),
+            "{}: {} records\n{}",
+            s.name,
+            records.len(),
+            t.log()
+        );
+        assert_eq!(got, want, "{}: the ring holds every count sent", s.name);
+    }
+}

@@ -203,7 +203,7 @@ pub fn spawn(
                 }
             }
             if let Some((closing, handle)) = sending {
-                closing.store(true, Ordering::Relaxed);
+                closing.store(true, Ordering::Release);
                 handle.join().expect("the DataLink thread ends cleanly");
             }
         })

@@ -59,13 +59,15 @@ impl Sender {
         let mut ever_up = false;
         let mut retry_at = Instant::now();
         loop {
+            // Closing is set after the last records were spooled: looked
+            // at first, the figures below include them.
+            let closing_now = closing.load(Ordering::Acquire);
             let stats = self.spool.stats();
             {
                 let mut h = self.health.lock().unwrap();
                 h.spooled = stats.records;
                 h.dropped = h.dropped.max(stats.dropped);
             }
-            let closing_now = closing.load(Ordering::Relaxed);
             if closing_now && (stats.records == 0 || link.is_none()) {
                 if stats.records > 0 {
                     tracing::warn!(server = %self.server, records = stats.records, "stopping with records not sent to DataLink: they wait in the spool for the next start");

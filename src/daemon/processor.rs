@@ -39,8 +39,10 @@ struct Processor {
     shown_links: Vec<LinkState>,
     /// Per config sensor: the fault counts last logged.
     faults_logged: Vec<[u64; 4]>,
-    /// The DataLink sink, when the group has one.
+    /// The DataLink sink, when the group has one, and when latest.json
+    /// last showed it.
     datalink: Option<SharedDatalink>,
+    datalink_shown: Instant,
 }
 
 impl Processor {
@@ -177,11 +179,21 @@ impl Processor {
             .map(|&s| self.statuses[s].lock().unwrap().link)
             .collect();
         let now: Vec<LinkState> = links.iter().map(|l| l.state).collect();
-        if now == self.shown_links || record.health.len() != now.len() {
+        // The DataLink sink: a new state at once, its spool's figures at
+        // most once a second.
+        let datalink = self.datalink.as_ref().map(|d| *d.lock().unwrap());
+        let datalink_changed = datalink != record.datalink
+            && (datalink.map(|d| d.state) != record.datalink.map(|d| d.state)
+                || self.datalink_shown.elapsed() >= Duration::from_secs(1));
+        if (now == self.shown_links && !datalink_changed) || record.health.len() != now.len() {
             return;
         }
         for (h, link) in record.health.iter_mut().zip(links) {
             h.link = Some(link);
+        }
+        if datalink_changed {
+            record.datalink = datalink;
+            self.datalink_shown = Instant::now();
         }
         self.outputs.write_latest(record);
         notify::status(&status_line(record));
@@ -288,6 +300,7 @@ pub fn spawn(
                 shown_links: Vec::new(),
                 faults_logged: Vec::new(),
                 datalink,
+                datalink_shown: Instant::now(),
                 offset_warned: vec![false; n],
             }
             .run(blocks)

@@ -169,13 +169,17 @@ impl StationLink {
                     merger.resume(lane, end);
                 }
             }
-            let start = match (position.sequence, self.start) {
-                (Some(seq), _) => Start::After(seq),
-                (None, LinkStart::Now) => Start::Next,
-                (None, LinkStart::Ring) => Start::Time(0),
-                (None, LinkStart::Time(t)) => Start::Time(t),
-            };
             let opened = Client::connect(&self.server, self.timeout).and_then(|mut c| {
+                let start = match (position.sequence, self.start) {
+                    (Some(seq), _) => Start::After(seq),
+                    (None, LinkStart::Now) => Start::Next,
+                    // ringserver cannot serve the very first packet of
+                    // its ring over SeedLink 3 (a TIME request skips it,
+                    // and DATA cannot name the packet before it): the
+                    // rest of the ring is what "ring" gets.
+                    (None, LinkStart::Ring) => Start::Time(0),
+                    (None, LinkStart::Time(t)) => Start::Time(t),
+                };
                 c.subscribe(&self.selection, start)?;
                 c.set_wait(WAIT)?;
                 Ok(c)
