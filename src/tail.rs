@@ -425,5 +425,19 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         out += &if bad { style.red(&line) } else { line };
         out.push('\n');
     }
+    let d = &record["datalink"];
+    if d.is_object() {
+        let n = |k: &str| d[k].as_u64().unwrap_or(0);
+        let state = d["state"].as_str().unwrap_or("-");
+        let line = clip(format!(
+            "datalink: {state}, sent {} spooled {} dropped {}",
+            n("sent"),
+            n("spooled"),
+            n("dropped")
+        ));
+        let bad = state != "up" || n("dropped") > 0;
+        out += &if bad { style.red(&line) } else { line };
+        out.push('\n');
+    }
     out
 }

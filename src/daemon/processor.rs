@@ -23,6 +23,12 @@ use crate::response::ChannelResponses;
 
 const TICK: Duration = Duration::from_millis(100);
 
+/// How far ahead (seconds of data) the others may get of a sensor that is
+/// still sending: links catching up from a SeedLink ring deliver minutes
+/// of data in a second, not evenly, and that is no stall. Beyond this the
+/// lagging sensor is given up on anyway, so memory stays bounded.
+const CATCH_UP_LIMIT_S: f64 = 300.0;
+
 struct Processor {
     config: Config,
     pipeline: Pipeline,
@@ -43,6 +49,8 @@ struct Processor {
     /// last showed it.
     datalink: Option<SharedDatalink>,
     datalink_shown: Instant,
+    /// Per config sensor: when its last block came.
+    last_block: Vec<Instant>,
 }
 
 impl Processor {
@@ -101,6 +109,9 @@ impl Processor {
     }
 
     fn push(&mut self, item: SensorBlock) {
+        if let Some(t) = self.last_block.get_mut(item.sensor) {
+            *t = Instant::now();
+        }
         if let Err(m) = self.pipeline.push(item.sensor, &item.block) {
             let i = item.sensor;
             if !self.mismatch_logged[i] {
@@ -121,7 +132,16 @@ impl Processor {
             tracing::info!("output files reopened");
         }
         let waiting = self.pipeline.waiting_for();
-        let released = self.pipeline.release_stall(self.config.daemon.max_stall_s);
+        // A stall is silence, in wall time, as well as data held back.
+        let max_stall_s = self.config.daemon.max_stall_s;
+        let silent = waiting
+            .iter()
+            .all(|&i| self.last_block[i].elapsed().as_secs_f64() >= max_stall_s);
+        let released = self.pipeline.release_stall(if silent {
+            max_stall_s
+        } else {
+            max_stall_s.max(CATCH_UP_LIMIT_S)
+        });
         if released > 0 && !self.stalled {
             let names: Vec<&str> = waiting
                 .iter()
@@ -267,8 +287,11 @@ pub fn status_line(record: &Record) -> String {
         .first()
         .and_then(|c| c.bands.first())
         .map(|b| b.band_hz);
+    let datalink = record.datalink.map_or(String::new(), |d| {
+        format!(" | datalink {} spooled {}", d.state, d.spooled)
+    });
     format!(
-        "{} | noise dB {}: {}",
+        "{}{datalink} | noise dB {}: {}",
         boards.join(", "),
         band.map_or(String::new(), |[lo, hi]| format!("{lo}-{hi} Hz")),
         floors.join(" ")
@@ -301,6 +324,7 @@ pub fn spawn(
                 faults_logged: Vec::new(),
                 datalink,
                 datalink_shown: Instant::now(),
+                last_block: vec![Instant::now(); n],
                 offset_warned: vec![false; n],
             }
             .run(blocks)

@@ -240,10 +240,12 @@ fn feed(server: &str, records: &[(SeedId, i64, i64, Vec<u8>)]) {
     }
 }
 
-/// huddle run following the hidden huddle's stations from `server`.
+/// huddle run following the hidden huddle's stations from `server`: one
+/// group (`--config live.toml`) or several (`--config-dir`).
 struct LiveRun {
-    config_path: std::path::PathBuf,
-    out: std::path::PathBuf,
+    dir: std::path::PathBuf,
+    args: Vec<String>,
+    groups: Vec<String>,
     state: std::path::PathBuf,
     child: Option<std::process::Child>,
     starts: usize,
@@ -260,6 +262,29 @@ impl Drop for LiveRun {
 
 impl LiveRun {
     fn new(hidden: &Hidden, server: &str) -> LiveRun {
+        let path = hidden.dir.join("live.toml");
+        let args = vec!["--config".into(), path.to_string_lossy().into_owned()];
+        LiveRun::with_configs(hidden, server, args, &[path])
+    }
+
+    /// Groups `names`, each following every station, in one config dir.
+    fn groups(hidden: &Hidden, server: &str, names: &[&str]) -> LiveRun {
+        let dir = hidden.dir.join("groups");
+        std::fs::create_dir_all(&dir).unwrap();
+        let paths: Vec<_> = names
+            .iter()
+            .map(|n| dir.join(format!("{n}.toml")))
+            .collect();
+        let args = vec!["--config-dir".into(), dir.to_string_lossy().into_owned()];
+        LiveRun::with_configs(hidden, server, args, &paths)
+    }
+
+    fn with_configs(
+        hidden: &Hidden,
+        server: &str,
+        args: Vec<String>,
+        paths: &[std::path::PathBuf],
+    ) -> LiveRun {
         use huddle::config::LinkStart;
         use huddle::wire::WireFormat;
         let mut c = hidden.config.clone();
@@ -269,18 +294,22 @@ impl LiveRun {
             s.server = Some(server.to_string());
             s.start = Some(LinkStart::Ring);
         }
-        let out = hidden.dir.join("live-out");
         let state = hidden.dir.join("state");
-        c.output.dir = out.clone();
         c.daemon.state_dir = state.clone();
         c.daemon.record_dir = hidden.dir.join("rec");
         c.daemon.link_timeout_s = 1.0;
         c.daemon.max_stall_s = 120.0;
-        let config_path = hidden.dir.join("live.toml");
-        std::fs::write(&config_path, c.to_toml()).unwrap();
+        let mut groups = Vec::new();
+        for path in paths {
+            let group = path.file_stem().unwrap().to_string_lossy().into_owned();
+            c.output.dir = hidden.dir.join(format!("{group}-out"));
+            std::fs::write(path, c.to_toml()).unwrap();
+            groups.push(group);
+        }
         LiveRun {
-            config_path,
-            out,
+            dir: hidden.dir.clone(),
+            args,
+            groups,
             state,
             child: None,
             starts: 0,
@@ -288,13 +317,12 @@ impl LiveRun {
     }
 
     fn start(&mut self) {
-        let log = self
-            .config_path
-            .with_file_name(format!("daemon-{}.log", self.starts));
+        let log = self.dir.join(format!("daemon-{}.log", self.starts));
         self.starts += 1;
         self.child = Some(
             std::process::Command::new(env!("CARGO_BIN_EXE_huddle"))
-                .args(["run", "--config", self.config_path.to_str().unwrap()])
+                .arg("run")
+                .args(&self.args)
                 .env("RUST_LOG", "huddle=debug")
                 .stdout(std::process::Stdio::null())
                 .stderr(std::fs::File::create(log).unwrap())
@@ -303,10 +331,10 @@ impl LiveRun {
         );
     }
 
-    /// Waits until each of the three links has connected `n` times in all.
+    /// Waits until each group's three links have connected `n` times in all.
     fn wait_connected(&self, n: usize) {
         let t = Instant::now();
-        while self.log().matches("SeedLink connected").count() < 3 * n {
+        while self.log().matches("SeedLink connected").count() < 3 * n * self.groups.len() {
             assert!(t.elapsed() < Duration::from_secs(20), "{}", self.log());
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -315,16 +343,16 @@ impl LiveRun {
     fn log(&self) -> String {
         (0..self.starts)
             .map(|i| {
-                std::fs::read_to_string(self.config_path.with_file_name(format!("daemon-{i}.log")))
+                std::fs::read_to_string(self.dir.join(format!("daemon-{i}.log")))
                     .unwrap_or_default()
             })
             .collect()
     }
 
-    /// Per channel, the saved end of what the links took.
-    fn saved_ends(&self) -> std::collections::BTreeMap<String, i64> {
+    /// Per channel, the saved end of what group `group`'s links took.
+    fn saved_ends_of(&self, group: &str) -> std::collections::BTreeMap<String, i64> {
         let mut out = std::collections::BTreeMap::new();
-        let Ok(dir) = std::fs::read_dir(self.state.join("live")) else {
+        let Ok(dir) = std::fs::read_dir(self.state.join(group)) else {
             return out;
         };
         for e in dir {
@@ -347,12 +375,20 @@ impl LiveRun {
         out
     }
 
-    /// Waits until the saved ends reach `want` (every channel).
+    /// The first group's saved ends.
+    fn saved_ends(&self) -> std::collections::BTreeMap<String, i64> {
+        self.saved_ends_of(&self.groups[0])
+    }
+
+    /// Waits until every group's saved ends reach `want` (every channel).
     fn wait_for(&self, want: &std::collections::BTreeMap<String, i64>, what: &str) {
         let t = Instant::now();
         loop {
+            let reached = |got: &std::collections::BTreeMap<String, i64>| {
+                want.iter().all(|(k, v)| got.get(k).is_some_and(|g| g >= v))
+            };
             let got = self.saved_ends();
-            if want.iter().all(|(k, v)| got.get(k).is_some_and(|g| g >= v)) {
+            if self.groups.iter().all(|g| reached(&self.saved_ends_of(g))) {
                 return;
             }
             assert!(
@@ -375,7 +411,11 @@ impl LiveRun {
     }
 
     fn final_record(&self) -> serde_json::Value {
-        let r = last_record(&self.out.join("estimates.jsonl"));
+        self.final_record_of(&self.groups[0])
+    }
+
+    fn final_record_of(&self, group: &str) -> serde_json::Value {
+        let r = last_record(&self.dir.join(format!("{group}-out/estimates.jsonl")));
         assert_eq!(r["final"], true);
         r
     }
@@ -399,7 +439,8 @@ fn assert_same_as_the_file(live: &serde_json::Value, hidden: &Hidden) {
     let file = &hidden.file_final;
     assert_eq!(
         live["segments"], file["segments"],
-        "segments: live and file"
+        "segments: live and file\n{}",
+        live["health"]
     );
     assert_eq!(live["segments_dropped"], 0);
     assert_eq!(file["segments_dropped"], 0);
@@ -524,4 +565,28 @@ fn ringserver_huddle_killed_and_restarted_resumes_from_its_saved_sequence() {
         assert_eq!(s["overlap_samples"], 0);
     }
     assert!(last["segments"].as_u64().unwrap() > 20);
+}
+
+/// Many groups on one host (`--config-dir`): each follows its stations on
+/// its own links, with its own state and outputs, on one runtime; each
+/// gives the file's estimates.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_feeds_many_groups_of_one_config_dir() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    let mut live = LiveRun::groups(&hidden, &server.addr(), &["site-a", "site-b"]);
+    live.start();
+    live.wait_connected(1);
+    // As a digitizer would, though faster than real time: in pieces.
+    for piece in hidden.records.chunks(hidden.records.len() / 10 + 1) {
+        feed(&server.addr(), piece);
+    }
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    assert!(live.log().contains("groups=2"), "{}", live.log());
+    for g in ["site-a", "site-b"] {
+        assert_same_as_the_file(&live.final_record_of(g), &hidden);
+    }
 }
