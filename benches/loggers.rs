@@ -89,7 +89,8 @@ fn logger(i: usize, server: String, t0: i64, stop: Arc<AtomicBool>) -> Vec<f64> 
     let mut k: i64 = 0;
     while !stop.load(Ordering::Relaxed) {
         let t = t0 + k * 10_000_000;
-        let mut blocks = vec![Vec::with_capacity(step * 3); SENSORS];
+        let mut blocks: Vec<Vec<f64>> =
+            (0..SENSORS).map(|_| Vec::with_capacity(step * 3)).collect();
         for _ in 0..step {
             for m in &mut motion {
                 *m = 0.95 * *m + rng.random_range(-1.0..1.0) * 2000.0;
