@@ -187,6 +187,12 @@ pub fn open_sources(dir: &Path, config: &Config) -> Result<Vec<Box<dyn BlockSour
     let mut sources: Vec<Box<dyn BlockSource>> = Vec::new();
     let mut catalogs: Vec<(Vec<PathBuf>, Catalog)> = Vec::new();
     for s in &config.sensor {
+        if s.format == WireFormat::Seedlink {
+            return Err(Error::Usage(format!(
+                "sensor {:?} is a SeedLink station, live only (huddle run); to replay its data, point the sensor at miniSEED files: format = \"mseed\" and paths = [...] (e.g. the ringserver's -MSWRITE archive, or daemon.mseed_dir)",
+                s.name
+            )));
+        }
         if s.format == WireFormat::Mseed {
             let at = match catalogs.iter().position(|(p, _)| *p == s.paths) {
                 Some(i) => i,

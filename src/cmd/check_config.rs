@@ -14,14 +14,28 @@ pub fn run(path: &Path) -> Result<()> {
         c.align
     );
     for sensor in &c.sensor {
+        let source = match (&sensor.server, sensor.format) {
+            (Some(server), _) => format!(
+                "{} from {server}, first start {}",
+                sensor.label(),
+                serde_json::to_value(sensor.start)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_else(|| "now".into())
+            ),
+            (None, huddle::wire::WireFormat::Mseed) => format!("{} files", sensor.paths.len()),
+            _ => format!(
+                "{}, {}",
+                sensor.port.as_deref().unwrap_or("no port"),
+                sensor.baud
+            ),
+        };
         println!(
-            "  {:<10} {} [{}] in {} ({}, {})",
+            "  {:<10} {} [{}] in {} ({source})",
             sensor.name,
             sensor.format,
             sensor.channels.join(", "),
             sensor.unit,
-            sensor.port.as_deref().unwrap_or("no port"),
-            sensor.baud
         );
     }
     println!(

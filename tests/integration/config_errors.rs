@@ -315,3 +315,65 @@ fn check_config_warns_of_what_it_can_foresee() {
     assert!(text.contains("tight"), "{text}");
     assert!(text.contains("no Peterson noise model"), "{text}");
 }
+
+/// SeedLink sensors: each key they need, refused with what to give.
+#[test]
+fn seedlink_sensors_need_a_server_an_id_and_seed_channels() {
+    let sl = |extra: &str| {
+        format!(
+            "name = \"a\"\nformat = \"seedlink\"\nchannels = [\"HN1\", \"HN2\", \"HNZ\"]\n{extra}"
+        )
+    };
+    let good = sl("id = \"XX.A.00\"\nserver = \"127.0.0.1:18000\"\nstart = \"ring\"");
+    let c = parse(&minimal("", &[&good, S2, S3])).unwrap();
+    assert_eq!(c.sensor[0].server.as_deref(), Some("127.0.0.1:18000"));
+    assert_eq!(c.sensor[0].start, Some(huddle::config::LinkStart::Ring));
+    let back = parse(&c.to_toml()).unwrap();
+    assert_eq!(back.sensor[0], c.sensor[0], "serializes and parses back");
+    for (extra, key, says) in [
+        ("id = \"XX.A.00\"", "sensor[0].server", "needs server"),
+        (
+            "id = \"XX.A.00\"\nserver = \"nowhere\"",
+            "sensor[0].server",
+            "host:port",
+        ),
+        (
+            "id = \"XX.A.00\"\nserver = \"h:0\"",
+            "sensor[0].server",
+            "host:port",
+        ),
+        ("server = \"h:18000\"", "sensor[0].id", "NET.STA.LOC"),
+        (
+            "id = \"XX\"\nserver = \"h:18000\"",
+            "sensor[0].id",
+            "NET.STA.LOC",
+        ),
+        (
+            "id = \"XX.A.00\"\nserver = \"h:18000\"\nstart = \"soon\"",
+            "sensor[0].start",
+            "\"ring\"",
+        ),
+        (
+            "id = \"XX.A.00\"\nserver = \"h:18000\"\nport = \"/dev/ttyUSB0\"",
+            "sensor[0].port",
+            "no port",
+        ),
+    ] {
+        let e = error_of(&minimal("", &[&sl(extra), S2, S3]));
+        assert_eq!(e.key.as_deref(), Some(key), "{extra}: {e}");
+        assert!(e.message.contains(says), "{extra}: {e}");
+    }
+    let bad_channel = "name = \"a\"\nformat = \"seedlink\"\nchannels = [\"x\", \"HN2\"]\nid = \"XX.A.00\"\nserver = \"h:18000\"";
+    let e = error_of(&minimal("", &[bad_channel, S2, S3]));
+    assert!(e.message.contains("SEED channel code"), "{e}");
+    // Boards take no server, and index alignment cannot place records.
+    let e = error_of(&minimal("", &[&format!("{S1}\nserver = \"h:1\""), S2, S3]));
+    assert!(e.message.contains("for format = \"seedlink\""), "{e}");
+    let e = error_of(&minimal("align = \"index\"", &[&good, S2, S3]));
+    assert!(e.message.contains("record times"), "{e}");
+    let e = error_of(&minimal(
+        "[daemon]\ndatalink = \"ringserver\"",
+        &[S1, S2, S3],
+    ));
+    assert_eq!(e.key.as_deref(), Some("daemon.datalink"));
+}
