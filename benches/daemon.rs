@@ -4,6 +4,8 @@
 //!
 //!     cargo build --release && cargo bench --bench daemon [-- MINUTES]
 
+mod common;
+
 use std::fs::File;
 use std::io::Write;
 use std::os::fd::OwnedFd;
@@ -11,34 +13,8 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use common::proc_stat;
 use huddle::sim::scenario::Scenario;
-
-fn proc_stat(pid: u32) -> (f64, u64) {
-    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
-    let fields: Vec<&str> = stat
-        .rsplit(')')
-        .next()
-        .unwrap_or("")
-        .split_whitespace()
-        .collect();
-    let ticks = 100.0; // USER_HZ
-    let cpu = fields
-        .get(11)
-        .and_then(|v| v.parse::<f64>().ok())
-        .unwrap_or(0.0)
-        + fields
-            .get(12)
-            .and_then(|v| v.parse::<f64>().ok())
-            .unwrap_or(0.0);
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
-    let rss = status
-        .lines()
-        .find(|l| l.starts_with("VmRSS:"))
-        .and_then(|l| l.split_whitespace().nth(1))
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0);
-    (cpu / ticks, rss)
-}
 
 fn pty(link: &Path) -> (File, OwnedFd) {
     use nix::sys::termios::{SetArg, cfmakeraw, tcgetattr, tcsetattr};
@@ -112,7 +88,7 @@ fn main() {
                 .unwrap();
         }
         if (k + 1) % 600 == 0 {
-            let (cpu, rss) = proc_stat(pid);
+            let (cpu, rss, _) = proc_stat(pid);
             let dt = last_t.elapsed().as_secs_f64();
             println!(
                 "{:>6} {:>14.2} {:>10.1}",
@@ -127,7 +103,7 @@ fn main() {
             std::thread::sleep(wait);
         }
     }
-    let (cpu, rss) = proc_stat(pid);
+    let (cpu, rss, _) = proc_stat(pid);
     let total = start.elapsed().as_secs_f64();
     println!(
         "overall: {:.2} % of one core, RSS {:.1} MB",

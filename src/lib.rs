@@ -13,6 +13,7 @@ pub mod estimate;
 pub mod fixture;
 pub mod history;
 pub mod mseed;
+pub mod net;
 pub mod output;
 pub mod pipeline;
 pub mod plot;

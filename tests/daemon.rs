@@ -192,6 +192,22 @@ impl Test {
         assert!(took < Duration::from_secs(2), "took {took:?} to stop");
     }
 
+    /// What board `i` sent, decoded: its samples and its first time.
+    fn sent(&self, i: usize) -> (Vec<f64>, Option<i64>) {
+        use huddle::source::BlockSource;
+        let path = self.dir.join(format!("capture-{i}.bin"));
+        std::fs::write(&path, &self.captures[i]).unwrap();
+        let mut sent =
+            huddle::source::capture::CaptureFile::open(&path, huddle::wire::BoardDecoder::binary())
+                .unwrap();
+        let (mut want, mut t0) = (Vec::new(), None);
+        while let Some(b) = sent.next_block().unwrap() {
+            t0.get_or_insert(b.time_ns().expect("simulated boards are timed"));
+            want.extend_from_slice(b.samples());
+        }
+        (want, t0)
+    }
+
     /// The one recording directory.
     fn recording(&self) -> PathBuf {
         let dirs: Vec<PathBuf> = std::fs::read_dir(self.dir.join("rec"))
@@ -561,17 +577,7 @@ fn the_miniseed_archive_holds_every_count_sent() {
     assert!(catalog.problems.is_empty());
     for (i, s) in cfg.sensor.iter().enumerate() {
         assert_eq!(last["health"][i]["link"]["blocks_not_archived"], 0);
-        // What the board sent, decoded.
-        let path = tmp.path().join(format!("capture-{i}.bin"));
-        std::fs::write(&path, &t.captures[i]).unwrap();
-        let mut sent =
-            huddle::source::capture::CaptureFile::open(&path, huddle::wire::BoardDecoder::binary())
-                .unwrap();
-        let (mut want, mut t0) = (Vec::new(), None);
-        while let Some(b) = sent.next_block().unwrap() {
-            t0.get_or_insert(b.time_ns().expect("simulated boards are timed"));
-            want.extend_from_slice(b.samples());
-        }
+        let (want, t0) = t.sent(i);
         let ids = huddle::sink::sds::sensor_ids(s);
         let mut archived = catalog.open(&s.name, &ids, cfg.sample_rate_hz);
         let (mut got, mut g0) = (Vec::new(), None);
@@ -854,7 +860,6 @@ fn read_ring(server: &str, network: &str, station: &str) -> Vec<huddle::mseed::D
 #[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
 fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
     use common::ringserver::Ringserver;
-    use huddle::source::BlockSource;
     let down_s: u64 = std::env::var("HUDDLE_DATALINK_DOWN_S")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -933,17 +938,7 @@ fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
     assert_eq!(last["datalink"]["dropped"], 0);
     assert!(last["datalink"]["sent"].as_u64().unwrap() >= spooled);
     for (i, s) in cfg.sensor.iter().enumerate() {
-        // What the board sent, decoded.
-        let path = tmp.path().join(format!("capture-{i}.bin"));
-        std::fs::write(&path, &t.captures[i]).unwrap();
-        let mut sent =
-            huddle::source::capture::CaptureFile::open(&path, huddle::wire::BoardDecoder::binary())
-                .unwrap();
-        let (mut want, mut t0) = (Vec::new(), None);
-        while let Some(b) = sent.next_block().unwrap() {
-            t0.get_or_insert(b.time_ns().expect("simulated boards are timed"));
-            want.extend_from_slice(b.samples());
-        }
+        let (want, t0) = t.sent(i);
         // What the ring holds, put back on the grid.
         let records = read_ring(&server.addr(), "XX", &format!("B{}", i + 1));
         let mut merger = huddle::source::merge::ChannelMerger::new(3, cfg.sample_rate_hz);

@@ -132,25 +132,12 @@ impl<S: ByteSource> Reader<S> {
             lost_bytes = c.bytes.len() as u64;
         }
         buf.extend_from_slice(bytes);
-        let mut lost_blocks = 0;
-        let mut not_archived = 0;
+        let (mut lost_blocks, mut not_archived) = (0, 0);
         while let Ok(Some(block)) = self.decoder.decode(buf) {
-            if let Some(archive) = &self.archive {
-                let copy = SensorBlock {
-                    sensor: self.sensor,
-                    block: block.clone(),
-                };
-                if archive.try_send(copy).is_err() {
-                    not_archived += 1;
-                }
-            }
-            let item = SensorBlock {
-                sensor: self.sensor,
-                block,
-            };
-            if self.processor.try_send(item).is_err() {
-                lost_blocks += 1;
-            }
+            let (lost, unarchived) =
+                hand_on(self.sensor, block, &self.processor, self.archive.as_ref());
+            lost_blocks += lost;
+            not_archived += unarchived;
         }
         let mut s = self.status.lock().unwrap();
         s.counters = *self.decoder.counters();
@@ -168,4 +155,27 @@ impl<S: ByteSource> Reader<S> {
             s.link.blocks_not_processed += lost_blocks;
         }
     }
+}
+
+/// Hands sensor `sensor`'s block to the processor and a copy to the
+/// archive, never waiting: returns (1, 0) or (0, 1) for a queue that was
+/// full, as counts of blocks not processed and not archived.
+pub fn hand_on(
+    sensor: usize,
+    block: Block,
+    processor: &SyncSender<SensorBlock>,
+    archive: Option<&SyncSender<SensorBlock>>,
+) -> (u64, u64) {
+    let mut not_archived = 0;
+    if let Some(archive) = archive {
+        let copy = SensorBlock {
+            sensor,
+            block: block.clone(),
+        };
+        if archive.try_send(copy).is_err() {
+            not_archived = 1;
+        }
+    }
+    let lost = u64::from(processor.try_send(SensorBlock { sensor, block }).is_err());
+    (lost, not_archived)
 }

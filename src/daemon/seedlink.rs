@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
-use super::reader::{BACKOFF_MAX, BACKOFF_START, SensorBlock, SharedStatus};
+use super::reader::{BACKOFF_MAX, BACKOFF_START, SensorBlock, SharedStatus, hand_on};
 use crate::config::{LinkStart, SensorConfig};
 use crate::mseed::parse_record;
 use crate::report::LinkState;
@@ -326,25 +326,11 @@ impl StationLink {
         let kept = position.ends_ns.entry(h.id.channel.clone()).or_insert(end);
         *kept = (*kept).max(end);
         merger.bound(self.max_held);
-        let mut lost = 0;
-        let mut not_archived = 0;
+        let (mut lost, mut not_archived) = (0, 0);
         while let Some(block) = merger.next_block() {
-            if let Some(archive) = &self.archive {
-                let copy = SensorBlock {
-                    sensor: self.sensor,
-                    block: block.clone(),
-                };
-                if archive.try_send(copy).is_err() {
-                    not_archived += 1;
-                }
-            }
-            let item = SensorBlock {
-                sensor: self.sensor,
-                block,
-            };
-            if self.processor.try_send(item).is_err() {
-                lost += 1;
-            }
+            let (l, a) = hand_on(self.sensor, block, &self.processor, self.archive.as_ref());
+            lost += l;
+            not_archived += a;
         }
         let mut s = self.status.lock().unwrap();
         s.counters = merger.counters;

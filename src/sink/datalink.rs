@@ -6,7 +6,7 @@
 //! records are split into records of that size before they are sent.
 
 use std::io::{self, Read, Write};
-use std::net::{TcpStream, ToSocketAddrs};
+use std::net::TcpStream;
 use std::time::Duration;
 
 use crate::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
@@ -38,14 +38,7 @@ impl DataLink {
     /// Connects and identifies; `timeout` bounds the connection and every
     /// reply.
     pub fn connect(addr: &str, timeout: Duration) -> io::Result<DataLink> {
-        let sock = addr
-            .to_socket_addrs()?
-            .next()
-            .ok_or_else(|| protocol_error(format!("{addr}: no address")))?;
-        let stream = TcpStream::connect_timeout(&sock, timeout)?;
-        stream.set_read_timeout(Some(timeout))?;
-        stream.set_write_timeout(Some(timeout))?;
-        stream.set_nodelay(true)?;
+        let stream = crate::net::connect(addr, timeout)?;
         let mut link = DataLink {
             stream,
             server: String::new(),

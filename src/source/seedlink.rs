@@ -10,7 +10,7 @@
 //! show the server is there and are otherwise skipped.
 
 use std::io::{self, BufRead, BufReader, Read, Write};
-use std::net::{TcpStream, ToSocketAddrs};
+use std::net::TcpStream;
 use std::time::{Duration, Instant};
 
 /// A SeedLink 3 data packet's record length.
@@ -80,14 +80,7 @@ impl Client {
     /// Connects and says HELLO; `timeout` bounds the connection, every
     /// reply and every wait for data.
     pub fn connect(addr: &str, timeout: Duration) -> io::Result<Client> {
-        let sock = addr
-            .to_socket_addrs()?
-            .next()
-            .ok_or_else(|| protocol_error(format!("{addr}: no address")))?;
-        let stream = TcpStream::connect_timeout(&sock, timeout)?;
-        stream.set_read_timeout(Some(timeout))?;
-        stream.set_write_timeout(Some(timeout))?;
-        stream.set_nodelay(true)?;
+        let stream = crate::net::connect(addr, timeout)?;
         let mut client = Client {
             reader: BufReader::new(stream),
             server: [String::new(), String::new()],

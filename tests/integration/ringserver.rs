@@ -493,20 +493,27 @@ fn ringserver_restarted_mid_stream_costs_no_segment() {
     assert_same_as_the_file(&live.final_record(), &hidden);
 }
 
+/// The hidden huddle, a ringserver and `huddle run` following it, its
+/// links up; then the first `part` of the records fed and taken.
+fn following(tmp: &std::path::Path, part: usize) -> (Hidden, Ringserver, LiveRun, usize) {
+    let hidden = hidden_huddle(tmp);
+    let server = Ringserver::start(&tmp.join("rs"));
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    live.start();
+    live.wait_connected(1);
+    let n = hidden.records.len() / part;
+    feed(&server.addr(), &hidden.records[..n]);
+    live.wait_for(&ends_of(&hidden.records[..n], 200.0), "the first part");
+    (hidden, server, live, n)
+}
+
 /// A hung server (SIGSTOP) for longer than the timeouts: the links see it
 /// silent, drop it, retry until it answers, and resume: nothing lost.
 #[test]
 #[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
 fn ringserver_frozen_longer_than_the_timeouts_costs_no_segment() {
     let tmp = tempfile::tempdir().unwrap();
-    let hidden = hidden_huddle(tmp.path());
-    let server = Ringserver::start(&tmp.path().join("rs"));
-    let mut live = LiveRun::new(&hidden, &server.addr());
-    live.start();
-    live.wait_connected(1);
-    let third = hidden.records.len() / 3;
-    feed(&server.addr(), &hidden.records[..third]);
-    live.wait_for(&ends_of(&hidden.records[..third], 200.0), "the first third");
+    let (hidden, server, mut live, third) = following(tmp.path(), 3);
     server.freeze(true);
     // link_timeout_s = 1: asked at 1 s, dropped at 2 s, then retried.
     std::thread::sleep(Duration::from_secs(4));
@@ -526,14 +533,7 @@ fn ringserver_frozen_longer_than_the_timeouts_costs_no_segment() {
 #[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
 fn ringserver_huddle_killed_and_restarted_resumes_from_its_saved_sequence() {
     let tmp = tempfile::tempdir().unwrap();
-    let hidden = hidden_huddle(tmp.path());
-    let server = Ringserver::start(&tmp.path().join("rs"));
-    let mut live = LiveRun::new(&hidden, &server.addr());
-    live.start();
-    live.wait_connected(1);
-    let half = hidden.records.len() / 2;
-    feed(&server.addr(), &hidden.records[..half]);
-    live.wait_for(&ends_of(&hidden.records[..half], 200.0), "the first half");
+    let (hidden, server, mut live, half) = following(tmp.path(), 2);
     live.signal(nix::sys::signal::Signal::SIGKILL);
     let saved = live.saved_ends();
     // The stream goes on while huddle is down.
