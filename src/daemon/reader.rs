@@ -28,6 +28,44 @@ pub struct BoardStatus {
 
 pub type SharedStatus = Arc<Mutex<BoardStatus>>;
 
+/// A link's life as the health figures show it, for boards and SeedLink
+/// stations alike: its state, failed opens, reconnects.
+pub struct LinkLife {
+    status: SharedStatus,
+    ever_up: bool,
+}
+
+impl LinkLife {
+    pub fn new(status: SharedStatus) -> Self {
+        Self {
+            status,
+            ever_up: false,
+        }
+    }
+
+    /// Sets the state; true if it changed.
+    pub fn set(&self, state: LinkState) -> bool {
+        let mut s = self.status.lock().unwrap();
+        let changed = s.link.state != state;
+        s.link.state = state;
+        changed
+    }
+
+    /// An open that failed; true if the link just went down (log it once).
+    pub fn open_failed(&self) -> bool {
+        self.status.lock().unwrap().link.open_failures += 1;
+        self.set(LinkState::Down)
+    }
+
+    /// An open that worked (a reconnect, after the first).
+    pub fn connected(&mut self) {
+        if std::mem::replace(&mut self.ever_up, true) {
+            self.status.lock().unwrap().link.reconnects += 1;
+        }
+        self.set(LinkState::Up);
+    }
+}
+
 /// Raw bytes of board `sensor`, for the recording.
 pub struct Chunk {
     pub sensor: usize,
@@ -53,19 +91,12 @@ pub struct Reader<S> {
 }
 
 impl<S: ByteSource> Reader<S> {
-    fn set_state(&self, state: LinkState) -> bool {
-        let mut s = self.status.lock().unwrap();
-        let changed = s.link.state != state;
-        s.link.state = state;
-        changed
-    }
-
     /// Runs until `stop` turns true.
     pub async fn run(mut self, mut stop: watch::Receiver<bool>) {
         let mut backoff = BACKOFF_START;
         let mut buf = BytesMut::with_capacity(64 * 1024);
         let mut read = vec![0u8; 16 * 1024];
-        let mut ever_up = false;
+        let mut life = LinkLife::new(Arc::clone(&self.status));
         loop {
             if *stop.borrow() {
                 return;
@@ -77,8 +108,7 @@ impl<S: ByteSource> Reader<S> {
             let mut stream = match opened {
                 Ok(s) => s,
                 Err(e) => {
-                    self.status.lock().unwrap().link.open_failures += 1;
-                    if self.set_state(LinkState::Down) {
+                    if life.open_failed() {
                         tracing::warn!(sensor = %self.name, port = %self.source.describe(), "cannot open the board: {e}; retrying, every {:?} at most", BACKOFF_MAX);
                     }
                     tokio::select! {
@@ -89,11 +119,7 @@ impl<S: ByteSource> Reader<S> {
                     continue;
                 }
             };
-            if ever_up {
-                self.status.lock().unwrap().link.reconnects += 1;
-            }
-            ever_up = true;
-            self.set_state(LinkState::Up);
+            life.connected();
             tracing::info!(sensor = %self.name, port = %self.source.describe(), "board connected");
             backoff = BACKOFF_START;
             // A partial frame from before the break is junk now.
@@ -109,7 +135,7 @@ impl<S: ByteSource> Reader<S> {
                     Ok(n) => self.take(&read[..n], &mut buf),
                 }
             };
-            self.set_state(LinkState::Down);
+            life.set(LinkState::Down);
             tracing::warn!(sensor = %self.name, port = %self.source.describe(), "board lost ({why}); reopening");
             tokio::select! {
                 _ = stop.changed() => return,

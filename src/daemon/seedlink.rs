@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
-use super::reader::{BACKOFF_MAX, BACKOFF_START, SensorBlock, SharedStatus, hand_on};
+use super::reader::{BACKOFF_MAX, BACKOFF_START, LinkLife, SensorBlock, SharedStatus, hand_on};
 use crate::config::{LinkStart, SensorConfig};
 use crate::mseed::parse_record;
 use crate::report::LinkState;
@@ -142,13 +142,6 @@ impl StationLink {
         }
     }
 
-    fn set_state(&self, state: LinkState) -> bool {
-        let mut s = self.status.lock().unwrap();
-        let changed = s.link.state != state;
-        s.link.state = state;
-        changed
-    }
-
     /// Runs until `stop` is set.
     pub fn run(self, stop: Arc<AtomicBool>) {
         let mut position = Position::load(&self.state_path, &self.server).unwrap_or(Position {
@@ -160,7 +153,7 @@ impl StationLink {
         }
         let mut merger = ChannelMerger::new(self.channels.len(), self.rate);
         let mut backoff = BACKOFF_START;
-        let mut ever_up = false;
+        let mut life = LinkLife::new(Arc::clone(&self.status));
         let mut rate_logged = false;
         while !stop.load(Ordering::Relaxed) {
             // Samples before a channel's saved end were taken already.
@@ -187,8 +180,7 @@ impl StationLink {
             let mut client = match opened {
                 Ok(c) => c,
                 Err(e) => {
-                    self.status.lock().unwrap().link.open_failures += 1;
-                    if self.set_state(LinkState::Down) {
+                    if life.open_failed() {
                         tracing::warn!(sensor = %self.name, server = %self.server, "cannot reach the SeedLink server: {e}; retrying, every {BACKOFF_MAX:?} at most");
                     }
                     sleep_unless_stopped(&stop, backoff);
@@ -196,11 +188,7 @@ impl StationLink {
                     continue;
                 }
             };
-            if ever_up {
-                self.status.lock().unwrap().link.reconnects += 1;
-            }
-            ever_up = true;
-            self.set_state(LinkState::Up);
+            life.connected();
             tracing::info!(sensor = %self.name, server = %self.server, station = %format!("{}.{}", self.selection.network, self.selection.station), "SeedLink connected");
             backoff = BACKOFF_START;
             let ended = self.stream(
@@ -214,7 +202,7 @@ impl StationLink {
             match ended {
                 Ended::Stopped => break,
                 Ended::Lost(why) => {
-                    self.set_state(LinkState::Down);
+                    life.set(LinkState::Down);
                     tracing::warn!(sensor = %self.name, server = %self.server, "SeedLink lost ({why}); reconnecting");
                     sleep_unless_stopped(&stop, BACKOFF_START);
                 }
