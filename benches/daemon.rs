@@ -2,7 +2,12 @@
 //! through pseudo-terminals, in real time, for ten minutes (or the minutes
 //! given); prints the daemon's CPU use and RSS minute by minute.
 //!
-//!     cargo build --release && cargo bench --bench daemon [-- MINUTES]
+//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N]]
+//!
+//! `--speed X` sends X seconds of data per second (so that a long window
+//! fills within the run); `--segment N` uses N-sample segments, a one-hour
+//! window and `output.spectra_max_hz = 50` (the bands' top), the footprint
+//! case of a small logger.
 
 mod common;
 
@@ -35,16 +40,25 @@ fn pty(link: &Path) -> (File, OwnedFd) {
 }
 
 fn main() {
-    let minutes: f64 = std::env::args()
-        .nth(1)
+    let args: Vec<String> = std::env::args().collect();
+    let flag = |name: &str| {
+        args.iter()
+            .position(|a| a == name)
+            .and_then(|i| args.get(i + 1))
+            .and_then(|v| v.parse::<f64>().ok())
+    };
+    let minutes: f64 = args
+        .get(1)
         .and_then(|m| m.parse().ok())
         .unwrap_or(10.0);
+    let speed = flag("--speed").unwrap_or(1.0);
+    let segment = flag("--segment").map(|n| n as usize);
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let tmp = std::env::temp_dir().join(format!("huddle-bench-daemon-{}", std::process::id()));
     std::fs::create_dir_all(&tmp).unwrap();
     let scenario_path = root.join("config/scenario.toml");
     let mut scenario = Scenario::from_file(&scenario_path).unwrap();
-    scenario.duration_s = minutes * 60.0;
+    scenario.duration_s = minutes * 60.0 * speed;
     scenario.sample_rate_hz = 1000.0;
     scenario.output = None;
     let fixture = tmp.join("fixture");
@@ -57,6 +71,12 @@ fn main() {
         let link = tmp.join(format!("tty-{}", s.name));
         boards.push(pty(&link));
         s.port = Some(link.to_string_lossy().into_owned());
+    }
+    if let Some(n) = segment {
+        config.spectra.segment_len = n;
+        let step_s = n as f64 * (1.0 - config.spectra.overlap) / 1000.0;
+        config.spectra.average_segments = (3600.0 / step_s).round() as usize;
+        config.output.spectra_max_hz = Some(50.0);
     }
     config.output.dir = tmp.join("out");
     config.daemon.record_dir = tmp.join("rec");
@@ -71,7 +91,13 @@ fn main() {
         .expect("target/release/huddle: run `cargo build --release` first");
     let pid = child.id();
     println!(
-        "3 triaxial boards at 1 kHz through ptys, {minutes} min, {} cores",
+        "3 triaxial boards at 1 kHz through ptys, {minutes} min at {speed}x real time, segments of {}, a window of {} segments, spectra to {}, {} cores",
+        config.spectra.segment_len,
+        config.spectra.average_segments,
+        config
+            .output
+            .spectra_max_hz
+            .map_or("Nyquist".into(), |f| format!("{f} Hz")),
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!("{:>6} {:>14} {:>10}", "minute", "CPU % of core", "RSS MB");
@@ -103,12 +129,13 @@ fn main() {
             std::thread::sleep(wait);
         }
     }
-    let (cpu, rss, _) = proc_stat(pid);
+    let (cpu, rss, peak) = proc_stat(pid);
     let total = start.elapsed().as_secs_f64();
     println!(
-        "overall: {:.2} % of one core, RSS {:.1} MB",
+        "overall: {:.2} % of one core, RSS {:.1} MB, peak {:.1} MB",
         100.0 * cpu / total,
-        rss as f64 / 1024.0
+        rss as f64 / 1024.0,
+        peak as f64 / 1024.0
     );
     let _ = nix::sys::signal::kill(
         nix::unistd::Pid::from_raw(pid as i32),

@@ -210,6 +210,11 @@ pub struct OutputConfig {
     pub bands_hz: Vec<[f64; 2]>,
     /// Seconds of data per line of `noise-history.jsonl` (0: none).
     pub history_every_s: f64,
+    /// spectra.csv (and the rolling window's transforms) go up to this
+    /// frequency, or the highest band's top if that is higher; None: up
+    /// to Nyquist. Memory scales with it at long segments.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spectra_max_hz: Option<f64>,
 }
 
 /// How the boards' streams are put side by side.
@@ -283,6 +288,7 @@ impl Default for OutputConfig {
             dir: PathBuf::from("/var/lib/huddle"),
             bands_hz: vec![[0.1, 1.0], [1.0, 10.0]],
             history_every_s: 3600.0,
+            spectra_max_hz: None,
         }
     }
 }
@@ -440,6 +446,7 @@ struct RawOutput {
     dir: Option<Spanned<PathBuf>>,
     bands_hz: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
     history_every_s: Option<Spanned<f64>>,
+    spectra_max_hz: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -741,18 +748,40 @@ pub fn typical_line_rate(format: WireFormat, channels: usize, rate_hz: f64) -> f
 }
 
 impl Config {
+    /// The FFT bins the spectra keep, from DC: up to `spectra_max_hz` or
+    /// the highest band's top, whichever is higher (all of them without
+    /// `spectra_max_hz`). Records and history use bins within the bands.
+    pub fn kept_bins(&self) -> usize {
+        let len = self.spectra.segment_len;
+        let all = len / 2 + 1;
+        let Some(max) = self.output.spectra_max_hz else {
+            return all;
+        };
+        let top = self.output.bands_hz.iter().map(|b| b[1]).fold(max, f64::max);
+        ((top * len as f64 / self.sample_rate_hz).floor() as usize + 1).min(all)
+    }
+
     /// Bytes the rolling window's transforms take (f64 real and imaginary
-    /// parts per channel and bin, per segment).
+    /// parts per channel and kept bin, per segment).
     pub fn window_bytes(&self) -> f64 {
         let channels: usize = self.sensor.iter().map(|s| s.channels.len()).sum();
-        let bins = (self.spectra.segment_len / 2 + 1) as f64;
-        self.spectra.average_segments as f64 * bins * channels as f64 * 16.0
+        self.spectra.average_segments as f64 * self.kept_bins() as f64 * channels as f64 * 16.0
     }
 
     /// What `check-config` can foresee: a line rate near the baud, a unit
     /// with no Peterson model.
     pub fn warnings(&self) -> Vec<String> {
         let mut out = Vec::new();
+        let top = self.output.bands_hz.iter().map(|b| b[1]).fold(0.0, f64::max);
+        if self.window_bytes() > 100e6 && self.output.spectra_max_hz.is_none() {
+            let mut cut = self.clone();
+            cut.output.spectra_max_hz = Some(top);
+            out.push(format!(
+                "the rolling window holds {:.0} MB of transforms for spectra up to Nyquist; output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records",
+                self.window_bytes() / 1e6,
+                cut.window_bytes() / 1e6
+            ));
+        }
         for s in &self.sensor {
             let typical = typical_line_rate(s.format, s.channels.len(), self.sample_rate_hz);
             if s.format != WireFormat::Mseed && typical > 0.9 * s.baud as f64 {
@@ -1201,6 +1230,9 @@ impl RawOutput {
                 ));
             }
             out.history_every_s = x;
+        }
+        if let Some(v) = self.spectra_max_hz {
+            out.spectra_max_hz = Some(bounded(at, "output.spectra_max_hz", &v, 1e-6, nyquist)?);
         }
         let span = self.bands_hz.as_ref().map(|b| b.span());
         if let Some(bands) = self.bands_hz {

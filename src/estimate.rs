@@ -32,6 +32,9 @@ pub const RESPONSE_MIN_SNR: f64 = 100.0;
 pub struct Layout {
     pub sensors: Vec<SensorSlot>,
     pub sampling: Sampling,
+    /// The bins inside the bands: where the records fit the sensors'
+    /// relative responses, and spectra.csv rotates by the same ones.
+    pub band_bins: Vec<usize>,
 }
 
 /// The estimators' finite-sample bias and its correction.
@@ -169,6 +172,7 @@ impl Layout {
         Self {
             sensors,
             sampling: Sampling::new(&config.spectra),
+            band_bins: crate::pipeline::band_bins(config),
         }
     }
 
@@ -414,6 +418,17 @@ fn response_plan(layout: &Layout, i: usize) -> Option<ResponsePlan> {
 /// Estimates at the bins `wanted` (NaN elsewhere): records need only the
 /// bins of their bands, spectra.csv needs them all.
 pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimates {
+    estimate_fitting(m, layout, wanted, wanted)
+}
+
+/// As [`estimate`], with the relative responses fit over the bins of
+/// `fit` (sorted) among `wanted`.
+pub fn estimate_fitting(
+    m: Arc<CsdMatrix>,
+    layout: &Layout,
+    wanted: &[usize],
+    fit: &[usize],
+) -> Estimates {
     let bins = m.bins();
     let channels = layout.channels();
     let psd: Vec<Vec<f64>> = (0..channels)
@@ -472,6 +487,9 @@ pub fn estimate(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize]) -> Estimat
         );
         for (plan, good) in plans.iter().zip(&mut good) {
             if let Some(p) = plan {
+                if fit.binary_search(&k).is_err() {
+                    continue;
+                }
                 if let Some(x) = response_terms(bin, k, p, &psd, &multi_axis) {
                     good.push((k, x));
                 }

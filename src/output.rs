@@ -13,7 +13,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::error::{IoContext, Result};
-use crate::estimate::{Estimates, Layout, estimate};
+use crate::estimate::{Estimates, Layout, estimate_fitting};
 use crate::history::{HISTORY_FILE, HistoryRecord};
 use crate::report::Record;
 use crate::spectra::CsdMatrix;
@@ -371,7 +371,9 @@ impl SpectraWriter {
                         }
                     };
                     let wanted: Vec<usize> = (0..m.bins()).collect();
-                    let e = estimate(m, &layout, &wanted);
+                    // Rotated by the records' relative responses: fit over
+                    // the bands, whatever bins the spectra keep.
+                    let e = estimate_fitting(m, &layout, &wanted, &layout.band_bins);
                     last_write = std::time::Instant::now();
                     // A failing disk skips this version; the next is tried
                     // (the file is whole either way, old or new).

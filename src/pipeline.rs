@@ -271,7 +271,7 @@ impl Pipeline {
         }
         let channels = layout.channels();
         let s = &config.spectra;
-        let transformer = Transformer::new(s, config.sample_rate_hz, channels);
+        let transformer = Transformer::new(s, config.sample_rate_hz, channels, config.kept_bins());
         let bins = transformer.bins();
         let worker = Worker {
             rolling: Rolling::new(s.average_segments, transformer.bins(), channels),

@@ -31,7 +31,7 @@ pub enum Speed {
 /// What a replay ends with.
 pub struct ReplayResult {
     pub final_record: Record,
-    /// FFT bins of the spectra (segment_len / 2 + 1).
+    /// FFT bins of the spectra (from DC, see `Config::kept_bins`).
     pub bins: usize,
     pub updates: usize,
     pub out_dir: PathBuf,
@@ -137,7 +137,7 @@ pub fn run(
     outputs.finish(&snap.estimates.matrix, pipeline.layout())?;
     Ok(ReplayResult {
         final_record,
-        bins: config.spectra.segment_len / 2 + 1,
+        bins: config.kept_bins(),
         updates: updates + 1,
         out_dir,
     })

@@ -535,7 +535,8 @@ pub struct Truth {
 }
 
 impl Truth {
-    /// Reads truth.csv; None when it is missing or not on `freqs`' grid.
+    /// Reads truth.csv, its first `freqs` bins; None when it is missing or
+    /// has fewer.
     pub fn read(path: &std::path::Path, freqs: usize) -> Option<Truth> {
         let text = std::fs::read_to_string(path).ok()?;
         let mut lines = text.lines();
@@ -546,8 +547,16 @@ impl Truth {
                 cols.get_mut(c)?.push(v.parse::<f64>().ok()?);
             }
         }
-        let freqs_col = cols.remove(0);
-        (freqs_col.len() == freqs).then(|| Truth {
+        // The spectra may keep only the first bins (`spectra_max_hz`).
+        let mut freqs_col = cols.remove(0);
+        if freqs_col.len() < freqs {
+            return None;
+        }
+        freqs_col.truncate(freqs);
+        for c in &mut cols {
+            c.truncate(freqs);
+        }
+        Some(Truth {
             freqs: freqs_col,
             columns: names[1..].iter().map(|n| n.to_string()).zip(cols).collect(),
         })

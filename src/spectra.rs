@@ -82,11 +82,14 @@ pub struct Transformer {
 }
 
 impl Transformer {
-    pub fn new(spectra: &SpectraConfig, sample_rate_hz: f64, channels: usize) -> Self {
+    /// Transforms keeping the first `kept` bins (from DC; at most all of
+    /// them): what the sums and outputs need, so that long segments with
+    /// low bands cost only their bins' memory.
+    pub fn new(spectra: &SpectraConfig, sample_rate_hz: f64, channels: usize, kept: usize) -> Self {
         let len = spectra.segment_len;
         let window = window(spectra.window, len);
         let fft = RealFftPlanner::<f64>::new().plan_fft_forward(len);
-        let bins = len / 2 + 1;
+        let bins = kept.min(len / 2 + 1);
         let u: f64 = window.iter().map(|w| w * w).sum();
         let scale = (0..bins)
             .map(|k| {

@@ -86,21 +86,29 @@ pub fn load_config(path: &Path) -> Result<Config> {
 }
 
 /// Sets up logging to stderr (the journal): the config's level unless
-/// RUST_LOG says otherwise.
+/// RUST_LOG says otherwise. Filters are `target=level` lists ("info",
+/// "huddle=debug,warn"), tracing's `Targets`: no regular expressions, so
+/// no regex engine to build.
 pub fn init_logging(level: &str) {
-    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
-        .or_else(|_| tracing_subscriber::EnvFilter::try_new(level))
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
+    use tracing_subscriber::filter::Targets;
+    let filter = std::env::var("RUST_LOG")
+        .ok()
+        .and_then(|v| v.parse::<Targets>().ok())
+        .or_else(|| level.parse::<Targets>().ok())
+        .unwrap_or_else(|| Targets::new().with_default(tracing::Level::INFO));
     let builder = tracing_subscriber::fmt()
-        .with_env_filter(filter)
+        .with_max_level(tracing::Level::TRACE)
         .with_writer(std::io::stderr)
         .with_ansi(false);
     // Under systemd the journal stamps each line and takes the priority
     // from a `<N>` prefix: no second timestamp, and errors show as errors.
+    use tracing_subscriber::layer::SubscriberExt;
     let _ = if std::env::var_os("JOURNAL_STREAM").is_some() {
-        builder.event_format(JournalFormat).try_init()
+        tracing::subscriber::set_global_default(
+            builder.event_format(JournalFormat).finish().with(filter),
+        )
     } else {
-        builder.try_init()
+        tracing::subscriber::set_global_default(builder.finish().with(filter))
     };
 }
 

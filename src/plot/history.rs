@@ -67,8 +67,9 @@ pub fn plot_history(
         let root = SVGBackend::new(out, size).into_drawing_area();
         draw(root, lines, title).map_err(|e| failed(e.to_string()))
     } else {
-        let root = BitMapBackend::new(out, size).into_drawing_area();
-        draw(root, lines, title).map_err(|e| failed(e.to_string()))
+        super::write_png(out, size, |root| {
+            draw(root, lines, title).map_err(|e| failed(e.to_string()))
+        })
     }
 }
 

@@ -342,9 +342,31 @@ pub fn plot(data: &PlotData, out: &Path, opts: &PlotOptions) -> Result<()> {
         let root = SVGBackend::new(out, (opts.width, opts.height)).into_drawing_area();
         draw(root, data, opts).map_err(|e| failed(e.to_string()))
     } else {
-        let root = BitMapBackend::new(out, (opts.width, opts.height)).into_drawing_area();
-        draw(root, data, opts).map_err(|e| failed(e.to_string()))
+        write_png(out, (opts.width, opts.height), |root| {
+            draw(root, data, opts).map_err(|e| failed(e.to_string()))
+        })
     }
+}
+
+/// Draws into an RGB buffer and writes it to `out` as PNG with the `png`
+/// crate (plotters' own encoder would bring in the whole `image` crate, a
+/// fifth of a fresh build).
+pub(crate) fn write_png(
+    out: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, Shift>) -> Result<()>,
+) -> Result<()> {
+    use crate::error::IoContext;
+    let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
+    draw(BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area())?;
+    let file = std::fs::File::create(out).at(out)?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), size.0, size.1);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let encode = |e: png::EncodingError| Error::Invalid(format!("{}: {e}", out.display()));
+    let mut writer = encoder.write_header().map_err(encode)?;
+    writer.write_image_data(&rgb).map_err(encode)?;
+    writer.finish().map_err(encode)
 }
 
 /// How a curve is drawn: publications tell methods apart by dash, not only

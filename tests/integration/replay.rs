@@ -431,3 +431,40 @@ fn speed_paces_the_replay() {
         t.elapsed()
     );
 }
+
+/// `output.spectra_max_hz` keeps only the bins up to it (and the bands):
+/// every record is the same, to the last digit, and spectra.csv is the
+/// first rows of the full one.
+#[test]
+fn spectra_max_hz_keeps_the_records_and_cuts_spectra_to_its_bins() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let (full, full_records) = replay(&demo, &tmp.path().join("full"));
+    let mut config = Config::from_file(&demo.join("huddle.toml")).unwrap();
+    config.output.spectra_max_hz = Some(30.0);
+    let cut_dir = tmp.path().join("cut-fixture");
+    std::fs::create_dir_all(&cut_dir).unwrap();
+    for f in ["s1.bin", "s2.bin", "s3.bin"] {
+        std::fs::copy(demo.join(f), cut_dir.join(f)).unwrap();
+    }
+    std::fs::write(cut_dir.join("huddle.toml"), config.to_toml()).unwrap();
+    let (cut, cut_records) = replay(&cut_dir, &tmp.path().join("cut"));
+    // The bands reach 50 Hz, above 30: the spectra keep up to 50 Hz.
+    let freqs = column(&cut, "freq_hz");
+    let df = 200.0 / 4096.0;
+    assert_eq!(freqs.len(), (50.0 / df) as usize + 1);
+    assert!(freqs.len() < column(&full, "freq_hz").len());
+    for (name, values) in &cut {
+        let whole = column(&full, name);
+        // Bit for bit, the de-rotated three-channel too: spectra.csv
+        // rotates by the relative responses fit over the bands.
+        for (k, (a, b)) in values.iter().zip(whole).enumerate() {
+            assert!(a == b || (a.is_nan() && b.is_nan()), "{name} bin {k}: {a} vs {b}");
+        }
+    }
+    assert_eq!(cut_records.len(), full_records.len());
+    for (a, b) in cut_records.iter().zip(&full_records) {
+        assert_eq!(a["channels"], b["channels"]);
+        assert_eq!(a["relative_response"], b["relative_response"]);
+    }
+}
