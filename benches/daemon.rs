@@ -47,10 +47,7 @@ fn main() {
             .and_then(|i| args.get(i + 1))
             .and_then(|v| v.parse::<f64>().ok())
     };
-    let minutes: f64 = args
-        .get(1)
-        .and_then(|m| m.parse().ok())
-        .unwrap_or(10.0);
+    let minutes: f64 = args.get(1).and_then(|m| m.parse().ok()).unwrap_or(10.0);
     let speed = flag("--speed").unwrap_or(1.0);
     let segment = flag("--segment").map(|n| n as usize);
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));

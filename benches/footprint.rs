@@ -14,11 +14,18 @@ use std::time::Instant;
 use huddle::config::Config;
 use huddle::sim::scenario::Scenario;
 
-/// Peak RSS (kB) and wall time of `huddle replay` on `fixture`.
+/// Peak RSS (kB) and wall time of `huddle replay` on `fixture`. The child
+/// is reaped by `wait4`, which also gives its peak RSS.
+#[allow(clippy::zombie_processes)]
 fn replay(fixture: &Path, out: &Path) -> (u64, f64) {
     let t = Instant::now();
     let child = Command::new(env!("CARGO_BIN_EXE_huddle"))
-        .args(["replay", fixture.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .args([
+            "replay",
+            fixture.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
         .stdout(std::process::Stdio::null())
         .spawn()
         .unwrap();
@@ -63,7 +70,12 @@ fn main() {
     Scenario::from_file(&scenario).expect("the bundled scenario, at 1 kHz");
     let fixture = tmp.join("fixture");
     let made = Command::new(env!("CARGO_BIN_EXE_huddle"))
-        .args(["simulate", scenario.to_str().unwrap(), "--out", fixture.to_str().unwrap()])
+        .args([
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--out",
+            fixture.to_str().unwrap(),
+        ])
         .stdout(std::process::Stdio::null())
         .status()
         .unwrap();

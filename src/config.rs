@@ -757,7 +757,12 @@ impl Config {
         let Some(max) = self.output.spectra_max_hz else {
             return all;
         };
-        let top = self.output.bands_hz.iter().map(|b| b[1]).fold(max, f64::max);
+        let top = self
+            .output
+            .bands_hz
+            .iter()
+            .map(|b| b[1])
+            .fold(max, f64::max);
         ((top * len as f64 / self.sample_rate_hz).floor() as usize + 1).min(all)
     }
 
@@ -772,7 +777,12 @@ impl Config {
     /// with no Peterson model.
     pub fn warnings(&self) -> Vec<String> {
         let mut out = Vec::new();
-        let top = self.output.bands_hz.iter().map(|b| b[1]).fold(0.0, f64::max);
+        let top = self
+            .output
+            .bands_hz
+            .iter()
+            .map(|b| b[1])
+            .fold(0.0, f64::max);
         if self.window_bytes() > 100e6 && self.output.spectra_max_hz.is_none() {
             let mut cut = self.clone();
             cut.output.spectra_max_hz = Some(top);

@@ -459,7 +459,10 @@ fn spectra_max_hz_keeps_the_records_and_cuts_spectra_to_its_bins() {
         // Bit for bit, the de-rotated three-channel too: spectra.csv
         // rotates by the relative responses fit over the bands.
         for (k, (a, b)) in values.iter().zip(whole).enumerate() {
-            assert!(a == b || (a.is_nan() && b.is_nan()), "{name} bin {k}: {a} vs {b}");
+            assert!(
+                a == b || (a.is_nan() && b.is_nan()),
+                "{name} bin {k}: {a} vs {b}"
+            );
         }
     }
     assert_eq!(cut_records.len(), full_records.len());
