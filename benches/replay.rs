@@ -87,6 +87,40 @@ fn main() {
             hours * 3600.0 / median,
             rss as f64 / 1024.0
         );
+        if hours == 1.0 {
+            numpy_beside(&fixture, median);
+        }
     }
     let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// The batched numpy baseline (benches/numpy_baseline.py) on the same
+/// fixture, in the same run, when python3 has numpy.
+fn numpy_beside(fixture: &Path, huddle_s: f64) {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/numpy_baseline.py");
+    let out = Command::new("python3")
+        .arg(&script)
+        .arg(fixture)
+        .args(["--huddle", env!("CARGO_BIN_EXE_huddle")])
+        .output();
+    match out {
+        Ok(o) if o.status.success() => {
+            let text = String::from_utf8_lossy(&o.stdout);
+            let secs = text
+                .split(": ")
+                .last()
+                .and_then(|t| t.split_whitespace().next())
+                .and_then(|v| v.parse::<f64>().ok());
+            print!("  {}", text);
+            if let Some(s) = secs {
+                println!(
+                    "  huddle's whole replay is {:.1}x the numpy baseline's core",
+                    s / huddle_s
+                );
+            }
+        }
+        _ => println!(
+            "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
+        ),
+    }
 }
