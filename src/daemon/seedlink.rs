@@ -96,6 +96,9 @@ pub struct StationLink {
 enum Ended {
     Stopped,
     Lost(String),
+    /// A resumed link's first record came after a gap: the ring no longer
+    /// holds the packet after the saved one. Ask by time instead.
+    Gone,
 }
 
 impl StationLink {
@@ -155,6 +158,9 @@ impl StationLink {
         let mut backoff = BACKOFF_START;
         let mut life = LinkLife::new(Arc::clone(&self.status));
         let mut rate_logged = false;
+        // Set when the saved packet is gone from the ring: the next link
+        // asks for what the ring holds after the channels' saved ends.
+        let mut by_time = false;
         while !stop.load(Ordering::Relaxed) {
             // Samples before a channel's saved end were taken already.
             for (lane, code) in self.channels.iter().enumerate() {
@@ -163,7 +169,9 @@ impl StationLink {
                 }
             }
             let opened = Client::connect(&self.server, self.timeout).and_then(|mut c| {
+                let earliest_end = position.ends_ns.values().min().copied();
                 let start = match (position.sequence, self.start) {
+                    (Some(_), _) if by_time => Start::Time(earliest_end.unwrap_or(0)),
                     (Some(seq), _) => Start::After(seq),
                     (None, LinkStart::Now) => Start::Next,
                     // ringserver cannot serve the very first packet of
@@ -191,16 +199,23 @@ impl StationLink {
             life.connected();
             tracing::info!(sensor = %self.name, server = %self.server, station = %format!("{}.{}", self.selection.network, self.selection.station), "SeedLink connected");
             backoff = BACKOFF_START;
+            let resumed = position.sequence.is_some() && !by_time;
+            by_time = false;
             let ended = self.stream(
                 &mut client,
                 &mut merger,
                 &mut position,
                 &stop,
                 &mut rate_logged,
+                resumed,
             );
             self.save(&position);
             match ended {
                 Ended::Stopped => break,
+                Ended::Gone => {
+                    tracing::warn!(sensor = %self.name, server = %self.server, "the ring no longer holds the packet after the saved one; asking for what it holds after the saved times (what it has lost is a gap, counted)");
+                    by_time = true;
+                }
                 Ended::Lost(why) => {
                     life.set(LinkState::Down);
                     tracing::warn!(sensor = %self.name, server = %self.server, "SeedLink lost ({why}); reconnecting");
@@ -225,6 +240,7 @@ impl StationLink {
         position: &mut Position,
         stop: &AtomicBool,
         rate_logged: &mut bool,
+        mut resumed: bool,
     ) -> Ended {
         let mut saved = Instant::now();
         let mut dirty = false;
@@ -261,7 +277,9 @@ impl StationLink {
                 Err(e) => return Ended::Lost(e.to_string()),
             };
             pinged = false;
-            self.take(&packet.record, merger, position, rate_logged);
+            if !self.take(&packet.record, merger, position, rate_logged, &mut resumed) {
+                return Ended::Gone;
+            }
             position.sequence = Some(packet.sequence);
             dirty = true;
             if saved.elapsed() >= SAVE_EVERY {
@@ -272,13 +290,17 @@ impl StationLink {
     }
 
     /// One record: onto the grid, and what every channel has, onwards.
+    /// With `resumed` (a link resumed after a saved packet), the first
+    /// record is checked to continue its channel; false if it comes after
+    /// a gap (then nothing is taken).
     fn take(
         &self,
         bytes: &[u8],
         merger: &mut ChannelMerger,
         position: &mut Position,
         rate_logged: &mut bool,
-    ) {
+        resumed: &mut bool,
+    ) -> bool {
         merger.counters.bytes += bytes.len() as u64;
         let record = match parse_record(bytes) {
             Ok(r) => r,
@@ -286,7 +308,7 @@ impl StationLink {
                 merger.counters.crc_failures += 1;
                 tracing::debug!(sensor = %self.name, "a SeedLink record cannot be decoded: {e}");
                 self.publish(merger);
-                return;
+                return true;
             }
         };
         let h = &record.header;
@@ -296,10 +318,10 @@ impl StationLink {
             .position(|c| *c == h.id.channel)
             .filter(|_| h.id.location == self.location);
         let Some(lane) = lane else {
-            return; // another stream of the station (e.g. a log channel)
+            return true; // another stream of the station (e.g. a log channel)
         };
         if h.samples == 0 {
-            return;
+            return true;
         }
         if (h.sample_rate_hz - self.rate).abs() > 1e-6 * self.rate {
             merger.counters.header_rejects += 1;
@@ -307,7 +329,15 @@ impl StationLink {
                 tracing::error!(sensor = %self.name, channel = %h.id, "records at {} Hz, the config says {} Hz: they are left out; fix sample_rate_hz", h.sample_rate_hz, self.rate);
             }
             self.publish(merger);
-            return;
+            return true;
+        }
+        if std::mem::replace(resumed, false) {
+            let continues = merger
+                .expected(lane)
+                .is_none_or(|e| merger.position(h.start_ns) <= e + 1);
+            if !continues {
+                return false;
+            }
         }
         merger.push(lane, h.start_ns, &record.samples);
         let end = h.start_ns + (record.samples.len() as f64 * 1e9 / self.rate).round() as i64;
@@ -324,6 +354,7 @@ impl StationLink {
         s.counters = merger.counters;
         s.link.blocks_not_processed += lost;
         s.link.blocks_not_archived += not_archived;
+        true
     }
 
     fn publish(&self, merger: &ChannelMerger) {

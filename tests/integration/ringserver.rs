@@ -590,3 +590,63 @@ fn ringserver_feeds_many_groups_of_one_config_dir() {
         assert_same_as_the_file(&live.final_record_of(g), &hidden);
     }
 }
+
+/// Data the ring no longer holds when huddle comes back (a small ring that
+/// wrapped while huddle was down): the link notices its saved packet is
+/// gone, takes what the ring still holds after the saved times, and what is
+/// really lost is one gap per sensor, declared and counted; nothing doubled.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_data_gone_from_the_ring_are_a_counted_gap() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    // About 2000 packets: the hidden huddle sends several times that.
+    let server = Ringserver::start_with_ring(&tmp.path().join("rs"), 1 << 20);
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    live.start();
+    live.wait_connected(1);
+    let n = hidden.records.len();
+    let first = n / 5;
+    feed(&server.addr(), &hidden.records[..first]);
+    live.wait_for(&ends_of(&hidden.records[..first], 200.0), "the first fifth");
+    live.signal(nix::sys::signal::Signal::SIGKILL);
+    // More than the ring holds goes by while huddle is down.
+    let back = first + n / 2;
+    feed(&server.addr(), &hidden.records[first..back]);
+    live.start();
+    live.wait_connected(2);
+    // A few new records, which show the resumed links their gap; the
+    // links then take what the ring still holds, before more overwrites it.
+    feed(&server.addr(), &hidden.records[back..back + 30]);
+    live.wait_for(
+        &ends_of(&hidden.records[..back + 30], 200.0),
+        "the ring's rest",
+    );
+    feed(&server.addr(), &hidden.records[back + 30..]);
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let log = live.log();
+    assert!(log.contains("the ring no longer holds the packet"), "{log}");
+    let last = live.final_record();
+    for h in last["health"].as_array().unwrap() {
+        let s = &h["stream"];
+        assert!(
+            s["index_gaps"].as_u64().unwrap() >= 1,
+            "{}: a gap declared",
+            h["sensor"]
+        );
+        // Counted per channel: three of them.
+        let gap = s["gap_samples"].as_u64().unwrap() / 3;
+        assert_eq!(s["overlap_samples"], 0, "{}: nothing doubled", h["sensor"]);
+        // What the ring still held was taken: the gap is shorter than the
+        // time huddle was down (records first..back, about half of the 600 s).
+        let down_s = 600.0 * (back - first) as f64 / n as f64;
+        let gap_s = gap as f64 / 200.0;
+        assert!(
+            gap_s > 10.0 && gap_s < down_s - 10.0,
+            "{}: gap {gap_s} s of {down_s} s down",
+            h["sensor"]
+        );
+    }
+    assert!(last["segments"].as_u64().unwrap() < hidden.file_final["segments"].as_u64().unwrap());
+}

@@ -16,6 +16,7 @@ pub struct Ringserver {
     /// The directory it scans for miniSEED files (`-MSSCAN`).
     pub scan: PathBuf,
     starts: usize,
+    ring_bytes: u64,
 }
 
 impl Drop for Ringserver {
@@ -25,7 +26,7 @@ impl Drop for Ringserver {
     }
 }
 
-fn spawn(dir: &Path, port: u16, starts: usize) -> Child {
+fn spawn(dir: &Path, port: u16, starts: usize, ring_bytes: u64) -> Child {
     let bin = std::env::var("HUDDLE_RINGSERVER")
         .expect("HUDDLE_RINGSERVER: the ringserver binary (.ci/build-ringserver prints it)");
     let (ring, scan) = (dir.join("ring"), dir.join("scan"));
@@ -33,7 +34,13 @@ fn spawn(dir: &Path, port: u16, starts: usize) -> Child {
     std::fs::create_dir_all(&scan).unwrap();
     let log = dir.join(format!("ringserver-{starts}.log"));
     Command::new(bin)
-        .args(["-Rd", ring.to_str().unwrap(), "-Rs", "50000000", "-L"])
+        .args([
+            "-Rd",
+            ring.to_str().unwrap(),
+            "-Rs",
+            &ring_bytes.to_string(),
+            "-L",
+        ])
         .arg(port.to_string())
         .args(["-STDERR", "-MSSCAN"])
         .arg(format!(
@@ -52,17 +59,23 @@ fn spawn(dir: &Path, port: u16, starts: usize) -> Child {
 impl Ringserver {
     /// Starts with a fresh ring under `dir` on a free port.
     pub fn start(dir: &Path) -> Ringserver {
+        Ringserver::start_with_ring(dir, 50_000_000)
+    }
+
+    /// Starts with a fresh ring of `ring_bytes` (a small one wraps soon).
+    pub fn start_with_ring(dir: &Path, ring_bytes: u64) -> Ringserver {
         let port = std::net::TcpListener::bind("127.0.0.1:0")
             .unwrap()
             .local_addr()
             .unwrap()
             .port();
         let server = Ringserver {
-            child: spawn(dir, port, 0),
+            child: spawn(dir, port, 0, ring_bytes),
             port,
             dir: dir.to_owned(),
             scan: dir.join("scan"),
             starts: 1,
+            ring_bytes,
         };
         server.wait_listening();
         server
@@ -91,7 +104,7 @@ impl Ringserver {
 
     /// Starts it again on the same port and ring.
     pub fn start_again(&mut self) {
-        self.child = spawn(&self.dir, self.port, self.starts);
+        self.child = spawn(&self.dir, self.port, self.starts, self.ring_bytes);
         self.starts += 1;
         self.wait_listening();
     }
