@@ -25,9 +25,11 @@ const TICK: Duration = Duration::from_millis(100);
 
 /// How far ahead (seconds of data) the others may get of a sensor that is
 /// still sending: links catching up from a SeedLink ring deliver minutes
-/// of data in a second, not evenly, and that is no stall. Beyond this the
-/// lagging sensor is given up on anyway, so memory stays bounded.
-const CATCH_UP_LIMIT_S: f64 = 300.0;
+/// of data in a second, not evenly (one link may still be in its backoff
+/// when another has sent all it missed), and that is no stall. Beyond this
+/// the lagging sensor is given up on anyway, so memory stays bounded: 15
+/// minutes of nine channels at 200 Hz are 13 MB.
+const CATCH_UP_LIMIT_S: f64 = 900.0;
 
 struct Processor {
     config: Config,
