@@ -134,11 +134,14 @@ impl Processor {
             tracing::info!("output files reopened");
         }
         let waiting = self.pipeline.waiting_for();
-        // A stall is silence, in wall time, as well as data held back.
+        // A board's data come as they are made: data held back is a
+        // stall. A SeedLink station's may come in a burst from the ring
+        // after a reconnect: its stall is silence, in wall time, as well.
         let max_stall_s = self.config.daemon.max_stall_s;
-        let silent = waiting
-            .iter()
-            .all(|&i| self.last_block[i].elapsed().as_secs_f64() >= max_stall_s);
+        let silent = waiting.iter().all(|&i| {
+            self.config.sensor[i].format != crate::wire::WireFormat::Seedlink
+                || self.last_block[i].elapsed().as_secs_f64() >= max_stall_s
+        });
         let released = self.pipeline.release_stall(if silent {
             max_stall_s
         } else {
