@@ -33,13 +33,7 @@ fn the_demo_shows_the_three_channel_method_failing_where_multi_axis_holds() {
         .sum();
     assert!(size < 5_000_000, "the demo fixture is {size} bytes");
     let tmp = tempfile::tempdir().unwrap();
-    let o = huddle(&[
-        "replay",
-        demo.to_str().unwrap(),
-        "--out",
-        tmp.path().to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = replay_ok(&demo, tmp.path(), &[]);
     assert!(stdout(&o).contains("truth dB"));
     let csv = read_csv(&tmp.path().join("spectra.csv"));
     let truth = read_csv(&demo.join("truth.csv"));

@@ -330,13 +330,7 @@ fn a_board_with_the_wrong_channel_count_is_left_out_and_the_others_go_on() {
     );
     std::fs::write(dir.join("huddle.toml"), format!("{head}{tail}")).unwrap();
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        dir.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = replay_ok(&dir, &out, &[]);
     assert!(
         stderr(&o).contains("s4") && stderr(&o).contains("left out"),
         "{}",

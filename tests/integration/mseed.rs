@@ -7,7 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::common::{column, huddle, read_csv, stderr, stdout};
+use crate::common::{column, huddle, read_csv, replay_ok, stderr, stdout};
 use huddle::config::Quantity;
 use huddle::mseed::{Samples, parse_record, scan};
 use serde_json::Value;
@@ -389,13 +389,7 @@ fn bad_inputs_name_the_file_and_the_fix() {
         std::fs::write(mix.join(f), b).unwrap();
     }
     let out = dir.path().join("mix-out");
-    let o = huddle(&[
-        "replay",
-        mix.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_ok(&mix, &out, &[]);
     let last = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
     let rec: Value = serde_json::from_str(last.lines().last().unwrap()).unwrap();
     assert_eq!(rec["health"][0]["stream"]["crc_failures"], 1);
@@ -456,15 +450,7 @@ fn export_archive_reads_back_exactly_and_replays() {
     ]);
     assert_eq!(o.status.code(), Some(64));
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        sds.to_str().unwrap(),
-        "--segment-len",
-        "4096",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = replay_ok(&sds, &out, &["--segment-len", "4096"]);
     assert!(stdout(&o).contains("sensor XX.s3."), "{}", stdout(&o));
 }
 
@@ -530,13 +516,7 @@ fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
         a.flush().unwrap();
     }
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        root.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = replay_ok(&root, &out, &[]);
     let text = stdout(&o);
     assert!(text.contains("sensor .V0."), "{text}");
     let csv = read_csv(&out.join("spectra.csv"));
@@ -584,13 +564,7 @@ fn a_config_naming_miniseed_sensors_replays_like_the_automatic_grouping() {
     let config = dir.join("huddle-test.toml");
     std::fs::write(&config, text).unwrap();
     let by_config = tmp.path().join("by-config");
-    let o = huddle(&[
-        "replay",
-        config.to_str().unwrap(),
-        "--out",
-        by_config.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_ok(&config, &by_config, &[]);
     let auto = tmp.path().join("auto");
     let o = huddle(&[
         "replay",
@@ -669,15 +643,7 @@ fn state_of_health_and_slower_streams_are_left_out() {
         a.flush().unwrap();
     }
     let run = |path: &Path, out: &Path| {
-        let o = huddle(&[
-            "replay",
-            path.to_str().unwrap(),
-            "--segment-len",
-            "1024",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", stderr(&o));
+        let o = replay_ok(path, out, &["--segment-len", "1024"]);
         stdout(&o)
     };
     let text = run(&dir, &tmp.path().join("with"));

@@ -259,13 +259,7 @@ fn output_files_and_table() {
         &scenario(300.0, "", "segment_len = 256\nupdate_every_s = 60.0"),
     );
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        dir.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = replay_ok(&dir, &out, &[]);
     let table = stdout(&o);
     for want in [
         "s1.x",

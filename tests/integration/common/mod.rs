@@ -172,6 +172,16 @@ pub fn column<'a>(csv: &'a [(String, Vec<f64>)], name: &str) -> &'a [f64] {
         .1
 }
 
+/// `huddle replay PATH --out OUT ARGS...`, which must succeed.
+pub fn replay_ok(path: &Path, out: &Path, args: &[&str]) -> Output {
+    let mut all = vec!["replay", path.to_str().unwrap()];
+    all.extend_from_slice(args);
+    all.extend(["--out", out.to_str().unwrap()]);
+    let o = huddle(&all);
+    assert!(o.status.success(), "{}", stderr(&o));
+    o
+}
+
 /// Replays a fixture into `out`; returns spectra.csv and the records.
 pub fn replay(dir: &Path, out: &Path) -> (Vec<(String, Vec<f64>)>, Vec<serde_json::Value>) {
     let o = huddle(&[
