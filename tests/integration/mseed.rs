@@ -251,17 +251,17 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
 #[test]
 fn mixed_encoding_huddle_through_stationxml_matches_independent_computation() {
     let out = tempfile::tempdir().unwrap();
-    let o = huddle(&[
-        "replay",
-        data("huddle").to_str().unwrap(),
-        "--inventory",
-        data("huddle/station.xml").to_str().unwrap(),
-        "--segment-len",
-        "1024",
-        "--out",
-        out.path().to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let station = data("huddle/station.xml");
+    let o = replay_ok(
+        &data("huddle"),
+        out.path(),
+        &[
+            "--inventory",
+            station.to_str().unwrap(),
+            "--segment-len",
+            "1024",
+        ],
+    );
     let text = stdout(&o);
     assert!(
         text.contains("sensor XX.HUD.00") && text.contains("channels HHZ HH1 HH2"),
@@ -566,17 +566,17 @@ fn a_config_naming_miniseed_sensors_replays_like_the_automatic_grouping() {
     let by_config = tmp.path().join("by-config");
     replay_ok(&config, &by_config, &[]);
     let auto = tmp.path().join("auto");
-    let o = huddle(&[
-        "replay",
-        data("huddle").to_str().unwrap(),
-        "--inventory",
-        data("huddle/station.xml").to_str().unwrap(),
-        "--segment-len",
-        "1024",
-        "--out",
-        auto.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let station = data("huddle/station.xml");
+    replay_ok(
+        &data("huddle"),
+        &auto,
+        &[
+            "--inventory",
+            station.to_str().unwrap(),
+            "--segment-len",
+            "1024",
+        ],
+    );
     let (a, b) = (
         read_csv(&by_config.join("spectra.csv")),
         read_csv(&auto.join("spectra.csv")),
