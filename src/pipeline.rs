@@ -16,7 +16,7 @@ use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
-use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
+use crate::spectra::{CsdMatrix, Rolling, Spectrum, SumBins, Transformer};
 use crate::transient::TransientGate;
 use crate::wire::Block;
 
@@ -109,6 +109,26 @@ pub fn history_bins(config: &Config) -> Vec<usize> {
         .collect()
 }
 
+/// The bins records and history lines read, from DC: up to the highest
+/// band's top.
+pub fn record_bins(config: &Config) -> usize {
+    let band = band_bins(config).last().copied();
+    let history = history_bins(config).last().copied();
+    band.max(history).map_or(1, |k| k + 1)
+}
+
+/// Which snapshots carry the spectra at every kept bin (for spectra.csv).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpectraEvery {
+    /// Every update: spectra.csv follows the rolling window (the daemon,
+    /// a replay at a set speed).
+    Update,
+    /// The final, cumulative snapshot only: a replay at full speed writes
+    /// spectra.csv once, at the end, so its updates' windows need only the
+    /// records' bins, a tenth of the work at the default bands.
+    End,
+}
+
 /// The spectral stage: rolling and cumulative sums, estimates.
 struct Worker {
     rolling: Rolling,
@@ -173,10 +193,8 @@ impl Worker {
     }
 
     fn density(&mut self, cumulative: bool) -> Arc<CsdMatrix> {
-        let cum;
         let sum = if cumulative {
-            cum = self.rolling.cumulative();
-            &cum
+            self.rolling.cumulative()
         } else {
             self.rolling.window()
         };
@@ -237,6 +255,7 @@ pub struct Pipeline {
     active: Vec<usize>,
     excluded: Vec<Excluded>,
     all_responses: Option<ChannelResponses>,
+    spectra: SpectraEvery,
 }
 
 /// A sensor left out of the estimates, and why.
@@ -251,18 +270,22 @@ pub const MIN_SENSORS: usize = 3;
 
 impl Pipeline {
     pub fn new(config: &Config) -> Self {
-        Self::with_responses(config, None)
+        Self::with_responses(config, None, SpectraEvery::Update)
     }
 
     /// A pipeline whose spectra have `responses` removed (physical units).
-    pub fn with_responses(config: &Config, responses: Option<ChannelResponses>) -> Self {
-        let mut p = Self::build(config, responses.clone());
+    pub fn with_responses(
+        config: &Config,
+        responses: Option<ChannelResponses>,
+        spectra: SpectraEvery,
+    ) -> Self {
+        let mut p = Self::build(config, responses.clone(), spectra);
         p.all_responses = responses;
         p
     }
 
     /// The pipeline for `config`'s sensors, all of them active.
-    fn build(config: &Config, responses: Option<ChannelResponses>) -> Self {
+    fn build(config: &Config, responses: Option<ChannelResponses>, spectra: SpectraEvery) -> Self {
         let mut layout = Layout::new(config);
         if let Some(r) = &responses {
             for s in &mut layout.sensors {
@@ -273,8 +296,17 @@ impl Pipeline {
         let s = &config.spectra;
         let transformer = Transformer::new(s, config.sample_rate_hz, channels, config.kept_bins());
         let bins = transformer.bins();
+        let records = record_bins(config);
+        let sums = SumBins {
+            window: match spectra {
+                SpectraEvery::Update => bins,
+                SpectraEvery::End => records,
+            },
+            interval: records,
+            kept: bins,
+        };
         let worker = Worker {
-            rolling: Rolling::new(s.average_segments, transformer.bins(), channels),
+            rolling: Rolling::new(s.average_segments, sums, channels),
             layout: layout.clone(),
             wanted: band_bins(config),
             history_wanted: history_bins(config),
@@ -320,6 +352,7 @@ impl Pipeline {
             active: (0..config.sensor.len()).collect(),
             excluded: Vec::new(),
             all_responses: None,
+            spectra,
         }
     }
 
@@ -351,7 +384,7 @@ impl Pipeline {
                 quantity: r.quantity,
             }
         });
-        let mut fresh = Self::build(&reduced, responses);
+        let mut fresh = Self::build(&reduced, responses, self.spectra);
         fresh.full = std::mem::replace(&mut self.full, reduced);
         fresh.active = active;
         fresh.all_responses = self.all_responses.take();
@@ -387,6 +420,11 @@ impl Pipeline {
 
     pub fn config(&self) -> &Config {
         &self.config
+    }
+
+    /// Which snapshots carry the spectra at every kept bin.
+    pub fn spectra_every(&self) -> SpectraEvery {
+        self.spectra
     }
 
     pub fn layout(&self) -> &Layout {

@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::fixture;
 use crate::history::HistoryRecord;
 use crate::output::Outputs;
-use crate::pipeline::{Pipeline, SnapshotKind};
+use crate::pipeline::{Pipeline, SnapshotKind, SpectraEvery};
 use crate::report::Record;
 use crate::response::ChannelResponses;
 use crate::source::BlockSource;
@@ -62,7 +62,12 @@ pub fn run(
         )?),
         None => None,
     };
-    let mut pipeline = Pipeline::with_responses(config, responses);
+    // At full speed spectra.csv is written once, from the whole record.
+    let spectra = match speed {
+        Speed::Max => SpectraEvery::End,
+        Speed::Factor(_) => SpectraEvery::Update,
+    };
+    let mut pipeline = Pipeline::with_responses(config, responses, spectra);
     let mut outputs = Outputs::open(&out_dir, pipeline.layout(), true)?;
     if config.output.history_every_s > 0.0 {
         outputs = outputs.with_history(true)?;
@@ -161,7 +166,9 @@ fn write_updates(
             continue;
         }
         outputs.write_record(&Record::new(pipeline, snap, &counters, false))?;
-        outputs.post_spectra(&snap.estimates.matrix, pipeline.layout());
+        if pipeline.spectra_every() == SpectraEvery::Update {
+            outputs.post_spectra(&snap.estimates.matrix, pipeline.layout());
+        }
         records += 1;
     }
     Ok(records)

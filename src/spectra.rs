@@ -59,6 +59,20 @@ pub fn detrend(kind: Detrend, x: &mut [f64]) {
     }
 }
 
+/// The sum of `x` with eight running partial sums: an ordered sum waits
+/// on each addition, and was a fifth of the transform's time.
+fn sum_fast(x: &[f64]) -> f64 {
+    let mut acc = [0.0; 8];
+    let chunks = x.chunks_exact(8);
+    let rest: f64 = chunks.remainder().iter().sum();
+    for c in chunks {
+        for (a, v) in acc.iter_mut().zip(c) {
+            *a += v;
+        }
+    }
+    acc.iter().sum::<f64>() + rest
+}
+
 /// One segment's transforms: channel-major, real and imaginary parts apart
 /// (`re[c * bins + k]`), so the accumulation loops run over contiguous f64.
 #[derive(Debug, Clone, Default)]
@@ -143,9 +157,7 @@ impl Transformer {
             } else {
                 // Mean removal and window in the one pass that copies.
                 let mean = match self.detrend {
-                    Detrend::Mean => {
-                        (older.iter().sum::<f64>() + newer.iter().sum::<f64>()) / len as f64
-                    }
+                    Detrend::Mean => (sum_fast(older) + sum_fast(newer)) / len as f64,
                     _ => 0.0,
                 };
                 let (head, tail) = self.input.split_at_mut(older.len());
@@ -220,74 +232,92 @@ macro_rules! dispatch {
     };
 }
 
-dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, x: &Spectrum));
-dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, interval: &mut CsdSum));
+dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, xs: &[&Spectrum]));
+dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum));
 
-/// One pass for a full window: `window += P(new) - P(old)`,
-/// `interval += P(new)`, P the outer products.
+/// Channel `a`'s first `n` bins of `x`, whose channels are `stride` bins
+/// apart (a sum may cover fewer bins than the transforms keep).
 #[inline(always)]
-fn roll_products_kernel(
-    new: &Spectrum,
-    old: &Spectrum,
-    window: &mut CsdSum,
-    interval: &mut CsdSum,
-) {
+fn channel_bins(x: &Spectrum, a: usize, stride: usize, n: usize) -> (&[f64], &[f64]) {
+    let r = a * stride..a * stride + n;
+    (&x.re[r.clone()], &x.im[r])
+}
+
+/// Bins summed at a time by [`accumulate_kernel`]: a block of segments'
+/// transforms over this many bins stays in L1 while every pair reads it.
+const ACC_CHUNK: usize = 16;
+
+/// `window += P(new) - P(old)` in one pass, P the outer products.
+#[inline(always)]
+fn roll_products_kernel(new: &Spectrum, old: &Spectrum, window: &mut CsdSum) {
     let (c, bins) = (window.channels, window.bins);
-    fn part(x: &Spectrum, a: usize, bins: usize) -> (&[f64], &[f64]) {
-        let r = a * bins..(a + 1) * bins;
-        (&x.re[r.clone()], &x.im[r])
-    }
+    let stride = new.re.len() / c;
     let mut p = 0;
     for a in 0..c {
-        let ((nar, nai), (oar, oai)) = (part(new, a, bins), part(old, a, bins));
+        let (nar, nai) = channel_bins(new, a, stride, bins);
+        let (oar, oai) = channel_bins(old, a, stride, bins);
         for b in a..c {
-            let ((nbr, nbi), (obr, obi)) = (part(new, b, bins), part(old, b, bins));
+            let (nbr, nbi) = channel_bins(new, b, stride, bins);
+            let (obr, obi) = channel_bins(old, b, stride, bins);
             let r = p * bins..(p + 1) * bins;
-            let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r.clone()]);
-            let (ir, ii) = (&mut interval.re[r.clone()], &mut interval.im[r]);
+            let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r]);
             for k in 0..bins {
-                let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
-                let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
-                wr[k] += nr - (oar[k] * obr[k] + oai[k] * obi[k]);
-                wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
-                ir[k] += nr;
-                ii[k] += ni;
+                wr[k] += (nar[k] * nbr[k] + nai[k] * nbi[k]) - (oar[k] * obr[k] + oai[k] * obi[k]);
+                wi[k] += (nai[k] * nbr[k] - nar[k] * nbi[k]) - (oai[k] * obr[k] - oar[k] * obi[k]);
             }
             p += 1;
         }
     }
-    interval.count += 1;
 }
 
-/// `sum += X_a X_b*` for every pair.
+/// `sum += sum over xs of X_a X_b*` for every pair. The segments are summed
+/// [`ACC_CHUNK`] bins at a time: the chunk of every channel of every
+/// segment is first copied into one small tile, then every pair is summed
+/// from it, so that the large sum is read and written once per block of
+/// segments. Read in place, the channels' chunks (a page-sized stride
+/// apart) fell into the same few L1 sets and missed on every pair.
 #[inline(always)]
-fn accumulate_kernel(sum: &mut CsdSum, x: &Spectrum) {
+fn accumulate_kernel(sum: &mut CsdSum, xs: &[&Spectrum]) {
     let (c, bins) = (sum.channels, sum.bins);
-    let ch = |a: usize| {
-        (
-            &x.re[a * bins..(a + 1) * bins],
-            &x.im[a * bins..(a + 1) * bins],
-        )
+    let Some(first) = xs.first() else {
+        return;
     };
-    let mut p = 0;
-    for a in 0..c {
-        for b in a..c {
-            let range = p * bins..(p + 1) * bins;
-            product_into(&mut sum.re[range.clone()], &mut sum.im[range], ch(a), ch(b));
-            p += 1;
+    let stride = first.re.len() / c;
+    // tile[(s * c + ch) * 2 + part]: the chunk of segment s, channel ch.
+    let mut tile = vec![[0.0; ACC_CHUNK]; xs.len() * c * 2];
+    let mut k0 = 0;
+    while k0 < bins {
+        let n = ACC_CHUNK.min(bins - k0);
+        for (s, x) in xs.iter().enumerate() {
+            for ch in 0..c {
+                let at = ch * stride + k0;
+                let t = (s * c + ch) * 2;
+                tile[t][..n].copy_from_slice(&x.re[at..at + n]);
+                tile[t + 1][..n].copy_from_slice(&x.im[at..at + n]);
+            }
         }
-    }
-}
-
-/// `acc += X_a X_b*` over one pair's bins.
-#[inline(always)]
-fn product_into(acc_re: &mut [f64], acc_im: &mut [f64], a: (&[f64], &[f64]), b: (&[f64], &[f64])) {
-    let n = acc_re.len();
-    let (ar, ai, br, bi) = (&a.0[..n], &a.1[..n], &b.0[..n], &b.1[..n]);
-    let acc_im = &mut acc_im[..n];
-    for k in 0..n {
-        acc_re[k] += ar[k] * br[k] + ai[k] * bi[k];
-        acc_im[k] += ai[k] * br[k] - ar[k] * bi[k];
+        let mut p = 0;
+        for a in 0..c {
+            for b in a..c {
+                let (mut acc_re, mut acc_im) = ([0.0; ACC_CHUNK], [0.0; ACC_CHUNK]);
+                for s in 0..xs.len() {
+                    let (ar, ai) = (&tile[(s * c + a) * 2], &tile[(s * c + a) * 2 + 1]);
+                    let (br, bi) = (&tile[(s * c + b) * 2], &tile[(s * c + b) * 2 + 1]);
+                    for k in 0..ACC_CHUNK {
+                        acc_re[k] += ar[k] * br[k] + ai[k] * bi[k];
+                        acc_im[k] += ai[k] * br[k] - ar[k] * bi[k];
+                    }
+                }
+                let at = p * bins + k0;
+                let (sr, si) = (&mut sum.re[at..at + n], &mut sum.im[at..at + n]);
+                for k in 0..n {
+                    sr[k] += acc_re[k];
+                    si[k] += acc_im[k];
+                }
+                p += 1;
+            }
+        }
+        k0 += n;
     }
 }
 
@@ -308,15 +338,8 @@ impl CsdSum {
     }
 
     pub fn add(&mut self, x: &Spectrum) {
-        accumulate(self, x);
+        accumulate(self, &[x]);
         self.count += 1;
-    }
-
-    /// Adds another sum of the same shape.
-    pub fn add_sum(&mut self, other: &CsdSum) {
-        self.re.iter_mut().zip(&other.re).for_each(|(a, b)| *a += b);
-        self.im.iter_mut().zip(&other.im).for_each(|(a, b)| *a += b);
-        self.count += other.count;
     }
 
     /// The averaged density matrix, written into `out` when it has this
@@ -445,11 +468,17 @@ impl CsdMatrix {
     }
 }
 
-/// The rolling sum over the newest `capacity` segments, and the sums since
-/// the start: of the current history interval, and of the intervals before
-/// (together the cumulative sum). It keeps the window's transforms (10x
-/// smaller than their outer products for nine channels); a leaving
-/// segment's products are taken out of the window.
+/// The sums a pipeline keeps over its segments:
+/// - the rolling window over the newest `capacity` segments, at the bins
+///   its snapshots need (those of the records, or every kept bin when the
+///   spectra are wanted at every update);
+/// - the current history interval, at the records' bins;
+/// - every segment since the start, at every kept bin (the final spectra).
+///
+/// It keeps the window's transforms (10x smaller than their outer
+/// products for nine channels); a leaving segment's products are taken out
+/// of the window. The transforms held also let the total be summed a block
+/// of [`TOTAL_BLOCK`] segments at a time.
 ///
 /// Taking a segment out cancels what adding it put in, exactly only in
 /// exact arithmetic: a segment a million times louder than the window
@@ -462,7 +491,9 @@ pub struct Rolling {
     held: VecDeque<Spectrum>,
     window: CsdSum,
     interval: CsdSum,
-    completed: CsdSum,
+    total: CsdSum,
+    /// The newest held segments not yet in `total`.
+    pending: usize,
     /// Times the window was summed afresh.
     pub resums: u64,
 }
@@ -471,46 +502,89 @@ pub struct Rolling {
 /// the window be summed afresh.
 pub const RESUM_RATIO: f64 = 1e5;
 
+/// Segments added to the total at once.
+pub const TOTAL_BLOCK: usize = 8;
+
+/// The bins each of [`Rolling`]'s sums covers, from DC.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SumBins {
+    /// The rolling window.
+    pub window: usize,
+    /// The history interval.
+    pub interval: usize,
+    /// Every kept bin: the transforms' and the total's.
+    pub kept: usize,
+}
+
+impl SumBins {
+    /// Every sum at every bin.
+    pub fn all(kept: usize) -> Self {
+        Self {
+            window: kept,
+            interval: kept,
+            kept,
+        }
+    }
+}
+
 impl Rolling {
-    pub fn new(capacity: usize, bins: usize, channels: usize) -> Self {
+    pub fn new(capacity: usize, bins: SumBins, channels: usize) -> Self {
         Self {
             capacity,
             held: VecDeque::with_capacity(capacity + 1),
-            window: CsdSum::new(bins, channels),
-            interval: CsdSum::new(bins, channels),
-            completed: CsdSum::new(bins, channels),
+            window: CsdSum::new(bins.window.min(bins.kept), channels),
+            interval: CsdSum::new(bins.interval.min(bins.kept), channels),
+            total: CsdSum::new(bins.kept, channels),
+            pending: 0,
             resums: 0,
         }
     }
 
     /// Adds a segment; returns the transforms of the one that left, for reuse.
     pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
-        if self.held.len() < self.capacity {
+        self.interval.add(&spectrum);
+        let old = if self.held.len() < self.capacity {
             self.window.add(&spectrum);
-            self.interval.add(&spectrum);
-            self.held.push_back(spectrum);
-            return None;
-        }
-        let old = self.held.pop_front().unwrap();
-        roll_products(&spectrum, &old, &mut self.window, &mut self.interval);
+            None
+        } else {
+            if self.pending == self.held.len() {
+                self.add_pending_to_total();
+            }
+            let old = self.held.pop_front().unwrap();
+            roll_products(&spectrum, &old, &mut self.window);
+            Some(old)
+        };
         self.held.push_back(spectrum);
-        if self.outweighs_window(&old) {
-            self.resum();
+        self.pending += 1;
+        if self.pending >= TOTAL_BLOCK {
+            self.add_pending_to_total();
         }
-        Some(old)
+        if let Some(old) = &old {
+            if self.outweighs_window(old) {
+                self.resum();
+            }
+        }
+        old
+    }
+
+    /// Adds the held segments not yet in the total.
+    fn add_pending_to_total(&mut self) {
+        let start = self.held.len() - self.pending;
+        let block: Vec<&Spectrum> = self.held.range(start..).collect();
+        accumulate(&mut self.total, &block);
+        self.total.count += block.len() as u64;
+        self.pending = 0;
     }
 
     /// Whether `x`'s power in some bin of some channel exceeds the
     /// window's by [`RESUM_RATIO`].
     fn outweighs_window(&self, x: &Spectrum) -> bool {
         let (c, bins) = (self.window.channels, self.window.bins);
+        let stride = x.re.len() / c;
         (0..c).any(|a| {
             let p = pair_index(c, a, a) * bins;
             let w = &self.window.re[p..p + bins];
-            let (re, im) = (
-                &x.re[a * bins..(a + 1) * bins],
-                &x.im[a * bins..(a + 1) * bins],
-            );
+            let (re, im) = channel_bins(x, a, stride, bins);
             (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
         })
     }
@@ -518,9 +592,11 @@ impl Rolling {
     /// Sums the window afresh from the transforms it holds.
     fn resum(&mut self) {
         let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
-        for x in &self.held {
-            fresh.add(x);
+        let held: Vec<&Spectrum> = self.held.iter().collect();
+        for block in held.chunks(TOTAL_BLOCK) {
+            accumulate(&mut fresh, block);
         }
+        fresh.count = held.len() as u64;
         self.window = fresh;
         self.resums += 1;
     }
@@ -535,19 +611,17 @@ impl Rolling {
     }
 
     /// The sum over every segment so far.
-    pub fn cumulative(&self) -> CsdSum {
-        let mut all = self.completed.clone();
-        all.add_sum(&self.interval);
-        all
+    pub fn cumulative(&mut self) -> &CsdSum {
+        if self.pending > 0 {
+            self.add_pending_to_total();
+        }
+        &self.total
     }
 
-    /// Ends the current history interval: its sum, which joins the
-    /// completed ones.
+    /// Ends the current history interval: its sum.
     pub fn take_interval(&mut self) -> CsdSum {
         let fresh = CsdSum::new(self.interval.bins, self.interval.channels);
-        let interval = std::mem::replace(&mut self.interval, fresh);
-        self.completed.add_sum(&interval);
-        interval
+        std::mem::replace(&mut self.interval, fresh)
     }
 }
 
@@ -579,7 +653,7 @@ mod tests {
             }
         };
         for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
-            let mut rolling = Rolling::new(capacity, bins, channels);
+            let mut rolling = Rolling::new(capacity, SumBins::all(bins), channels);
             for n in 0..40 {
                 rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
             }
@@ -608,7 +682,7 @@ mod tests {
                 .map(|i| (seed * i) as f64 * 0.5)
                 .collect(),
         };
-        let mut rolling = Rolling::new(3, bins, channels);
+        let mut rolling = Rolling::new(3, SumBins::all(bins), channels);
         let mut intervals = Vec::new();
         for n in 0..20 {
             rolling.push(spectrum(n));
@@ -636,28 +710,47 @@ mod tests {
                 im: (0..bins * channels).map(|i| v(i + 100)).collect(),
             }
         };
-        for capacity in [1, 3, 8, 20] {
-            let mut rolling = Rolling::new(capacity, bins, channels);
-            for n in 1..=30 {
-                rolling.push(spectrum(n));
-                let mut window = CsdSum::new(bins, channels);
-                let mut all = CsdSum::new(bins, channels);
-                for m in 1..=n {
-                    all.add(&spectrum(m));
-                    if m + capacity > n {
-                        window.add(&spectrum(m));
+        // Pair p's first `n` bins of a sum.
+        let head = |s: &CsdSum, n: usize| -> Vec<(f64, f64)> {
+            let pairs = channels * (channels + 1) / 2;
+            (0..pairs)
+                .flat_map(|p| (0..n).map(move |k| (p, k)))
+                .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
+                .collect()
+        };
+        let narrow = SumBins {
+            window: 3,
+            interval: 2,
+            kept: bins,
+        };
+        for sums in [SumBins::all(bins), narrow] {
+            for capacity in [1, 3, 8, 20] {
+                let mut rolling = Rolling::new(capacity, sums, channels);
+                for n in 1..=30 {
+                    rolling.push(spectrum(n));
+                    let mut window = CsdSum::new(bins, channels);
+                    let mut all = CsdSum::new(bins, channels);
+                    for m in 1..=n {
+                        all.add(&spectrum(m));
+                        if m + capacity > n {
+                            window.add(&spectrum(m));
+                        }
+                    }
+                    let w = rolling.window();
+                    assert_eq!(w.count, window.count);
+                    assert_eq!(head(w, sums.window), head(&window, sums.window));
+                    // Now and then, so that blocks of several segments are summed.
+                    if n % 7 != 0 && n != 30 {
+                        continue;
+                    }
+                    let c = rolling.cumulative();
+                    assert_eq!((c.count, c.bins), (all.count, bins));
+                    for (x, y) in c.re.iter().zip(&all.re).chain(c.im.iter().zip(&all.im)) {
+                        assert!((x - y).abs() < 1e-9, "capacity {capacity}, n {n}");
                     }
                 }
-                let w = rolling.window().clone();
-                assert_eq!(
-                    (w.count, &w.re, &w.im),
-                    (window.count, &window.re, &window.im)
-                );
-                let c = rolling.cumulative();
-                assert_eq!(c.count, all.count);
-                for (x, y) in c.re.iter().zip(&all.re).chain(c.im.iter().zip(&all.im)) {
-                    assert!((x - y).abs() < 1e-9, "capacity {capacity}, n {n}");
-                }
+                let interval = rolling.take_interval();
+                assert_eq!((interval.count, interval.bins), (30, sums.interval));
             }
         }
     }

@@ -17,7 +17,7 @@ use crate::config::Config;
 use crate::error::Result;
 use crate::history::HistoryRecord;
 use crate::output::Outputs;
-use crate::pipeline::{Pipeline, Snapshot, SnapshotKind};
+use crate::pipeline::{Pipeline, Snapshot, SnapshotKind, SpectraEvery};
 use crate::report::{LinkHealth, LinkState, Record};
 use crate::response::ChannelResponses;
 
@@ -317,7 +317,7 @@ pub fn spawn(
         .spawn(move || {
             let n = config.sensor.len();
             Processor {
-                pipeline: Pipeline::with_responses(&config, responses),
+                pipeline: Pipeline::with_responses(&config, responses, SpectraEvery::Update),
                 config,
                 outputs,
                 statuses,
