@@ -154,7 +154,7 @@ impl Worker {
         for item in work {
             match item {
                 Work::Segment(spectrum) => {
-                    if let Some(old) = self.rolling.push(spectrum) {
+                    for old in self.rolling.push(spectrum) {
                         let _ = spare.try_send(old);
                     }
                 }
@@ -318,7 +318,9 @@ impl Pipeline {
         // A few segments in flight keep both cores busy; more only costs memory.
         let (work_tx, work_rx) = sync_channel(4);
         let (done_tx, done_rx) = sync_channel(64);
-        let (spare_tx, spare_rx) = sync_channel(8);
+        // Transforms come back a block at a time (see Rolling), and one
+        // reused is one not allocated and page-faulted in again.
+        let (spare_tx, spare_rx) = sync_channel(2 * crate::spectra::TOTAL_BLOCK + 8);
         let handle = std::thread::Builder::new()
             .name("huddle-spectra".into())
             .spawn(move || worker.run(work_rx, done_tx, spare_tx))

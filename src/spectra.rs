@@ -475,10 +475,11 @@ impl CsdMatrix {
 /// - the current history interval, at the records' bins;
 /// - every segment since the start, at every kept bin (the final spectra).
 ///
-/// It keeps the window's transforms (10x smaller than their outer
-/// products for nine channels); a leaving segment's products are taken out
-/// of the window. The transforms held also let the total be summed a block
-/// of [`TOTAL_BLOCK`] segments at a time.
+/// It keeps the window's transforms at the window's bins (10x smaller
+/// than their outer products for nine channels); a leaving segment's
+/// products are taken out of the window. The total is summed a block of
+/// [`TOTAL_BLOCK`] segments at a time, from the transforms held (a window
+/// at every bin) or waiting (a window over fewer bins).
 ///
 /// Taking a segment out cancels what adding it put in, exactly only in
 /// exact arithmetic: a segment a million times louder than the window
@@ -492,8 +493,12 @@ pub struct Rolling {
     window: CsdSum,
     interval: CsdSum,
     total: CsdSum,
-    /// The newest held segments not yet in `total`.
+    /// The newest held segments not yet in `total` (window at every bin).
     pending: usize,
+    /// Transforms not yet in `total` (window over fewer bins).
+    unsummed: Vec<Spectrum>,
+    /// A held copy that left the window, for the next one.
+    spare_copy: Option<Spectrum>,
     /// Times the window was summed afresh.
     pub resums: u64,
 }
@@ -536,13 +541,18 @@ impl Rolling {
             interval: CsdSum::new(bins.interval.min(bins.kept), channels),
             total: CsdSum::new(bins.kept, channels),
             pending: 0,
+            unsummed: Vec::with_capacity(TOTAL_BLOCK),
+            spare_copy: None,
             resums: 0,
         }
     }
 
     /// Adds a segment; returns the transforms of the one that left, for reuse.
-    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+    pub fn push(&mut self, spectrum: Spectrum) -> Vec<Spectrum> {
         self.interval.add(&spectrum);
+        if self.window.bins < self.total.bins {
+            return self.push_narrowed(spectrum);
+        }
         let old = if self.held.len() < self.capacity {
             self.window.add(&spectrum);
             None
@@ -564,7 +574,49 @@ impl Rolling {
                 self.resum();
             }
         }
-        old
+        old.into_iter().collect()
+    }
+
+    /// [`Self::push`] for a window over fewer bins than the transforms:
+    /// it holds copies of the window's bins only, and the whole transforms
+    /// wait in `unsummed` for the total (a tenth of the memory at the
+    /// default bands).
+    fn push_narrowed(&mut self, spectrum: Spectrum) -> Vec<Spectrum> {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let stride = spectrum.re.len() / c;
+        let mut copy = self.spare_copy.take().unwrap_or_default();
+        copy.re.clear();
+        copy.im.clear();
+        for a in 0..c {
+            let (re, im) = channel_bins(&spectrum, a, stride, bins);
+            copy.re.extend_from_slice(re);
+            copy.im.extend_from_slice(im);
+        }
+        if self.held.len() < self.capacity {
+            self.window.add(&copy);
+            self.held.push_back(copy);
+        } else {
+            let old = self.held.pop_front().unwrap();
+            roll_products(&copy, &old, &mut self.window);
+            self.held.push_back(copy);
+            if self.outweighs_window(&old) {
+                self.resum();
+            }
+            self.spare_copy = Some(old);
+        }
+        self.unsummed.push(spectrum);
+        if self.unsummed.len() >= TOTAL_BLOCK {
+            return self.add_unsummed_to_total();
+        }
+        Vec::new()
+    }
+
+    /// Adds the transforms waiting in `unsummed` to the total; returns them.
+    fn add_unsummed_to_total(&mut self) -> Vec<Spectrum> {
+        let block: Vec<&Spectrum> = self.unsummed.iter().collect();
+        accumulate(&mut self.total, &block);
+        self.total.count += block.len() as u64;
+        std::mem::take(&mut self.unsummed)
     }
 
     /// Adds the held segments not yet in the total.
@@ -614,6 +666,9 @@ impl Rolling {
     pub fn cumulative(&mut self) -> &CsdSum {
         if self.pending > 0 {
             self.add_pending_to_total();
+        }
+        if !self.unsummed.is_empty() {
+            self.add_unsummed_to_total();
         }
         &self.total
     }
