@@ -333,22 +333,20 @@ impl Aligner {
                 start += late as i64;
             }
         }
-        let mut at = start;
-        let rows: Vec<&[f64]> = samples.chunks_exact(c).collect();
-        let mut i = 0;
-        while i < rows.len() {
-            if !rows[i].iter().all(|v| v.is_finite()) {
+        let rows = samples.len() / c;
+        let mut first = 0;
+        while first < rows {
+            // Rows up to the next one with a NaN or infinite value join a run.
+            let i = samples[first * c..rows * c]
+                .iter()
+                .position(|v| !v.is_finite())
+                .map_or(rows, |at| first + at / c);
+            if i == first {
                 lane.health.nonfinite_samples += 1;
-                i += 1;
-                at += 1;
+                first += 1;
                 continue;
             }
-            let first = i;
-            while i < rows.len() && rows[i].iter().all(|v| v.is_finite()) {
-                i += 1;
-            }
-            let run_start = at;
-            at += (i - first) as i64;
+            let run_start = start + first as i64;
             let run = match lane.runs.back_mut() {
                 Some(run) if run.end(c) == run_start => run,
                 _ => {
@@ -363,8 +361,11 @@ impl Aligner {
             let from = run.data.len();
             run.data.extend_from_slice(&samples[first * c..i * c]);
             for row in run.data[from..].chunks_exact_mut(c) {
-                row.iter_mut().zip(&lane.scale).for_each(|(v, s)| *v *= s);
+                for (v, s) in row.iter_mut().zip(&lane.scale) {
+                    *v *= s;
+                }
             }
+            first = i;
         }
     }
 
@@ -480,9 +481,15 @@ impl Aligner {
                 let run = &mut lane.runs[0];
                 let c = lane.channels;
                 let src = &run.data[run.consumed * c..(run.consumed + len) * c];
-                for (s, row) in src.chunks_exact(c).enumerate() {
-                    let at = s * self.channels + offset;
-                    data[at..at + c].copy_from_slice(row);
+                // Element by element: a copy_from_slice of a row of three
+                // was a call to memmove per sample.
+                for (dst, row) in data
+                    .chunks_exact_mut(self.channels)
+                    .zip(src.chunks_exact(c))
+                {
+                    for (d, v) in dst[offset..offset + c].iter_mut().zip(row) {
+                        *d = *v;
+                    }
                 }
                 run.consumed += len;
                 if run.consumed * c == run.data.len() {

@@ -87,26 +87,35 @@ impl Segmenter {
         if chunk.start != self.next {
             self.filled = 0;
         }
-        let (c, len) = (self.channels, self.len);
+        let (c, len, hop) = (self.channels, self.len, self.hop as i64);
+        // The ring slot and the grid phase move on by one per sample: two
+        // divisions per sample were most of this loop's time.
+        let mut slot = chunk.start.rem_euclid(len as i64) as usize;
+        // (segment start - origin) mod hop, for the segment ending here.
+        let mut phase = (chunk.start + 1 - len as i64 - origin).rem_euclid(hop);
         for (s, row) in chunk.data.chunks_exact(c).enumerate() {
-            let pos = chunk.start + s as i64;
-            let slot = pos.rem_euclid(len as i64) as usize;
             for (ch, v) in row.iter().enumerate() {
                 self.ring[ch * len + slot] = *v;
             }
-            self.filled = (self.filled + 1).min(self.len);
-            let start = pos + 1 - self.len as i64;
-            if self.filled == self.len && start >= origin && (start - origin) % self.hop as i64 == 0
-            {
-                // Oldest sample sits at slot (pos + 1) mod len.
-                let split = (pos + 1).rem_euclid(len as i64) as usize;
+            slot += 1;
+            if slot == len {
+                slot = 0;
+            }
+            self.filled = (self.filled + 1).min(len);
+            let start = chunk.start + s as i64 + 1 - len as i64;
+            if self.filled == len && phase == 0 && start >= origin {
+                // The oldest sample sits at the next slot.
                 self.emitted += 1;
                 on_segment(Segment {
                     start,
                     len,
-                    split,
+                    split: slot,
                     ring: &self.ring,
                 });
+            }
+            phase += 1;
+            if phase == hop {
+                phase = 0;
             }
         }
         self.next = chunk.start + chunk.len as i64;
