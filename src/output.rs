@@ -212,7 +212,9 @@ impl Outputs {
         Ok(Outputs {
             dir: dir.to_owned(),
             estimates,
-            spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone()),
+            // A replay's outputs are remade by running it again; the
+            // daemon's must outlive a power cut.
+            spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone(), resilient),
             latest: false,
             history: None,
             resilient,
@@ -297,7 +299,7 @@ impl Outputs {
         self.spectra.post(Arc::clone(m), layout);
     }
 
-    /// Writes the last spectra and waits until they are on disk.
+    /// Writes the last spectra and waits until they are written.
     pub fn finish(self, last: &Arc<CsdMatrix>, layout: &Layout) -> Result<SpectraStats> {
         self.spectra.finish(Arc::clone(last), layout)
     }
@@ -340,7 +342,7 @@ struct SpectraWriter {
 }
 
 impl SpectraWriter {
-    fn spawn(path: PathBuf, _layout: Layout) -> Self {
+    fn spawn(path: PathBuf, _layout: Layout, durable: bool) -> Self {
         let shared = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
         let theirs = Arc::clone(&shared);
         let handle = std::thread::Builder::new()
@@ -377,7 +379,7 @@ impl SpectraWriter {
                     last_write = std::time::Instant::now();
                     // A failing disk skips this version; the next is tried
                     // (the file is whole either way, old or new).
-                    match replace_atomically(&path, spectra_csv(&layout, &e).as_bytes(), true) {
+                    match replace_atomically(&path, spectra_csv(&layout, &e).as_bytes(), durable) {
                         Ok(()) => {
                             if final_error.is_err() {
                                 tracing::info!("{}: written again", path.display());
@@ -502,16 +504,36 @@ pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
     out.push('\n');
     // ryu: shortest round-trip digits, several times faster than `{:e}`,
     // which matters when the file is rewritten at every update.
-    let mut digits = ryu::Buffer::new();
-    for (k, f) in e.freqs.iter().enumerate() {
-        out.push_str(digits.format(*f));
-        for (_, v) in &cols {
-            out.push(',');
-            if let Some(x) = v.get(k).filter(|x| x.is_finite()) {
-                out.push_str(digits.format(*x));
+    let rows = |bins: std::ops::Range<usize>| {
+        let mut out = String::with_capacity(bins.len() * (cols.len() + 1) * 24);
+        let mut digits = ryu::Buffer::new();
+        for k in bins {
+            out.push_str(digits.format(e.freqs[k]));
+            for (_, v) in &cols {
+                out.push(',');
+                if let Some(x) = v.get(k).filter(|x| x.is_finite()) {
+                    out.push_str(digits.format(*x));
+                }
             }
+            out.push('\n');
         }
-        out.push('\n');
+        out
+    };
+    // Half the rows on another core: the final spectra of a replay are
+    // written while everything else waits for them.
+    let n = e.freqs.len();
+    if n < 512 {
+        out.push_str(&rows(0..n));
+        return out;
     }
+    let (first, second) = std::thread::scope(|s| {
+        let second = s.spawn(|| rows(n / 2..n));
+        (
+            rows(0..n / 2),
+            second.join().expect("formatting rows cannot fail"),
+        )
+    });
+    out.push_str(&first);
+    out.push_str(&second);
     out
 }
