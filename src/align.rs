@@ -334,13 +334,20 @@ impl Aligner {
             }
         }
         let rows = samples.len() / c;
+        // x * 0 is NaN exactly for NaN and infinities: one sum that
+        // vectorises tells whether any value needs looking for.
+        let all_finite = samples.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0;
         let mut first = 0;
         while first < rows {
             // Rows up to the next one with a NaN or infinite value join a run.
-            let i = samples[first * c..rows * c]
-                .iter()
-                .position(|v| !v.is_finite())
-                .map_or(rows, |at| first + at / c);
+            let i = if all_finite {
+                rows
+            } else {
+                samples[first * c..rows * c]
+                    .iter()
+                    .position(|v| !v.is_finite())
+                    .map_or(rows, |at| first + at / c)
+            };
             if i == first {
                 lane.health.nonfinite_samples += 1;
                 first += 1;
@@ -358,11 +365,20 @@ impl Aligner {
                     lane.runs.back_mut().unwrap()
                 }
             };
-            let from = run.data.len();
-            run.data.extend_from_slice(&samples[first * c..i * c]);
-            for row in run.data[from..].chunks_exact_mut(c) {
-                for (v, s) in row.iter_mut().zip(&lane.scale) {
-                    *v *= s;
+            let part = &samples[first * c..i * c];
+            match lane.scale.split_first() {
+                // One scale for every channel (the usual case): one pass.
+                Some((&k, rest)) if rest.iter().all(|&x| x == k) => {
+                    run.data.extend(part.iter().map(|v| v * k));
+                }
+                _ => {
+                    let from = run.data.len();
+                    run.data.extend_from_slice(part);
+                    for row in run.data[from..].chunks_exact_mut(c) {
+                        for (v, s) in row.iter_mut().zip(&lane.scale) {
+                            *v *= s;
+                        }
+                    }
                 }
             }
             first = i;

@@ -307,7 +307,8 @@ where
 {
     let skj = block::<N>(m, ok, oj);
     let lu = skj.lu();
-    let pivots: Vec<f64> = (0..N).map(|d| lu.u()[(d, d)].norm()).collect();
+    let u = lu.u();
+    let pivots: [f64; N] = std::array::from_fn(|d| u[(d, d)].norm());
     let max = pivots.iter().cloned().fold(0.0, f64::max);
     let min = pivots.iter().cloned().fold(f64::INFINITY, f64::min);
     let cond = if min > 0.0 { max / min } else { f64::INFINITY };
@@ -588,9 +589,10 @@ pub fn estimate_fitting(
 /// S_da / S_db)`, and the product `Var(u) Var(v)` its variance needs: the
 /// estimate is `E[u v*]` with u = x_a - q x_d, v = x_a - p x_b.
 fn sleeman(s: impl Fn(usize, usize) -> Complex64, a: usize, b: usize, d: usize) -> (f64, f64) {
-    let n = (s(a, a) - s(a, b) * s(d, a) / s(d, b)).re;
-    let q = s(a, b) / s(d, b);
-    let p = (s(d, a) / s(d, b)).conj();
+    let inv_db = s(d, b).inv();
+    let q = s(a, b) * inv_db;
+    let n = (s(a, a) - q * s(d, a)).re;
+    let p = (s(d, a) * inv_db).conj();
     let var_u = (s(a, a) - q.conj() * s(a, d) - q * s(d, a) + q.norm_sqr() * s(d, d)).re;
     let var_v = (s(a, a) - p.conj() * s(a, b) - p * s(b, a) + p.norm_sqr() * s(b, b)).re;
     (n, var_u * var_v)
@@ -607,32 +609,31 @@ fn rotated_bin(
     turn: &[Matrix3<f64>],
 ) -> ([f64; 3], [f64; 3]) {
     let n = layout.sensors[i].channels.len();
-    // Blocks as 3x3 whatever n (a biaxial sensor's padded with 1 on the
-    // diagonal); multi-axis partners have the same channel count.
-    let blk = |p: usize, q: usize| {
-        let (op, oq) = (layout.sensors[p].offset, layout.sensors[q].offset);
-        Matrix3::<Complex64>::from_fn(|r, c| match (r < n && c < n, r == c) {
-            (true, _) => bin.get(op + r, oq + c),
-            (false, true) => Complex64::new(1.0, 0.0),
-            (false, false) => Complex64::default(),
-        })
-    };
+    let offset = |x: usize| layout.sensors[x].offset;
+    let oi = offset(i);
     let (mut est, mut prod) = ([0.0; 3], [0.0; 3]);
     for &(j, k) in pairs {
-        let (sii, sij, ski) = (blk(i, i), blk(i, j), blk(k, i));
-        let (skj, skk, sjj) = (blk(k, j), blk(k, k), blk(j, j));
+        let (oj, ok) = (offset(j), offset(k));
         for c in 0..n {
-            // Row c of T_j and T_k: channel c of the rotated sensors.
-            let tj = turn[j].row(c).map(|x| Complex64::new(x, 0.0));
-            let tk = turn[k].row(c).map(|x| Complex64::new(x, 0.0));
-            let a_b = (sij.row(c) * tj.transpose())[0]; // [S_ij T_j^T]_cc
-            let d_a = (tk * ski.column(c))[0]; // [T_k S_ki]_cc
-            let d_b = (tk * skj * tj.transpose())[0];
-            let d_d = (tk * skk * tk.transpose())[0];
-            let b_b = (tj * sjj * tj.transpose())[0];
+            // Row c of T_j and T_k (real): channel c of the rotated sensors.
+            // Multi-axis partners have the same channel count, and a
+            // biaxial sensor's T is block-diagonal, so n axes suffice.
+            let (tj, tk) = (turn[j].row(c), turn[k].row(c));
+            let zero = Complex64::default();
+            let (mut a_b, mut d_a, mut d_b, mut d_d, mut b_b) = (zero, zero, zero, zero, zero);
+            for q in 0..n {
+                a_b += bin.get(oi + c, oj + q) * tj[q]; // [S_ij T_j^T]_cc
+                d_a += bin.get(ok + q, oi + c) * tk[q]; // [T_k S_ki]_cc
+                for r in 0..n {
+                    d_b += bin.get(ok + q, oj + r) * (tk[q] * tj[r]);
+                    d_d += bin.get(ok + q, ok + r) * (tk[q] * tk[r]);
+                    b_b += bin.get(oj + q, oj + r) * (tj[q] * tj[r]);
+                }
+            }
+            let a_a = bin.get(oi + c, oi + c);
             // Channels 0 = a (sensor i), 1 = b (j rotated), 2 = d (k rotated).
             let get = |x: usize, y: usize| match (x, y) {
-                (0, 0) => sii[(c, c)],
+                (0, 0) => a_a,
                 (0, 1) => a_b,
                 (1, 0) => a_b.conj(),
                 (2, 0) => d_a,

@@ -60,6 +60,9 @@ impl Snapshot {
 enum Work {
     /// A segment's transforms.
     Segment(Spectrum),
+    /// A segment detrended and windowed, for the worker to transform: every
+    /// other segment, so that both cores share the transforms.
+    Prepared(Vec<f64>),
     Snapshot(Request),
 }
 
@@ -142,21 +145,35 @@ struct Worker {
     matrices: Vec<Arc<CsdMatrix>>,
     /// 1/H per channel and bin, when responses are removed.
     responses: Option<ChannelResponses>,
+    /// For the [`Work::Prepared`] segments.
+    transformer: Transformer,
+    /// Transforms to write them into, from those the window gave back.
+    spectra: Vec<Spectrum>,
+}
+
+/// The segments the worker keeps for its own transforms, of those the
+/// window gives back (the rest go back to the pipeline).
+const WORKER_SPECTRA: usize = crate::spectra::TOTAL_BLOCK / 2 + 1;
+
+/// The channels between the pipeline and its worker.
+struct WorkerLinks {
+    work: Receiver<Work>,
+    done: SyncSender<Snapshot>,
+    spare: SyncSender<Spectrum>,
+    spare_prepared: SyncSender<Vec<f64>>,
 }
 
 impl Worker {
-    fn run(
-        mut self,
-        work: Receiver<Work>,
-        done: SyncSender<Snapshot>,
-        spare: SyncSender<Spectrum>,
-    ) {
-        for item in work {
+    fn run(mut self, links: WorkerLinks) {
+        for item in links.work {
             match item {
-                Work::Segment(spectrum) => {
-                    for old in self.rolling.push(spectrum) {
-                        let _ = spare.try_send(old);
-                    }
+                Work::Segment(spectrum) => self.push(spectrum, &links.spare),
+                Work::Prepared(mut prepared) => {
+                    let mut spectrum = self.spectra.pop().unwrap_or_default();
+                    self.transformer
+                        .transform_prepared(&mut prepared, &mut spectrum);
+                    let _ = links.spare_prepared.try_send(prepared);
+                    self.push(spectrum, &links.spare);
                 }
                 Work::Snapshot(r) => {
                     let estimates = if r.kind == SnapshotKind::Interval {
@@ -174,10 +191,22 @@ impl Worker {
                         segments_dropped: r.segments_dropped,
                         segments_transient: r.segments_transient,
                     };
-                    if done.send(snap).is_err() {
+                    if links.done.send(snap).is_err() {
                         return;
                     }
                 }
+            }
+        }
+    }
+
+    /// Adds a segment to the sums; the transforms given back are kept for
+    /// the worker's own, or sent back for reuse.
+    fn push(&mut self, spectrum: Spectrum, spare: &SyncSender<Spectrum>) {
+        for old in self.rolling.push(spectrum) {
+            if self.spectra.len() < WORKER_SPECTRA {
+                self.spectra.push(old);
+            } else {
+                let _ = spare.try_send(old);
             }
         }
     }
@@ -239,6 +268,9 @@ pub struct Pipeline {
     work: Option<SyncSender<Work>>,
     done: Receiver<Snapshot>,
     spare: Receiver<Spectrum>,
+    spare_prepared: Receiver<Vec<f64>>,
+    /// Segments formed so far (every other one goes to the worker prepared).
+    formed: u64,
     worker: Option<JoinHandle<()>>,
     /// Snapshots asked for and not yet taken.
     outstanding: usize,
@@ -314,6 +346,8 @@ impl Pipeline {
             freqs: transformer.freqs().to_vec(),
             matrices: Vec::new(),
             responses,
+            transformer: transformer.clone(),
+            spectra: Vec::new(),
         };
         // A few segments in flight keep both cores busy; more only costs memory.
         let (work_tx, work_rx) = sync_channel(4);
@@ -321,9 +355,16 @@ impl Pipeline {
         // Transforms come back a block at a time (see Rolling), and one
         // reused is one not allocated and page-faulted in again.
         let (spare_tx, spare_rx) = sync_channel(2 * crate::spectra::TOTAL_BLOCK + 8);
+        let (spare_prepared_tx, spare_prepared_rx) = sync_channel(8);
+        let links = WorkerLinks {
+            work: work_rx,
+            done: done_tx,
+            spare: spare_tx,
+            spare_prepared: spare_prepared_tx,
+        };
         let handle = std::thread::Builder::new()
             .name("huddle-spectra".into())
-            .spawn(move || worker.run(work_rx, done_tx, spare_tx))
+            .spawn(move || worker.run(links))
             .expect("the spectral worker thread starts");
         Self {
             aligner: Aligner::new(config),
@@ -339,6 +380,8 @@ impl Pipeline {
             work: Some(work_tx),
             done: done_rx,
             spare: spare_rx,
+            spare_prepared: spare_prepared_rx,
+            formed: 0,
             worker: Some(handle),
             outstanding: 0,
             history_every: (config.output.history_every_s * config.sample_rate_hz).round() as i64,
@@ -510,20 +553,31 @@ impl Pipeline {
         while let Some(chunk) = self.aligner.pop() {
             let capacity = self.config.spectra.average_segments;
             let mut segments = Vec::new();
-            let (transformer, spare) = (&mut self.transformer, &self.spare);
+            let (transformer, spare, spare_prepared) =
+                (&mut self.transformer, &self.spare, &self.spare_prepared);
+            // The transient gate needs every transform here, in order.
+            let gated = self.transients.is_some();
+            let formed = &mut self.formed;
             self.segmenter.push(&chunk, |seg| {
-                let mut spectrum = spare.try_recv().unwrap_or_default();
-                transformer.transform(&seg, &mut spectrum);
-                segments.push((seg.start, spectrum));
+                *formed += 1;
+                if !gated && *formed % 2 == 0 {
+                    let mut prepared = spare_prepared.try_recv().unwrap_or_default();
+                    transformer.prepare(&seg, &mut prepared);
+                    segments.push((seg.start, Work::Prepared(prepared)));
+                } else {
+                    let mut spectrum = spare.try_recv().unwrap_or_default();
+                    transformer.transform(&seg, &mut spectrum);
+                    segments.push((seg.start, Work::Segment(spectrum)));
+                }
             });
             let len = self.config.spectra.segment_len as i64;
-            for (start, spectrum) in segments {
-                if let Some(gate) = &mut self.transients {
-                    if gate.is_transient(&spectrum) {
+            for (start, work) in segments {
+                if let (Some(gate), Work::Segment(spectrum)) = (&mut self.transients, &work) {
+                    if gate.is_transient(spectrum) {
                         continue;
                     }
                 }
-                self.send(Work::Segment(spectrum));
+                self.send(work);
                 let interval = self.interval.get_or_insert((start, start + len));
                 interval.1 = start + len;
                 self.rolling_starts.push_back(start);

@@ -93,17 +93,31 @@ impl Segmenter {
         let mut slot = chunk.start.rem_euclid(len as i64) as usize;
         // (segment start - origin) mod hop, for the segment ending here.
         let mut phase = (chunk.start + 1 - len as i64 - origin).rem_euclid(hop);
-        for (s, row) in chunk.data.chunks_exact(c).enumerate() {
-            for (ch, v) in row.iter().enumerate() {
-                self.ring[ch * len + slot] = *v;
+        let rows = chunk.data.len() / c;
+        let mut s = 0;
+        while s < rows {
+            // A span of samples up to the ring's end or the next sample
+            // that may end a segment, copied a channel at a time.
+            let to_phase = ((hop - phase) % hop) as usize;
+            let span = (len - slot).min(to_phase + 1).min(rows - s);
+            for ch in 0..c {
+                let dst = &mut self.ring[ch * len + slot..ch * len + slot + span];
+                let src = chunk.data[s * c + ch..].iter().step_by(c);
+                for (d, v) in dst.iter_mut().zip(src) {
+                    *d = *v;
+                }
             }
-            slot += 1;
+            s += span;
+            slot += span;
             if slot == len {
                 slot = 0;
             }
-            self.filled = (self.filled + 1).min(len);
-            let start = chunk.start + s as i64 + 1 - len as i64;
-            if self.filled == len && phase == 0 && start >= origin {
+            self.filled = (self.filled + span).min(len);
+            phase = (phase + span as i64) % hop;
+            // The span's last sample ends a grid segment when it was at
+            // phase 0 (the phase has moved on by one since).
+            let start = chunk.start + s as i64 - len as i64;
+            if span == to_phase + 1 && self.filled == len && start >= origin {
                 // The oldest sample sits at the next slot.
                 self.emitted += 1;
                 on_segment(Segment {
@@ -112,10 +126,6 @@ impl Segmenter {
                     split: slot,
                     ring: &self.ring,
                 });
-            }
-            phase += 1;
-            if phase == hop {
-                phase = 0;
             }
         }
         self.next = chunk.start + chunk.len as i64;

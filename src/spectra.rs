@@ -81,13 +81,28 @@ pub struct Spectrum {
     pub im: Vec<f64>,
 }
 
+impl Spectrum {
+    /// The first `bins` bins of each of `channels` channels, into `out`.
+    pub fn narrow_into(&self, channels: usize, bins: usize, out: &mut Spectrum) {
+        let stride = self.re.len() / channels;
+        out.re.clear();
+        out.im.clear();
+        for a in 0..channels {
+            let (re, im) = channel_bins(self, a, stride, bins);
+            out.re.extend_from_slice(re);
+            out.im.extend_from_slice(im);
+        }
+    }
+}
+
 /// Turns segments into per-bin transforms of every channel.
 pub struct Transformer {
     channels: usize,
     window: Vec<f64>,
     detrend: Detrend,
     fft: Arc<dyn RealToComplex<f64>>,
-    input: Vec<f64>,
+    /// Prepared channels, reused.
+    prepared: Vec<f64>,
     output: Vec<Complex64>,
     scratch: Vec<Complex64>,
     /// Density scale per bin: 1 / (fs sum w^2), doubled except DC and Nyquist.
@@ -113,7 +128,7 @@ impl Transformer {
             .collect();
         Self {
             channels,
-            input: fft.make_input_vec(),
+            prepared: Vec::new(),
             output: fft.make_output_vec(),
             scratch: fft.make_scratch_vec(),
             fft,
@@ -140,18 +155,26 @@ impl Transformer {
 
     /// Transforms every channel of a segment into `out`.
     pub fn transform(&mut self, seg: &Segment, out: &mut Spectrum) {
-        let bins = self.bins();
-        let len = self.input.len();
-        out.re.resize(bins * self.channels, 0.0);
-        out.im.resize(bins * self.channels, 0.0);
-        for ch in 0..self.channels {
+        let mut prepared = std::mem::take(&mut self.prepared);
+        self.prepare(seg, &mut prepared);
+        self.transform_prepared(&mut prepared, out);
+        self.prepared = prepared;
+    }
+
+    /// Detrends and windows every channel of a segment into `out`
+    /// (channel-major, `segment_len` per channel): all [`Self::transform_prepared`]
+    /// needs, so that another thread can take the transform over.
+    pub fn prepare(&self, seg: &Segment, out: &mut Vec<f64>) {
+        let len = self.window.len();
+        out.resize(len * self.channels, 0.0);
+        for (ch, input) in out.chunks_exact_mut(len).enumerate() {
             let (older, newer) = seg.channel(ch);
             debug_assert_eq!(older.len() + newer.len(), len);
             if self.detrend == Detrend::Linear {
-                self.input[..older.len()].copy_from_slice(older);
-                self.input[older.len()..].copy_from_slice(newer);
-                detrend(Detrend::Linear, &mut self.input);
-                for (v, w) in self.input.iter_mut().zip(&self.window) {
+                input[..older.len()].copy_from_slice(older);
+                input[older.len()..].copy_from_slice(newer);
+                detrend(Detrend::Linear, input);
+                for (v, w) in input.iter_mut().zip(&self.window) {
                     *v *= w;
                 }
             } else {
@@ -160,7 +183,7 @@ impl Transformer {
                     Detrend::Mean => (sum_fast(older) + sum_fast(newer)) / len as f64,
                     _ => 0.0,
                 };
-                let (head, tail) = self.input.split_at_mut(older.len());
+                let (head, tail) = input.split_at_mut(older.len());
                 let (w_head, w_tail) = self.window.split_at(older.len());
                 for (part, (src, w)) in [(head, (older, w_head)), (tail, (newer, w_tail))] {
                     for ((v, x), w) in part.iter_mut().zip(src).zip(w) {
@@ -168,8 +191,19 @@ impl Transformer {
                     }
                 }
             }
+        }
+    }
+
+    /// Transforms prepared channels (see [`Self::prepare`]; they are used
+    /// as scratch) into `out`.
+    pub fn transform_prepared(&mut self, prepared: &mut [f64], out: &mut Spectrum) {
+        let bins = self.bins();
+        let len = self.window.len();
+        out.re.resize(bins * self.channels, 0.0);
+        out.im.resize(bins * self.channels, 0.0);
+        for (ch, input) in prepared.chunks_exact_mut(len).enumerate() {
             self.fft
-                .process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch)
+                .process_with_scratch(input, &mut self.output, &mut self.scratch)
                 .expect("buffers are sized by the plan");
             let re = &mut out.re[ch * bins..(ch + 1) * bins];
             let im = &mut out.im[ch * bins..(ch + 1) * bins];
@@ -177,6 +211,23 @@ impl Transformer {
                 *r = x.re;
                 *i = x.im;
             }
+        }
+    }
+}
+
+impl Clone for Transformer {
+    /// Another transformer with the same plan, and buffers of its own.
+    fn clone(&self) -> Self {
+        Self {
+            channels: self.channels,
+            window: self.window.clone(),
+            detrend: self.detrend,
+            fft: Arc::clone(&self.fft),
+            prepared: Vec::new(),
+            output: self.fft.make_output_vec(),
+            scratch: self.fft.make_scratch_vec(),
+            scale: self.scale.clone(),
+            freqs: self.freqs.clone(),
         }
     }
 }
@@ -292,8 +343,15 @@ fn accumulate_kernel(sum: &mut CsdSum, xs: &[&Spectrum]) {
             for ch in 0..c {
                 let at = ch * stride + k0;
                 let t = (s * c + ch) * 2;
-                tile[t][..n].copy_from_slice(&x.re[at..at + n]);
-                tile[t + 1][..n].copy_from_slice(&x.im[at..at + n]);
+                if n == ACC_CHUNK {
+                    // A fixed-size copy is a few moves; a slice copy of a
+                    // run-time length was a memmove call per chunk.
+                    tile[t] = x.re[at..at + ACC_CHUNK].try_into().expect("a whole chunk");
+                    tile[t + 1] = x.im[at..at + ACC_CHUNK].try_into().expect("a whole chunk");
+                } else {
+                    tile[t][..n].copy_from_slice(&x.re[at..at + n]);
+                    tile[t + 1][..n].copy_from_slice(&x.im[at..at + n]);
+                }
             }
         }
         let mut p = 0;
@@ -492,11 +550,10 @@ pub struct Rolling {
     held: VecDeque<Spectrum>,
     window: CsdSum,
     interval: CsdSum,
-    total: CsdSum,
+    /// Held (window at every bin) or waiting in it (fewer bins).
+    total: BlockSum,
     /// The newest held segments not yet in `total` (window at every bin).
     pending: usize,
-    /// Transforms not yet in `total` (window over fewer bins).
-    unsummed: Vec<Spectrum>,
     /// A held copy that left the window, for the next one.
     spare_copy: Option<Spectrum>,
     /// Times the window was summed afresh.
@@ -509,6 +566,58 @@ pub const RESUM_RATIO: f64 = 1e5;
 
 /// Segments added to the total at once.
 pub const TOTAL_BLOCK: usize = 8;
+
+/// A sum of segments' products at every kept bin, added a block of
+/// segments at a time: the transforms wait here until a block is whole.
+struct BlockSum {
+    sum: CsdSum,
+    waiting: Vec<Spectrum>,
+    block: usize,
+}
+
+impl BlockSum {
+    /// Blocks of `block` segments, at most [`TOTAL_BLOCK`]: a window of
+    /// fewer segments sums its total in blocks of its capacity, and a
+    /// window over fewer bins must give the very same sums.
+    fn new(bins: usize, channels: usize, block: usize) -> Self {
+        let block = block.clamp(1, TOTAL_BLOCK);
+        Self {
+            sum: CsdSum::new(bins, channels),
+            waiting: Vec::with_capacity(block),
+            block,
+        }
+    }
+
+    /// Adds a segment; returns the transforms of a block once it is summed.
+    fn add(&mut self, x: Spectrum) -> Vec<Spectrum> {
+        self.waiting.push(x);
+        if self.waiting.len() < self.block {
+            return Vec::new();
+        }
+        self.add_waiting()
+    }
+
+    /// Adds segments held elsewhere, at once.
+    fn add_block(&mut self, xs: &[&Spectrum]) {
+        accumulate(&mut self.sum, xs);
+        self.sum.count += xs.len() as u64;
+    }
+
+    fn add_waiting(&mut self) -> Vec<Spectrum> {
+        let block: Vec<&Spectrum> = self.waiting.iter().collect();
+        accumulate(&mut self.sum, &block);
+        self.sum.count += block.len() as u64;
+        std::mem::take(&mut self.waiting)
+    }
+
+    /// The sum of every segment added.
+    fn sum(&mut self) -> &CsdSum {
+        if !self.waiting.is_empty() {
+            self.add_waiting();
+        }
+        &self.sum
+    }
+}
 
 /// The bins each of [`Rolling`]'s sums covers, from DC.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -539,9 +648,8 @@ impl Rolling {
             held: VecDeque::with_capacity(capacity + 1),
             window: CsdSum::new(bins.window.min(bins.kept), channels),
             interval: CsdSum::new(bins.interval.min(bins.kept), channels),
-            total: CsdSum::new(bins.kept, channels),
+            total: BlockSum::new(bins.kept, channels, capacity),
             pending: 0,
-            unsummed: Vec::with_capacity(TOTAL_BLOCK),
             spare_copy: None,
             resums: 0,
         }
@@ -549,10 +657,12 @@ impl Rolling {
 
     /// Adds a segment; returns the transforms of the one that left, for reuse.
     pub fn push(&mut self, spectrum: Spectrum) -> Vec<Spectrum> {
-        self.interval.add(&spectrum);
-        if self.window.bins < self.total.bins {
-            return self.push_narrowed(spectrum);
+        if self.window.bins < self.total.sum.bins {
+            let copy = self.narrowed(&spectrum);
+            self.hold(copy);
+            return self.total.add(spectrum);
         }
+        self.interval.add(&spectrum);
         let old = if self.held.len() < self.capacity {
             self.window.add(&spectrum);
             None
@@ -577,21 +687,18 @@ impl Rolling {
         old.into_iter().collect()
     }
 
-    /// [`Self::push`] for a window over fewer bins than the transforms:
-    /// it holds copies of the window's bins only, and the whole transforms
-    /// wait in `unsummed` for the total (a tenth of the memory at the
-    /// default bands).
-    fn push_narrowed(&mut self, spectrum: Spectrum) -> Vec<Spectrum> {
-        let (c, bins) = (self.window.channels, self.window.bins);
-        let stride = spectrum.re.len() / c;
+    /// The window's bins of `spectrum`: what a window over fewer bins than
+    /// the transforms holds (a tenth of the memory at the default bands).
+    fn narrowed(&mut self, spectrum: &Spectrum) -> Spectrum {
         let mut copy = self.spare_copy.take().unwrap_or_default();
-        copy.re.clear();
-        copy.im.clear();
-        for a in 0..c {
-            let (re, im) = channel_bins(&spectrum, a, stride, bins);
-            copy.re.extend_from_slice(re);
-            copy.im.extend_from_slice(im);
-        }
+        spectrum.narrow_into(self.window.channels, self.window.bins, &mut copy);
+        copy
+    }
+
+    /// Adds a segment to the window and the interval, for a window over
+    /// fewer bins: `copy` holds its bins ([`Self::narrowed`]).
+    fn hold(&mut self, copy: Spectrum) {
+        self.interval.add(&copy);
         if self.held.len() < self.capacity {
             self.window.add(&copy);
             self.held.push_back(copy);
@@ -604,27 +711,13 @@ impl Rolling {
             }
             self.spare_copy = Some(old);
         }
-        self.unsummed.push(spectrum);
-        if self.unsummed.len() >= TOTAL_BLOCK {
-            return self.add_unsummed_to_total();
-        }
-        Vec::new()
-    }
-
-    /// Adds the transforms waiting in `unsummed` to the total; returns them.
-    fn add_unsummed_to_total(&mut self) -> Vec<Spectrum> {
-        let block: Vec<&Spectrum> = self.unsummed.iter().collect();
-        accumulate(&mut self.total, &block);
-        self.total.count += block.len() as u64;
-        std::mem::take(&mut self.unsummed)
     }
 
     /// Adds the held segments not yet in the total.
     fn add_pending_to_total(&mut self) {
         let start = self.held.len() - self.pending;
         let block: Vec<&Spectrum> = self.held.range(start..).collect();
-        accumulate(&mut self.total, &block);
-        self.total.count += block.len() as u64;
+        self.total.add_block(&block);
         self.pending = 0;
     }
 
@@ -667,10 +760,13 @@ impl Rolling {
         if self.pending > 0 {
             self.add_pending_to_total();
         }
-        if !self.unsummed.is_empty() {
-            self.add_unsummed_to_total();
-        }
-        &self.total
+        self.total.sum()
+    }
+
+    /// Whether the window covers fewer bins than the transforms (and holds
+    /// copies of its bins).
+    pub fn is_narrow(&self) -> bool {
+        self.window.bins < self.total.sum.bins
     }
 
     /// Ends the current history interval: its sum.

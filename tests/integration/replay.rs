@@ -465,3 +465,30 @@ fn spectra_max_hz_keeps_the_records_and_cuts_spectra_to_its_bins() {
         assert_eq!(a["relative_response"], b["relative_response"]);
     }
 }
+
+/// A replay at full speed sums its window over the records' bins only, and
+/// shares the transforms between the two cores; a paced replay keeps the
+/// window at every bin, as the daemon does. The records and the final
+/// spectra must not tell them apart, to the last bit.
+#[test]
+fn a_full_speed_replay_gives_what_a_paced_one_gives() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let (fast, fast_records) = replay(&demo, &tmp.path().join("fast"));
+    let paced_out = tmp.path().join("paced");
+    replay_ok(&demo, &paced_out, &["--speed", "100000"]);
+    let paced = read_csv(&paced_out.join("spectra.csv"));
+    let paced_records: Vec<serde_json::Value> =
+        std::fs::read_to_string(paced_out.join("estimates.jsonl"))
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+    assert_eq!(fast_records.len(), paced_records.len());
+    for (a, b) in fast_records.iter().zip(&paced_records) {
+        for key in ["channels", "relative_response", "segments", "start", "end"] {
+            assert_eq!(a[key], b[key], "{key}");
+        }
+    }
+    assert_eq!(fast, paced, "the final spectra");
+}
