@@ -379,7 +379,8 @@ impl SpectraWriter {
                     last_write = std::time::Instant::now();
                     // A failing disk skips this version; the next is tried
                     // (the file is whole either way, old or new).
-                    match replace_atomically(&path, spectra_csv(&layout, &e).as_bytes(), durable) {
+                    let csv = |f: &mut File| write_spectra_csv(&layout, &e, f);
+                    match replace_atomically_with(&path, durable, csv) {
                         Ok(()) => {
                             if final_error.is_err() {
                                 tracing::info!("{}: written again", path.display());
@@ -425,9 +426,18 @@ impl SpectraWriter {
 /// `path`, so a reader sees the old file or the new one, never half of one;
 /// `durable` syncs the data first, so a power cut cannot leave it empty.
 pub fn replace_atomically(path: &Path, bytes: &[u8], durable: bool) -> Result<()> {
+    replace_atomically_with(path, durable, |f| f.write_all(bytes))
+}
+
+/// [`replace_atomically`], the contents written by `write` as they come.
+pub fn replace_atomically_with(
+    path: &Path,
+    durable: bool,
+    write: impl FnOnce(&mut File) -> std::io::Result<()>,
+) -> Result<()> {
     let tmp = path.with_extension("tmp");
     let mut f = File::create(&tmp).at(&tmp)?;
-    f.write_all(bytes).at(&tmp)?;
+    write(&mut f).at(&tmp)?;
     if durable {
         f.sync_data().at(&tmp)?;
     }
@@ -439,7 +449,11 @@ pub fn replace_atomically(path: &Path, bytes: &[u8], durable: bool) -> Result<()
 /// `.noise_multi_axis`, in unit^2/Hz, each followed by
 /// its 90 % interval (`_lo90`, `_hi90`); empty where a method has no
 /// estimate (or a bound is undefined).
-pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
+pub fn write_spectra_csv(
+    layout: &Layout,
+    e: &Estimates,
+    out: &mut impl Write,
+) -> std::io::Result<()> {
     let bounds = |values: &[f64], var: &dyn Fn(usize) -> f64| -> [Vec<f64>; 2] {
         let mut lo = vec![f64::NAN; values.len()];
         let mut hi = vec![f64::NAN; values.len()];
@@ -496,12 +510,12 @@ pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
         .iter()
         .map(|(n, v)| (n.as_str(), v.as_slice()))
         .collect();
-    let mut out = String::with_capacity(e.freqs.len() * (cols.len() + 1) * 24);
-    out.push_str("freq_hz");
+    let mut header = String::from("freq_hz");
     for (name, _) in &cols {
-        write!(out, ",{name}").unwrap();
+        write!(header, ",{name}").unwrap();
     }
-    out.push('\n');
+    header.push('\n');
+    out.write_all(header.as_bytes())?;
     // ryu: shortest round-trip digits, several times faster than `{:e}`,
     // which matters when the file is rewritten at every update.
     let rows = |bins: std::ops::Range<usize>| {
@@ -519,21 +533,28 @@ pub fn spectra_csv(layout: &Layout, e: &Estimates) -> String {
         }
         out
     };
-    // Half the rows on another core: the final spectra of a replay are
-    // written while everything else waits for them.
+    // Written a chunk of rows at a time, so that the text in memory stays
+    // small at long segments (tens of MB in all), each chunk's second half
+    // formatted on another core: the final spectra of a replay are written
+    // while everything else waits for them.
+    const CHUNK_ROWS: usize = 4096;
     let n = e.freqs.len();
-    if n < 512 {
-        out.push_str(&rows(0..n));
-        return out;
+    for at in (0..n).step_by(CHUNK_ROWS) {
+        let end = (at + CHUNK_ROWS).min(n);
+        if end - at < 512 {
+            out.write_all(rows(at..end).as_bytes())?;
+            continue;
+        }
+        let mid = at + (end - at) / 2;
+        let (first, second) = std::thread::scope(|s| {
+            let second = s.spawn(|| rows(mid..end));
+            (
+                rows(at..mid),
+                second.join().expect("formatting rows cannot fail"),
+            )
+        });
+        out.write_all(first.as_bytes())?;
+        out.write_all(second.as_bytes())?;
     }
-    let (first, second) = std::thread::scope(|s| {
-        let second = s.spawn(|| rows(n / 2..n));
-        (
-            rows(0..n / 2),
-            second.join().expect("formatting rows cannot fail"),
-        )
-    });
-    out.push_str(&first);
-    out.push_str(&second);
-    out
+    Ok(())
 }

@@ -149,11 +149,14 @@ struct Worker {
     transformer: Transformer,
     /// Transforms to write them into, from those the window gave back.
     spectra: Vec<Spectrum>,
+    /// Segments per block of the total ([`crate::spectra::total_block`]).
+    block: usize,
 }
 
-/// The segments the worker keeps for its own transforms, of those the
-/// window gives back (the rest go back to the pipeline).
-const WORKER_SPECTRA: usize = crate::spectra::TOTAL_BLOCK / 2 + 1;
+/// The largest segment (all channels, in bytes) the worker is handed to
+/// transform: longer ones are transformed where they are cut, so that the
+/// buffers in flight stay small.
+const MAX_PREPARED_BYTES: usize = 2 << 20;
 
 /// The channels between the pipeline and its worker.
 struct WorkerLinks {
@@ -203,7 +206,9 @@ impl Worker {
     /// the worker's own, or sent back for reuse.
     fn push(&mut self, spectrum: Spectrum, spare: &SyncSender<Spectrum>) {
         for old in self.rolling.push(spectrum) {
-            if self.spectra.len() < WORKER_SPECTRA {
+            // Half a block, and one: what the worker's share of the
+            // segments takes until the next block comes back.
+            if self.spectra.len() <= self.block / 2 {
                 self.spectra.push(old);
             } else {
                 let _ = spare.try_send(old);
@@ -329,6 +334,7 @@ impl Pipeline {
         let transformer = Transformer::new(s, config.sample_rate_hz, channels, config.kept_bins());
         let bins = transformer.bins();
         let records = record_bins(config);
+        let block = crate::spectra::total_block(s.average_segments, bins, channels);
         let sums = SumBins {
             window: match spectra {
                 SpectraEvery::Update => bins,
@@ -348,14 +354,15 @@ impl Pipeline {
             responses,
             transformer: transformer.clone(),
             spectra: Vec::new(),
+            block,
         };
         // A few segments in flight keep both cores busy; more only costs memory.
         let (work_tx, work_rx) = sync_channel(4);
         let (done_tx, done_rx) = sync_channel(64);
         // Transforms come back a block at a time (see Rolling), and one
         // reused is one not allocated and page-faulted in again.
-        let (spare_tx, spare_rx) = sync_channel(2 * crate::spectra::TOTAL_BLOCK + 8);
-        let (spare_prepared_tx, spare_prepared_rx) = sync_channel(8);
+        let (spare_tx, spare_rx) = sync_channel(block + 4);
+        let (spare_prepared_tx, spare_prepared_rx) = sync_channel(4);
         let links = WorkerLinks {
             work: work_rx,
             done: done_tx,
@@ -556,11 +563,13 @@ impl Pipeline {
             let (transformer, spare, spare_prepared) =
                 (&mut self.transformer, &self.spare, &self.spare_prepared);
             // The transient gate needs every transform here, in order.
-            let gated = self.transients.is_some();
+            let shared = self.transients.is_none()
+                && self.config.spectra.segment_len * self.layout.channels() * 8
+                    <= MAX_PREPARED_BYTES;
             let formed = &mut self.formed;
             self.segmenter.push(&chunk, |seg| {
                 *formed += 1;
-                if !gated && *formed % 2 == 0 {
+                if shared && *formed % 2 == 0 {
                     let mut prepared = spare_prepared.try_recv().unwrap_or_default();
                     transformer.prepare(&seg, &mut prepared);
                     segments.push((seg.start, Work::Prepared(prepared)));

@@ -536,7 +536,7 @@ impl CsdMatrix {
 /// It keeps the window's transforms at the window's bins (10x smaller
 /// than their outer products for nine channels); a leaving segment's
 /// products are taken out of the window. The total is summed a block of
-/// [`TOTAL_BLOCK`] segments at a time, from the transforms held (a window
+/// segments at a time ([`total_block`]), from the transforms held (a window
 /// at every bin) or waiting (a window over fewer bins).
 ///
 /// Taking a segment out cancels what adding it put in, exactly only in
@@ -564,8 +564,22 @@ pub struct Rolling {
 /// the window be summed afresh.
 pub const RESUM_RATIO: f64 = 1e5;
 
-/// Segments added to the total at once.
+/// Segments added to the total at once, at most.
 pub const TOTAL_BLOCK: usize = 8;
+
+/// The transforms a block of the total may hold waiting, in bytes: long
+/// segments at every bin sum one or two at a time rather than hold 8.
+const BLOCK_BYTES: usize = 4 << 20;
+
+/// Segments per block of the total for transforms of `kept` bins of
+/// `channels` channels and a window of `capacity` segments: the same for
+/// a window at every bin and one over fewer, so that both sum alike.
+pub fn total_block(capacity: usize, kept: usize, channels: usize) -> usize {
+    let bytes = (kept * channels * 16).max(1);
+    (BLOCK_BYTES / bytes)
+        .clamp(1, TOTAL_BLOCK)
+        .min(capacity.max(1))
+}
 
 /// A sum of segments' products at every kept bin, added a block of
 /// segments at a time: the transforms wait here until a block is whole.
@@ -576,11 +590,8 @@ struct BlockSum {
 }
 
 impl BlockSum {
-    /// Blocks of `block` segments, at most [`TOTAL_BLOCK`]: a window of
-    /// fewer segments sums its total in blocks of its capacity, and a
-    /// window over fewer bins must give the very same sums.
+    /// Blocks of `block` segments (see [`total_block`]).
     fn new(bins: usize, channels: usize, block: usize) -> Self {
-        let block = block.clamp(1, TOTAL_BLOCK);
         Self {
             sum: CsdSum::new(bins, channels),
             waiting: Vec::with_capacity(block),
@@ -648,7 +659,11 @@ impl Rolling {
             held: VecDeque::with_capacity(capacity + 1),
             window: CsdSum::new(bins.window.min(bins.kept), channels),
             interval: CsdSum::new(bins.interval.min(bins.kept), channels),
-            total: BlockSum::new(bins.kept, channels, capacity),
+            total: BlockSum::new(
+                bins.kept,
+                channels,
+                total_block(capacity, bins.kept, channels),
+            ),
             pending: 0,
             spare_copy: None,
             resums: 0,
@@ -676,7 +691,7 @@ impl Rolling {
         };
         self.held.push_back(spectrum);
         self.pending += 1;
-        if self.pending >= TOTAL_BLOCK {
+        if self.pending >= self.total.block {
             self.add_pending_to_total();
         }
         if let Some(old) = &old {
