@@ -1,8 +1,8 @@
-//! Replay throughput and memory: simulates 1 h and 4 h of the bundled
+//! Replay throughput and memory: simulates 1 h and 24 h of the bundled
 //! scenario (three triaxial sensors at 200 Hz; segment 4096, overlap 0.5,
 //! rolling window 180 segments, an update every 60 s), then replays each
-//! several times in fresh processes and prints wall time, times real time
-//! and peak RSS.
+//! several times in fresh processes (5 for 1 h, 3 for 24 h) and prints wall
+//! time, times real time and peak RSS.
 //!
 //!     cargo bench --bench replay
 //!
@@ -50,7 +50,7 @@ fn main() {
         "{:>8} {:>10} {:>10} {:>12} {:>12}",
         "record", "min s", "median s", "x real time", "peak RSS MB"
     );
-    for hours in [1.0, 4.0] {
+    for (hours, runs) in [(1.0, RUNS), (24.0, 3)] {
         let mut scenario = Scenario::from_file(&scenario_path).expect("the bundled scenario");
         scenario.duration_s = hours * 3600.0;
         // The default summary bands, as a fresh config would have them.
@@ -59,7 +59,7 @@ fn main() {
         huddle::sim::simulate_scenario(&scenario, &scenario_path, &fixture).expect("simulate");
         let mut times = Vec::new();
         let mut rss = 0;
-        for _ in 0..RUNS {
+        for _ in 0..runs {
             let out = Command::new(std::env::current_exe().unwrap())
                 .args([
                     "child",
@@ -78,7 +78,7 @@ fn main() {
             rss = rss.max(it.next().and_then(|v| v.parse::<u64>().ok()).unwrap_or(0));
         }
         times.sort_by(|a, b| a.partial_cmp(b).unwrap());
-        let (min, median) = (times[0], times[RUNS / 2]);
+        let (min, median) = (times[0], times[runs / 2]);
         println!(
             "{:>7}h {:>10.3} {:>10.3} {:>12.0} {:>12.1}",
             hours,

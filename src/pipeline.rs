@@ -16,7 +16,7 @@ use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
-use crate::spectra::{CsdMatrix, Rolling, Spectrum, SumBins, Transformer};
+use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
 use crate::transient::TransientGate;
 use crate::wire::Block;
 
@@ -149,8 +149,6 @@ struct Worker {
     transformer: Transformer,
     /// Transforms to write them into, from those the window gave back.
     spectra: Vec<Spectrum>,
-    /// Segments per block of the total ([`crate::spectra::total_block`]).
-    block: usize,
 }
 
 /// The largest segment (all channels, in bytes) the worker is handed to
@@ -205,10 +203,8 @@ impl Worker {
     /// Adds a segment to the sums; the transforms given back are kept for
     /// the worker's own, or sent back for reuse.
     fn push(&mut self, spectrum: Spectrum, spare: &SyncSender<Spectrum>) {
-        for old in self.rolling.push(spectrum) {
-            // Half a block, and one: what the worker's share of the
-            // segments takes until the next block comes back.
-            if self.spectra.len() <= self.block / 2 {
+        if let Some(old) = self.rolling.push(spectrum) {
+            if self.spectra.len() < 2 {
                 self.spectra.push(old);
             } else {
                 let _ = spare.try_send(old);
@@ -227,8 +223,10 @@ impl Worker {
     }
 
     fn density(&mut self, cumulative: bool) -> Arc<CsdMatrix> {
+        let cum;
         let sum = if cumulative {
-            self.rolling.cumulative()
+            cum = self.rolling.cumulative();
+            &cum
         } else {
             self.rolling.window()
         };
@@ -247,7 +245,7 @@ impl Worker {
             fresh.remove_response(&r.inverse);
         }
         let m = Arc::new(fresh);
-        if self.matrices.len() < 4 {
+        if self.matrices.len() < 3 {
             self.matrices.push(Arc::clone(&m));
         }
         m
@@ -334,17 +332,15 @@ impl Pipeline {
         let transformer = Transformer::new(s, config.sample_rate_hz, channels, config.kept_bins());
         let bins = transformer.bins();
         let records = record_bins(config);
-        let block = crate::spectra::total_block(s.average_segments, bins, channels);
-        let sums = SumBins {
-            window: match spectra {
-                SpectraEvery::Update => bins,
-                SpectraEvery::End => records,
-            },
-            interval: records,
-            kept: bins,
+        // A window over the records' bins only pays when they are few: it
+        // adds a pass over every bin for the interval that a window at
+        // every bin does in its own.
+        let window_bins = match spectra {
+            SpectraEvery::End if 2 * records <= bins => records,
+            _ => bins,
         };
         let worker = Worker {
-            rolling: Rolling::new(s.average_segments, sums, channels),
+            rolling: Rolling::new(s.average_segments, window_bins, bins, channels),
             layout: layout.clone(),
             wanted: band_bins(config),
             history_wanted: history_bins(config),
@@ -354,14 +350,12 @@ impl Pipeline {
             responses,
             transformer: transformer.clone(),
             spectra: Vec::new(),
-            block,
         };
         // A few segments in flight keep both cores busy; more only costs memory.
         let (work_tx, work_rx) = sync_channel(4);
         let (done_tx, done_rx) = sync_channel(64);
-        // Transforms come back a block at a time (see Rolling), and one
-        // reused is one not allocated and page-faulted in again.
-        let (spare_tx, spare_rx) = sync_channel(block + 4);
+        // A transform reused is one not allocated and page-faulted in again.
+        let (spare_tx, spare_rx) = sync_channel(8);
         let (spare_prepared_tx, spare_prepared_rx) = sync_channel(4);
         let links = WorkerLinks {
             work: work_rx,

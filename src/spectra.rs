@@ -284,7 +284,8 @@ macro_rules! dispatch {
 }
 
 dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, xs: &[&Spectrum]));
-dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum));
+dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum));
+dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, interval: Option<&mut CsdSum>));
 
 /// Channel `a`'s first `n` bins of `x`, whose channels are `stride` bins
 /// apart (a sum may cover fewer bins than the transforms keep).
@@ -298,9 +299,15 @@ fn channel_bins(x: &Spectrum, a: usize, stride: usize, n: usize) -> (&[f64], &[f
 /// transforms over this many bins stays in L1 while every pair reads it.
 const ACC_CHUNK: usize = 16;
 
-/// `window += P(new) - P(old)` in one pass, P the outer products.
+/// One pass for a full window: `window += P(new) - P(old)`, and
+/// `interval += P(new)` when given (same bins), P the outer products.
 #[inline(always)]
-fn roll_products_kernel(new: &Spectrum, old: &Spectrum, window: &mut CsdSum) {
+fn roll_products_kernel(
+    new: &Spectrum,
+    old: &Spectrum,
+    window: &mut CsdSum,
+    mut interval: Option<&mut CsdSum>,
+) {
     let (c, bins) = (window.channels, window.bins);
     let stride = new.re.len() / c;
     let mut p = 0;
@@ -311,10 +318,49 @@ fn roll_products_kernel(new: &Spectrum, old: &Spectrum, window: &mut CsdSum) {
             let (nbr, nbi) = channel_bins(new, b, stride, bins);
             let (obr, obi) = channel_bins(old, b, stride, bins);
             let r = p * bins..(p + 1) * bins;
-            let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r]);
+            let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r.clone()]);
+            match interval.as_deref_mut() {
+                Some(interval) => {
+                    let (ir, ii) = (&mut interval.re[r.clone()], &mut interval.im[r]);
+                    for k in 0..bins {
+                        let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
+                        let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
+                        wr[k] += nr - (oar[k] * obr[k] + oai[k] * obi[k]);
+                        wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
+                        ir[k] += nr;
+                        ii[k] += ni;
+                    }
+                }
+                None => {
+                    for k in 0..bins {
+                        let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
+                        let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
+                        wr[k] += nr - (oar[k] * obr[k] + oai[k] * obi[k]);
+                        wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
+                    }
+                }
+            }
+            p += 1;
+        }
+    }
+}
+
+/// `sum += X_a X_b*` for every pair, one segment: the very arithmetic of
+/// [`roll_products_kernel`]'s interval, so that either gives the same sums.
+#[inline(always)]
+fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum) {
+    let (c, bins) = (sum.channels, sum.bins);
+    let stride = x.re.len() / c;
+    let mut p = 0;
+    for a in 0..c {
+        let (ar, ai) = channel_bins(x, a, stride, bins);
+        for b in a..c {
+            let (br, bi) = channel_bins(x, b, stride, bins);
+            let r = p * bins..(p + 1) * bins;
+            let (sr, si) = (&mut sum.re[r.clone()], &mut sum.im[r]);
             for k in 0..bins {
-                wr[k] += (nar[k] * nbr[k] + nai[k] * nbi[k]) - (oar[k] * obr[k] + oai[k] * obi[k]);
-                wi[k] += (nai[k] * nbr[k] - nar[k] * nbi[k]) - (oai[k] * obr[k] - oar[k] * obi[k]);
+                sr[k] += ar[k] * br[k] + ai[k] * bi[k];
+                si[k] += ai[k] * br[k] - ar[k] * bi[k];
             }
             p += 1;
         }
@@ -396,8 +442,15 @@ impl CsdSum {
     }
 
     pub fn add(&mut self, x: &Spectrum) {
-        accumulate(self, &[x]);
+        add_products(self, x);
         self.count += 1;
+    }
+
+    /// Adds another sum of the same shape.
+    pub fn add_sum(&mut self, other: &CsdSum) {
+        self.re.iter_mut().zip(&other.re).for_each(|(a, b)| *a += b);
+        self.im.iter_mut().zip(&other.im).for_each(|(a, b)| *a += b);
+        self.count += other.count;
     }
 
     /// The averaged density matrix, written into `out` when it has this
@@ -530,14 +583,15 @@ impl CsdMatrix {
 /// - the rolling window over the newest `capacity` segments, at the bins
 ///   its snapshots need (those of the records, or every kept bin when the
 ///   spectra are wanted at every update);
-/// - the current history interval, at the records' bins;
-/// - every segment since the start, at every kept bin (the final spectra).
+/// - the current history interval, and the intervals before (together the
+///   whole record), at every kept bin.
 ///
 /// It keeps the window's transforms at the window's bins (10x smaller
 /// than their outer products for nine channels); a leaving segment's
-/// products are taken out of the window. The total is summed a block of
-/// segments at a time ([`total_block`]), from the transforms held (a window
-/// at every bin) or waiting (a window over fewer bins).
+/// products are taken out of the window. A window at every bin rolls and
+/// adds to the interval in one pass; a window over fewer bins holds copies
+/// of its bins only, and the interval adds each segment by the same
+/// arithmetic, so that the whole-record sums are identical either way.
 ///
 /// Taking a segment out cancels what adding it put in, exactly only in
 /// exact arithmetic: a segment a million times louder than the window
@@ -550,10 +604,7 @@ pub struct Rolling {
     held: VecDeque<Spectrum>,
     window: CsdSum,
     interval: CsdSum,
-    /// Held (window at every bin) or waiting in it (fewer bins).
-    total: BlockSum,
-    /// The newest held segments not yet in `total` (window at every bin).
-    pending: usize,
+    completed: CsdSum,
     /// A held copy that left the window, for the next one.
     spare_copy: Option<Spectrum>,
     /// Times the window was summed afresh.
@@ -564,176 +615,63 @@ pub struct Rolling {
 /// the window be summed afresh.
 pub const RESUM_RATIO: f64 = 1e5;
 
-/// Segments added to the total at once, at most.
-pub const TOTAL_BLOCK: usize = 8;
-
-/// The transforms a block of the total may hold waiting, in bytes: long
-/// segments at every bin sum one or two at a time rather than hold 8.
-const BLOCK_BYTES: usize = 4 << 20;
-
-/// Segments per block of the total for transforms of `kept` bins of
-/// `channels` channels and a window of `capacity` segments: the same for
-/// a window at every bin and one over fewer, so that both sum alike.
-pub fn total_block(capacity: usize, kept: usize, channels: usize) -> usize {
-    let bytes = (kept * channels * 16).max(1);
-    (BLOCK_BYTES / bytes)
-        .clamp(1, TOTAL_BLOCK)
-        .min(capacity.max(1))
-}
-
-/// A sum of segments' products at every kept bin, added a block of
-/// segments at a time: the transforms wait here until a block is whole.
-struct BlockSum {
-    sum: CsdSum,
-    waiting: Vec<Spectrum>,
-    block: usize,
-}
-
-impl BlockSum {
-    /// Blocks of `block` segments (see [`total_block`]).
-    fn new(bins: usize, channels: usize, block: usize) -> Self {
-        Self {
-            sum: CsdSum::new(bins, channels),
-            waiting: Vec::with_capacity(block),
-            block,
-        }
-    }
-
-    /// Adds a segment; returns the transforms of a block once it is summed.
-    fn add(&mut self, x: Spectrum) -> Vec<Spectrum> {
-        self.waiting.push(x);
-        if self.waiting.len() < self.block {
-            return Vec::new();
-        }
-        self.add_waiting()
-    }
-
-    /// Adds segments held elsewhere, at once.
-    fn add_block(&mut self, xs: &[&Spectrum]) {
-        accumulate(&mut self.sum, xs);
-        self.sum.count += xs.len() as u64;
-    }
-
-    fn add_waiting(&mut self) -> Vec<Spectrum> {
-        let block: Vec<&Spectrum> = self.waiting.iter().collect();
-        accumulate(&mut self.sum, &block);
-        self.sum.count += block.len() as u64;
-        std::mem::take(&mut self.waiting)
-    }
-
-    /// The sum of every segment added.
-    fn sum(&mut self) -> &CsdSum {
-        if !self.waiting.is_empty() {
-            self.add_waiting();
-        }
-        &self.sum
-    }
-}
-
-/// The bins each of [`Rolling`]'s sums covers, from DC.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct SumBins {
-    /// The rolling window.
-    pub window: usize,
-    /// The history interval.
-    pub interval: usize,
-    /// Every kept bin: the transforms' and the total's.
-    pub kept: usize,
-}
-
-impl SumBins {
-    /// Every sum at every bin.
-    pub fn all(kept: usize) -> Self {
-        Self {
-            window: kept,
-            interval: kept,
-            kept,
-        }
-    }
-}
+/// Segments summed at once when the window is summed afresh.
+const RESUM_BLOCK: usize = 8;
 
 impl Rolling {
-    pub fn new(capacity: usize, bins: SumBins, channels: usize) -> Self {
+    /// A window over `window_bins` (at most `kept`) of transforms of `kept` bins.
+    pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
         Self {
             capacity,
             held: VecDeque::with_capacity(capacity + 1),
-            window: CsdSum::new(bins.window.min(bins.kept), channels),
-            interval: CsdSum::new(bins.interval.min(bins.kept), channels),
-            total: BlockSum::new(
-                bins.kept,
-                channels,
-                total_block(capacity, bins.kept, channels),
-            ),
-            pending: 0,
+            window: CsdSum::new(window_bins.min(kept), channels),
+            interval: CsdSum::new(kept, channels),
+            completed: CsdSum::new(kept, channels),
             spare_copy: None,
             resums: 0,
         }
     }
 
-    /// Adds a segment; returns the transforms of the one that left, for reuse.
-    pub fn push(&mut self, spectrum: Spectrum) -> Vec<Spectrum> {
-        if self.window.bins < self.total.sum.bins {
-            let copy = self.narrowed(&spectrum);
-            self.hold(copy);
-            return self.total.add(spectrum);
+    /// Adds a segment; returns the transforms done with, for reuse.
+    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+        if self.window.bins < self.interval.bins {
+            self.interval.add(&spectrum);
+            let mut copy = self.spare_copy.take().unwrap_or_default();
+            spectrum.narrow_into(self.window.channels, self.window.bins, &mut copy);
+            self.spare_copy = self.hold(copy);
+            return Some(spectrum);
         }
-        self.interval.add(&spectrum);
-        let old = if self.held.len() < self.capacity {
-            self.window.add(&spectrum);
-            None
-        } else {
-            if self.pending == self.held.len() {
-                self.add_pending_to_total();
-            }
-            let old = self.held.pop_front().unwrap();
-            roll_products(&spectrum, &old, &mut self.window);
-            Some(old)
-        };
-        self.held.push_back(spectrum);
-        self.pending += 1;
-        if self.pending >= self.total.block {
-            self.add_pending_to_total();
-        }
-        if let Some(old) = &old {
-            if self.outweighs_window(old) {
-                self.resum();
-            }
-        }
-        old.into_iter().collect()
-    }
-
-    /// The window's bins of `spectrum`: what a window over fewer bins than
-    /// the transforms holds (a tenth of the memory at the default bands).
-    fn narrowed(&mut self, spectrum: &Spectrum) -> Spectrum {
-        let mut copy = self.spare_copy.take().unwrap_or_default();
-        spectrum.narrow_into(self.window.channels, self.window.bins, &mut copy);
-        copy
-    }
-
-    /// Adds a segment to the window and the interval, for a window over
-    /// fewer bins: `copy` holds its bins ([`Self::narrowed`]).
-    fn hold(&mut self, copy: Spectrum) {
-        self.interval.add(&copy);
         if self.held.len() < self.capacity {
-            self.window.add(&copy);
-            self.held.push_back(copy);
-        } else {
-            let old = self.held.pop_front().unwrap();
-            roll_products(&copy, &old, &mut self.window);
-            self.held.push_back(copy);
-            if self.outweighs_window(&old) {
-                self.resum();
-            }
-            self.spare_copy = Some(old);
+            self.window.add(&spectrum);
+            self.interval.add(&spectrum);
+            self.held.push_back(spectrum);
+            return None;
         }
+        let old = self.held.pop_front().unwrap();
+        roll_products(&spectrum, &old, &mut self.window, Some(&mut self.interval));
+        self.interval.count += 1;
+        self.held.push_back(spectrum);
+        if self.outweighs_window(&old) {
+            self.resum();
+        }
+        Some(old)
     }
 
-    /// Adds the held segments not yet in the total.
-    fn add_pending_to_total(&mut self) {
-        let start = self.held.len() - self.pending;
-        let block: Vec<&Spectrum> = self.held.range(start..).collect();
-        self.total.add_block(&block);
-        self.pending = 0;
+    /// Adds `x` (whose window's bins it may be all of) to the window;
+    /// returns the one that left.
+    fn hold(&mut self, x: Spectrum) -> Option<Spectrum> {
+        if self.held.len() < self.capacity {
+            self.window.add(&x);
+            self.held.push_back(x);
+            return None;
+        }
+        let old = self.held.pop_front().unwrap();
+        roll_products(&x, &old, &mut self.window, None);
+        self.held.push_back(x);
+        if self.outweighs_window(&old) {
+            self.resum();
+        }
+        Some(old)
     }
 
     /// Whether `x`'s power in some bin of some channel exceeds the
@@ -753,7 +691,7 @@ impl Rolling {
     fn resum(&mut self) {
         let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
         let held: Vec<&Spectrum> = self.held.iter().collect();
-        for block in held.chunks(TOTAL_BLOCK) {
+        for block in held.chunks(RESUM_BLOCK) {
             accumulate(&mut fresh, block);
         }
         fresh.count = held.len() as u64;
@@ -771,23 +709,19 @@ impl Rolling {
     }
 
     /// The sum over every segment so far.
-    pub fn cumulative(&mut self) -> &CsdSum {
-        if self.pending > 0 {
-            self.add_pending_to_total();
-        }
-        self.total.sum()
+    pub fn cumulative(&self) -> CsdSum {
+        let mut all = self.completed.clone();
+        all.add_sum(&self.interval);
+        all
     }
 
-    /// Whether the window covers fewer bins than the transforms (and holds
-    /// copies of its bins).
-    pub fn is_narrow(&self) -> bool {
-        self.window.bins < self.total.sum.bins
-    }
-
-    /// Ends the current history interval: its sum.
+    /// Ends the current history interval: its sum, which joins the
+    /// completed ones.
     pub fn take_interval(&mut self) -> CsdSum {
         let fresh = CsdSum::new(self.interval.bins, self.interval.channels);
-        std::mem::replace(&mut self.interval, fresh)
+        let interval = std::mem::replace(&mut self.interval, fresh);
+        self.completed.add_sum(&interval);
+        interval
     }
 }
 
@@ -819,7 +753,7 @@ mod tests {
             }
         };
         for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
-            let mut rolling = Rolling::new(capacity, SumBins::all(bins), channels);
+            let mut rolling = Rolling::new(capacity, bins, bins, channels);
             for n in 0..40 {
                 rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
             }
@@ -848,7 +782,7 @@ mod tests {
                 .map(|i| (seed * i) as f64 * 0.5)
                 .collect(),
         };
-        let mut rolling = Rolling::new(3, SumBins::all(bins), channels);
+        let mut rolling = Rolling::new(3, bins, bins, channels);
         let mut intervals = Vec::new();
         for n in 0..20 {
             rolling.push(spectrum(n));
@@ -884,14 +818,9 @@ mod tests {
                 .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
                 .collect()
         };
-        let narrow = SumBins {
-            window: 3,
-            interval: 2,
-            kept: bins,
-        };
-        for sums in [SumBins::all(bins), narrow] {
+        for window_bins in [bins, 3] {
             for capacity in [1, 3, 8, 20] {
-                let mut rolling = Rolling::new(capacity, sums, channels);
+                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
                 for n in 1..=30 {
                     rolling.push(spectrum(n));
                     let mut window = CsdSum::new(bins, channels);
@@ -903,20 +832,13 @@ mod tests {
                         }
                     }
                     let w = rolling.window();
-                    assert_eq!(w.count, window.count);
-                    assert_eq!(head(w, sums.window), head(&window, sums.window));
-                    // Now and then, so that blocks of several segments are summed.
-                    if n % 7 != 0 && n != 30 {
-                        continue;
-                    }
+                    assert_eq!((w.count, w.bins), (window.count, window_bins));
+                    assert_eq!(head(w, window_bins), head(&window, window_bins));
+                    // Bit for bit: a window over fewer bins must not change
+                    // the whole-record sums.
                     let c = rolling.cumulative();
-                    assert_eq!((c.count, c.bins), (all.count, bins));
-                    for (x, y) in c.re.iter().zip(&all.re).chain(c.im.iter().zip(&all.im)) {
-                        assert!((x - y).abs() < 1e-9, "capacity {capacity}, n {n}");
-                    }
+                    assert_eq!((c.count, &c.re, &c.im), (all.count, &all.re, &all.im));
                 }
-                let interval = rolling.take_interval();
-                assert_eq!((interval.count, interval.bins), (30, sums.interval));
             }
         }
     }
