@@ -128,7 +128,8 @@ pub enum SpectraEvery {
     Update,
     /// The final, cumulative snapshot only: a replay at full speed writes
     /// spectra.csv once, at the end, so its updates' windows need only the
-    /// records' bins, a tenth of the work at the default bands.
+    /// records' bins (a tenth of them at the default bands; used when they
+    /// are at most half).
     End,
 }
 

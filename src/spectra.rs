@@ -283,7 +283,6 @@ macro_rules! dispatch {
     };
 }
 
-dispatch!(accumulate, accumulate_wide, accumulate_kernel, (sum: &mut CsdSum, xs: &[&Spectrum]));
 dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum));
 dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, interval: Option<&mut CsdSum>));
 
@@ -294,10 +293,6 @@ fn channel_bins(x: &Spectrum, a: usize, stride: usize, n: usize) -> (&[f64], &[f
     let r = a * stride..a * stride + n;
     (&x.re[r.clone()], &x.im[r])
 }
-
-/// Bins summed at a time by [`accumulate_kernel`]: a block of segments'
-/// transforms over this many bins stays in L1 while every pair reads it.
-const ACC_CHUNK: usize = 16;
 
 /// One pass for a full window: `window += P(new) - P(old)`, and
 /// `interval += P(new)` when given (same bins), P the outer products.
@@ -364,64 +359,6 @@ fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum) {
             }
             p += 1;
         }
-    }
-}
-
-/// `sum += sum over xs of X_a X_b*` for every pair. The segments are summed
-/// [`ACC_CHUNK`] bins at a time: the chunk of every channel of every
-/// segment is first copied into one small tile, then every pair is summed
-/// from it, so that the large sum is read and written once per block of
-/// segments. Read in place, the channels' chunks (a page-sized stride
-/// apart) fell into the same few L1 sets and missed on every pair.
-#[inline(always)]
-fn accumulate_kernel(sum: &mut CsdSum, xs: &[&Spectrum]) {
-    let (c, bins) = (sum.channels, sum.bins);
-    let Some(first) = xs.first() else {
-        return;
-    };
-    let stride = first.re.len() / c;
-    // tile[(s * c + ch) * 2 + part]: the chunk of segment s, channel ch.
-    let mut tile = vec![[0.0; ACC_CHUNK]; xs.len() * c * 2];
-    let mut k0 = 0;
-    while k0 < bins {
-        let n = ACC_CHUNK.min(bins - k0);
-        for (s, x) in xs.iter().enumerate() {
-            for ch in 0..c {
-                let at = ch * stride + k0;
-                let t = (s * c + ch) * 2;
-                if n == ACC_CHUNK {
-                    // A fixed-size copy is a few moves; a slice copy of a
-                    // run-time length was a memmove call per chunk.
-                    tile[t] = x.re[at..at + ACC_CHUNK].try_into().expect("a whole chunk");
-                    tile[t + 1] = x.im[at..at + ACC_CHUNK].try_into().expect("a whole chunk");
-                } else {
-                    tile[t][..n].copy_from_slice(&x.re[at..at + n]);
-                    tile[t + 1][..n].copy_from_slice(&x.im[at..at + n]);
-                }
-            }
-        }
-        let mut p = 0;
-        for a in 0..c {
-            for b in a..c {
-                let (mut acc_re, mut acc_im) = ([0.0; ACC_CHUNK], [0.0; ACC_CHUNK]);
-                for s in 0..xs.len() {
-                    let (ar, ai) = (&tile[(s * c + a) * 2], &tile[(s * c + a) * 2 + 1]);
-                    let (br, bi) = (&tile[(s * c + b) * 2], &tile[(s * c + b) * 2 + 1]);
-                    for k in 0..ACC_CHUNK {
-                        acc_re[k] += ar[k] * br[k] + ai[k] * bi[k];
-                        acc_im[k] += ai[k] * br[k] - ar[k] * bi[k];
-                    }
-                }
-                let at = p * bins + k0;
-                let (sr, si) = (&mut sum.re[at..at + n], &mut sum.im[at..at + n]);
-                for k in 0..n {
-                    sr[k] += acc_re[k];
-                    si[k] += acc_im[k];
-                }
-                p += 1;
-            }
-        }
-        k0 += n;
     }
 }
 
@@ -615,9 +552,6 @@ pub struct Rolling {
 /// the window be summed afresh.
 pub const RESUM_RATIO: f64 = 1e5;
 
-/// Segments summed at once when the window is summed afresh.
-const RESUM_BLOCK: usize = 8;
-
 impl Rolling {
     /// A window over `window_bins` (at most `kept`) of transforms of `kept` bins.
     pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
@@ -690,11 +624,9 @@ impl Rolling {
     /// Sums the window afresh from the transforms it holds.
     fn resum(&mut self) {
         let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
-        let held: Vec<&Spectrum> = self.held.iter().collect();
-        for block in held.chunks(RESUM_BLOCK) {
-            accumulate(&mut fresh, block);
+        for x in &self.held {
+            fresh.add(x);
         }
-        fresh.count = held.len() as u64;
         self.window = fresh;
         self.resums += 1;
     }
