@@ -196,25 +196,25 @@ fn cut_torn_tail(file: &File) -> std::io::Result<()> {
 impl Outputs {
     /// Opens the output directory; `fresh` starts a new estimates.jsonl
     /// (replay), otherwise records are appended (the daemon).
-    pub fn open(dir: &Path, layout: &Layout, fresh: bool) -> Result<Outputs> {
+    pub fn open(dir: &Path, fresh: bool) -> Result<Outputs> {
         std::fs::create_dir_all(dir).at(dir)?;
-        Self::build(dir, layout, fresh, false)
+        Self::build(dir, fresh, false)
     }
 
     /// The daemon's outputs: nothing that fails to write stops it (see
     /// [`JsonLines`]); the directory may not even exist yet.
-    pub fn open_resilient(dir: &Path, layout: &Layout) -> Result<Outputs> {
-        Self::build(dir, layout, false, true)
+    pub fn open_resilient(dir: &Path) -> Result<Outputs> {
+        Self::build(dir, false, true)
     }
 
-    fn build(dir: &Path, layout: &Layout, fresh: bool, resilient: bool) -> Result<Outputs> {
+    fn build(dir: &Path, fresh: bool, resilient: bool) -> Result<Outputs> {
         let estimates = JsonLines::open(dir.join(ESTIMATES_FILE), fresh, resilient)?;
         Ok(Outputs {
             dir: dir.to_owned(),
             estimates,
             // A replay's outputs are remade by running it again; the
             // daemon's must outlive a power cut.
-            spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), layout.clone(), resilient),
+            spectra: SpectraWriter::spawn(dir.join(SPECTRA_FILE), resilient),
             latest: false,
             history: None,
             resilient,
@@ -342,7 +342,7 @@ struct SpectraWriter {
 }
 
 impl SpectraWriter {
-    fn spawn(path: PathBuf, _layout: Layout, durable: bool) -> Self {
+    fn spawn(path: PathBuf, durable: bool) -> Self {
         let shared = Arc::new((Mutex::new(Slot::default()), Condvar::new()));
         let theirs = Arc::clone(&shared);
         let handle = std::thread::Builder::new()

@@ -68,7 +68,7 @@ pub fn run(
         Speed::Factor(_) => SpectraEvery::Update,
     };
     let mut pipeline = Pipeline::with_responses(config, responses, spectra);
-    let mut outputs = Outputs::open(&out_dir, pipeline.layout(), true)?;
+    let mut outputs = Outputs::open(&out_dir, true)?;
     if config.output.history_every_s > 0.0 {
         outputs = outputs.with_history(true)?;
     }

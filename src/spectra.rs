@@ -572,35 +572,30 @@ impl Rolling {
             self.interval.add(&spectrum);
             let mut copy = self.spare_copy.take().unwrap_or_default();
             spectrum.narrow_into(self.window.channels, self.window.bins, &mut copy);
-            self.spare_copy = self.hold(copy);
+            self.spare_copy = self.hold(copy, false);
             return Some(spectrum);
         }
-        if self.held.len() < self.capacity {
-            self.window.add(&spectrum);
-            self.interval.add(&spectrum);
-            self.held.push_back(spectrum);
-            return None;
-        }
-        let old = self.held.pop_front().unwrap();
-        roll_products(&spectrum, &old, &mut self.window, Some(&mut self.interval));
-        self.interval.count += 1;
-        self.held.push_back(spectrum);
-        if self.outweighs_window(&old) {
-            self.resum();
-        }
-        Some(old)
+        self.hold(spectrum, true)
     }
 
-    /// Adds `x` (whose window's bins it may be all of) to the window;
-    /// returns the one that left.
-    fn hold(&mut self, x: Spectrum) -> Option<Spectrum> {
+    /// Adds `x` (all of the window's bins, or only them) to the window,
+    /// and to the interval in the same pass when `interval` (then the two
+    /// cover the same bins); returns the segment that left.
+    fn hold(&mut self, x: Spectrum, interval: bool) -> Option<Spectrum> {
         if self.held.len() < self.capacity {
             self.window.add(&x);
+            if interval {
+                self.interval.add(&x);
+            }
             self.held.push_back(x);
             return None;
         }
         let old = self.held.pop_front().unwrap();
-        roll_products(&x, &old, &mut self.window, None);
+        let sum = interval.then_some(&mut self.interval);
+        roll_products(&x, &old, &mut self.window, sum);
+        if interval {
+            self.interval.count += 1;
+        }
         self.held.push_back(x);
         if self.outweighs_window(&old) {
             self.resum();

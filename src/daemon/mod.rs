@@ -28,7 +28,6 @@ pub use reader::{BACKOFF_MAX, BACKOFF_START};
 
 use crate::config::{Config, ConfigError};
 use crate::error::{Error, Result};
-use crate::estimate::Layout;
 use crate::output::Outputs;
 use crate::wire::BoardDecoder;
 use reader::{BoardStatus, Reader};
@@ -165,7 +164,7 @@ impl Group {
             }
             None => None,
         };
-        let mut outputs = Outputs::open_resilient(out, &Layout::new(&config))?.with_latest();
+        let mut outputs = Outputs::open_resilient(out)?.with_latest();
         if config.output.history_every_s > 0.0 {
             outputs = outputs.with_history(false)?;
         }
