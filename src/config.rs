@@ -766,11 +766,18 @@ impl Config {
         ((top * len as f64 / self.sample_rate_hz).floor() as usize + 1).min(all)
     }
 
-    /// Bytes the rolling window's transforms take (f64 real and imaginary
-    /// parts per channel and kept bin, per segment).
-    pub fn window_bytes(&self) -> f64 {
+    /// Bytes the rolling window's copies of the records' bins take, bytes
+    /// of the whole record's sums at every kept bin, and whether the
+    /// copies are f32 (see [`crate::spectra::Rolling::F64_MOST`]).
+    pub fn window_bytes(&self) -> (f64, f64, bool) {
         let channels: usize = self.sensor.iter().map(|s| s.channels.len()).sum();
-        self.spectra.average_segments as f64 * self.kept_bins() as f64 * channels as f64 * 16.0
+        let (window, total, compact) = crate::spectra::Rolling::footprint(
+            self.spectra.average_segments,
+            crate::pipeline::record_bins(self),
+            self.kept_bins(),
+            channels,
+        );
+        (window as f64, total as f64, compact)
     }
 
     /// What `check-config` can foresee: a line rate near the baud, a unit
@@ -783,13 +790,17 @@ impl Config {
             .iter()
             .map(|b| b[1])
             .fold(0.0, f64::max);
-        if self.window_bytes() > 100e6 && self.output.spectra_max_hz.is_none() {
+        let bytes = |c: &Config| {
+            let (window, total, _) = c.window_bytes();
+            window + total
+        };
+        if bytes(self) > 100e6 && self.output.spectra_max_hz.is_none() {
             let mut cut = self.clone();
             cut.output.spectra_max_hz = Some(top);
             out.push(format!(
-                "the rolling window holds {:.0} MB of transforms for spectra up to Nyquist; output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records",
-                self.window_bytes() / 1e6,
-                cut.window_bytes() / 1e6
+                "the rolling window and the whole record's sums for spectra up to Nyquist take {:.0} MB; output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records",
+                bytes(self) / 1e6,
+                bytes(&cut) / 1e6
             ));
         }
         for s in &self.sensor {

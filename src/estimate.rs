@@ -430,7 +430,10 @@ pub fn estimate_fitting(
     wanted: &[usize],
     fit: &[usize],
 ) -> Estimates {
-    let bins = m.bins();
+    // Up to the last bin asked for: the whole record's matrix keeps every
+    // bin, and its records read only the bands'.
+    let asked = wanted.iter().chain(fit).max().map_or(0, |k| k + 1);
+    let bins = m.bins().min(asked);
     let channels = layout.channels();
     let psd: Vec<Vec<f64>> = (0..channels)
         .map(|a| (0..bins).map(|k| m.psd(k, a)).collect())
@@ -666,7 +669,7 @@ fn rotated_three_channel(
     factor: f64,
 ) -> (Vec<Option<Vec<f64>>>, Vec<Option<Vec<f64>>>) {
     let channels = layout.channels();
-    let bins = m.bins();
+    let bins = m.bins().min(wanted.iter().max().map_or(0, |k| k + 1));
     let (mut est, mut var) = (vec![None; channels], vec![None; channels]);
     let turn: Vec<Option<Matrix3<f64>>> = relative
         .iter()

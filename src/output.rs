@@ -449,70 +449,81 @@ pub fn replace_atomically_with(
 /// `.noise_multi_axis`, in unit^2/Hz, each followed by
 /// its 90 % interval (`_lo90`, `_hi90`); empty where a method has no
 /// estimate (or a bound is undefined).
+/// A quantity of spectra.csv, read at each row as it is written (a copy
+/// of every column would be tens of MB at long segments).
+enum Column<'a> {
+    /// Its values alone.
+    Plain(&'a [f64]),
+    /// Its values and their 90 % interval, from the variances.
+    Estimate(&'a [f64], Var<'a>),
+}
+
+/// The sampling variance of an estimate, per bin.
+#[derive(Clone, Copy)]
+enum Var<'a> {
+    Of(&'a [f64]),
+    /// A PSD's: its square over the equivalent number of segments.
+    PsdOver(f64),
+}
+
+impl Var<'_> {
+    fn at(self, value: f64, k: usize) -> f64 {
+        match self {
+            Var::Of(v) => v.get(k).copied().unwrap_or(f64::NAN),
+            Var::PsdOver(k_eff) => value * value / k_eff,
+        }
+    }
+}
+
 pub fn write_spectra_csv(
     layout: &Layout,
     e: &Estimates,
     out: &mut impl Write,
 ) -> std::io::Result<()> {
-    let bounds = |values: &[f64], var: &dyn Fn(usize) -> f64| -> [Vec<f64>; 2] {
-        let mut lo = vec![f64::NAN; values.len()];
-        let mut hi = vec![f64::NAN; values.len()];
-        for (k, &v) in values.iter().enumerate() {
-            if let Some([l, h]) = crate::estimate::ci90(v, var(k)) {
-                (lo[k], hi[k]) = (l, h);
-            }
-        }
-        [lo, hi]
-    };
-    let mut owned: Vec<(String, Vec<f64>)> = Vec::new();
+    let mut cols: Vec<(String, Column)> = Vec::new();
     for s in &layout.sensors {
         let multi = (2..=3).contains(&s.channels.len());
         for (c, ch) in s.channels.iter().enumerate() {
             let a = s.offset + c;
             let id = format!("{}.{ch}", s.name);
-            let mut push = |name: String, values: &[f64], var: &dyn Fn(usize) -> f64| {
-                let [lo, hi] = bounds(values, var);
-                owned.push((format!("{name}_lo90"), lo));
-                owned.push((format!("{name}_hi90"), hi));
-                let at = owned.len() - 2;
-                owned.insert(at, (name, values.to_vec()));
-            };
-            let psd = &e.psd[a];
-            push(format!("{id}.psd"), psd, &|k| psd[k] * psd[k] / e.k_eff);
-            push(
-                format!("{id}.noise_three_channel"),
-                &e.three_channel[a],
-                &|k| e.three_channel_var[a][k],
-            );
+            let (psd, three) = (&e.psd[a], &e.three_channel[a]);
+            let three_var = Var::Of(&e.three_channel_var[a]);
+            cols.push((
+                format!("{id}.psd"),
+                Column::Estimate(psd, Var::PsdOver(e.k_eff)),
+            ));
+            let name = format!("{id}.noise_three_channel");
+            cols.push((name, Column::Estimate(three, three_var)));
             if multi {
-                match (&e.three_channel_rotated[a], &e.three_channel_rotated_var[a]) {
-                    (Some(m), Some(v)) => {
-                        push(format!("{id}.noise_three_channel_rotated"), m, &|k| v[k])
-                    }
-                    _ => push(format!("{id}.noise_three_channel_rotated"), &[], &|_| {
-                        f64::NAN
-                    }),
-                }
-                match (&e.multi_axis[a], &e.multi_axis_var[a]) {
-                    (Some(m), Some(v)) => push(format!("{id}.noise_multi_axis"), m, &|k| v[k]),
-                    _ => push(format!("{id}.noise_multi_axis"), &[], &|_| f64::NAN),
+                let pairs = [
+                    (
+                        "three_channel_rotated",
+                        &e.three_channel_rotated[a],
+                        &e.three_channel_rotated_var[a],
+                    ),
+                    ("multi_axis", &e.multi_axis[a], &e.multi_axis_var[a]),
+                ];
+                for (method, m, v) in pairs {
+                    let name = format!("{id}.noise_{method}");
+                    let col = match (m, v) {
+                        (Some(m), Some(v)) => Column::Estimate(m, Var::Of(v)),
+                        _ => Column::Estimate(&[], Var::Of(&[])),
+                    };
+                    cols.push((name, col));
                 }
             }
             if e.two_sensor[a].iter().any(|v| !v.is_nan()) {
-                owned.push((
-                    format!("{id}.noise_two_sensor_upper_bound"),
-                    e.two_sensor[a].clone(),
-                ));
+                let name = format!("{id}.noise_two_sensor_upper_bound");
+                cols.push((name, Column::Plain(&e.two_sensor[a])));
             }
         }
     }
-    let cols: Vec<(&str, &[f64])> = owned
-        .iter()
-        .map(|(n, v)| (n.as_str(), v.as_slice()))
-        .collect();
     let mut header = String::from("freq_hz");
-    for (name, _) in &cols {
-        write!(header, ",{name}").unwrap();
+    for (name, col) in &cols {
+        match col {
+            Column::Plain(_) => write!(header, ",{name}").unwrap(),
+            Column::Estimate(..) => write!(header, ",{name},{name}_lo90,{name}_hi90").unwrap(),
+        }
     }
     header.push('\n');
     out.write_all(header.as_bytes())?;
@@ -521,12 +532,24 @@ pub fn write_spectra_csv(
     let rows = |bins: std::ops::Range<usize>| {
         let mut out = String::with_capacity(bins.len() * (cols.len() + 1) * 24);
         let mut digits = ryu::Buffer::new();
+        let mut field = |out: &mut String, x: Option<f64>| {
+            out.push(',');
+            if let Some(x) = x.filter(|x| x.is_finite()) {
+                out.push_str(digits.format(x));
+            }
+        };
         for k in bins {
-            out.push_str(digits.format(e.freqs[k]));
-            for (_, v) in &cols {
-                out.push(',');
-                if let Some(x) = v.get(k).filter(|x| x.is_finite()) {
-                    out.push_str(digits.format(*x));
+            out.push_str(ryu::Buffer::new().format(e.freqs[k]));
+            for (_, col) in &cols {
+                match *col {
+                    Column::Plain(v) => field(&mut out, v.get(k).copied()),
+                    Column::Estimate(v, var) => {
+                        let x = v.get(k).copied();
+                        let bounds = x.and_then(|x| crate::estimate::ci90(x, var.at(x, k)));
+                        field(&mut out, x);
+                        field(&mut out, bounds.map(|b| b[0]));
+                        field(&mut out, bounds.map(|b| b[1]));
+                    }
                 }
             }
             out.push('\n');

@@ -16,16 +16,21 @@ use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
-use crate::spectra::{CsdMatrix, Rolling, Spectrum, Transformer};
+use crate::spectra::{CsdMatrix, CsdSum, Rolling, Spectrum, Transformer};
 use crate::transient::TransientGate;
 use crate::wire::Block;
 
 /// An estimate and the stretch of data it covers.
 #[derive(Debug, Clone)]
 pub struct Snapshot {
-    /// Estimated at the bins of the configured bands (see [`band_bins`]);
-    /// `estimates.matrix` holds every bin, for spectra.csv.
+    /// Estimated at the bins of the configured bands (see [`band_bins`]).
+    /// `estimates.matrix` holds the records' bins (see [`record_bins`]),
+    /// and every kept bin for the cumulative snapshot.
     pub estimates: Estimates,
+    /// The whole record so far at every kept bin, for spectra.csv: on the
+    /// cumulative snapshot, and on rolling ones with
+    /// [`SpectraEvery::Update`] (unless the writer still holds the last).
+    pub spectra: Option<Arc<CsdMatrix>>,
     /// Grid positions [start, end) covered by the averaged segments.
     pub start: i64,
     pub end: i64,
@@ -120,16 +125,14 @@ pub fn record_bins(config: &Config) -> usize {
     band.max(history).map_or(1, |k| k + 1)
 }
 
-/// Which snapshots carry the spectra at every kept bin (for spectra.csv).
+/// Which snapshots carry the spectra at every kept bin (for spectra.csv,
+/// which shows the whole record so far).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SpectraEvery {
-    /// Every update: spectra.csv follows the rolling window (the daemon,
-    /// a replay at a set speed).
+    /// Every update (the daemon, a replay at a set speed).
     Update,
     /// The final, cumulative snapshot only: a replay at full speed writes
-    /// spectra.csv once, at the end, so its updates' windows need only the
-    /// records' bins (a tenth of them at the default bands; used when they
-    /// are at most half).
+    /// spectra.csv once, at the end.
     End,
 }
 
@@ -144,12 +147,18 @@ struct Worker {
     /// Matrices handed out before: one nobody holds any more is refilled
     /// rather than allocating (and page-faulting) megabytes per update.
     matrices: Vec<Arc<CsdMatrix>>,
+    /// The same for the whole record's at every kept bin.
+    totals: Vec<Arc<CsdMatrix>>,
+    spectra_every: SpectraEvery,
     /// 1/H per channel and bin, when responses are removed.
     responses: Option<ChannelResponses>,
     /// For the [`Work::Prepared`] segments.
     transformer: Transformer,
-    /// Transforms to write them into, from those the window gave back.
+    /// Transforms to write them into, from those the window gave back;
+    /// at most `keep_spectra` (none when it is given no segments to
+    /// transform).
     spectra: Vec<Spectrum>,
+    keep_spectra: usize,
 }
 
 /// The largest segment (all channels, in bytes) the worker is handed to
@@ -178,15 +187,30 @@ impl Worker {
                     self.push(spectrum, &links.spare);
                 }
                 Work::Snapshot(r) => {
-                    let estimates = if r.kind == SnapshotKind::Interval {
-                        let m = self.interval_density();
-                        estimate(m, &self.layout, &self.history_wanted)
-                    } else {
-                        let m = self.density(r.kind == SnapshotKind::Cumulative);
-                        estimate(m, &self.layout, &self.wanted)
+                    let (estimates, spectra) = match r.kind {
+                        SnapshotKind::Interval => {
+                            let m = self.interval_density();
+                            (estimate(m, &self.layout, &self.history_wanted), None)
+                        }
+                        SnapshotKind::Rolling => {
+                            let m = self.window_density();
+                            let spectra = match self.spectra_every {
+                                SpectraEvery::Update => self.total_density(2),
+                                SpectraEvery::End => None,
+                            };
+                            (estimate(m, &self.layout, &self.wanted), spectra)
+                        }
+                        SnapshotKind::Cumulative => {
+                            let m = self.final_density();
+                            (
+                                estimate(Arc::clone(&m), &self.layout, &self.wanted),
+                                Some(m),
+                            )
+                        }
                     };
                     let snap = Snapshot {
                         estimates,
+                        spectra,
                         start: r.start,
                         end: r.end,
                         kind: r.kind,
@@ -205,7 +229,7 @@ impl Worker {
     /// the worker's own, or sent back for reuse.
     fn push(&mut self, spectrum: Spectrum, spare: &SyncSender<Spectrum>) {
         if let Some(old) = self.rolling.push(spectrum) {
-            if self.spectra.len() < 2 {
+            if self.spectra.len() < self.keep_spectra {
                 self.spectra.push(old);
             } else {
                 let _ = spare.try_send(old);
@@ -223,34 +247,81 @@ impl Worker {
         Arc::new(m)
     }
 
-    fn density(&mut self, cumulative: bool) -> Arc<CsdMatrix> {
-        let cum;
-        let sum = if cumulative {
-            cum = self.rolling.cumulative();
-            &cum
-        } else {
-            self.rolling.window()
-        };
-        let free = self.matrices.iter_mut().find_map(|m| Arc::get_mut(m));
-        if let Some(m) = free {
-            sum.density_into(&self.scale, &self.freqs, m);
-            if let Some(r) = &self.responses {
-                m.remove_response(&r.inverse);
-            }
-        }
-        if let Some(m) = self.matrices.iter().find(|m| Arc::strong_count(m) == 1) {
-            return Arc::clone(m);
-        }
-        let mut fresh = sum.density(&self.scale, &self.freqs);
-        if let Some(r) = &self.responses {
-            fresh.remove_response(&r.inverse);
-        }
-        let m = Arc::new(fresh);
-        if self.matrices.len() < 3 {
-            self.matrices.push(Arc::clone(&m));
-        }
-        m
+    /// The density of the rolling window.
+    fn window_density(&mut self) -> Arc<CsdMatrix> {
+        let sum = self.rolling.window();
+        refill(
+            &mut self.matrices,
+            3,
+            sum,
+            &self.scale,
+            &self.freqs,
+            &self.responses,
+        )
+        .expect("a new one when none is free")
     }
+
+    /// The density of the whole record, at its end (the last thing asked):
+    /// made in the total's own memory once everything else is let go.
+    fn final_density(&mut self) -> Arc<CsdMatrix> {
+        let empty = Rolling::new(0, 0, 0, self.layout.channels());
+        let total = std::mem::replace(&mut self.rolling, empty).into_total();
+        self.matrices.clear();
+        self.totals.clear();
+        self.spectra.clear();
+        let mut m = total.into_density(&self.scale, &self.freqs);
+        if let Some(r) = &self.responses {
+            m.remove_response(&r.inverse);
+        }
+        Arc::new(m)
+    }
+
+    /// The density of the whole record so far at every kept bin; None when
+    /// `most` of them are out already (then the spectra writer is behind,
+    /// and this version would be skipped anyway).
+    fn total_density(&mut self, most: usize) -> Option<Arc<CsdMatrix>> {
+        let sum = self.rolling.total();
+        refill(
+            &mut self.totals,
+            most,
+            sum,
+            &self.scale,
+            &self.freqs,
+            &self.responses,
+        )
+    }
+}
+
+/// The density of `sum`, in a matrix of `pool` nobody holds any more, else
+/// in a new one (kept in the pool, which holds at most `most`); None when
+/// every one of `most` is held.
+fn refill(
+    pool: &mut Vec<Arc<CsdMatrix>>,
+    most: usize,
+    sum: &CsdSum,
+    scale: &[f64],
+    freqs: &[f64],
+    responses: &Option<ChannelResponses>,
+) -> Option<Arc<CsdMatrix>> {
+    if let Some(m) = pool.iter_mut().find_map(|m| Arc::get_mut(m)) {
+        sum.density_into(scale, freqs, m);
+        if let Some(r) = responses {
+            m.remove_response(&r.inverse);
+        }
+    }
+    if let Some(m) = pool.iter().find(|m| Arc::strong_count(m) == 1) {
+        return Some(Arc::clone(m));
+    }
+    if pool.len() >= most {
+        return None;
+    }
+    let mut fresh = sum.density(scale, freqs);
+    if let Some(r) = responses {
+        fresh.remove_response(&r.inverse);
+    }
+    let m = Arc::new(fresh);
+    pool.push(Arc::clone(&m));
+    Some(m)
 }
 
 pub struct Pipeline {
@@ -332,28 +403,26 @@ impl Pipeline {
         let s = &config.spectra;
         let transformer = Transformer::new(s, config.sample_rate_hz, channels, config.kept_bins());
         let bins = transformer.bins();
-        let records = record_bins(config);
-        // A window over the records' bins only pays when they are few: it
-        // adds a pass over every bin for the interval that a window at
-        // every bin does in its own.
-        let window_bins = match spectra {
-            SpectraEvery::End if 2 * records <= bins => records,
-            _ => bins,
-        };
+        let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
         let worker = Worker {
-            rolling: Rolling::new(s.average_segments, window_bins, bins, channels),
+            rolling: Rolling::new(s.average_segments, record_bins(config), bins, channels),
             layout: layout.clone(),
             wanted: band_bins(config),
             history_wanted: history_bins(config),
             scale: transformer.scale().to_vec(),
             freqs: transformer.freqs().to_vec(),
             matrices: Vec::new(),
+            totals: Vec::new(),
+            spectra_every: spectra,
             responses,
             transformer: transformer.clone(),
             spectra: Vec::new(),
+            keep_spectra: if long { 0 } else { 2 },
         };
-        // A few segments in flight keep both cores busy; more only costs memory.
-        let (work_tx, work_rx) = sync_channel(4);
+        // A few segments in flight keep both cores busy; more only costs
+        // memory. Long segments are each megabytes and all transformed
+        // here: one at a time is handed over, and the worker keeps none.
+        let (work_tx, work_rx) = sync_channel(if long { 1 } else { 4 });
         let (done_tx, done_rx) = sync_channel(64);
         // A transform reused is one not allocated and page-faulted in again.
         let (spare_tx, spare_rx) = sync_channel(8);
@@ -705,6 +774,10 @@ impl Pipeline {
         if let Some(h) = self.worker.take() {
             h.join().expect("the spectral worker ends cleanly");
         }
+        // The transforms given back are done with: their memory is the
+        // final spectra's.
+        while self.spare.try_recv().is_ok() {}
+        while self.spare_prepared.try_recv().is_ok() {}
         updates.retain(|s| !s.cumulative());
         (updates, last)
     }

@@ -166,8 +166,8 @@ fn write_updates(
             continue;
         }
         outputs.write_record(&Record::new(pipeline, snap, &counters, false))?;
-        if pipeline.spectra_every() == SpectraEvery::Update {
-            outputs.post_spectra(&snap.estimates.matrix, pipeline.layout());
+        if let Some(m) = &snap.spectra {
+            outputs.post_spectra(m, pipeline.layout());
         }
         records += 1;
     }

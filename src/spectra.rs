@@ -87,11 +87,62 @@ impl Spectrum {
         let stride = self.re.len() / channels;
         out.re.clear();
         out.im.clear();
+        // Exactly: grown by doubling, a window of copies would take twice
+        // the memory it needs.
+        out.re.reserve_exact(channels * bins);
+        out.im.reserve_exact(channels * bins);
         for a in 0..channels {
-            let (re, im) = channel_bins(self, a, stride, bins);
+            let (re, im) = channel_bins(self, a, stride, 0, bins);
             out.re.extend_from_slice(re);
             out.im.extend_from_slice(im);
         }
+    }
+}
+
+/// A segment's transforms at the window's bins in f32, as the window holds
+/// them past [`Rolling::F64_MOST`]: half the memory of the largest thing a
+/// long segment keeps. The sums stay f64; only the window's records see the
+/// rounding, as if each channel had an independent noise 150 dB below its
+/// PSD (relative differences of about 6e-8 sqrt(SNR / segments) per bin).
+#[derive(Debug, Clone, Default)]
+struct Compact {
+    re: Vec<f32>,
+    im: Vec<f32>,
+}
+
+impl Compact {
+    /// The first `bins` bins of each of `channels` channels of `x`.
+    fn narrow_from(&mut self, x: &Spectrum, channels: usize, bins: usize) {
+        let stride = x.re.len() / channels;
+        for v in [&mut self.re, &mut self.im] {
+            v.clear();
+            v.reserve_exact(channels * bins);
+        }
+        for a in 0..channels {
+            let (re, im) = channel_bins(x, a, stride, 0, bins);
+            self.re.extend(re.iter().map(|&v| v as f32));
+            self.im.extend(im.iter().map(|&v| v as f32));
+        }
+    }
+}
+
+/// Transforms as the window holds them (f64 or [`Compact`]), channel-major.
+trait Bins {
+    type T: Copy + Into<f64>;
+    fn parts(&self) -> (&[Self::T], &[Self::T]);
+}
+
+impl Bins for Spectrum {
+    type T = f64;
+    fn parts(&self) -> (&[f64], &[f64]) {
+        (&self.re, &self.im)
+    }
+}
+
+impl Bins for Compact {
+    type T = f32;
+    fn parts(&self) -> (&[f32], &[f32]) {
+        (&self.re, &self.im)
     }
 }
 
@@ -153,11 +204,17 @@ impl Transformer {
         &self.scale
     }
 
-    /// Transforms every channel of a segment into `out`.
+    /// Transforms every channel of a segment into `out`, a channel at a
+    /// time (one channel's buffer, not the segment's).
     pub fn transform(&mut self, seg: &Segment, out: &mut Spectrum) {
+        let len = self.window.len();
         let mut prepared = std::mem::take(&mut self.prepared);
-        self.prepare(seg, &mut prepared);
-        self.transform_prepared(&mut prepared, out);
+        prepared.resize(len, 0.0);
+        self.size(out);
+        for ch in 0..self.channels {
+            self.prepare_channel(seg, ch, &mut prepared);
+            self.transform_channel(&mut prepared, ch, out);
+        }
         self.prepared = prepared;
     }
 
@@ -168,27 +225,33 @@ impl Transformer {
         let len = self.window.len();
         out.resize(len * self.channels, 0.0);
         for (ch, input) in out.chunks_exact_mut(len).enumerate() {
-            let (older, newer) = seg.channel(ch);
-            debug_assert_eq!(older.len() + newer.len(), len);
-            if self.detrend == Detrend::Linear {
-                input[..older.len()].copy_from_slice(older);
-                input[older.len()..].copy_from_slice(newer);
-                detrend(Detrend::Linear, input);
-                for (v, w) in input.iter_mut().zip(&self.window) {
-                    *v *= w;
-                }
-            } else {
-                // Mean removal and window in the one pass that copies.
-                let mean = match self.detrend {
-                    Detrend::Mean => (sum_fast(older) + sum_fast(newer)) / len as f64,
-                    _ => 0.0,
-                };
-                let (head, tail) = input.split_at_mut(older.len());
-                let (w_head, w_tail) = self.window.split_at(older.len());
-                for (part, (src, w)) in [(head, (older, w_head)), (tail, (newer, w_tail))] {
-                    for ((v, x), w) in part.iter_mut().zip(src).zip(w) {
-                        *v = (x - mean) * w;
-                    }
+            self.prepare_channel(seg, ch, input);
+        }
+    }
+
+    /// Detrends and windows channel `ch` of a segment into `input`.
+    fn prepare_channel(&self, seg: &Segment, ch: usize, input: &mut [f64]) {
+        let len = self.window.len();
+        let (older, newer) = seg.channel(ch);
+        debug_assert_eq!(older.len() + newer.len(), len);
+        if self.detrend == Detrend::Linear {
+            input[..older.len()].copy_from_slice(older);
+            input[older.len()..].copy_from_slice(newer);
+            detrend(Detrend::Linear, input);
+            for (v, w) in input.iter_mut().zip(&self.window) {
+                *v *= w;
+            }
+        } else {
+            // Mean removal and window in the one pass that copies.
+            let mean = match self.detrend {
+                Detrend::Mean => (sum_fast(older) + sum_fast(newer)) / len as f64,
+                _ => 0.0,
+            };
+            let (head, tail) = input.split_at_mut(older.len());
+            let (w_head, w_tail) = self.window.split_at(older.len());
+            for (part, (src, w)) in [(head, (older, w_head)), (tail, (newer, w_tail))] {
+                for ((v, x), w) in part.iter_mut().zip(src).zip(w) {
+                    *v = (x - mean) * w;
                 }
             }
         }
@@ -197,20 +260,31 @@ impl Transformer {
     /// Transforms prepared channels (see [`Self::prepare`]; they are used
     /// as scratch) into `out`.
     pub fn transform_prepared(&mut self, prepared: &mut [f64], out: &mut Spectrum) {
-        let bins = self.bins();
         let len = self.window.len();
-        out.re.resize(bins * self.channels, 0.0);
-        out.im.resize(bins * self.channels, 0.0);
+        self.size(out);
         for (ch, input) in prepared.chunks_exact_mut(len).enumerate() {
-            self.fft
-                .process_with_scratch(input, &mut self.output, &mut self.scratch)
-                .expect("buffers are sized by the plan");
-            let re = &mut out.re[ch * bins..(ch + 1) * bins];
-            let im = &mut out.im[ch * bins..(ch + 1) * bins];
-            for ((r, i), x) in re.iter_mut().zip(im.iter_mut()).zip(&self.output) {
-                *r = x.re;
-                *i = x.im;
-            }
+            self.transform_channel(input, ch, out);
+        }
+    }
+
+    fn size(&self, out: &mut Spectrum) {
+        let n = self.bins() * self.channels;
+        out.re.resize(n, 0.0);
+        out.im.resize(n, 0.0);
+    }
+
+    /// Transforms one prepared channel (used as scratch) into channel `ch`
+    /// of `out`.
+    fn transform_channel(&mut self, input: &mut [f64], ch: usize, out: &mut Spectrum) {
+        let bins = self.bins();
+        self.fft
+            .process_with_scratch(input, &mut self.output, &mut self.scratch)
+            .expect("buffers are sized by the plan");
+        let re = &mut out.re[ch * bins..(ch + 1) * bins];
+        let im = &mut out.im[ch * bins..(ch + 1) * bins];
+        for ((r, i), x) in re.iter_mut().zip(im.iter_mut()).zip(&self.output) {
+            *r = x.re;
+            *i = x.im;
         }
     }
 }
@@ -235,6 +309,17 @@ impl Clone for Transformer {
 /// Index of pair (a, b), a <= b, in the packed upper triangle of `n` channels.
 fn pair_index(n: usize, a: usize, b: usize) -> usize {
     a * n - a * (a + 1) / 2 + b
+}
+
+/// Where each pair (a, b) of `c` channels starts in a packed sum of `bins`
+/// bins per pair, for every a and b.
+fn pair_offsets(c: usize, bins: usize) -> Vec<usize> {
+    (0..c * c)
+        .map(|ab| {
+            let (a, b) = (ab / c, ab % c);
+            pair_index(c, a.min(b), a.max(b)) * bins
+        })
+        .collect()
 }
 
 /// A running sum of segment outer products `X_a X_b*`, pair-major
@@ -283,40 +368,58 @@ macro_rules! dispatch {
     };
 }
 
-dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum));
-dispatch!(roll_products, roll_products_wide, roll_products_kernel, (new: &Spectrum, old: &Spectrum, window: &mut CsdSum, interval: Option<&mut CsdSum>));
+dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize));
+dispatch!(fold_products, fold_products_wide, fold_products_kernel, (new: &Spectrum, old: Option<&Spectrum>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
+dispatch!(fold_compact, fold_compact_wide, fold_compact_kernel, (new: &Spectrum, copy: &Compact, old: Option<&Compact>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
 
-/// Channel `a`'s first `n` bins of `x`, whose channels are `stride` bins
+/// Channel `a`'s bins `from..to` of `x`, whose channels are `stride` bins
 /// apart (a sum may cover fewer bins than the transforms keep).
 #[inline(always)]
-fn channel_bins(x: &Spectrum, a: usize, stride: usize, n: usize) -> (&[f64], &[f64]) {
-    let r = a * stride..a * stride + n;
-    (&x.re[r.clone()], &x.im[r])
+fn channel_bins<X: Bins>(
+    x: &X,
+    a: usize,
+    stride: usize,
+    from: usize,
+    to: usize,
+) -> (&[X::T], &[X::T]) {
+    let r = a * stride + from..a * stride + to;
+    let (re, im) = x.parts();
+    (&re[r.clone()], &im[r])
 }
 
-/// One pass for a full window: `window += P(new) - P(old)`, and
-/// `interval += P(new)` when given (same bins), P the outer products.
+/// Pair `p`'s bins `from..to` of `sum`.
 #[inline(always)]
-fn roll_products_kernel(
+fn pair_bins(sum: &mut CsdSum, p: usize, from: usize, to: usize) -> (&mut [f64], &mut [f64]) {
+    let r = p * sum.bins + from..p * sum.bins + to;
+    (&mut sum.re[r.clone()], &mut sum.im[r])
+}
+
+/// One pass over the window's bins: `window += P(new) - P(old)` (only
+/// `+ P(new)` while the window fills), `interval += P(new)` and
+/// `total += P(new)`, P the outer products. The total's further bins are
+/// [`add_products`]'.
+#[inline(always)]
+fn fold_products_kernel(
     new: &Spectrum,
-    old: &Spectrum,
+    old: Option<&Spectrum>,
     window: &mut CsdSum,
-    mut interval: Option<&mut CsdSum>,
+    interval: &mut CsdSum,
+    total: &mut CsdSum,
 ) {
     let (c, bins) = (window.channels, window.bins);
     let stride = new.re.len() / c;
     let mut p = 0;
     for a in 0..c {
-        let (nar, nai) = channel_bins(new, a, stride, bins);
-        let (oar, oai) = channel_bins(old, a, stride, bins);
+        let (nar, nai) = channel_bins(new, a, stride, 0, bins);
         for b in a..c {
-            let (nbr, nbi) = channel_bins(new, b, stride, bins);
-            let (obr, obi) = channel_bins(old, b, stride, bins);
-            let r = p * bins..(p + 1) * bins;
-            let (wr, wi) = (&mut window.re[r.clone()], &mut window.im[r.clone()]);
-            match interval.as_deref_mut() {
-                Some(interval) => {
-                    let (ir, ii) = (&mut interval.re[r.clone()], &mut interval.im[r]);
+            let (nbr, nbi) = channel_bins(new, b, stride, 0, bins);
+            let (wr, wi) = pair_bins(window, p, 0, bins);
+            let (ir, ii) = pair_bins(interval, p, 0, bins);
+            let (tr, ti) = pair_bins(total, p, 0, bins);
+            match old {
+                Some(old) => {
+                    let (oar, oai) = channel_bins(old, a, stride, 0, bins);
+                    let (obr, obi) = channel_bins(old, b, stride, 0, bins);
                     for k in 0..bins {
                         let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
                         let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
@@ -324,14 +427,20 @@ fn roll_products_kernel(
                         wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
                         ir[k] += nr;
                         ii[k] += ni;
+                        tr[k] += nr;
+                        ti[k] += ni;
                     }
                 }
                 None => {
                     for k in 0..bins {
                         let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
                         let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
-                        wr[k] += nr - (oar[k] * obr[k] + oai[k] * obi[k]);
-                        wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
+                        wr[k] += nr;
+                        wi[k] += ni;
+                        ir[k] += nr;
+                        ii[k] += ni;
+                        tr[k] += nr;
+                        ti[k] += ni;
                     }
                 }
             }
@@ -340,22 +449,89 @@ fn roll_products_kernel(
     }
 }
 
-/// `sum += X_a X_b*` for every pair, one segment: the very arithmetic of
-/// [`roll_products_kernel`]'s interval, so that either gives the same sums.
+/// As [`fold_products_kernel`] for a window of [`Compact`] copies: the
+/// window adds and takes out the products of the f32 copies (`copy` is
+/// `new`'s), the interval and the total those of `new` itself.
 #[inline(always)]
-fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum) {
-    let (c, bins) = (sum.channels, sum.bins);
-    let stride = x.re.len() / c;
+fn fold_compact_kernel(
+    new: &Spectrum,
+    copy: &Compact,
+    old: Option<&Compact>,
+    window: &mut CsdSum,
+    interval: &mut CsdSum,
+    total: &mut CsdSum,
+) {
+    let (c, bins) = (window.channels, window.bins);
+    let stride = new.re.len() / c;
     let mut p = 0;
     for a in 0..c {
-        let (ar, ai) = channel_bins(x, a, stride, bins);
+        let (nar, nai) = channel_bins(new, a, stride, 0, bins);
+        let (car, cai) = channel_bins(copy, a, bins, 0, bins);
         for b in a..c {
-            let (br, bi) = channel_bins(x, b, stride, bins);
-            let r = p * bins..(p + 1) * bins;
-            let (sr, si) = (&mut sum.re[r.clone()], &mut sum.im[r]);
+            let (nbr, nbi) = channel_bins(new, b, stride, 0, bins);
+            let (cbr, cbi) = channel_bins(copy, b, bins, 0, bins);
+            let (wr, wi) = pair_bins(window, p, 0, bins);
+            let (ir, ii) = pair_bins(interval, p, 0, bins);
+            let (tr, ti) = pair_bins(total, p, 0, bins);
             for k in 0..bins {
-                sr[k] += ar[k] * br[k] + ai[k] * bi[k];
-                si[k] += ai[k] * br[k] - ar[k] * bi[k];
+                let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
+                let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
+                ir[k] += nr;
+                ii[k] += ni;
+                tr[k] += nr;
+                ti[k] += ni;
+            }
+            let [ar, ai, br, bi] = [car, cai, cbr, cbi];
+            let product = |k: usize| {
+                let [ar, ai, br, bi] = [ar[k], ai[k], br[k], bi[k]].map(f64::from);
+                (ar * br + ai * bi, ai * br - ar * bi)
+            };
+            match old {
+                Some(old) => {
+                    let (oar, oai) = channel_bins(old, a, bins, 0, bins);
+                    let (obr, obi) = channel_bins(old, b, bins, 0, bins);
+                    for k in 0..bins {
+                        let (nr, ni) = product(k);
+                        let [oar, oai, obr, obi] = [oar[k], oai[k], obr[k], obi[k]].map(f64::from);
+                        wr[k] += nr - (oar * obr + oai * obi);
+                        wi[k] += ni - (oai * obr - oar * obi);
+                    }
+                }
+                None => {
+                    for k in 0..bins {
+                        let (nr, ni) = product(k);
+                        wr[k] += nr;
+                        wi[k] += ni;
+                    }
+                }
+            }
+            p += 1;
+        }
+    }
+}
+
+/// `sum += X_a X_b*` for every pair at bins `from..` of one segment: the
+/// very arithmetic of [`fold_products_kernel`], so that either gives the
+/// same sums.
+#[inline(always)]
+fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize) {
+    add_any_products(sum, x, from)
+}
+
+#[inline(always)]
+fn add_any_products<X: Bins>(sum: &mut CsdSum, x: &X, from: usize) {
+    let (c, bins) = (sum.channels, sum.bins);
+    let stride = x.parts().0.len() / c;
+    let mut p = 0;
+    for a in 0..c {
+        let (ar, ai) = channel_bins(x, a, stride, from, bins);
+        for b in a..c {
+            let (br, bi) = channel_bins(x, b, stride, from, bins);
+            let (sr, si) = pair_bins(sum, p, from, bins);
+            for k in 0..bins - from {
+                let [ar, ai, br, bi] = [ar[k], ai[k], br[k], bi[k]].map(Into::<f64>::into);
+                sr[k] += ar * br + ai * bi;
+                si[k] += ai * br - ar * bi;
             }
             p += 1;
         }
@@ -379,7 +555,7 @@ impl CsdSum {
     }
 
     pub fn add(&mut self, x: &Spectrum) {
-        add_products(self, x);
+        add_products(self, x, 0);
         self.count += 1;
     }
 
@@ -411,25 +587,44 @@ impl CsdSum {
         out.segments = self.count;
     }
 
+    /// The averaged density matrix, in this sum's own memory (the whole
+    /// record's at every bin is the largest thing a long segment keeps).
+    pub fn into_density(mut self, scale: &[f64], freqs: &[f64]) -> CsdMatrix {
+        let n = self.count.max(1) as f64;
+        let factor: Vec<f64> = scale.iter().map(|s| s / n).collect();
+        for v in [&mut self.re, &mut self.im] {
+            for row in v.chunks_exact_mut(self.bins) {
+                row.iter_mut().zip(&factor).for_each(|(x, f)| *x *= f);
+            }
+        }
+        let c = self.channels;
+        CsdMatrix {
+            channels: c,
+            bins: self.bins,
+            offsets: pair_offsets(c, self.bins),
+            re: self.re,
+            im: self.im,
+            freqs: freqs.to_vec(),
+            segments: self.count,
+        }
+    }
+
     /// The averaged density matrix.
     pub fn density(&self, scale: &[f64], freqs: &[f64]) -> CsdMatrix {
         let n = self.count.max(1) as f64;
         let factor: Vec<f64> = scale.iter().map(|s| s / n).collect();
         let apply = |v: &[f64]| -> Vec<f64> {
-            v.chunks_exact(self.bins)
-                .flat_map(|row| row.iter().zip(&factor).map(|(x, f)| x * f))
-                .collect()
+            let mut out = Vec::with_capacity(v.len());
+            for row in v.chunks_exact(self.bins) {
+                out.extend(row.iter().zip(&factor).map(|(x, f)| x * f));
+            }
+            out
         };
         let c = self.channels;
         CsdMatrix {
             channels: c,
             bins: self.bins,
-            offsets: (0..c * c)
-                .map(|ab| {
-                    let (a, b) = (ab / c, ab % c);
-                    pair_index(c, a.min(b), a.max(b)) * self.bins
-                })
-                .collect(),
+            offsets: pair_offsets(c, self.bins),
             re: apply(&self.re),
             im: apply(&self.im),
             freqs: freqs.to_vec(),
@@ -517,18 +712,18 @@ impl CsdMatrix {
 }
 
 /// The sums a pipeline keeps over its segments:
-/// - the rolling window over the newest `capacity` segments, at the bins
-///   its snapshots need (those of the records, or every kept bin when the
-///   spectra are wanted at every update);
-/// - the current history interval, and the intervals before (together the
-///   whole record), at every kept bin.
+/// - the rolling window over the newest `capacity` segments, at the
+///   records' bins (what its snapshots estimate);
+/// - the current history interval, at the same bins;
+/// - the total since the start, at every kept bin (the whole record's
+///   spectra, and spectra.csv).
 ///
-/// It keeps the window's transforms at the window's bins (10x smaller
-/// than their outer products for nine channels); a leaving segment's
-/// products are taken out of the window. A window at every bin rolls and
-/// adds to the interval in one pass; a window over fewer bins holds copies
-/// of its bins only, and the interval adds each segment by the same
-/// arithmetic, so that the whole-record sums are identical either way.
+/// It keeps the window's transforms at the window's bins only (10x
+/// smaller than their outer products for nine channels, and a tenth of
+/// the bins at the default bands and long segments); a leaving segment's
+/// products are taken out of the window. One pass over the window's bins
+/// rolls the window and adds to the interval and the total; the total's
+/// further bins are added in a pass of their own, by the same arithmetic.
 ///
 /// Taking a segment out cancels what adding it put in, exactly only in
 /// exact arithmetic: a segment a million times louder than the window
@@ -538,14 +733,26 @@ impl CsdMatrix {
 /// transforms it holds.
 pub struct Rolling {
     capacity: usize,
-    held: VecDeque<Spectrum>,
+    held: Held,
     window: CsdSum,
     interval: CsdSum,
-    completed: CsdSum,
-    /// A held copy that left the window, for the next one.
-    spare_copy: Option<Spectrum>,
+    total: CsdSum,
     /// Times the window was summed afresh.
     pub resums: u64,
+}
+
+/// The window's transforms, and a copy that left it, for the next one.
+enum Held {
+    /// The transforms themselves when the window has every kept bin, else
+    /// copies of its bins.
+    Wide(VecDeque<Spectrum>, Option<Spectrum>),
+    Compact(VecDeque<Compact>, Option<Compact>),
+}
+
+/// A copy that left the window.
+enum Left {
+    Wide(Spectrum),
+    Compact(Compact),
 }
 
 /// A leaving segment this much louder than the window, in any bin, makes
@@ -553,74 +760,163 @@ pub struct Rolling {
 pub const RESUM_RATIO: f64 = 1e5;
 
 impl Rolling {
-    /// A window over `window_bins` (at most `kept`) of transforms of `kept` bins.
+    /// The most the window's copies in f64 and the total may take
+    /// together; past it the copies are held in f32 ([`Compact`]): 3x3
+    /// channels at 1 kHz, segment 65536, a one-hour window and every bin
+    /// kept (76 MB) then fit a small logger.
+    pub const F64_MOST: usize = 64 << 20;
+
+    /// A window (and interval) over `window_bins` (at most `kept`) of
+    /// transforms of `kept` bins.
     pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
+        // More than half the bins: a window at every bin holds the
+        // transforms themselves and sums the total in its own pass, which
+        // is faster than copies and a pass of the total's own.
+        let window_bins = if 2 * window_bins > kept {
+            kept
+        } else {
+            window_bins
+        };
+        let compact = Self::footprint(capacity, window_bins, kept, channels).2;
+        Self::holding(capacity, window_bins, kept, channels, compact)
+    }
+
+    /// What a window of these dimensions takes: bytes of its copies, bytes
+    /// of the total, and whether the copies are f32 (see [`Self::F64_MOST`]).
+    pub fn footprint(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+    ) -> (usize, usize, bool) {
+        let window_bins = if 2 * window_bins > kept {
+            kept
+        } else {
+            window_bins
+        };
+        let window = capacity * channels * window_bins * 16;
+        let total = channels * (channels + 1) / 2 * kept * 16;
+        let compact = window + total > Self::F64_MOST;
+        (if compact { window / 2 } else { window }, total, compact)
+    }
+
+    /// As [`Self::new`], holding f32 copies if `compact`.
+    fn holding(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+        compact: bool,
+    ) -> Self {
+        let window_bins = window_bins.min(kept);
         Self {
             capacity,
-            held: VecDeque::with_capacity(capacity + 1),
-            window: CsdSum::new(window_bins.min(kept), channels),
-            interval: CsdSum::new(kept, channels),
-            completed: CsdSum::new(kept, channels),
-            spare_copy: None,
+            held: if compact {
+                Held::Compact(VecDeque::with_capacity(capacity + 1), None)
+            } else {
+                Held::Wide(VecDeque::with_capacity(capacity + 1), None)
+            },
+            window: CsdSum::new(window_bins, channels),
+            interval: CsdSum::new(window_bins, channels),
+            total: CsdSum::new(kept, channels),
             resums: 0,
         }
     }
 
-    /// Adds a segment; returns the transforms done with, for reuse.
-    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
-        if self.window.bins < self.interval.bins {
-            self.interval.add(&spectrum);
-            let mut copy = self.spare_copy.take().unwrap_or_default();
-            spectrum.narrow_into(self.window.channels, self.window.bins, &mut copy);
-            self.spare_copy = self.hold(copy, false);
-            return Some(spectrum);
-        }
-        self.hold(spectrum, true)
+    /// Whether the window holds f32 copies.
+    pub fn compact(&self) -> bool {
+        matches!(self.held, Held::Compact(..))
     }
 
-    /// Adds `x` (all of the window's bins, or only them) to the window,
-    /// and to the interval in the same pass when `interval` (then the two
-    /// cover the same bins); returns the segment that left.
-    fn hold(&mut self, x: Spectrum, interval: bool) -> Option<Spectrum> {
-        if self.held.len() < self.capacity {
-            self.window.add(&x);
-            if interval {
-                self.interval.add(&x);
+    /// Adds a segment; returns the transforms done with, for reuse.
+    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let full = self.capacity;
+        let old = match &mut self.held {
+            Held::Wide(held, _) if bins == self.total.bins => {
+                let old = (held.len() == full).then(|| held.pop_front().unwrap());
+                let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+                fold_products(&spectrum, old.as_ref(), w, i, t);
+                held.push_back(spectrum);
+                self.count(old.is_some());
+                let old = old?;
+                if self.outweighs_window(&old) {
+                    self.resum();
+                }
+                return Some(old);
             }
-            self.held.push_back(x);
-            return None;
+            Held::Wide(held, spare) => {
+                let mut copy = spare.take().unwrap_or_default();
+                spectrum.narrow_into(c, bins, &mut copy);
+                let old = (held.len() == full).then(|| held.pop_front().unwrap());
+                let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+                fold_products(&copy, old.as_ref(), w, i, t);
+                held.push_back(copy);
+                old.map(Left::Wide)
+            }
+            Held::Compact(held, spare) => {
+                let mut copy = spare.take().unwrap_or_default();
+                copy.narrow_from(&spectrum, c, bins);
+                let old = (held.len() == full).then(|| held.pop_front().unwrap());
+                let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+                fold_compact(&spectrum, &copy, old.as_ref(), w, i, t);
+                held.push_back(copy);
+                old.map(Left::Compact)
+            }
+        };
+        add_products(&mut self.total, &spectrum, bins);
+        self.count(old.is_some());
+        if let Some(old) = old {
+            let loud = match &old {
+                Left::Wide(x) => self.outweighs_window(x),
+                Left::Compact(x) => self.outweighs_window(x),
+            };
+            if loud {
+                self.resum();
+            }
+            match (&mut self.held, old) {
+                (Held::Wide(_, spare), Left::Wide(x)) => *spare = Some(x),
+                (Held::Compact(_, spare), Left::Compact(x)) => *spare = Some(x),
+                _ => unreachable!("a window holds one kind"),
+            }
         }
-        let old = self.held.pop_front().unwrap();
-        let sum = interval.then_some(&mut self.interval);
-        roll_products(&x, &old, &mut self.window, sum);
-        if interval {
-            self.interval.count += 1;
+        Some(spectrum)
+    }
+
+    /// Counts a segment in; `rolled`: one left the window for it.
+    fn count(&mut self, rolled: bool) {
+        if !rolled {
+            self.window.count += 1;
         }
-        self.held.push_back(x);
-        if self.outweighs_window(&old) {
-            self.resum();
-        }
-        Some(old)
+        self.interval.count += 1;
+        self.total.count += 1;
     }
 
     /// Whether `x`'s power in some bin of some channel exceeds the
     /// window's by [`RESUM_RATIO`].
-    fn outweighs_window(&self, x: &Spectrum) -> bool {
+    fn outweighs_window<X: Bins>(&self, x: &X) -> bool {
         let (c, bins) = (self.window.channels, self.window.bins);
-        let stride = x.re.len() / c;
+        let stride = x.parts().0.len() / c;
         (0..c).any(|a| {
             let p = pair_index(c, a, a) * bins;
             let w = &self.window.re[p..p + bins];
-            let (re, im) = channel_bins(x, a, stride, bins);
-            (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
+            let (re, im) = channel_bins(x, a, stride, 0, bins);
+            (0..bins).any(|k| {
+                let (re, im): (f64, f64) = (re[k].into(), im[k].into());
+                re * re + im * im > RESUM_RATIO * w[k].abs()
+            })
         })
     }
 
     /// Sums the window afresh from the transforms it holds.
     fn resum(&mut self) {
         let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
-        for x in &self.held {
-            fresh.add(x);
+        match &self.held {
+            Held::Wide(held, _) => held.iter().for_each(|x| fresh.add(x)),
+            Held::Compact(held, _) => held.iter().for_each(|x| {
+                add_any_products(&mut fresh, x, 0);
+                fresh.count += 1;
+            }),
         }
         self.window = fresh;
         self.resums += 1;
@@ -635,20 +931,21 @@ impl Rolling {
         &self.window
     }
 
-    /// The sum over every segment so far.
-    pub fn cumulative(&self) -> CsdSum {
-        let mut all = self.completed.clone();
-        all.add_sum(&self.interval);
-        all
+    /// The sum over every segment so far, at every kept bin.
+    pub fn total(&self) -> &CsdSum {
+        &self.total
     }
 
-    /// Ends the current history interval: its sum, which joins the
-    /// completed ones.
+    /// The total, for the end of the record: the window's transforms are
+    /// let go first, so that the final spectra have their memory.
+    pub fn into_total(self) -> CsdSum {
+        self.total
+    }
+
+    /// Ends the current history interval: its sum (the window's bins).
     pub fn take_interval(&mut self) -> CsdSum {
         let fresh = CsdSum::new(self.interval.bins, self.interval.channels);
-        let interval = std::mem::replace(&mut self.interval, fresh);
-        self.completed.add_sum(&interval);
-        interval
+        std::mem::replace(&mut self.interval, fresh)
     }
 }
 
@@ -724,7 +1021,7 @@ mod tests {
         let mut second = CsdSum::new(bins, channels);
         (7..14).for_each(|n| second.add(&spectrum(n)));
         assert_eq!(intervals[1].re, second.re);
-        assert_eq!(rolling.cumulative().count, 20);
+        assert_eq!(rolling.total().count, 20);
     }
 
     #[test]
@@ -745,9 +1042,11 @@ mod tests {
                 .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
                 .collect()
         };
-        for window_bins in [bins, 3] {
+        // Small integers: exact in f32 too, so a compact window must match.
+        for (window_bins, compact) in [(bins, false), (2, false), (2, true), (bins, true)] {
             for capacity in [1, 3, 8, 20] {
-                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
+                let mut rolling = Rolling::holding(capacity, window_bins, bins, channels, compact);
+                assert_eq!(rolling.compact(), compact);
                 for n in 1..=30 {
                     rolling.push(spectrum(n));
                     let mut window = CsdSum::new(bins, channels);
@@ -763,11 +1062,46 @@ mod tests {
                     assert_eq!(head(w, window_bins), head(&window, window_bins));
                     // Bit for bit: a window over fewer bins must not change
                     // the whole-record sums.
-                    let c = rolling.cumulative();
+                    let c = rolling.total();
                     assert_eq!((c.count, &c.re, &c.im), (all.count, &all.re, &all.im));
                 }
             }
         }
+    }
+
+    /// f32 copies change the window by their rounding only (a relative
+    /// 2^-24 per value), and leave the interval and the total as they were.
+    #[test]
+    fn a_compact_window_differs_by_f32_rounding_only() {
+        let (bins, channels, capacity) = (40, 3, 12);
+        let spectrum = |seed: usize| {
+            let v = |i: usize| ((seed * 7919 + i * 104_729) % 10007) as f64 / 3001.7 - 1.6;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 13)).collect(),
+            }
+        };
+        let mut wide = Rolling::holding(capacity, 30, bins, channels, false);
+        let mut compact = Rolling::holding(capacity, 30, bins, channels, true);
+        for n in 0..50 {
+            wide.push(spectrum(n));
+            compact.push(spectrum(n));
+        }
+        let (w, c) = (wide.window(), compact.window());
+        let mut worst = 0.0f64;
+        for a in 0..channels {
+            let p = pair_index(channels, a, a) * w.bins;
+            for k in 0..w.bins {
+                worst = worst.max((w.re[p + k] - c.re[p + k]).abs() / w.re[p + k]);
+            }
+        }
+        assert!(worst > 0.0 && worst < 4.0 * f32::EPSILON as f64, "{worst}");
+        assert_eq!(
+            (&wide.total().re, &wide.total().im),
+            (&compact.total().re, &compact.total().im)
+        );
+        let (wi, ci) = (wide.take_interval(), compact.take_interval());
+        assert_eq!((wi.re, wi.im), (ci.re, ci.im));
     }
 
     #[test]

@@ -52,9 +52,12 @@ pub fn run(path: &Path) -> Result<()> {
         s.update_every_s,
         c.output.dir.display()
     );
+    let (window, total, compact) = c.window_bytes();
     println!(
-        "  the rolling window holds {:.1} MB of transforms",
-        c.window_bytes() / 1e6
+        "  the rolling window holds {:.1} MB of transforms ({}, the records' bins), the whole record's sums {:.1} MB (every kept bin)",
+        window / 1e6,
+        if compact { "f32" } else { "f64" },
+        total / 1e6
     );
     for w in c.warnings() {
         println!("  warning: {w}");

@@ -88,8 +88,9 @@ impl Processor {
                 .iter()
                 .filter_map(|h| h.link.map(|l| l.state))
                 .collect();
-            self.outputs
-                .post_spectra(&snap.estimates.matrix, self.pipeline.layout());
+            if let Some(m) = &snap.spectra {
+                self.outputs.post_spectra(m, self.pipeline.layout());
+            }
             notify::status(&status_line(&record));
             self.check_offsets(&record);
             self.last_record = Some(record);
