@@ -2,12 +2,12 @@
 //! through pseudo-terminals, in real time, for ten minutes (or the minutes
 //! given); prints the daemon's CPU use and RSS minute by minute.
 //!
-//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N]]
+//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N [--every-bin]]]
 //!
 //! `--speed X` sends X seconds of data per second (so that a long window
-//! fills within the run); `--segment N` uses N-sample segments, a one-hour
-//! window and `output.spectra_max_hz = 50` (the bands' top), the footprint
-//! case of a small logger.
+//! fills within the run); `--segment N` uses N-sample segments and a
+//! one-hour window, the footprint case of a small logger, with
+//! `output.spectra_max_hz = 50` (the bands' top) unless `--every-bin`.
 
 mod common;
 
@@ -73,7 +73,9 @@ fn main() {
         config.spectra.segment_len = n;
         let step_s = n as f64 * (1.0 - config.spectra.overlap) / 1000.0;
         config.spectra.average_segments = (3600.0 / step_s).round() as usize;
-        config.output.spectra_max_hz = Some(50.0);
+        if !args.iter().any(|a| a == "--every-bin") {
+            config.output.spectra_max_hz = Some(50.0);
+        }
     }
     config.output.dir = tmp.join("out");
     config.daemon.record_dir = tmp.join("rec");
