@@ -195,7 +195,7 @@ impl Worker {
                         SnapshotKind::Rolling => {
                             let m = self.window_density();
                             let spectra = match self.spectra_every {
-                                SpectraEvery::Update => self.total_density(2),
+                                SpectraEvery::Update => self.total_density(),
                                 SpectraEvery::End => None,
                             };
                             (estimate(m, &self.layout, &self.wanted), spectra)
@@ -258,7 +258,6 @@ impl Worker {
             &self.freqs,
             &self.responses,
         )
-        .expect("a new one when none is free")
     }
 
     /// The density of the whole record, at its end (the last thing asked):
@@ -277,24 +276,29 @@ impl Worker {
     }
 
     /// The density of the whole record so far at every kept bin; None when
-    /// `most` of them are out already (then the spectra writer is behind,
-    /// and this version would be skipped anyway).
-    fn total_density(&mut self, most: usize) -> Option<Arc<CsdMatrix>> {
+    /// the spectra writer still holds both of the last two (it is behind,
+    /// and would skip this version anyway): at long segments each is tens
+    /// of MB.
+    fn total_density(&mut self) -> Option<Arc<CsdMatrix>> {
+        const MOST: usize = 2;
+        let held = |m: &Arc<CsdMatrix>| Arc::strong_count(m) > 1;
+        if self.totals.len() >= MOST && self.totals.iter().all(held) {
+            return None;
+        }
         let sum = self.rolling.total();
-        refill(
+        Some(refill(
             &mut self.totals,
-            most,
+            MOST,
             sum,
             &self.scale,
             &self.freqs,
             &self.responses,
-        )
+        ))
     }
 }
 
 /// The density of `sum`, in a matrix of `pool` nobody holds any more, else
-/// in a new one (kept in the pool, which holds at most `most`); None when
-/// every one of `most` is held.
+/// in a new one (kept in the pool while it holds fewer than `most`).
 fn refill(
     pool: &mut Vec<Arc<CsdMatrix>>,
     most: usize,
@@ -302,7 +306,7 @@ fn refill(
     scale: &[f64],
     freqs: &[f64],
     responses: &Option<ChannelResponses>,
-) -> Option<Arc<CsdMatrix>> {
+) -> Arc<CsdMatrix> {
     if let Some(m) = pool.iter_mut().find_map(|m| Arc::get_mut(m)) {
         sum.density_into(scale, freqs, m);
         if let Some(r) = responses {
@@ -310,18 +314,17 @@ fn refill(
         }
     }
     if let Some(m) = pool.iter().find(|m| Arc::strong_count(m) == 1) {
-        return Some(Arc::clone(m));
-    }
-    if pool.len() >= most {
-        return None;
+        return Arc::clone(m);
     }
     let mut fresh = sum.density(scale, freqs);
     if let Some(r) = responses {
         fresh.remove_response(&r.inverse);
     }
     let m = Arc::new(fresh);
-    pool.push(Arc::clone(&m));
-    Some(m)
+    if pool.len() < most {
+        pool.push(Arc::clone(&m));
+    }
+    m
 }
 
 pub struct Pipeline {

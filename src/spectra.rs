@@ -559,13 +559,6 @@ impl CsdSum {
         self.count += 1;
     }
 
-    /// Adds another sum of the same shape.
-    pub fn add_sum(&mut self, other: &CsdSum) {
-        self.re.iter_mut().zip(&other.re).for_each(|(a, b)| *a += b);
-        self.im.iter_mut().zip(&other.im).for_each(|(a, b)| *a += b);
-        self.count += other.count;
-    }
-
     /// The averaged density matrix, written into `out` when it has this
     /// shape (reusing its memory), else into a new one.
     pub fn density_into(&self, scale: &[f64], freqs: &[f64], out: &mut CsdMatrix) {
