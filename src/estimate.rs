@@ -190,6 +190,17 @@ impl Layout {
         self.other_pairs(i, |s| s.channels.len() == n)
     }
 
+    /// Whether channel `c` of sensor `i` gets Holcomb's two-sensor bound:
+    /// one other sensor alone has that channel (see `estimate_bin`).
+    pub fn has_two_sensor(&self, i: usize, c: usize) -> bool {
+        let has = |o: &SensorSlot| o.channels.len() > c;
+        self.other_pairs(i, has).is_empty()
+            && (0..self.sensors.len())
+                .filter(|&o| o != i && has(&self.sensors[o]))
+                .count()
+                == 1
+    }
+
     fn other_pairs(&self, i: usize, ok: impl Fn(&SensorSlot) -> bool) -> Vec<(usize, usize)> {
         let others: Vec<usize> = (0..self.sensors.len())
             .filter(|&j| j != i && ok(&self.sensors[j]))
@@ -430,9 +441,28 @@ pub fn estimate_fitting(
     wanted: &[usize],
     fit: &[usize],
 ) -> Estimates {
+    estimate_with(m, layout, wanted, Fit::Over(fit))
+}
+
+/// Where the relative responses (for the de-rotated three-channel) come
+/// from.
+pub enum Fit<'a> {
+    /// Fit over these bins (sorted) among those wanted.
+    Over(&'a [usize]),
+    /// Fit before, over other bins of the same record: a stretch of bins
+    /// estimated on its own (spectra.csv a chunk at a time).
+    Given(Vec<Option<RelativeResponse>>),
+}
+
+/// As [`estimate`], with the relative responses from `fit`.
+pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: Fit) -> Estimates {
+    let fit_bins: &[usize] = match &fit {
+        Fit::Over(bins) => bins,
+        Fit::Given(_) => &[],
+    };
     // Up to the last bin asked for: the whole record's matrix keeps every
     // bin, and its records read only the bands'.
-    let asked = wanted.iter().chain(fit).max().map_or(0, |k| k + 1);
+    let asked = wanted.iter().chain(fit_bins).max().map_or(0, |k| k + 1);
     let bins = m.bins().min(asked);
     let channels = layout.channels();
     let psd: Vec<Vec<f64>> = (0..channels)
@@ -491,7 +521,7 @@ pub fn estimate_fitting(
         );
         for (plan, good) in plans.iter().zip(&mut good) {
             if let Some(p) = plan {
-                if fit.binary_search(&k).is_err() {
+                if fit_bins.binary_search(&k).is_err() {
                     continue;
                 }
                 if let Some(x) = response_terms(bin, k, p, &psd, &multi_axis) {
@@ -552,21 +582,24 @@ pub fn estimate_fitting(
         }
     }
 
-    let relative: Vec<Option<RelativeResponse>> = plans
-        .iter()
-        .zip(good)
-        .enumerate()
-        .map(|(i, (plan, good))| {
-            let p = plan.as_ref()?;
-            fit_response(
-                &m,
-                &layout.sensors[0].name,
-                &layout.sensors[i].channels,
-                p.n,
-                good,
-            )
-        })
-        .collect();
+    let relative: Vec<Option<RelativeResponse>> = match fit {
+        Fit::Given(relative) => relative,
+        Fit::Over(_) => plans
+            .iter()
+            .zip(good)
+            .enumerate()
+            .map(|(i, (plan, good))| {
+                let p = plan.as_ref()?;
+                fit_response(
+                    &m,
+                    &layout.sensors[0].name,
+                    &layout.sensors[i].channels,
+                    p.n,
+                    good,
+                )
+            })
+            .collect(),
+    };
     let (three_channel_rotated, three_channel_rotated_var) =
         rotated_three_channel(&m, layout, wanted, &multi_pairs, &relative, k_eff, three_f);
     Estimates {

@@ -13,7 +13,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::error::{IoContext, Result};
-use crate::estimate::{Estimates, Layout, estimate_fitting};
+use crate::estimate::{Estimates, Fit, Layout, estimate_fitting, estimate_with};
 use crate::history::{HISTORY_FILE, HistoryRecord};
 use crate::report::Record;
 use crate::spectra::CsdMatrix;
@@ -372,14 +372,10 @@ impl SpectraWriter {
                             None => continue,
                         }
                     };
-                    let wanted: Vec<usize> = (0..m.bins()).collect();
-                    // Rotated by the records' relative responses: fit over
-                    // the bands, whatever bins the spectra keep.
-                    let e = estimate_fitting(m, &layout, &wanted, &layout.band_bins);
                     last_write = std::time::Instant::now();
                     // A failing disk skips this version; the next is tried
                     // (the file is whole either way, old or new).
-                    let csv = |f: &mut File| write_spectra_csv(&layout, &e, f);
+                    let csv = |f: &mut File| write_spectra_csv(&layout, &m, f);
                     match replace_atomically_with(&path, durable, csv) {
                         Ok(()) => {
                             if final_error.is_err() {
@@ -475,13 +471,52 @@ impl Var<'_> {
     }
 }
 
+/// Writes spectra.csv for `m`: an estimate at every bin, made and written a
+/// chunk of rows at a time, so that neither the estimates nor the text of
+/// every bin are in memory at once (tens of MB each at long segments). The
+/// de-rotated three-channel rotates by the relative responses fit over the
+/// bands, as the records do.
 pub fn write_spectra_csv(
     layout: &Layout,
-    e: &Estimates,
+    m: &Arc<CsdMatrix>,
     out: &mut impl Write,
 ) -> std::io::Result<()> {
+    let bands = &layout.band_bins;
+    let fitted = estimate_fitting(Arc::clone(m), layout, bands, bands);
+    out.write_all(spectra_header(layout, &fitted).as_bytes())?;
+    let relative = fitted.relative;
+    // Each chunk's halves are estimated and formatted on the two cores: the
+    // final spectra of a replay are written while everything else waits.
+    const CHUNK_ROWS: usize = 4096;
+    let rows = |from: usize, to: usize| {
+        let part = Arc::new(m.slice(from, to));
+        let all: Vec<usize> = (0..to - from).collect();
+        let e = estimate_with(part, layout, &all, Fit::Given(relative.clone()));
+        spectra_rows(layout, &e)
+    };
+    let n = m.bins();
+    for at in (0..n).step_by(CHUNK_ROWS) {
+        let end = (at + CHUNK_ROWS).min(n);
+        if end - at < 512 {
+            out.write_all(rows(at, end).as_bytes())?;
+            continue;
+        }
+        let mid = at + (end - at) / 2;
+        let (first, second) = std::thread::scope(|s| {
+            let second = s.spawn(|| rows(mid, end));
+            let first = rows(at, mid);
+            (first, second.join().expect("formatting rows cannot fail"))
+        });
+        out.write_all(first.as_bytes())?;
+        out.write_all(second.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// spectra.csv's columns for the estimates `e`, in order.
+fn spectra_columns<'a>(layout: &Layout, e: &'a Estimates) -> Vec<(String, Column<'a>)> {
     let mut cols: Vec<(String, Column)> = Vec::new();
-    for s in &layout.sensors {
+    for (i, s) in layout.sensors.iter().enumerate() {
         let multi = (2..=3).contains(&s.channels.len());
         for (c, ch) in s.channels.iter().enumerate() {
             let a = s.offset + c;
@@ -512,21 +547,32 @@ pub fn write_spectra_csv(
                     cols.push((name, col));
                 }
             }
-            if e.two_sensor[a].iter().any(|v| !v.is_nan()) {
+            if layout.has_two_sensor(i, c) {
                 let name = format!("{id}.noise_two_sensor_upper_bound");
                 cols.push((name, Column::Plain(&e.two_sensor[a])));
             }
         }
     }
+    cols
+}
+
+/// spectra.csv's first line (the columns depend on the layout only; `e`
+/// is any estimates of it).
+fn spectra_header(layout: &Layout, e: &Estimates) -> String {
     let mut header = String::from("freq_hz");
-    for (name, col) in &cols {
+    for (name, col) in &spectra_columns(layout, e) {
         match col {
             Column::Plain(_) => write!(header, ",{name}").unwrap(),
             Column::Estimate(..) => write!(header, ",{name},{name}_lo90,{name}_hi90").unwrap(),
         }
     }
     header.push('\n');
-    out.write_all(header.as_bytes())?;
+    header
+}
+
+/// spectra.csv's rows for every bin of `e`.
+fn spectra_rows(layout: &Layout, e: &Estimates) -> String {
+    let cols = spectra_columns(layout, e);
     // ryu: shortest round-trip digits, several times faster than `{:e}`,
     // which matters when the file is rewritten at every update.
     let rows = |bins: std::ops::Range<usize>| {
@@ -556,28 +602,5 @@ pub fn write_spectra_csv(
         }
         out
     };
-    // Written a chunk of rows at a time, so that the text in memory stays
-    // small at long segments (tens of MB in all), each chunk's second half
-    // formatted on another core: the final spectra of a replay are written
-    // while everything else waits for them.
-    const CHUNK_ROWS: usize = 4096;
-    let n = e.freqs.len();
-    for at in (0..n).step_by(CHUNK_ROWS) {
-        let end = (at + CHUNK_ROWS).min(n);
-        if end - at < 512 {
-            out.write_all(rows(at..end).as_bytes())?;
-            continue;
-        }
-        let mid = at + (end - at) / 2;
-        let (first, second) = std::thread::scope(|s| {
-            let second = s.spawn(|| rows(mid..end));
-            (
-                rows(at..mid),
-                second.join().expect("formatting rows cannot fail"),
-            )
-        });
-        out.write_all(first.as_bytes())?;
-        out.write_all(second.as_bytes())?;
-    }
-    Ok(())
+    rows(0..e.psd.first().map_or(0, Vec::len))
 }

@@ -664,6 +664,29 @@ impl CsdMatrix {
         self.bins
     }
 
+    /// Bins `from..to` alone, as a matrix of their own (bin 0 is `from`).
+    pub fn slice(&self, from: usize, to: usize) -> CsdMatrix {
+        let c = self.channels;
+        let pairs = c * (c + 1) / 2;
+        let n = to - from;
+        let part = |v: &[f64]| -> Vec<f64> {
+            let mut out = Vec::with_capacity(pairs * n);
+            for p in 0..pairs {
+                out.extend_from_slice(&v[p * self.bins + from..p * self.bins + to]);
+            }
+            out
+        };
+        CsdMatrix {
+            channels: c,
+            bins: n,
+            offsets: pair_offsets(c, n),
+            re: part(&self.re),
+            im: part(&self.im),
+            freqs: self.freqs[from..to].to_vec(),
+            segments: self.segments,
+        }
+    }
+
     pub fn channels(&self) -> usize {
         self.channels
     }
