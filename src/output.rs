@@ -487,7 +487,7 @@ pub fn write_spectra_csv(
     let relative = fitted.relative;
     // Each chunk's halves are estimated and formatted on the two cores: the
     // final spectra of a replay are written while everything else waits.
-    const CHUNK_ROWS: usize = 4096;
+    const CHUNK_ROWS: usize = 2048;
     let rows = |from: usize, to: usize| {
         let part = Arc::new(m.slice(from, to));
         let all: Vec<usize> = (0..to - from).collect();
