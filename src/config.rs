@@ -766,18 +766,17 @@ impl Config {
         ((top * len as f64 / self.sample_rate_hz).floor() as usize + 1).min(all)
     }
 
-    /// Bytes the rolling window's copies of the records' bins take, bytes
-    /// of the whole record's sums at every kept bin, and whether the
-    /// copies are f32 (see [`crate::spectra::Rolling::F64_MOST`]).
-    pub fn window_bytes(&self) -> (f64, f64, bool) {
+    /// Bytes the rolling window's transforms of the records' bins take, and
+    /// bytes of the whole record's sums at every kept bin.
+    pub fn window_bytes(&self) -> (f64, f64) {
         let channels: usize = self.sensor.iter().map(|s| s.channels.len()).sum();
-        let (window, total, compact) = crate::spectra::Rolling::footprint(
+        let (window, total) = crate::spectra::Rolling::footprint(
             self.spectra.average_segments,
             crate::pipeline::record_bins(self),
             self.kept_bins(),
             channels,
         );
-        (window as f64, total as f64, compact)
+        (window as f64, total as f64)
     }
 
     /// What `check-config` can foresee: a line rate near the baud, a unit
@@ -790,15 +789,19 @@ impl Config {
             .iter()
             .map(|b| b[1])
             .fold(0.0, f64::max);
+        // The window and the whole record's sums, plus what is in flight at
+        // once: three transforms of every kept bin and a segment's samples.
         let bytes = |c: &Config| {
-            let (window, total, _) = c.window_bytes();
-            window + total
+            let (window, total) = c.window_bytes();
+            let channels: usize = c.sensor.iter().map(|s| s.channels.len()).sum();
+            let transform = (c.kept_bins() * 16 + c.spectra.segment_len * 8) * channels;
+            window + total + 3.0 * transform as f64
         };
-        if bytes(self) > 100e6 && self.output.spectra_max_hz.is_none() {
+        if bytes(self) > 80e6 && self.output.spectra_max_hz.is_none() {
             let mut cut = self.clone();
             cut.output.spectra_max_hz = Some(top);
             out.push(format!(
-                "the rolling window and the whole record's sums for spectra up to Nyquist take {:.0} MB; output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records",
+                "the spectra up to Nyquist take about {:.0} MB (the rolling window, the whole record's sums and the transforms in flight; the process takes some 10 to 20 MB more); output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records",
                 bytes(self) / 1e6,
                 bytes(&cut) / 1e6
             ));

@@ -99,53 +99,6 @@ impl Spectrum {
     }
 }
 
-/// A segment's transforms at the window's bins in f32, as the window holds
-/// them past [`Rolling::F64_MOST`]: half the memory of the largest thing a
-/// long segment keeps. The sums stay f64; only the window's records see the
-/// rounding, as if each channel had an independent noise 150 dB below its
-/// PSD (relative differences of about 6e-8 sqrt(SNR / segments) per bin).
-#[derive(Debug, Clone, Default)]
-struct Compact {
-    re: Vec<f32>,
-    im: Vec<f32>,
-}
-
-impl Compact {
-    /// The first `bins` bins of each of `channels` channels of `x`.
-    fn narrow_from(&mut self, x: &Spectrum, channels: usize, bins: usize) {
-        let stride = x.re.len() / channels;
-        for v in [&mut self.re, &mut self.im] {
-            v.clear();
-            v.reserve_exact(channels * bins);
-        }
-        for a in 0..channels {
-            let (re, im) = channel_bins(x, a, stride, 0, bins);
-            self.re.extend(re.iter().map(|&v| v as f32));
-            self.im.extend(im.iter().map(|&v| v as f32));
-        }
-    }
-}
-
-/// Transforms as the window holds them (f64 or [`Compact`]), channel-major.
-trait Bins {
-    type T: Copy + Into<f64>;
-    fn parts(&self) -> (&[Self::T], &[Self::T]);
-}
-
-impl Bins for Spectrum {
-    type T = f64;
-    fn parts(&self) -> (&[f64], &[f64]) {
-        (&self.re, &self.im)
-    }
-}
-
-impl Bins for Compact {
-    type T = f32;
-    fn parts(&self) -> (&[f32], &[f32]) {
-        (&self.re, &self.im)
-    }
-}
-
 /// Turns segments into per-bin transforms of every channel.
 pub struct Transformer {
     channels: usize,
@@ -370,21 +323,13 @@ macro_rules! dispatch {
 
 dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize));
 dispatch!(fold_products, fold_products_wide, fold_products_kernel, (new: &Spectrum, old: Option<&Spectrum>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
-dispatch!(fold_compact, fold_compact_wide, fold_compact_kernel, (new: &Spectrum, copy: &Compact, old: Option<&Compact>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
 
 /// Channel `a`'s bins `from..to` of `x`, whose channels are `stride` bins
 /// apart (a sum may cover fewer bins than the transforms keep).
 #[inline(always)]
-fn channel_bins<X: Bins>(
-    x: &X,
-    a: usize,
-    stride: usize,
-    from: usize,
-    to: usize,
-) -> (&[X::T], &[X::T]) {
+fn channel_bins(x: &Spectrum, a: usize, stride: usize, from: usize, to: usize) -> (&[f64], &[f64]) {
     let r = a * stride + from..a * stride + to;
-    let (re, im) = x.parts();
-    (&re[r.clone()], &im[r])
+    (&x.re[r.clone()], &x.im[r])
 }
 
 /// Pair `p`'s bins `from..to` of `sum`.
@@ -449,79 +394,13 @@ fn fold_products_kernel(
     }
 }
 
-/// As [`fold_products_kernel`] for a window of [`Compact`] copies: the
-/// window adds and takes out the products of the f32 copies (`copy` is
-/// `new`'s), the interval and the total those of `new` itself.
-#[inline(always)]
-fn fold_compact_kernel(
-    new: &Spectrum,
-    copy: &Compact,
-    old: Option<&Compact>,
-    window: &mut CsdSum,
-    interval: &mut CsdSum,
-    total: &mut CsdSum,
-) {
-    let (c, bins) = (window.channels, window.bins);
-    let stride = new.re.len() / c;
-    let mut p = 0;
-    for a in 0..c {
-        let (nar, nai) = channel_bins(new, a, stride, 0, bins);
-        let (car, cai) = channel_bins(copy, a, bins, 0, bins);
-        for b in a..c {
-            let (nbr, nbi) = channel_bins(new, b, stride, 0, bins);
-            let (cbr, cbi) = channel_bins(copy, b, bins, 0, bins);
-            let (wr, wi) = pair_bins(window, p, 0, bins);
-            let (ir, ii) = pair_bins(interval, p, 0, bins);
-            let (tr, ti) = pair_bins(total, p, 0, bins);
-            for k in 0..bins {
-                let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
-                let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
-                ir[k] += nr;
-                ii[k] += ni;
-                tr[k] += nr;
-                ti[k] += ni;
-            }
-            let [ar, ai, br, bi] = [car, cai, cbr, cbi];
-            let product = |k: usize| {
-                let [ar, ai, br, bi] = [ar[k], ai[k], br[k], bi[k]].map(f64::from);
-                (ar * br + ai * bi, ai * br - ar * bi)
-            };
-            match old {
-                Some(old) => {
-                    let (oar, oai) = channel_bins(old, a, bins, 0, bins);
-                    let (obr, obi) = channel_bins(old, b, bins, 0, bins);
-                    for k in 0..bins {
-                        let (nr, ni) = product(k);
-                        let [oar, oai, obr, obi] = [oar[k], oai[k], obr[k], obi[k]].map(f64::from);
-                        wr[k] += nr - (oar * obr + oai * obi);
-                        wi[k] += ni - (oai * obr - oar * obi);
-                    }
-                }
-                None => {
-                    for k in 0..bins {
-                        let (nr, ni) = product(k);
-                        wr[k] += nr;
-                        wi[k] += ni;
-                    }
-                }
-            }
-            p += 1;
-        }
-    }
-}
-
 /// `sum += X_a X_b*` for every pair at bins `from..` of one segment: the
 /// very arithmetic of [`fold_products_kernel`], so that either gives the
 /// same sums.
 #[inline(always)]
 fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize) {
-    add_any_products(sum, x, from)
-}
-
-#[inline(always)]
-fn add_any_products<X: Bins>(sum: &mut CsdSum, x: &X, from: usize) {
     let (c, bins) = (sum.channels, sum.bins);
-    let stride = x.parts().0.len() / c;
+    let stride = x.re.len() / c;
     let mut p = 0;
     for a in 0..c {
         let (ar, ai) = channel_bins(x, a, stride, from, bins);
@@ -529,9 +408,8 @@ fn add_any_products<X: Bins>(sum: &mut CsdSum, x: &X, from: usize) {
             let (br, bi) = channel_bins(x, b, stride, from, bins);
             let (sr, si) = pair_bins(sum, p, from, bins);
             for k in 0..bins - from {
-                let [ar, ai, br, bi] = [ar[k], ai[k], br[k], bi[k]].map(Into::<f64>::into);
-                sr[k] += ar * br + ai * bi;
-                si[k] += ai * br - ar * bi;
+                sr[k] += ar[k] * br[k] + ai[k] * bi[k];
+                si[k] += ai[k] * br[k] - ar[k] * bi[k];
             }
             p += 1;
         }
@@ -749,26 +627,16 @@ impl CsdMatrix {
 /// transforms it holds.
 pub struct Rolling {
     capacity: usize,
-    held: Held,
+    /// The transforms themselves when the window has every kept bin, else
+    /// copies of its bins.
+    held: VecDeque<Spectrum>,
     window: CsdSum,
     interval: CsdSum,
     total: CsdSum,
+    /// A copy that left the window, for the next one.
+    spare_copy: Option<Spectrum>,
     /// Times the window was summed afresh.
     pub resums: u64,
-}
-
-/// The window's transforms, and a copy that left it, for the next one.
-enum Held {
-    /// The transforms themselves when the window has every kept bin, else
-    /// copies of its bins.
-    Wide(VecDeque<Spectrum>, Option<Spectrum>),
-    Compact(VecDeque<Compact>, Option<Compact>),
-}
-
-/// A copy that left the window.
-enum Left {
-    Wide(Spectrum),
-    Compact(Compact),
 }
 
 /// A leaving segment this much louder than the window, in any bin, makes
@@ -776,163 +644,100 @@ enum Left {
 pub const RESUM_RATIO: f64 = 1e5;
 
 impl Rolling {
-    /// The most the window's copies in f64 and the total may take
-    /// together; past it the copies are held in f32 ([`Compact`]): 3x3
-    /// channels at 1 kHz, segment 65536, a one-hour window and every bin
-    /// kept (76 MB) then fit a small logger.
-    pub const F64_MOST: usize = 64 << 20;
-
     /// A window (and interval) over `window_bins` (at most `kept`) of
     /// transforms of `kept` bins.
     pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
-        // More than half the bins: a window at every bin holds the
-        // transforms themselves and sums the total in its own pass, which
-        // is faster than copies and a pass of the total's own.
-        let window_bins = if 2 * window_bins > kept {
-            kept
-        } else {
-            window_bins
-        };
-        let compact = Self::footprint(capacity, window_bins, kept, channels).2;
-        Self::holding(capacity, window_bins, kept, channels, compact)
+        let window_bins = Self::window_bins(window_bins, kept);
+        Self {
+            capacity,
+            held: VecDeque::with_capacity(capacity + 1),
+            window: CsdSum::new(window_bins, channels),
+            interval: CsdSum::new(window_bins, channels),
+            total: CsdSum::new(kept, channels),
+            spare_copy: None,
+            resums: 0,
+        }
     }
 
-    /// What a window of these dimensions takes: bytes of its copies, bytes
-    /// of the total, and whether the copies are f32 (see [`Self::F64_MOST`]).
+    /// The bins a window asked for `wanted` of `kept` covers: more than
+    /// half the bins, and a window at every bin holds the transforms
+    /// themselves and sums the total in its own pass, which is faster than
+    /// copies and a pass of the total's own.
+    fn window_bins(wanted: usize, kept: usize) -> usize {
+        if 2 * wanted > kept { kept } else { wanted }
+    }
+
+    /// Bytes a window of these dimensions takes: its transforms (or
+    /// copies), and the total.
     pub fn footprint(
         capacity: usize,
         window_bins: usize,
         kept: usize,
         channels: usize,
-    ) -> (usize, usize, bool) {
-        let window_bins = if 2 * window_bins > kept {
-            kept
-        } else {
-            window_bins
-        };
-        let window = capacity * channels * window_bins * 16;
+    ) -> (usize, usize) {
+        let window = capacity * channels * Self::window_bins(window_bins, kept) * 16;
         let total = channels * (channels + 1) / 2 * kept * 16;
-        let compact = window + total > Self::F64_MOST;
-        (if compact { window / 2 } else { window }, total, compact)
-    }
-
-    /// As [`Self::new`], holding f32 copies if `compact`.
-    fn holding(
-        capacity: usize,
-        window_bins: usize,
-        kept: usize,
-        channels: usize,
-        compact: bool,
-    ) -> Self {
-        let window_bins = window_bins.min(kept);
-        Self {
-            capacity,
-            held: if compact {
-                Held::Compact(VecDeque::with_capacity(capacity + 1), None)
-            } else {
-                Held::Wide(VecDeque::with_capacity(capacity + 1), None)
-            },
-            window: CsdSum::new(window_bins, channels),
-            interval: CsdSum::new(window_bins, channels),
-            total: CsdSum::new(kept, channels),
-            resums: 0,
-        }
-    }
-
-    /// Whether the window holds f32 copies.
-    pub fn compact(&self) -> bool {
-        matches!(self.held, Held::Compact(..))
+        (window, total)
     }
 
     /// Adds a segment; returns the transforms done with, for reuse.
     pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
         let (c, bins) = (self.window.channels, self.window.bins);
-        let full = self.capacity;
-        let old = match &mut self.held {
-            Held::Wide(held, _) if bins == self.total.bins => {
-                let old = (held.len() == full).then(|| held.pop_front().unwrap());
-                let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
-                fold_products(&spectrum, old.as_ref(), w, i, t);
-                held.push_back(spectrum);
-                self.count(old.is_some());
-                let old = old?;
-                if self.outweighs_window(&old) {
-                    self.resum();
-                }
-                return Some(old);
-            }
-            Held::Wide(held, spare) => {
-                let mut copy = spare.take().unwrap_or_default();
-                spectrum.narrow_into(c, bins, &mut copy);
-                let old = (held.len() == full).then(|| held.pop_front().unwrap());
-                let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
-                fold_products(&copy, old.as_ref(), w, i, t);
-                held.push_back(copy);
-                old.map(Left::Wide)
-            }
-            Held::Compact(held, spare) => {
-                let mut copy = spare.take().unwrap_or_default();
-                copy.narrow_from(&spectrum, c, bins);
-                let old = (held.len() == full).then(|| held.pop_front().unwrap());
-                let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
-                fold_compact(&spectrum, &copy, old.as_ref(), w, i, t);
-                held.push_back(copy);
-                old.map(Left::Compact)
-            }
+        let every_bin = bins == self.total.bins;
+        let full = self.held.len() == self.capacity;
+        let old = full.then(|| self.held.pop_front().unwrap());
+        let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+        let given_back = if every_bin {
+            fold_products(&spectrum, old.as_ref(), w, i, t);
+            self.held.push_back(spectrum);
+            None
+        } else {
+            let mut copy = self.spare_copy.take().unwrap_or_default();
+            spectrum.narrow_into(c, bins, &mut copy);
+            fold_products(&copy, old.as_ref(), w, i, t);
+            add_products(t, &spectrum, bins);
+            self.held.push_back(copy);
+            Some(spectrum)
         };
-        add_products(&mut self.total, &spectrum, bins);
-        self.count(old.is_some());
-        if let Some(old) = old {
-            let loud = match &old {
-                Left::Wide(x) => self.outweighs_window(x),
-                Left::Compact(x) => self.outweighs_window(x),
-            };
-            if loud {
-                self.resum();
-            }
-            match (&mut self.held, old) {
-                (Held::Wide(_, spare), Left::Wide(x)) => *spare = Some(x),
-                (Held::Compact(_, spare), Left::Compact(x)) => *spare = Some(x),
-                _ => unreachable!("a window holds one kind"),
-            }
-        }
-        Some(spectrum)
-    }
-
-    /// Counts a segment in; `rolled`: one left the window for it.
-    fn count(&mut self, rolled: bool) {
-        if !rolled {
+        if old.is_none() {
             self.window.count += 1;
         }
         self.interval.count += 1;
         self.total.count += 1;
+        let Some(old) = old else {
+            return given_back;
+        };
+        if self.outweighs_window(&old) {
+            self.resum();
+        }
+        match given_back {
+            // A copy left: kept for the next.
+            Some(spectrum) => {
+                self.spare_copy = Some(old);
+                Some(spectrum)
+            }
+            None => Some(old),
+        }
     }
 
     /// Whether `x`'s power in some bin of some channel exceeds the
     /// window's by [`RESUM_RATIO`].
-    fn outweighs_window<X: Bins>(&self, x: &X) -> bool {
+    fn outweighs_window(&self, x: &Spectrum) -> bool {
         let (c, bins) = (self.window.channels, self.window.bins);
-        let stride = x.parts().0.len() / c;
+        let stride = x.re.len() / c;
         (0..c).any(|a| {
             let p = pair_index(c, a, a) * bins;
             let w = &self.window.re[p..p + bins];
             let (re, im) = channel_bins(x, a, stride, 0, bins);
-            (0..bins).any(|k| {
-                let (re, im): (f64, f64) = (re[k].into(), im[k].into());
-                re * re + im * im > RESUM_RATIO * w[k].abs()
-            })
+            (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
         })
     }
 
     /// Sums the window afresh from the transforms it holds.
     fn resum(&mut self) {
         let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
-        match &self.held {
-            Held::Wide(held, _) => held.iter().for_each(|x| fresh.add(x)),
-            Held::Compact(held, _) => held.iter().for_each(|x| {
-                add_any_products(&mut fresh, x, 0);
-                fresh.count += 1;
-            }),
+        for x in &self.held {
+            fresh.add(x);
         }
         self.window = fresh;
         self.resums += 1;
@@ -1058,11 +863,9 @@ mod tests {
                 .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
                 .collect()
         };
-        // Small integers: exact in f32 too, so a compact window must match.
-        for (window_bins, compact) in [(bins, false), (2, false), (2, true), (bins, true)] {
+        for window_bins in [bins, 2] {
             for capacity in [1, 3, 8, 20] {
-                let mut rolling = Rolling::holding(capacity, window_bins, bins, channels, compact);
-                assert_eq!(rolling.compact(), compact);
+                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
                 for n in 1..=30 {
                     rolling.push(spectrum(n));
                     let mut window = CsdSum::new(bins, channels);
@@ -1083,41 +886,6 @@ mod tests {
                 }
             }
         }
-    }
-
-    /// f32 copies change the window by their rounding only (a relative
-    /// 2^-24 per value), and leave the interval and the total as they were.
-    #[test]
-    fn a_compact_window_differs_by_f32_rounding_only() {
-        let (bins, channels, capacity) = (40, 3, 12);
-        let spectrum = |seed: usize| {
-            let v = |i: usize| ((seed * 7919 + i * 104_729) % 10007) as f64 / 3001.7 - 1.6;
-            Spectrum {
-                re: (0..bins * channels).map(v).collect(),
-                im: (0..bins * channels).map(|i| v(i + 13)).collect(),
-            }
-        };
-        let mut wide = Rolling::holding(capacity, 30, bins, channels, false);
-        let mut compact = Rolling::holding(capacity, 30, bins, channels, true);
-        for n in 0..50 {
-            wide.push(spectrum(n));
-            compact.push(spectrum(n));
-        }
-        let (w, c) = (wide.window(), compact.window());
-        let mut worst = 0.0f64;
-        for a in 0..channels {
-            let p = pair_index(channels, a, a) * w.bins;
-            for k in 0..w.bins {
-                worst = worst.max((w.re[p + k] - c.re[p + k]).abs() / w.re[p + k]);
-            }
-        }
-        assert!(worst > 0.0 && worst < 4.0 * f32::EPSILON as f64, "{worst}");
-        assert_eq!(
-            (&wide.total().re, &wide.total().im),
-            (&compact.total().re, &compact.total().im)
-        );
-        let (wi, ci) = (wide.take_interval(), compact.take_interval());
-        assert_eq!((wi.re, wi.im), (ci.re, ci.im));
     }
 
     #[test]

@@ -52,11 +52,10 @@ pub fn run(path: &Path) -> Result<()> {
         s.update_every_s,
         c.output.dir.display()
     );
-    let (window, total, compact) = c.window_bytes();
+    let (window, total) = c.window_bytes();
     println!(
-        "  the rolling window holds {:.1} MB of transforms ({}, the records' bins), the whole record's sums {:.1} MB (every kept bin)",
+        "  the rolling window holds {:.1} MB of transforms (the records' bins), the whole record's sums {:.1} MB (every kept bin)",
         window / 1e6,
-        if compact { "f32" } else { "f64" },
         total / 1e6
     );
     for w in c.warnings() {
