@@ -5,9 +5,10 @@
 //!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N [--every-bin]]]
 //!
 //! `--speed X` sends X seconds of data per second (so that a long window
-//! fills within the run); `--segment N` uses N-sample segments and a
-//! one-hour window, the footprint case of a small logger, with
-//! `output.spectra_max_hz = 50` (the bands' top) unless `--every-bin`.
+//! fills within the run); `--segment N` uses N-sample segments, a
+//! one-hour window and bands up to 50 Hz, the footprint case of a small
+//! logger, with `output.spectra_max_hz = 50` (the bands' top) unless
+//! `--every-bin`.
 
 mod common;
 
@@ -73,6 +74,8 @@ fn main() {
         config.spectra.segment_len = n;
         let step_s = n as f64 * (1.0 - config.spectra.overlap) / 1000.0;
         config.spectra.average_segments = (3600.0 / step_s).round() as usize;
+        // The footprint bench's case: the scenario's bands, up to 50 Hz.
+        config.output.bands_hz = vec![[0.1, 1.0], [1.0, 10.0], [10.0, 50.0]];
         if !args.iter().any(|a| a == "--every-bin") {
             config.output.spectra_max_hz = Some(50.0);
         }
