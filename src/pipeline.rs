@@ -541,11 +541,6 @@ impl Pipeline {
         &self.config
     }
 
-    /// Which snapshots carry the spectra at every kept bin.
-    pub fn spectra_every(&self) -> SpectraEvery {
-        self.spectra
-    }
-
     pub fn layout(&self) -> &Layout {
         &self.layout
     }
