@@ -241,9 +241,7 @@ impl Worker {
     fn interval_density(&mut self) -> Arc<CsdMatrix> {
         let sum = self.rolling.take_interval();
         let mut m = sum.density(&self.scale, &self.freqs);
-        if let Some(r) = &self.responses {
-            m.remove_response(&r.inverse);
-        }
+        in_units(&mut m, &self.responses);
         Arc::new(m)
     }
 
@@ -269,9 +267,7 @@ impl Worker {
         self.totals.clear();
         self.spectra.clear();
         let mut m = total.into_density(&self.scale, &self.freqs);
-        if let Some(r) = &self.responses {
-            m.remove_response(&r.inverse);
-        }
+        in_units(&mut m, &self.responses);
         Arc::new(m)
     }
 
@@ -297,6 +293,13 @@ impl Worker {
     }
 }
 
+/// Divides out the channels' responses, when removed (physical units).
+fn in_units(m: &mut CsdMatrix, responses: &Option<ChannelResponses>) {
+    if let Some(r) = responses {
+        m.remove_response(&r.inverse);
+    }
+}
+
 /// The density of `sum`, in a matrix of `pool` nobody holds any more, else
 /// in a new one (kept in the pool while it holds fewer than `most`).
 fn refill(
@@ -309,17 +312,13 @@ fn refill(
 ) -> Arc<CsdMatrix> {
     if let Some(m) = pool.iter_mut().find_map(|m| Arc::get_mut(m)) {
         sum.density_into(scale, freqs, m);
-        if let Some(r) = responses {
-            m.remove_response(&r.inverse);
-        }
+        in_units(m, responses);
     }
     if let Some(m) = pool.iter().find(|m| Arc::strong_count(m) == 1) {
         return Arc::clone(m);
     }
     let mut fresh = sum.density(scale, freqs);
-    if let Some(r) = responses {
-        fresh.remove_response(&r.inverse);
-    }
+    in_units(&mut fresh, responses);
     let m = Arc::new(fresh);
     if pool.len() < most {
         pool.push(Arc::clone(&m));
