@@ -2,13 +2,14 @@
 //! through pseudo-terminals, in real time, for ten minutes (or the minutes
 //! given); prints the daemon's CPU use and RSS minute by minute.
 //!
-//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N [--every-bin]]]
+//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N [--every-bin | --to-50]]]
 //!
 //! `--speed X` sends X seconds of data per second (so that a long window
 //! fills within the run); `--segment N` uses N-sample segments, a
 //! one-hour window and bands up to 50 Hz, the footprint case of a small
-//! logger, with `output.spectra_max_hz = 50` (the bands' top) unless
-//! `--every-bin`.
+//! logger, with spectra.csv on its default grid; `--every-bin` keeps every
+//! bin (`output.spectra_step = 1`), `--to-50` only those to the bands' top
+//! (`output.spectra_max_hz = 50`).
 
 mod common;
 
@@ -76,7 +77,10 @@ fn main() {
         config.spectra.average_segments = (3600.0 / step_s).round() as usize;
         // The footprint bench's case: the scenario's bands, up to 50 Hz.
         config.output.bands_hz = vec![[0.1, 1.0], [1.0, 10.0], [10.0, 50.0]];
-        if !args.iter().any(|a| a == "--every-bin") {
+        if args.iter().any(|a| a == "--every-bin") {
+            config.output.spectra_step = Some(1);
+        }
+        if args.iter().any(|a| a == "--to-50") {
             config.output.spectra_max_hz = Some(50.0);
         }
     }
@@ -93,13 +97,14 @@ fn main() {
         .expect("target/release/huddle: run `cargo build --release` first");
     let pid = child.id();
     println!(
-        "3 triaxial boards at 1 kHz through ptys, {minutes} min at {speed}x real time, segments of {}, a window of {} segments, spectra to {}, {} cores",
+        "3 triaxial boards at 1 kHz through ptys, {minutes} min at {speed}x real time, segments of {}, a window of {} segments, spectra to {}, {} rows, {} cores",
         config.spectra.segment_len,
         config.spectra.average_segments,
         config
             .output
             .spectra_max_hz
             .map_or("Nyquist".into(), |f| format!("{f} Hz")),
+        config.spectra_grid().len(),
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!("{:>6} {:>14} {:>10}", "minute", "CPU % of core", "RSS MB");

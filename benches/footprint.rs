@@ -1,9 +1,10 @@
 //! Memory at long segments: three triaxial sensors at 1 kHz (the bundled
 //! scenario), segments of 16384, 32768 and 65536 samples at 50 % overlap,
 //! a one-hour rolling window, the default bands (up to 50 Hz). Each is
-//! replayed in a fresh process, once keeping every bin (the default) and
-//! once with `output.spectra_max_hz = 50` (the bins the bands need); prints
-//! peak RSS and time.
+//! replayed in a fresh process three times: with spectra.csv at every bin
+//! (`output.spectra_step = 1`), on its default grid (every bin up to the
+//! bands' top, every n-th above), and with `output.spectra_max_hz = 50`
+//! (the bins the bands need); prints peak RSS and time.
 //!
 //!     cargo bench --bench footprint [-- HOURS]     (default 1.25 h of data)
 
@@ -87,23 +88,28 @@ fn main() {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!(
-        "{:>8} {:>9} {:>18} {:>12} {:>10} {:>14}",
-        "segment", "segments", "spectra kept", "bins kept", "time s", "peak RSS MB"
+        "{:>8} {:>9} {:>20} {:>10} {:>10} {:>14}",
+        "segment", "segments", "spectra.csv", "rows", "time s", "peak RSS MB"
     );
     for segment_len in [16384usize, 32768, 65536] {
-        for max_hz in [None, Some(50.0)] {
+        let cases = [
+            ("every bin to 500 Hz", Some(1), None),
+            ("default grid", None, None),
+            ("to 50 Hz", None, Some(50.0)),
+        ];
+        for (label, step, max_hz) in cases {
             let mut config = base.clone();
             config.spectra.segment_len = segment_len;
             let step_s = segment_len as f64 * (1.0 - config.spectra.overlap) / 1000.0;
             config.spectra.average_segments = (3600.0 / step_s).round() as usize;
             config.output.spectra_max_hz = max_hz;
+            config.output.spectra_step = step;
             std::fs::write(fixture.join("huddle.toml"), config.to_toml()).unwrap();
             let (rss_kb, secs) = replay(&fixture, &tmp.join("out"));
             println!(
-                "{segment_len:>8} {:>9} {:>18} {:>12} {secs:>10.2} {:>14.1}",
+                "{segment_len:>8} {:>9} {label:>20} {:>10} {secs:>10.2} {:>14.1}",
                 config.spectra.average_segments,
-                max_hz.map_or("all (to 500 Hz)".into(), |m| format!("to {m} Hz")),
-                config.kept_bins(),
+                config.spectra_grid().len(),
                 rss_kb as f64 / 1024.0
             );
         }

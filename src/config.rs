@@ -215,6 +215,10 @@ pub struct OutputConfig {
     /// to Nyquist. Memory scales with it at long segments.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra_max_hz: Option<f64>,
+    /// Above the records' bins, spectra.csv (and the whole record's sums)
+    /// keep every n-th bin; None: as [`Config::spectra_step`] chooses.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spectra_step: Option<usize>,
 }
 
 /// How the boards' streams are put side by side.
@@ -289,6 +293,7 @@ impl Default for OutputConfig {
             bands_hz: vec![[0.1, 1.0], [1.0, 10.0]],
             history_every_s: 3600.0,
             spectra_max_hz: None,
+            spectra_step: None,
         }
     }
 }
@@ -447,6 +452,7 @@ struct RawOutput {
     bands_hz: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
     history_every_s: Option<Spanned<f64>>,
     spectra_max_hz: Option<Spanned<f64>>,
+    spectra_step: Option<Spanned<usize>>,
 }
 
 #[derive(Deserialize, Default)]
@@ -766,14 +772,25 @@ impl Config {
         ((top * len as f64 / self.sample_rate_hz).floor() as usize + 1).min(all)
     }
 
+    /// The bins the whole record is summed at, and spectra.csv shows: see
+    /// [`crate::spectra::SpectraGrid`].
+    pub fn spectra_grid(&self) -> crate::spectra::SpectraGrid {
+        let records = crate::pipeline::record_bins(self);
+        let kept = self.kept_bins();
+        let step = self
+            .output
+            .spectra_step
+            .unwrap_or_else(|| crate::spectra::SpectraGrid::default_step(records));
+        crate::spectra::SpectraGrid::new(records, kept, step)
+    }
+
     /// Bytes the rolling window's transforms of the records' bins take, and
-    /// bytes of the whole record's sums at every kept bin.
+    /// bytes of the whole record's sums (at the bins of [`Self::spectra_grid`]).
     pub fn window_bytes(&self) -> (f64, f64) {
         let channels: usize = self.sensor.iter().map(|s| s.channels.len()).sum();
         let (window, total) = crate::spectra::Rolling::footprint(
             self.spectra.average_segments,
-            crate::pipeline::record_bins(self),
-            self.kept_bins(),
+            &self.spectra_grid(),
             channels,
         );
         (window as f64, total as f64)
@@ -790,18 +807,30 @@ impl Config {
             .map(|b| b[1])
             .fold(0.0, f64::max);
         // The window and the whole record's sums, plus what is in flight at
-        // once: three transforms of every kept bin and a segment's samples.
+        // once (measured: two transforms of every kept bin, and the
+        // segmenter's samples).
         let bytes = |c: &Config| {
             let (window, total) = c.window_bytes();
             let channels: usize = c.sensor.iter().map(|s| s.channels.len()).sum();
-            let transform = (c.kept_bins() * 16 + c.spectra.segment_len * 8) * channels;
-            window + total + 3.0 * transform as f64
+            let in_flight = (2 * c.kept_bins() * 16 + c.spectra.segment_len * 8) * channels;
+            window + total + in_flight as f64
         };
         if bytes(self) > 80e6 && self.output.spectra_max_hz.is_none() {
             let mut cut = self.clone();
             cut.output.spectra_max_hz = Some(top);
+            let mut stepped = self.clone();
+            stepped.output.spectra_step = None;
+            let default_step = if stepped.spectra_grid().step > self.spectra_grid().step {
+                format!(
+                    "; the default output.spectra_step ({}) keeps {:.0} MB",
+                    stepped.spectra_grid().step,
+                    bytes(&stepped) / 1e6
+                )
+            } else {
+                String::new()
+            };
             out.push(format!(
-                "the spectra up to Nyquist take about {:.0} MB (the rolling window, the whole record's sums and the transforms in flight; the process takes some 10 to 20 MB more); output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records",
+                "the spectra take about {:.0} MB (the rolling window, the whole record's sums and the transforms in flight; the process takes some 10 to 20 MB more); output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records{default_step}",
                 bytes(self) / 1e6,
                 bytes(&cut) / 1e6
             ));
@@ -1257,6 +1286,19 @@ impl RawOutput {
         }
         if let Some(v) = self.spectra_max_hz {
             out.spectra_max_hz = Some(bounded(at, "output.spectra_max_hz", &v, 1e-6, nyquist)?);
+        }
+        if let Some(v) = self.spectra_step {
+            let n = *v.get_ref();
+            if !(1..=MAX_SEGMENT_LEN).contains(&n) {
+                return Err(at.error(
+                    Some(v.span()),
+                    "output.spectra_step",
+                    format!(
+                        "{n} is out of range; allowed: 1 (every bin) to {MAX_SEGMENT_LEN} bins; leave it out for the default"
+                    ),
+                ));
+            }
+            out.spectra_step = Some(n);
         }
         let span = self.bands_hz.as_ref().map(|b| b.span());
         if let Some(bands) = self.bands_hz {

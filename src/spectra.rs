@@ -321,7 +321,7 @@ macro_rules! dispatch {
     };
 }
 
-dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize));
+dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize, step: usize));
 dispatch!(fold_products, fold_products_wide, fold_products_kernel, (new: &Spectrum, old: Option<&Spectrum>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
 
 /// Channel `a`'s bins `from..to` of `x`, whose channels are `stride` bins
@@ -394,25 +394,100 @@ fn fold_products_kernel(
     }
 }
 
-/// `sum += X_a X_b*` for every pair at bins `from..` of one segment: the
-/// very arithmetic of [`fold_products_kernel`], so that either gives the
-/// same sums.
+/// `sum += X_a X_b*` for every pair of one segment, at the sum's entries
+/// `from..`: entry `from + j` is bin `from + j * step` (see
+/// [`SpectraGrid`]). The very arithmetic of [`fold_products_kernel`], so
+/// that either gives the same sums, whatever the step.
 #[inline(always)]
-fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize) {
-    let (c, bins) = (sum.channels, sum.bins);
+fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize, step: usize) {
+    let (c, entries) = (sum.channels, sum.bins);
     let stride = x.re.len() / c;
     let mut p = 0;
     for a in 0..c {
-        let (ar, ai) = channel_bins(x, a, stride, from, bins);
+        let (ar, ai) = channel_bins(x, a, stride, from, stride);
         for b in a..c {
-            let (br, bi) = channel_bins(x, b, stride, from, bins);
-            let (sr, si) = pair_bins(sum, p, from, bins);
-            for k in 0..bins - from {
-                sr[k] += ar[k] * br[k] + ai[k] * bi[k];
-                si[k] += ai[k] * br[k] - ar[k] * bi[k];
+            let (br, bi) = channel_bins(x, b, stride, from, stride);
+            let (sr, si) = pair_bins(sum, p, from, entries);
+            if step == 1 {
+                for k in 0..entries - from {
+                    sr[k] += ar[k] * br[k] + ai[k] * bi[k];
+                    si[k] += ai[k] * br[k] - ar[k] * bi[k];
+                }
+            } else {
+                let bins = ar
+                    .iter()
+                    .step_by(step)
+                    .zip(ai.iter().step_by(step))
+                    .zip(br.iter().step_by(step).zip(bi.iter().step_by(step)));
+                for ((sr, si), ((ar, ai), (br, bi))) in sr.iter_mut().zip(si.iter_mut()).zip(bins) {
+                    *sr += ar * br + ai * bi;
+                    *si += ai * br - ar * bi;
+                }
             }
             p += 1;
         }
+    }
+}
+
+/// The bins the whole record is summed at, and spectra.csv shows: every
+/// bin below `dense` (the rolling window's, where the records are), then
+/// every `step`-th bin from `dense` up to the `kept` ones.
+///
+/// Long segments give far more bins above the bands than any plot of a
+/// noise floor can use (65536 samples at 1 kHz: 29,000 bins from 50 to
+/// 500 Hz), and at every one the whole record's sums alone take 24 MB for
+/// nine channels, the daemon's copies for spectra.csv as much again each.
+/// Every value on the grid is the very one a sum at every bin gives there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SpectraGrid {
+    pub dense: usize,
+    pub step: usize,
+    pub kept: usize,
+}
+
+/// spectra.csv's rows per octave just above the records' bins, at least,
+/// when the step is not given (and more at higher octaves).
+pub const SPECTRA_ROWS_PER_OCTAVE: usize = 512;
+
+impl SpectraGrid {
+    /// The grid for records up to bin `records` (exclusive) of `kept`
+    /// bins: a window that covers every bin (see [`Rolling`]) makes it
+    /// dense throughout.
+    pub fn new(records: usize, kept: usize, step: usize) -> Self {
+        let dense = Rolling::window_bins(records, kept);
+        let step = if dense >= kept { 1 } else { step.max(1) };
+        Self { dense, step, kept }
+    }
+
+    /// Every bin of `kept`.
+    pub fn every_bin(kept: usize) -> Self {
+        Self::new(kept, kept, 1)
+    }
+
+    /// The step that keeps [`SPECTRA_ROWS_PER_OCTAVE`] rows per octave at
+    /// the records' top (bin `records - 1`): 1 up to segments of about
+    /// 16384 samples at 1 kHz with bands to 50 Hz.
+    pub fn default_step(records: usize) -> usize {
+        (records.saturating_sub(1) / SPECTRA_ROWS_PER_OCTAVE).max(1)
+    }
+
+    /// How many bins the grid has.
+    pub fn len(&self) -> usize {
+        self.dense + (self.kept - self.dense).div_ceil(self.step)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The FFT bin of each of the grid's entries, in order.
+    pub fn bins(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.dense).chain((self.dense..self.kept).step_by(self.step))
+    }
+
+    /// `values` (one per kept bin) at the grid's bins.
+    pub fn sample<T: Copy>(&self, values: &[T]) -> Vec<T> {
+        self.bins().map(|k| values[k]).collect()
     }
 }
 
@@ -433,7 +508,7 @@ impl CsdSum {
     }
 
     pub fn add(&mut self, x: &Spectrum) {
-        add_products(self, x, 0);
+        add_products(self, x, 0, 1);
         self.count += 1;
     }
 
@@ -632,7 +707,9 @@ pub struct Rolling {
     held: VecDeque<Spectrum>,
     window: CsdSum,
     interval: CsdSum,
+    /// At the bins of a [`SpectraGrid`]: the window's, then every `step`-th.
     total: CsdSum,
+    step: usize,
     /// A copy that left the window, for the next one.
     spare_copy: Option<Spectrum>,
     /// Times the window was summed afresh.
@@ -644,16 +721,16 @@ pub struct Rolling {
 pub const RESUM_RATIO: f64 = 1e5;
 
 impl Rolling {
-    /// A window (and interval) over `window_bins` (at most `kept`) of
-    /// transforms of `kept` bins.
-    pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
-        let window_bins = Self::window_bins(window_bins, kept);
+    /// A window (and interval) over the grid's dense bins, and the total at
+    /// every bin of the grid, of transforms of `grid.kept` bins.
+    pub fn new(capacity: usize, grid: &SpectraGrid, channels: usize) -> Self {
         Self {
             capacity,
             held: VecDeque::with_capacity(capacity + 1),
-            window: CsdSum::new(window_bins, channels),
-            interval: CsdSum::new(window_bins, channels),
-            total: CsdSum::new(kept, channels),
+            window: CsdSum::new(grid.dense, channels),
+            interval: CsdSum::new(grid.dense, channels),
+            total: CsdSum::new(grid.len(), channels),
+            step: grid.step,
             spare_copy: None,
             resums: 0,
         }
@@ -667,23 +744,18 @@ impl Rolling {
         if 2 * wanted > kept { kept } else { wanted }
     }
 
-    /// Bytes a window of these dimensions takes: its transforms (or
-    /// copies), and the total.
-    pub fn footprint(
-        capacity: usize,
-        window_bins: usize,
-        kept: usize,
-        channels: usize,
-    ) -> (usize, usize) {
-        let window = capacity * channels * Self::window_bins(window_bins, kept) * 16;
-        let total = channels * (channels + 1) / 2 * kept * 16;
+    /// Bytes a window over `grid` takes: its transforms (or copies), and
+    /// the total.
+    pub fn footprint(capacity: usize, grid: &SpectraGrid, channels: usize) -> (usize, usize) {
+        let window = capacity * channels * grid.dense * 16;
+        let total = channels * (channels + 1) / 2 * grid.len() * 16;
         (window, total)
     }
 
     /// Adds a segment; returns the transforms done with, for reuse.
     pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
         let (c, bins) = (self.window.channels, self.window.bins);
-        let every_bin = bins == self.total.bins;
+        let every_bin = bins == spectrum.re.len() / c;
         let full = self.held.len() == self.capacity;
         let old = full.then(|| self.held.pop_front().unwrap());
         let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
@@ -695,7 +767,7 @@ impl Rolling {
             let mut copy = self.spare_copy.take().unwrap_or_default();
             spectrum.narrow_into(c, bins, &mut copy);
             fold_products(&copy, old.as_ref(), w, i, t);
-            add_products(t, &spectrum, bins);
+            add_products(t, &spectrum, bins, self.step);
             self.held.push_back(copy);
             Some(spectrum)
         };
@@ -798,7 +870,7 @@ mod tests {
             }
         };
         for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
-            let mut rolling = Rolling::new(capacity, bins, bins, channels);
+            let mut rolling = Rolling::new(capacity, &SpectraGrid::every_bin(bins), channels);
             for n in 0..40 {
                 rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
             }
@@ -827,7 +899,7 @@ mod tests {
                 .map(|i| (seed * i) as f64 * 0.5)
                 .collect(),
         };
-        let mut rolling = Rolling::new(3, bins, bins, channels);
+        let mut rolling = Rolling::new(3, &SpectraGrid::every_bin(bins), channels);
         let mut intervals = Vec::new();
         for n in 0..20 {
             rolling.push(spectrum(n));
@@ -847,7 +919,8 @@ mod tests {
 
     #[test]
     fn rolling_window_and_cumulative_match_direct_sums() {
-        let (bins, channels) = (5, 3);
+        let (bins, channels) = (9, 3);
+        let pairs = channels * (channels + 1) / 2;
         let spectrum = |seed: usize| {
             let v = |i: usize| ((seed * 31 + i * 17) % 23) as f64 - 11.0;
             Spectrum {
@@ -855,17 +928,20 @@ mod tests {
                 im: (0..bins * channels).map(|i| v(i + 100)).collect(),
             }
         };
-        // Pair p's first `n` bins of a sum.
-        let head = |s: &CsdSum, n: usize| -> Vec<(f64, f64)> {
-            let pairs = channels * (channels + 1) / 2;
+        // Pair p's bins `at` of a sum.
+        let pick = |s: &CsdSum, at: &[usize]| -> Vec<(f64, f64)> {
             (0..pairs)
-                .flat_map(|p| (0..n).map(move |k| (p, k)))
+                .flat_map(|p| at.iter().map(move |&k| (p, k)))
                 .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
                 .collect()
         };
-        for window_bins in [bins, 2] {
+        for (window_bins, step) in [(bins, 1), (3, 1), (3, 2), (3, 4), (3, 10)] {
+            let grid = SpectraGrid::new(window_bins, bins, step);
+            let at: Vec<usize> = grid.bins().collect();
+            assert_eq!(at.len(), grid.len());
+            let dense: Vec<usize> = (0..window_bins).collect();
             for capacity in [1, 3, 8, 20] {
-                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
+                let mut rolling = Rolling::new(capacity, &grid, channels);
                 for n in 1..=30 {
                     rolling.push(spectrum(n));
                     let mut window = CsdSum::new(bins, channels);
@@ -878,14 +954,32 @@ mod tests {
                     }
                     let w = rolling.window();
                     assert_eq!((w.count, w.bins), (window.count, window_bins));
-                    assert_eq!(head(w, window_bins), head(&window, window_bins));
-                    // Bit for bit: a window over fewer bins must not change
-                    // the whole-record sums.
+                    assert_eq!(pick(w, &dense), pick(&window, &dense));
+                    // Bit for bit: a window over fewer bins, and a grid
+                    // that skips bins above it, must not change the
+                    // whole-record sums where they are kept.
                     let c = rolling.total();
-                    assert_eq!((c.count, &c.re, &c.im), (all.count, &all.re, &all.im));
+                    let entries: Vec<usize> = (0..grid.len()).collect();
+                    assert_eq!(c.count, all.count);
+                    assert_eq!(pick(c, &entries), pick(&all, &at), "step {step}");
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_default_grid_keeps_512_rows_per_octave_above_the_records() {
+        // 65536 samples at 1 kHz, records to 50 Hz (bin 3277): every 6th
+        // bin above, 0.092 Hz apart, 50 / 0.092 = 546 rows per octave.
+        let grid = SpectraGrid::new(3278, 32769, SpectraGrid::default_step(3278));
+        assert_eq!((grid.dense, grid.step), (3278, 6));
+        assert_eq!(grid.len(), 3278 + 4916);
+        assert_eq!(grid.bins().last(), Some(3278 + 4915 * 6));
+        // 16384 samples: every bin.
+        assert_eq!(SpectraGrid::default_step(820), 1);
+        // A window over most bins covers every one, and so does the grid.
+        let wide = SpectraGrid::new(1500, 2049, 6);
+        assert_eq!((wide.dense, wide.step, wide.len()), (2049, 1, 2049));
     }
 
     #[test]

@@ -53,8 +53,25 @@ pub fn run(path: &Path) -> Result<()> {
         c.output.dir.display()
     );
     let (window, total) = c.window_bytes();
+    let grid = c.spectra_grid();
+    let df = c.sample_rate_hz / s.segment_len as f64;
+    let above = if grid.dense >= grid.kept || grid.step == 1 {
+        "every bin".to_string()
+    } else {
+        format!(
+            "every bin below {:.4} Hz, every {}th ({:.4} Hz apart) from there",
+            grid.dense as f64 * df,
+            grid.step,
+            grid.step as f64 * df
+        )
+    };
     println!(
-        "  the rolling window holds {:.1} MB of transforms (the records' bins), the whole record's sums {:.1} MB (every kept bin)",
+        "  spectra.csv: {} rows to {:.4} Hz, {above}",
+        grid.len(),
+        (grid.kept - 1) as f64 * df
+    );
+    println!(
+        "  the rolling window holds {:.1} MB of transforms (the records' bins), the whole record's sums {:.1} MB (spectra.csv's bins)",
         window / 1e6,
         total / 1e6
     );

@@ -466,6 +466,121 @@ fn spectra_max_hz_keeps_the_records_and_cuts_spectra_to_its_bins() {
     }
 }
 
+/// The demo with its bands cut to 10 Hz in a fixture of its own, with
+/// `output.spectra_step = step`; returns spectra.csv and the records.
+fn replay_with_step(
+    tmp: &Path,
+    step: usize,
+    args: &[&str],
+) -> (Vec<(String, Vec<f64>)>, Vec<serde_json::Value>) {
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let mut config = Config::from_file(&demo.join("huddle.toml")).unwrap();
+    config.output.bands_hz = vec![[0.1, 1.0], [1.0, 10.0]];
+    config.output.spectra_step = Some(step);
+    let dir = tmp.join(format!("step-{step}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["s1.bin", "s2.bin", "s3.bin"] {
+        std::fs::copy(demo.join(f), dir.join(f)).unwrap();
+    }
+    std::fs::write(dir.join("huddle.toml"), config.to_toml()).unwrap();
+    let out = tmp.join(format!("out-{step}-{}", args.len()));
+    replay_ok(&dir, &out, args);
+    let spectra = read_csv(&out.join("spectra.csv"));
+    let records = std::fs::read_to_string(out.join("estimates.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    (spectra, records)
+}
+
+/// Above the records' bins spectra.csv keeps every `spectra_step`-th bin,
+/// with the very values a spectra.csv of every bin has there, at full
+/// speed and paced (the daemon's way); the records do not change.
+#[test]
+fn spectra_step_keeps_every_nth_bin_above_the_records_with_the_same_values() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (every, every_records) = replay_with_step(tmp.path(), 1, &[]);
+    let df = 200.0 / 4096.0;
+    // The records end at 10 Hz, bin 204: the window keeps bins 0..=204.
+    let dense = (10.0 / df) as usize + 1;
+    let every_f = column(&every, "freq_hz").to_vec();
+    assert_eq!(every_f.len(), 2049);
+    for args in [&[][..], &["--speed", "100000"][..]] {
+        let (stepped, records) = replay_with_step(tmp.path(), 4, args);
+        let freqs = column(&stepped, "freq_hz");
+        let bins: Vec<usize> = (0..dense).chain((dense..2049).step_by(4)).collect();
+        assert_eq!(freqs.len(), bins.len(), "{args:?}");
+        for (name, values) in &stepped {
+            let whole = column(&every, name);
+            for (v, &k) in values.iter().zip(&bins) {
+                let w = whole[k];
+                assert!(
+                    *v == w || (v.is_nan() && w.is_nan()),
+                    "{name} at bin {k} ({args:?}): {v} vs {w}"
+                );
+            }
+        }
+        assert_eq!(records.len(), every_records.len());
+        for (a, b) in records.iter().zip(&every_records) {
+            assert_eq!(a["channels"], b["channels"]);
+            assert_eq!(a["relative_response"], b["relative_response"]);
+        }
+    }
+}
+
+/// With responses removed, the whole record's matrix on a stepped grid is
+/// the every-bin one at the grid's bins: each bin is divided by its own
+/// response, not by its neighbour's.
+#[test]
+fn a_stepped_grid_removes_each_bins_own_response() {
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let mut config = Config::from_file(&demo.join("huddle.toml")).unwrap();
+    config.output.bands_hz = vec![[0.1, 1.0], [1.0, 10.0]];
+    let bins = config.spectra.segment_len / 2 + 1;
+    // 1/H different at every bin and channel.
+    let responses = huddle::response::ChannelResponses {
+        inverse: (0..9)
+            .map(|a| {
+                (0..bins)
+                    .map(|k| {
+                        Complex64::from_polar(1.0 + (a * 7 + k) as f64 * 1e-3, k as f64 * 0.01)
+                    })
+                    .collect()
+            })
+            .collect(),
+        quantity: huddle::config::Quantity::Acceleration,
+    };
+    let mut matrix = |step: usize| {
+        config.output.spectra_step = Some(step);
+        let mut pipeline = Pipeline::with_responses(
+            &config,
+            Some(responses.clone()),
+            huddle::pipeline::SpectraEvery::End,
+        );
+        for (s, sensor) in config.sensor.iter().enumerate() {
+            let path = huddle::fixture::capture_path(&demo, sensor);
+            let mut src = CaptureFile::open(&path, BoardDecoder::binary()).unwrap();
+            while let Some(b) = src.next_block().unwrap() {
+                pipeline.push(s, &b).unwrap();
+            }
+        }
+        pipeline.finish().1.unwrap().estimates.matrix
+    };
+    let (every, stepped) = (matrix(1), matrix(5));
+    let grid: Vec<usize> = config.spectra_grid().bins().collect();
+    assert_eq!(config.spectra_grid().step, 5);
+    assert_eq!(stepped.bins(), grid.len());
+    for (i, &k) in grid.iter().enumerate() {
+        assert_eq!(stepped.freqs[i], every.freqs[k]);
+        for a in 0..9 {
+            for b in 0..9 {
+                assert_eq!(stepped.get(i, a, b), every.get(k, a, b), "bin {k}, {a} {b}");
+            }
+        }
+    }
+}
+
 /// A replay at full speed sums its window over the records' bins only, and
 /// shares the transforms between the two cores; a paced replay keeps the
 /// window at every bin, as the daemon does. The records and the final
