@@ -377,10 +377,14 @@ const TILE: usize = 128;
 
 /// Calls `f` for each bin of `wanted` (ascending) with its full matrix,
 /// gathered a tile at a time so that the reads stream through memory.
-fn for_each_bin(m: &CsdMatrix, wanted: &[usize], mut f: impl FnMut(Bin, usize)) {
+fn for_each_bin(
+    m: &CsdMatrix,
+    wanted: &[usize],
+    tile: &mut Vec<Complex64>,
+    mut f: impl FnMut(Bin, usize),
+) {
     let channels = m.channels();
     let cc = channels * channels;
-    let mut tile = Vec::new();
     let mut at = 0;
     while at < wanted.len() {
         let k0 = wanted[at];
@@ -388,7 +392,7 @@ fn for_each_bin(m: &CsdMatrix, wanted: &[usize], mut f: impl FnMut(Bin, usize)) 
         while end < wanted.len() && wanted[end] < k0 + TILE {
             end += 1;
         }
-        m.gather(k0, wanted[end - 1] - k0 + 1, &mut tile);
+        m.gather(k0, wanted[end - 1] - k0 + 1, tile);
         for &k in &wanted[at..end] {
             let bin = Bin {
                 c: channels,
@@ -503,7 +507,9 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
     let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
         plans.iter().map(|_| Vec::new()).collect();
 
-    for_each_bin(&m, wanted, |bin, k| {
+    // One tile for both passes over the bins: it is a few hundred kB.
+    let mut tile = Vec::new();
+    for_each_bin(&m, wanted, &mut tile, |bin, k| {
         estimate_bin(
             bin,
             k,
@@ -600,8 +606,16 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
             })
             .collect(),
     };
-    let (three_channel_rotated, three_channel_rotated_var) =
-        rotated_three_channel(&m, layout, wanted, &multi_pairs, &relative, k_eff, three_f);
+    let (three_channel_rotated, three_channel_rotated_var) = rotated_three_channel(
+        &m,
+        layout,
+        wanted,
+        &multi_pairs,
+        &relative,
+        k_eff,
+        three_f,
+        &mut tile,
+    );
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,
@@ -691,7 +705,7 @@ fn rotated_bin(
 /// sensor whose multi-axis partners all have a relative response (the
 /// first sensor's is the identity), bias-corrected by `factor` like the
 /// three-channel one; and its variance.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 fn rotated_three_channel(
     m: &CsdMatrix,
     layout: &Layout,
@@ -700,6 +714,7 @@ fn rotated_three_channel(
     relative: &[Option<RelativeResponse>],
     k_eff: f64,
     factor: f64,
+    tile: &mut Vec<Complex64>,
 ) -> (Vec<Option<Vec<f64>>>, Vec<Option<Vec<f64>>>) {
     let channels = layout.channels();
     let bins = m.bins().min(wanted.iter().max().map_or(0, |k| k + 1));
@@ -720,6 +735,15 @@ fn rotated_three_channel(
         .iter()
         .map(|t| t.and_then(|t| t.try_inverse()))
         .collect();
+    /// A sensor to estimate: its index, rotations, and estimate and
+    /// variance per channel and bin.
+    struct Rotated {
+        i: usize,
+        t: Vec<Matrix3<f64>>,
+        e: Vec<Vec<f64>>,
+        p: Vec<Vec<f64>>,
+    }
+    let mut sensors: Vec<Rotated> = Vec::new();
     for (i, s) in layout.sensors.iter().enumerate() {
         let pairs = &multi_pairs[i];
         let needed = std::iter::once(i).chain(pairs.iter().flat_map(|&(j, k)| [j, k]));
@@ -735,17 +759,32 @@ fn rotated_three_channel(
             .map(|x| inverse[x].map_or(Matrix3::zeros(), |inv| mi * inv))
             .collect();
         let n = s.channels.len();
-        let (mut e, mut p) = (vec![vec![f64::NAN; bins]; n], vec![vec![f64::NAN; bins]; n]);
-        for_each_bin(m, wanted, |bin, k| {
-            let (v, q) = rotated_bin(bin, layout, i, pairs, &t);
-            for c in 0..n {
-                e[c][k] = v[c] * factor;
-                p[c][k] = (q[c] + v[c] * v[c]) * factor * factor / (2.0 * (k_eff - 1.0).max(1.0));
-            }
+        sensors.push(Rotated {
+            i,
+            t,
+            e: vec![vec![f64::NAN; bins]; n],
+            p: vec![vec![f64::NAN; bins]; n],
         });
-        for (c, (ec, pc)) in e.into_iter().zip(p).enumerate() {
-            est[s.offset + c] = Some(ec);
-            var[s.offset + c] = Some(pc);
+    }
+    if sensors.is_empty() {
+        return (est, var);
+    }
+    // Every sensor in one pass over the bins: gathering them is a third of
+    // the cost of a pass.
+    for_each_bin(m, wanted, tile, |bin, k| {
+        for r in &mut sensors {
+            let (v, q) = rotated_bin(bin, layout, r.i, &multi_pairs[r.i], &r.t);
+            for c in 0..r.e.len() {
+                r.e[c][k] = v[c] * factor;
+                r.p[c][k] = (q[c] + v[c] * v[c]) * factor * factor / (2.0 * (k_eff - 1.0).max(1.0));
+            }
+        }
+    });
+    for r in sensors {
+        let offset = layout.sensors[r.i].offset;
+        for (c, (ec, pc)) in r.e.into_iter().zip(r.p).enumerate() {
+            est[offset + c] = Some(ec);
+            var[offset + c] = Some(pc);
         }
     }
     (est, var)

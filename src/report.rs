@@ -288,15 +288,25 @@ fn motion_limit(
         return None;
     }
     let groups = (bins.len() / 4).min(8);
-    let mut members = vec![Vec::new(); groups];
-    for &k in bins {
+    let group = |k: usize| {
         let g = (groups as f64 * (freqs[k] / lo).ln() / (hi / lo).ln()) as usize;
-        members[g.min(groups - 1)].push(k);
+        g.min(groups - 1)
+    };
+    // The bins ascend, so each group is a run of them: no lists to build
+    // (this ran for every channel, method and band of every record).
+    let mut runs: Vec<&[usize]> = Vec::with_capacity(groups);
+    let (mut start, mut current) = (0, group(bins[0]));
+    for at in 1..bins.len() {
+        let g = group(bins[at]);
+        if g != current {
+            runs.push(&bins[start..at]);
+            (start, current) = (at, g);
+        }
     }
+    runs.push(&bins[start..]);
     // (ln S, ln N, weight) per group with a positive floor.
-    let points: Vec<(f64, f64, f64)> = members
+    let points: Vec<(f64, f64, f64)> = runs
         .iter()
-        .filter(|m| !m.is_empty())
         .filter_map(|m| {
             let s = m.iter().map(|&k| psd[k]).sum::<f64>() / m.len() as f64;
             let n = m.iter().map(|&k| noise[k]).sum::<f64>() / m.len() as f64;
