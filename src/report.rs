@@ -2,7 +2,9 @@
 //! (mean dB and RMS), SNR and coherence; each sensor's relative response and
 //! stream health. One `Record` is one line of `estimates.jsonl`.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
+use std::ops::Range;
 
 use serde::Serialize;
 
@@ -202,16 +204,23 @@ fn method_band(
     psd: &[f64],
     noise: &[f64],
     var: &[f64],
-    bins: &[usize],
+    band: &BandBins,
     freqs: &[f64],
     layout: &Layout,
 ) -> MethodBand {
     let df = freqs.get(1).copied().unwrap_or(0.0);
-    let defined: Vec<usize> = bins
-        .iter()
-        .copied()
-        .filter(|&k| noise[k].is_finite())
-        .collect();
+    let all_defined = band.bins.iter().all(|&k| noise[k].is_finite());
+    let defined: Cow<[usize]> = if all_defined {
+        Cow::Borrowed(&band.bins)
+    } else {
+        Cow::Owned(
+            band.bins
+                .iter()
+                .copied()
+                .filter(|&k| noise[k].is_finite())
+                .collect(),
+        )
+    };
     let nonpositive_bins = defined.iter().filter(|&&k| noise[k] <= 0.0).count();
     if defined.is_empty() {
         return MethodBand {
@@ -232,7 +241,14 @@ fn method_band(
     let positive = n_mean > 0.0;
     let resolved = positive && s_mean >= MOTION_LIMIT_MIN_SNR * n_mean;
     let incoherence = resolved
-        .then(|| motion_limit(psd, noise, var, &defined, freqs, layout))
+        .then(|| {
+            if all_defined {
+                motion_limit(psd, noise, var, &defined, &band.groups, layout)
+            } else {
+                let groups = motion_groups(&defined, freqs);
+                motion_limit(psd, noise, var, &defined, &groups, layout)
+            }
+        })
         .flatten();
     MethodBand {
         coherence_limited: incoherence.is_some(),
@@ -277,36 +293,16 @@ fn motion_limit(
     noise: &[f64],
     var: &[f64],
     bins: &[usize],
-    freqs: &[f64],
+    groups: &[Range<usize>],
     layout: &Layout,
 ) -> Option<f64> {
-    if var.len() != noise.len() || bins.len() < 16 {
+    if var.len() != noise.len() || groups.is_empty() {
         return None;
     }
-    let (lo, hi) = (freqs[bins[0]], freqs[*bins.last()?]);
-    if lo <= 0.0 || hi <= lo {
-        return None;
-    }
-    let groups = (bins.len() / 4).min(8);
-    let group = |k: usize| {
-        let g = (groups as f64 * (freqs[k] / lo).ln() / (hi / lo).ln()) as usize;
-        g.min(groups - 1)
-    };
-    // The bins ascend, so each group is a run of them: no lists to build
-    // (this ran for every channel, method and band of every record).
-    let mut runs: Vec<&[usize]> = Vec::with_capacity(groups);
-    let (mut start, mut current) = (0, group(bins[0]));
-    for at in 1..bins.len() {
-        let g = group(bins[at]);
-        if g != current {
-            runs.push(&bins[start..at]);
-            (start, current) = (at, g);
-        }
-    }
-    runs.push(&bins[start..]);
     // (ln S, ln N, weight) per group with a positive floor.
-    let points: Vec<(f64, f64, f64)> = runs
+    let points: Vec<(f64, f64, f64)> = groups
         .iter()
+        .map(|g| &bins[g.clone()])
         .filter_map(|m| {
             let s = m.iter().map(|&k| psd[k]).sum::<f64>() / m.len() as f64;
             let n = m.iter().map(|&k| noise[k]).sum::<f64>() / m.len() as f64;
@@ -340,6 +336,52 @@ fn motion_limit(
         let ratio = points.iter().map(|p| p.2 * (p.1 - p.0)).sum::<f64>() / w;
         10.0 * ratio / std::f64::consts::LN_10
     })
+}
+
+/// [`motion_limit`]'s groups of a band's bins (ascending): up to eight,
+/// equal in log frequency, as ranges of `bins`; none for fewer than 16
+/// bins. The bins ascend, so each group is a run of them.
+fn motion_groups(bins: &[usize], freqs: &[f64]) -> Vec<Range<usize>> {
+    let (Some(&first), Some(&last)) = (bins.first(), bins.last()) else {
+        return Vec::new();
+    };
+    let (lo, hi) = (freqs[first], freqs[last]);
+    if bins.len() < 16 || lo <= 0.0 || hi <= lo {
+        return Vec::new();
+    }
+    let groups = (bins.len() / 4).min(8);
+    let group = |k: usize| {
+        let g = (groups as f64 * (freqs[k] / lo).ln() / (hi / lo).ln()) as usize;
+        g.min(groups - 1)
+    };
+    let mut runs = Vec::with_capacity(groups);
+    let (mut start, mut current) = (0, group(first));
+    for (at, &k) in bins.iter().enumerate().skip(1) {
+        let g = group(k);
+        if g != current {
+            runs.push(start..at);
+            (start, current) = (at, g);
+        }
+    }
+    runs.push(start..bins.len());
+    runs
+}
+
+/// A band's bins, and their groups for [`motion_limit`]: the same for
+/// every channel and method whose estimate is defined at all of them.
+struct BandBins {
+    bins: Vec<usize>,
+    groups: Vec<Range<usize>>,
+}
+
+impl BandBins {
+    fn new(freqs: &[f64], [lo, hi]: [f64; 2]) -> Self {
+        let bins: Vec<usize> = (1..freqs.len())
+            .filter(|&k| freqs[k] >= lo && freqs[k] <= hi)
+            .collect();
+        let groups = motion_groups(&bins, freqs);
+        Self { bins, groups }
+    }
 }
 
 /// "-140.5..-139.9": a 90 % interval in dB for tables ('-' for a bound
@@ -467,16 +509,16 @@ pub(crate) fn channel_records(
 ) -> Vec<ChannelRecord> {
     let df = e.freqs.get(1).copied().unwrap_or(0.0);
     let freqs = &e.freqs;
+    let band_bins: Vec<BandBins> = bands.iter().map(|&b| BandBins::new(freqs, b)).collect();
     let mut out = Vec::new();
     for s in &layout.sensors {
         for (c, ch) in s.channels.iter().enumerate() {
             let a = s.offset + c;
             let bands = bands
                 .iter()
-                .map(|&[lo, hi]| {
-                    let bins: Vec<usize> = (1..e.freqs.len())
-                        .filter(|&k| e.freqs[k] >= lo && e.freqs[k] <= hi)
-                        .collect();
+                .zip(&band_bins)
+                .map(|(&[lo, hi], band)| {
+                    let bins = &band.bins;
                     let psd = &e.psd[a];
                     let p_sum: f64 = bins.iter().map(|&k| psd[k]).sum();
                     let coh = layout
@@ -501,25 +543,25 @@ pub(crate) fn channel_records(
                         psd_ci90_db: {
                             let var: Vec<f64> = psd.iter().map(|p| p * p / e.k_eff).collect();
                             let mean = p_sum / bins.len().max(1) as f64;
-                            interval_db(mean, layout.sampling.band_mean_variance(&bins, &var))
+                            interval_db(mean, layout.sampling.band_mean_variance(bins, &var))
                         },
                         three_channel: bins.iter().any(|&k| !e.three_channel[a][k].is_nan()).then(
                             || {
                                 let v = &e.three_channel_var[a];
-                                method_band(psd, &e.three_channel[a], v, &bins, freqs, layout)
+                                method_band(psd, &e.three_channel[a], v, band, freqs, layout)
                             },
                         ),
                         two_sensor_upper_bound: bins
                             .iter()
                             .any(|&k| !e.two_sensor[a][k].is_nan())
-                            .then(|| method_band(psd, &e.two_sensor[a], &[], &bins, freqs, layout)),
+                            .then(|| method_band(psd, &e.two_sensor[a], &[], band, freqs, layout)),
                         three_channel_rotated: e.three_channel_rotated[a].as_ref().map(|n| {
                             let v = e.three_channel_rotated_var[a].as_deref().unwrap_or(&[]);
-                            method_band(psd, n, v, &bins, freqs, layout)
+                            method_band(psd, n, v, band, freqs, layout)
                         }),
                         multi_axis: e.multi_axis[a].as_ref().map(|n| {
                             let v = e.multi_axis_var[a].as_deref().unwrap_or(&[]);
-                            method_band(psd, n, v, &bins, freqs, layout)
+                            method_band(psd, n, v, band, freqs, layout)
                         }),
                         coherence: coh,
                     }
