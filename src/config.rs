@@ -788,9 +788,11 @@ impl Config {
     /// bytes of the whole record's sums (at the bins of [`Self::spectra_grid`]).
     pub fn window_bytes(&self) -> (f64, f64) {
         let channels: usize = self.sensor.iter().map(|s| s.channels.len()).sum();
+        let grid = self.spectra_grid();
         let (window, total) = crate::spectra::Rolling::footprint(
             self.spectra.average_segments,
-            &self.spectra_grid(),
+            grid.dense,
+            grid.len(),
             channels,
         );
         (window as f64, total as f64)
@@ -807,12 +809,12 @@ impl Config {
             .map(|b| b[1])
             .fold(0.0, f64::max);
         // The window and the whole record's sums, plus what is in flight at
-        // once (measured: two transforms of every kept bin, and the
-        // segmenter's samples).
+        // once (measured: two transforms, and the segmenter's samples).
         let bytes = |c: &Config| {
             let (window, total) = c.window_bytes();
             let channels: usize = c.sensor.iter().map(|s| s.channels.len()).sum();
-            let in_flight = (2 * c.kept_bins() * 16 + c.spectra.segment_len * 8) * channels;
+            let in_flight =
+                (2 * c.spectra_grid().len() * 16 + c.spectra.segment_len * 8) * channels;
             window + total + in_flight as f64
         };
         if bytes(self) > 80e6 && self.output.spectra_max_hz.is_none() {

@@ -16,7 +16,7 @@ use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
 use crate::segment::Segmenter;
-use crate::spectra::{CsdMatrix, CsdSum, Rolling, SpectraGrid, Spectrum, Transformer};
+use crate::spectra::{CsdMatrix, CsdSum, Rolling, Spectrum, Transformer};
 use crate::transient::TransientGate;
 use crate::wire::Block;
 
@@ -144,10 +144,6 @@ struct Worker {
     history_wanted: Vec<usize>,
     scale: Vec<f64>,
     freqs: Vec<f64>,
-    /// The same at the whole record's bins (see [`SpectraGrid`]).
-    total_scale: Vec<f64>,
-    total_freqs: Vec<f64>,
-    total_responses: Option<ChannelResponses>,
     /// Matrices handed out before: one nobody holds any more is refilled
     /// rather than allocating (and page-faulting) megabytes per update.
     matrices: Vec<Arc<CsdMatrix>>,
@@ -265,13 +261,13 @@ impl Worker {
     /// The density of the whole record, at its end (the last thing asked):
     /// made in the total's own memory once everything else is let go.
     fn final_density(&mut self) -> Arc<CsdMatrix> {
-        let empty = Rolling::new(0, &SpectraGrid::every_bin(0), self.layout.channels());
+        let empty = Rolling::new(0, 0, 0, self.layout.channels());
         let total = std::mem::replace(&mut self.rolling, empty).into_total();
         self.matrices.clear();
         self.totals.clear();
         self.spectra.clear();
-        let mut m = total.into_density(&self.total_scale, &self.total_freqs);
-        in_units(&mut m, &self.total_responses);
+        let mut m = total.into_density(&self.scale, &self.freqs);
+        in_units(&mut m, &self.responses);
         Arc::new(m)
     }
 
@@ -290,9 +286,9 @@ impl Worker {
             &mut self.totals,
             MOST,
             sum,
-            &self.total_scale,
-            &self.total_freqs,
-            &self.total_responses,
+            &self.scale,
+            &self.freqs,
+            &self.responses,
         ))
     }
 }
@@ -407,23 +403,26 @@ impl Pipeline {
         }
         let channels = layout.channels();
         let s = &config.spectra;
-        let transformer = Transformer::new(s, config.sample_rate_hz, channels, config.kept_bins());
-        let bins = transformer.bins();
         let grid = config.spectra_grid();
+        let mut transformer = Transformer::new(s, config.sample_rate_hz, channels, grid);
+        if s.reject_transients {
+            transformer.measure_energy();
+        }
+        let bins = transformer.bins();
+        // The transforms, and so every sum and matrix, are at the grid's
+        // bins: so are the responses.
+        let responses = responses.map(|r| ChannelResponses {
+            inverse: r.inverse.iter().map(|h| grid.sample(h)).collect(),
+            quantity: r.quantity,
+        });
         let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
         let worker = Worker {
-            rolling: Rolling::new(s.average_segments, &grid, channels),
+            rolling: Rolling::new(s.average_segments, grid.dense, bins, channels),
             layout: layout.clone(),
             wanted: band_bins(config),
             history_wanted: history_bins(config),
             scale: transformer.scale().to_vec(),
             freqs: transformer.freqs().to_vec(),
-            total_scale: grid.sample(transformer.scale()),
-            total_freqs: grid.sample(transformer.freqs()),
-            total_responses: responses.as_ref().map(|r| ChannelResponses {
-                inverse: r.inverse.iter().map(|h| grid.sample(h)).collect(),
-                quantity: r.quantity,
-            }),
             matrices: Vec::new(),
             totals: Vec::new(),
             spectra_every: spectra,
@@ -474,7 +473,7 @@ impl Pipeline {
             transients_before_interval: 0,
             transients: s
                 .reject_transients
-                .then(|| TransientGate::new(s.transient_threshold_db, channels, bins)),
+                .then(|| TransientGate::new(s.transient_threshold_db, channels)),
             layout,
             config: config.clone(),
             full: config.clone(),
@@ -644,17 +643,18 @@ impl Pipeline {
                 if shared && *formed % 2 == 0 {
                     let mut prepared = spare_prepared.try_recv().unwrap_or_default();
                     transformer.prepare(&seg, &mut prepared);
-                    segments.push((seg.start, Work::Prepared(prepared)));
+                    segments.push((seg.start, Work::Prepared(prepared), None));
                 } else {
                     let mut spectrum = spare.try_recv().unwrap_or_default();
                     transformer.transform(&seg, &mut spectrum);
-                    segments.push((seg.start, Work::Segment(spectrum)));
+                    let energy = transformer.energy().map(<[f64]>::to_vec);
+                    segments.push((seg.start, Work::Segment(spectrum), energy));
                 }
             });
             let len = self.config.spectra.segment_len as i64;
-            for (start, work) in segments {
-                if let (Some(gate), Work::Segment(spectrum)) = (&mut self.transients, &work) {
-                    if gate.is_transient(spectrum) {
+            for (start, work, energy) in segments {
+                if let (Some(gate), Some(energy)) = (&mut self.transients, &energy) {
+                    if gate.is_transient(energy) {
                         continue;
                     }
                 }

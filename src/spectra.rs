@@ -109,22 +109,33 @@ pub struct Transformer {
     prepared: Vec<f64>,
     output: Vec<Complex64>,
     scratch: Vec<Complex64>,
-    /// Density scale per bin: 1 / (fs sum w^2), doubled except DC and Nyquist.
+    /// Density scale per bin of the grid: 1 / (fs sum w^2), doubled
+    /// except DC and Nyquist.
     scale: Vec<f64>,
     freqs: Vec<f64>,
+    grid: SpectraGrid,
+    /// Per channel, the last transform's energy (see [`Self::measure_energy`]).
+    energy: Option<Vec<f64>>,
 }
 
 impl Transformer {
-    /// Transforms keeping the first `kept` bins (from DC; at most all of
+    /// Transforms keeping the bins of `grid` (from DC; at most all of
     /// them): what the sums and outputs need, so that long segments with
     /// low bands cost only their bins' memory.
-    pub fn new(spectra: &SpectraConfig, sample_rate_hz: f64, channels: usize, kept: usize) -> Self {
+    pub fn new(
+        spectra: &SpectraConfig,
+        sample_rate_hz: f64,
+        channels: usize,
+        grid: SpectraGrid,
+    ) -> Self {
         let len = spectra.segment_len;
         let window = window(spectra.window, len);
         let fft = RealFftPlanner::<f64>::new().plan_fft_forward(len);
-        let bins = kept.min(len / 2 + 1);
+        let all = len / 2 + 1;
+        let grid = SpectraGrid::new(grid.dense.min(all), grid.kept.min(all), grid.step);
         let u: f64 = window.iter().map(|w| w * w).sum();
-        let scale = (0..bins)
+        let scale = grid
+            .bins()
             .map(|k| {
                 let edge = k == 0 || (len % 2 == 0 && k == len / 2);
                 (if edge { 1.0 } else { 2.0 }) / (sample_rate_hz * u)
@@ -139,10 +150,30 @@ impl Transformer {
             window,
             detrend: spectra.detrend,
             scale,
-            freqs: (0..bins)
+            freqs: grid
+                .bins()
                 .map(|k| k as f64 * sample_rate_hz / len as f64)
                 .collect(),
+            grid,
+            energy: None,
         }
+    }
+
+    /// Each channel's energy over every kept bin but DC (its grid's or
+    /// not), measured at each transform from now on: what the transient
+    /// gate compares.
+    pub fn measure_energy(&mut self) {
+        self.energy = Some(vec![0.0; self.channels]);
+    }
+
+    /// The energies of the last transform, if measured.
+    pub fn energy(&self) -> Option<&[f64]> {
+        self.energy.as_deref()
+    }
+
+    /// The grid of bins the transforms keep.
+    pub fn grid(&self) -> SpectraGrid {
+        self.grid
     }
 
     pub fn bins(&self) -> usize {
@@ -227,7 +258,7 @@ impl Transformer {
     }
 
     /// Transforms one prepared channel (used as scratch) into channel `ch`
-    /// of `out`.
+    /// of `out`, at the grid's bins.
     fn transform_channel(&mut self, input: &mut [f64], ch: usize, out: &mut Spectrum) {
         let bins = self.bins();
         self.fft
@@ -235,9 +266,20 @@ impl Transformer {
             .expect("buffers are sized by the plan");
         let re = &mut out.re[ch * bins..(ch + 1) * bins];
         let im = &mut out.im[ch * bins..(ch + 1) * bins];
-        for ((r, i), x) in re.iter_mut().zip(im.iter_mut()).zip(&self.output) {
+        let SpectraGrid { dense, step, kept } = self.grid;
+        let kept_bins = &self.output[..kept];
+        let picked = kept_bins[..dense]
+            .iter()
+            .chain(kept_bins[dense..].iter().step_by(step));
+        for ((r, i), x) in re.iter_mut().zip(im.iter_mut()).zip(picked) {
             *r = x.re;
             *i = x.im;
+        }
+        if let Some(energy) = &mut self.energy {
+            energy[ch] = kept_bins[1..]
+                .iter()
+                .map(|x| x.re * x.re + x.im * x.im)
+                .sum();
         }
     }
 }
@@ -255,6 +297,8 @@ impl Clone for Transformer {
             scratch: self.fft.make_scratch_vec(),
             scale: self.scale.clone(),
             freqs: self.freqs.clone(),
+            grid: self.grid,
+            energy: self.energy.clone(),
         }
     }
 }
@@ -321,7 +365,7 @@ macro_rules! dispatch {
     };
 }
 
-dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize, step: usize));
+dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize));
 dispatch!(fold_products, fold_products_wide, fold_products_kernel, (new: &Spectrum, old: Option<&Spectrum>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
 
 /// Channel `a`'s bins `from..to` of `x`, whose channels are `stride` bins
@@ -394,50 +438,41 @@ fn fold_products_kernel(
     }
 }
 
-/// `sum += X_a X_b*` for every pair of one segment, at the sum's entries
-/// `from..`: entry `from + j` is bin `from + j * step` (see
-/// [`SpectraGrid`]). The very arithmetic of [`fold_products_kernel`], so
-/// that either gives the same sums, whatever the step.
+/// `sum += X_a X_b*` for every pair at bins `from..` of one segment: the
+/// very arithmetic of [`fold_products_kernel`], so that either gives the
+/// same sums.
 #[inline(always)]
-fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize, step: usize) {
-    let (c, entries) = (sum.channels, sum.bins);
+fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize) {
+    let (c, bins) = (sum.channels, sum.bins);
     let stride = x.re.len() / c;
     let mut p = 0;
     for a in 0..c {
-        let (ar, ai) = channel_bins(x, a, stride, from, stride);
+        let (ar, ai) = channel_bins(x, a, stride, from, bins);
         for b in a..c {
-            let (br, bi) = channel_bins(x, b, stride, from, stride);
-            let (sr, si) = pair_bins(sum, p, from, entries);
-            if step == 1 {
-                for k in 0..entries - from {
-                    sr[k] += ar[k] * br[k] + ai[k] * bi[k];
-                    si[k] += ai[k] * br[k] - ar[k] * bi[k];
-                }
-            } else {
-                let bins = ar
-                    .iter()
-                    .step_by(step)
-                    .zip(ai.iter().step_by(step))
-                    .zip(br.iter().step_by(step).zip(bi.iter().step_by(step)));
-                for ((sr, si), ((ar, ai), (br, bi))) in sr.iter_mut().zip(si.iter_mut()).zip(bins) {
-                    *sr += ar * br + ai * bi;
-                    *si += ai * br - ar * bi;
-                }
+            let (br, bi) = channel_bins(x, b, stride, from, bins);
+            let (sr, si) = pair_bins(sum, p, from, bins);
+            for k in 0..bins - from {
+                sr[k] += ar[k] * br[k] + ai[k] * bi[k];
+                si[k] += ai[k] * br[k] - ar[k] * bi[k];
             }
             p += 1;
         }
     }
 }
 
-/// The bins the whole record is summed at, and spectra.csv shows: every
-/// bin below `dense` (the rolling window's, where the records are), then
-/// every `step`-th bin from `dense` up to the `kept` ones.
+/// The bins the transforms keep, the whole record is summed at, and
+/// spectra.csv shows: every bin below `dense` (the rolling window's, where
+/// the records are), then every `step`-th bin from `dense` up to the
+/// `kept` ones. The transformer keeps these bins alone, so that what is
+/// summed and handed between threads downstream is this grid's entries.
 ///
 /// Long segments give far more bins above the bands than any plot of a
 /// noise floor can use (65536 samples at 1 kHz: 29,000 bins from 50 to
 /// 500 Hz), and at every one the whole record's sums alone take 24 MB for
 /// nine channels, the daemon's copies for spectra.csv as much again each.
 /// Every value on the grid is the very one a sum at every bin gives there.
+/// (In flight, a transform of every bin was 4.7 MB at 65536 samples; one
+/// of the grid is 1.2 MB.)
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SpectraGrid {
     pub dense: usize,
@@ -457,11 +492,6 @@ impl SpectraGrid {
         let dense = Rolling::window_bins(records, kept);
         let step = if dense >= kept { 1 } else { step.max(1) };
         Self { dense, step, kept }
-    }
-
-    /// Every bin of `kept`.
-    pub fn every_bin(kept: usize) -> Self {
-        Self::new(kept, kept, 1)
     }
 
     /// The step that keeps [`SPECTRA_ROWS_PER_OCTAVE`] rows per octave at
@@ -508,7 +538,7 @@ impl CsdSum {
     }
 
     pub fn add(&mut self, x: &Spectrum) {
-        add_products(self, x, 0, 1);
+        add_products(self, x, 0);
         self.count += 1;
     }
 
@@ -707,9 +737,7 @@ pub struct Rolling {
     held: VecDeque<Spectrum>,
     window: CsdSum,
     interval: CsdSum,
-    /// At the bins of a [`SpectraGrid`]: the window's, then every `step`-th.
     total: CsdSum,
-    step: usize,
     /// A copy that left the window, for the next one.
     spare_copy: Option<Spectrum>,
     /// Times the window was summed afresh.
@@ -721,16 +749,16 @@ pub struct Rolling {
 pub const RESUM_RATIO: f64 = 1e5;
 
 impl Rolling {
-    /// A window (and interval) over the grid's dense bins, and the total at
-    /// every bin of the grid, of transforms of `grid.kept` bins.
-    pub fn new(capacity: usize, grid: &SpectraGrid, channels: usize) -> Self {
+    /// A window (and interval) over `window_bins` (at most `kept`) of
+    /// transforms of `kept` bins.
+    pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
+        let window_bins = Self::window_bins(window_bins, kept);
         Self {
             capacity,
             held: VecDeque::with_capacity(capacity + 1),
-            window: CsdSum::new(grid.dense, channels),
-            interval: CsdSum::new(grid.dense, channels),
-            total: CsdSum::new(grid.len(), channels),
-            step: grid.step,
+            window: CsdSum::new(window_bins, channels),
+            interval: CsdSum::new(window_bins, channels),
+            total: CsdSum::new(kept, channels),
             spare_copy: None,
             resums: 0,
         }
@@ -744,18 +772,23 @@ impl Rolling {
         if 2 * wanted > kept { kept } else { wanted }
     }
 
-    /// Bytes a window over `grid` takes: its transforms (or copies), and
-    /// the total.
-    pub fn footprint(capacity: usize, grid: &SpectraGrid, channels: usize) -> (usize, usize) {
-        let window = capacity * channels * grid.dense * 16;
-        let total = channels * (channels + 1) / 2 * grid.len() * 16;
+    /// Bytes a window of these dimensions takes: its transforms (or
+    /// copies), and the total.
+    pub fn footprint(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+    ) -> (usize, usize) {
+        let window = capacity * channels * Self::window_bins(window_bins, kept) * 16;
+        let total = channels * (channels + 1) / 2 * kept * 16;
         (window, total)
     }
 
     /// Adds a segment; returns the transforms done with, for reuse.
     pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
         let (c, bins) = (self.window.channels, self.window.bins);
-        let every_bin = bins == spectrum.re.len() / c;
+        let every_bin = bins == self.total.bins;
         let full = self.held.len() == self.capacity;
         let old = full.then(|| self.held.pop_front().unwrap());
         let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
@@ -767,7 +800,7 @@ impl Rolling {
             let mut copy = self.spare_copy.take().unwrap_or_default();
             spectrum.narrow_into(c, bins, &mut copy);
             fold_products(&copy, old.as_ref(), w, i, t);
-            add_products(t, &spectrum, bins, self.step);
+            add_products(t, &spectrum, bins);
             self.held.push_back(copy);
             Some(spectrum)
         };
@@ -870,7 +903,7 @@ mod tests {
             }
         };
         for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
-            let mut rolling = Rolling::new(capacity, &SpectraGrid::every_bin(bins), channels);
+            let mut rolling = Rolling::new(capacity, bins, bins, channels);
             for n in 0..40 {
                 rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
             }
@@ -899,7 +932,7 @@ mod tests {
                 .map(|i| (seed * i) as f64 * 0.5)
                 .collect(),
         };
-        let mut rolling = Rolling::new(3, &SpectraGrid::every_bin(bins), channels);
+        let mut rolling = Rolling::new(3, bins, bins, channels);
         let mut intervals = Vec::new();
         for n in 0..20 {
             rolling.push(spectrum(n));
@@ -919,8 +952,7 @@ mod tests {
 
     #[test]
     fn rolling_window_and_cumulative_match_direct_sums() {
-        let (bins, channels) = (9, 3);
-        let pairs = channels * (channels + 1) / 2;
+        let (bins, channels) = (5, 3);
         let spectrum = |seed: usize| {
             let v = |i: usize| ((seed * 31 + i * 17) % 23) as f64 - 11.0;
             Spectrum {
@@ -928,20 +960,17 @@ mod tests {
                 im: (0..bins * channels).map(|i| v(i + 100)).collect(),
             }
         };
-        // Pair p's bins `at` of a sum.
-        let pick = |s: &CsdSum, at: &[usize]| -> Vec<(f64, f64)> {
+        // Pair p's first `n` bins of a sum.
+        let head = |s: &CsdSum, n: usize| -> Vec<(f64, f64)> {
+            let pairs = channels * (channels + 1) / 2;
             (0..pairs)
-                .flat_map(|p| at.iter().map(move |&k| (p, k)))
+                .flat_map(|p| (0..n).map(move |k| (p, k)))
                 .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
                 .collect()
         };
-        for (window_bins, step) in [(bins, 1), (3, 1), (3, 2), (3, 4), (3, 10)] {
-            let grid = SpectraGrid::new(window_bins, bins, step);
-            let at: Vec<usize> = grid.bins().collect();
-            assert_eq!(at.len(), grid.len());
-            let dense: Vec<usize> = (0..window_bins).collect();
+        for window_bins in [bins, 2] {
             for capacity in [1, 3, 8, 20] {
-                let mut rolling = Rolling::new(capacity, &grid, channels);
+                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
                 for n in 1..=30 {
                     rolling.push(spectrum(n));
                     let mut window = CsdSum::new(bins, channels);
@@ -954,14 +983,46 @@ mod tests {
                     }
                     let w = rolling.window();
                     assert_eq!((w.count, w.bins), (window.count, window_bins));
-                    assert_eq!(pick(w, &dense), pick(&window, &dense));
-                    // Bit for bit: a window over fewer bins, and a grid
-                    // that skips bins above it, must not change the
-                    // whole-record sums where they are kept.
+                    assert_eq!(head(w, window_bins), head(&window, window_bins));
+                    // Bit for bit: a window over fewer bins must not change
+                    // the whole-record sums.
                     let c = rolling.total();
-                    let entries: Vec<usize> = (0..grid.len()).collect();
-                    assert_eq!(c.count, all.count);
-                    assert_eq!(pick(c, &entries), pick(&all, &at), "step {step}");
+                    assert_eq!((c.count, &c.re, &c.im), (all.count, &all.re, &all.im));
+                }
+            }
+        }
+    }
+
+    /// A transformer on a stepped grid keeps the very values of the every-bin
+    /// transform at the grid's bins, with their frequencies and scales.
+    #[test]
+    fn a_grid_transform_is_the_full_one_at_the_grids_bins() {
+        let config = SpectraConfig {
+            segment_len: 64,
+            ..SpectraConfig::default()
+        };
+        let (channels, kept) = (2, 33);
+        let input: Vec<f64> = (0..64 * channels)
+            .map(|i| ((i * 7919) % 101) as f64 - 50.0)
+            .collect();
+        let run = |grid: SpectraGrid| {
+            let mut t = Transformer::new(&config, 100.0, channels, grid);
+            let mut out = Spectrum::default();
+            t.transform_prepared(&mut input.clone(), &mut out);
+            (t.freqs().to_vec(), t.scale().to_vec(), out)
+        };
+        let (f_all, s_all, all) = run(SpectraGrid::new(kept, kept, 1));
+        for step in [1, 2, 5, 40] {
+            let grid = SpectraGrid::new(6, kept, step);
+            let (f, s, x) = run(grid);
+            let at: Vec<usize> = grid.bins().collect();
+            assert_eq!(at.len(), grid.len());
+            assert_eq!(f, at.iter().map(|&k| f_all[k]).collect::<Vec<_>>());
+            assert_eq!(s, at.iter().map(|&k| s_all[k]).collect::<Vec<_>>());
+            for c in 0..channels {
+                for (j, &k) in at.iter().enumerate() {
+                    assert_eq!(x.re[c * at.len() + j], all.re[c * kept + k], "step {step}");
+                    assert_eq!(x.im[c * at.len() + j], all.im[c * kept + k], "step {step}");
                 }
             }
         }

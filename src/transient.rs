@@ -18,8 +18,6 @@
 
 use std::collections::VecDeque;
 
-use crate::spectra::Spectrum;
-
 /// Segments the running median is taken over.
 pub const RECENT: usize = 64;
 /// Segments seen before any is judged.
@@ -29,7 +27,6 @@ pub struct TransientGate {
     /// Energy ratio above the median that marks a transient.
     threshold: f64,
     channels: usize,
-    bins: usize,
     /// Per recent segment, each channel's energy.
     recent: VecDeque<Vec<f64>>,
     scratch: Vec<f64>,
@@ -38,28 +35,21 @@ pub struct TransientGate {
 }
 
 impl TransientGate {
-    pub fn new(threshold_db: f64, channels: usize, bins: usize) -> Self {
+    pub fn new(threshold_db: f64, channels: usize) -> Self {
         Self {
             threshold: 10f64.powf(threshold_db / 10.0),
             channels,
-            bins,
             recent: VecDeque::with_capacity(RECENT + 1),
             scratch: Vec::with_capacity(RECENT),
             rejected: 0,
         }
     }
 
-    /// Whether `spectrum` is a transient (then counted); it joins the
-    /// running median either way.
-    pub fn is_transient(&mut self, spectrum: &Spectrum) -> bool {
-        let energy: Vec<f64> = (0..self.channels)
-            .map(|c| {
-                let at = c * self.bins;
-                let re = &spectrum.re[at + 1..at + self.bins];
-                let im = &spectrum.im[at + 1..at + self.bins];
-                re.iter().zip(im).map(|(r, i)| r * r + i * i).sum()
-            })
-            .collect();
+    /// Whether a segment with these channels' energies (see
+    /// [`crate::spectra::Transformer::energy`]) is a transient (then
+    /// counted); it joins the running median either way.
+    pub fn is_transient(&mut self, energy: &[f64]) -> bool {
+        let energy = energy.to_vec();
         let transient = self.recent.len() >= WARM_UP
             && (0..self.channels).any(|c| {
                 self.scratch.clear();
@@ -83,28 +73,25 @@ impl TransientGate {
 mod tests {
     use super::*;
 
-    fn spectrum(level: f64, channels: usize, bins: usize) -> Spectrum {
-        Spectrum {
-            re: vec![level; channels * bins],
-            im: vec![0.0; channels * bins],
-        }
+    /// Two channels' energies at a level of `level` in each of four bins.
+    fn energy(level: f64) -> [f64; 2] {
+        [4.0 * level * level; 2]
     }
 
     #[test]
     fn a_burst_in_one_channel_is_left_out_and_a_lasting_change_is_followed() {
-        let mut gate = TransientGate::new(10.0, 2, 5);
+        let mut gate = TransientGate::new(10.0, 2);
         for _ in 0..WARM_UP {
-            assert!(!gate.is_transient(&spectrum(1.0, 2, 5)));
+            assert!(!gate.is_transient(&energy(1.0)));
         }
         // 3.3x in amplitude is 10.4 dB in energy.
-        let mut burst = spectrum(1.0, 2, 5);
-        burst.re[5..].iter_mut().for_each(|v| *v = 3.3);
+        let burst = [energy(1.0)[0], energy(3.3)[1]];
         assert!(gate.is_transient(&burst));
-        assert!(!gate.is_transient(&spectrum(3.0, 2, 5)), "9.5 dB is not");
+        assert!(!gate.is_transient(&energy(3.0)), "9.5 dB is not");
         assert_eq!(gate.rejected, 1);
         // A background 20 dB louder for good: rejected until it is the median.
         let louder: Vec<bool> = (0..RECENT)
-            .map(|_| gate.is_transient(&spectrum(10.0, 2, 5)))
+            .map(|_| gate.is_transient(&energy(10.0)))
             .collect();
         let first_kept = louder.iter().position(|t| !t).unwrap();
         assert!(first_kept <= RECENT / 2, "kept after {first_kept}");
