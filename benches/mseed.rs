@@ -34,12 +34,12 @@ fn child(archive: &Path, out: &Path, segment_len: usize) {
         ..Default::default()
     };
     let plan = plan_mseed(&[archive.to_owned()], &opts).expect("plan");
-    replay_mseed(&plan, out, Speed::Max).expect("replay");
+    let segment_len = plan.config.spectra.segment_len;
+    replay_mseed(plan, out, Speed::Max).expect("replay");
     println!(
-        "{} {} {}",
+        "{} {} {segment_len}",
         t.elapsed().as_secs_f64(),
         peak_rss_kb(),
-        plan.config.spectra.segment_len
     );
 }
 

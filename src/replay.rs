@@ -208,7 +208,7 @@ pub fn open_sources(dir: &Path, config: &Config) -> Result<Vec<Box<dyn BlockSour
                     catalogs.len() - 1
                 }
             };
-            let catalog = &catalogs[at].1;
+            let catalog = &mut catalogs[at].1;
             let id = s.label();
             let channels = s
                 .channels
@@ -425,7 +425,7 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
 }
 
 /// Replays miniSEED files as planned by [`plan_mseed`].
-pub fn replay_mseed(plan: &MseedPlan, out: &Path, speed: Speed) -> Result<ReplayResult> {
+pub fn replay_mseed(mut plan: MseedPlan, out: &Path, speed: Speed) -> Result<ReplayResult> {
     let rate = plan.config.sample_rate_hz;
     let sources: Vec<Box<dyn BlockSource>> = plan
         .groups

@@ -573,7 +573,7 @@ fn the_miniseed_archive_holds_every_count_sent() {
     std::fs::write(&config_path, cfg.to_toml()).unwrap();
     let boards = run_to_the_end(&t);
     let last = t.records().pop().unwrap();
-    let catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
+    let mut catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
     assert!(catalog.problems.is_empty());
     for (i, s) in cfg.sensor.iter().enumerate() {
         assert_eq!(last["health"][i]["link"]["blocks_not_archived"], 0);

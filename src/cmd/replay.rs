@@ -171,7 +171,7 @@ pub fn run(
         }
     }
     println!("  output: {}", out_dir.display());
-    let r = replay::replay_mseed(&plan, &out_dir, speed)?;
+    let r = replay::replay_mseed(plan, &out_dir, speed)?;
     print!("{}", huddle::report::table(&r.final_record, None));
     finish(&r)
 }

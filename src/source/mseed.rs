@@ -189,6 +189,8 @@ impl Catalog {
         }
         for entries in channels.values_mut() {
             entries.sort_by_key(|e| (e.start_ns, e.file, e.offset));
+            // An index of a day's records is megabytes: no growth slack.
+            entries.shrink_to_fit();
         }
         Ok(Catalog {
             files: Arc::new(files),
@@ -341,8 +343,9 @@ impl Catalog {
         }
     }
 
-    /// Opens sensor `channels` for reading at `rate`.
-    pub fn open(&self, name: &str, channels: &[SeedId], rate: f64) -> MseedSensor {
+    /// Opens sensor `channels` for reading at `rate`. Their records' index
+    /// moves to the sensor (a channel is one sensor's: ids are unique).
+    pub fn open(&mut self, name: &str, channels: &[SeedId], rate: f64) -> MseedSensor {
         let refused: u64 = channels.iter().filter_map(|c| self.refused.get(c)).sum();
         let mut merger = ChannelMerger::new(channels.len(), rate);
         merger.counters.crc_failures = refused;
@@ -354,7 +357,7 @@ impl Catalog {
                 .iter()
                 .map(|id| Lane {
                     id: id.clone(),
-                    entries: self.channels.get(id).cloned().unwrap_or_default(),
+                    entries: self.channels.remove(id).unwrap_or_default(),
                     next: 0,
                 })
                 .collect(),

@@ -414,7 +414,7 @@ fn export_archive_reads_back_exactly_and_replays() {
     let day = sds.join("2026/XX/s1/x.D/XX.s1..x.D.2026.152");
     assert!(day.is_file(), "{}", stdout(&o));
     let config = huddle::config::Config::from_file(&demo.join("huddle.toml")).unwrap();
-    let catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
+    let mut catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
     assert!(catalog.problems.is_empty());
     for s in &config.sensor {
         let mut capture = huddle::source::capture::CaptureFile::open(
@@ -466,7 +466,7 @@ fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
         .iter()
         .map(|c| huddle::mseed::SeedId::parse(&format!("IU.ANMO.10.{c}")).unwrap())
         .collect();
-    let catalog = huddle::source::mseed::Catalog::scan(&[data("anmo")]).unwrap();
+    let mut catalog = huddle::source::mseed::Catalog::scan(&[data("anmo")]).unwrap();
     let mut anmo = catalog.open("IU.ANMO.10", &ids, 40.0);
     let (mut motion, mut t0) = (Vec::new(), None);
     while let Some(b) = anmo.next_block().unwrap() {
@@ -708,7 +708,7 @@ fn gaps_and_overlaps_follow_the_record_times() {
     }
     let path = tmp.path().join("gapped.mseed");
     std::fs::write(&path, &out).unwrap();
-    let catalog = huddle::source::mseed::Catalog::scan(&[path]).unwrap();
+    let mut catalog = huddle::source::mseed::Catalog::scan(&[path]).unwrap();
     let ids = catalog.sensors().unwrap().sensors.remove(0).channels;
     let mut sensor = catalog.open("XX.HUD.00", &ids, 50.0);
     let mut ends = Vec::new();
