@@ -171,11 +171,6 @@ impl Transformer {
         self.energy.as_deref()
     }
 
-    /// The grid of bins the transforms keep.
-    pub fn grid(&self) -> SpectraGrid {
-        self.grid
-    }
-
     pub fn bins(&self) -> usize {
         self.scale.len()
     }
