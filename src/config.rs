@@ -216,7 +216,7 @@ pub struct OutputConfig {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra_max_hz: Option<f64>,
     /// Above the records' bins, spectra.csv (and the whole record's sums)
-    /// keep every n-th bin; None: as [`Config::spectra_step`] chooses.
+    /// keep every n-th bin; None: as [`Config::spectra_grid`] chooses.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra_step: Option<usize>,
 }
