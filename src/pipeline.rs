@@ -237,10 +237,11 @@ impl Worker {
         }
     }
 
-    /// The density of the segments since the last history interval.
+    /// The density of the segments since the last history interval, in
+    /// the interval's own sums (at every bin they are tens of MB).
     fn interval_density(&mut self) -> Arc<CsdMatrix> {
         let sum = self.rolling.take_interval();
-        let mut m = sum.density(&self.scale, &self.freqs);
+        let mut m = sum.into_density(&self.scale, &self.freqs);
         in_units(&mut m, &self.responses);
         Arc::new(m)
     }
