@@ -487,7 +487,9 @@ pub fn write_spectra_csv(
     let relative = fitted.relative;
     // Each chunk's halves are estimated and formatted on the two cores: the
     // final spectra of a replay are written while everything else waits.
-    const CHUNK_ROWS: usize = 2048;
+    // A chunk's estimates and text are what each live rewrite adds to the
+    // daemon's memory (some 10 MB at 2048 rows of nine channels).
+    const CHUNK_ROWS: usize = 1024;
     let rows = |from: usize, to: usize| {
         let part = Arc::new(m.slice(from, to));
         let all: Vec<usize> = (0..to - from).collect();
