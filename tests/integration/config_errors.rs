@@ -175,6 +175,24 @@ fn segment_shorter_than_16() {
 }
 
 #[test]
+fn spectra_step_of_zero_is_refused_and_one_keeps_every_bin() {
+    let with = |step: &str| {
+        EXAMPLE.replace(
+            "history_every_s = 3600.0",
+            &format!("history_every_s = 3600.0\nspectra_step = {step}"),
+        )
+    };
+    let e = error_of(&with("0"));
+    assert_eq!(e.key.as_deref(), Some("output.spectra_step"));
+    assert!(e.message.contains("1 (every bin)"), "{e}");
+    assert!(e.line.is_some());
+    let c = parse(&with("1")).unwrap();
+    assert_eq!(c.output.spectra_step, Some(1));
+    assert_eq!(c.spectra_grid().len(), c.kept_bins());
+    assert_eq!(parse(&c.to_toml()).unwrap(), c);
+}
+
+#[test]
 fn counts_per_unit_count_and_value() {
     let e = error_of(&EXAMPLE.replace("[1.0e7, 1.0e7, 1.0e7]", "[1.0e7, 1.0e7]"));
     assert_eq!(e.key.as_deref(), Some("sensor[0].counts_per_unit"));
