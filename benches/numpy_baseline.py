@@ -91,13 +91,21 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("fixture")
     p.add_argument("--huddle", default="target/release/huddle")
+    p.add_argument("--runs", type=int, default=5,
+                   help="timed runs: the first, in a fresh process as each of huddle's, "
+                        "and the median of the rest, which reuse what numpy set up")
     a = p.parse_args()
     config, x = load(a.fixture, a.huddle)
-    seconds, segments, _ = run(config, x)
+    times = []
+    for _ in range(max(2, a.runs)):
+        seconds, segments, _ = run(config, x)
+        times.append(seconds)
+    first, rest = times[0], sorted(times[1:])
+    warm = rest[len(rest) // 2]
     hours = len(x) / config["sample_rate_hz"] / 3600
     print(f"numpy {np.__version__}: {hours:.2f} h, {x.shape[1]} channels, {segments} segments: "
-          f"{seconds:.3f} s ({hours * 3600 / seconds:.0f} times real time)")
-
+          f"first run {first:.3f} s ({hours * 3600 / first:.0f} times real time), "
+          f"then {warm:.3f} s (the median of {len(rest)} more runs in the same process)")
 
 if __name__ == "__main__":
     sys.exit(main())

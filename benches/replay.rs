@@ -106,16 +106,17 @@ fn numpy_beside(fixture: &Path, huddle_s: f64) {
     match out {
         Ok(o) if o.status.success() => {
             let text = String::from_utf8_lossy(&o.stdout);
-            let secs = text
-                .split(": ")
-                .last()
-                .and_then(|t| t.split_whitespace().next())
-                .and_then(|v| v.parse::<f64>().ok());
+            // The seconds after `key` in the script's line.
+            let after = |key: &str| {
+                let at = text.find(key)? + key.len();
+                text[at..].split_whitespace().next()?.parse::<f64>().ok()
+            };
             print!("  {}", text);
-            if let Some(s) = secs {
+            if let (Some(first), Some(warm)) = (after("first run "), after("then ")) {
                 println!(
-                    "  huddle's whole replay is {:.1}x the numpy baseline's core",
-                    s / huddle_s
+                    "  huddle's whole replay (a fresh process each run) is {:.1}x the numpy baseline's core in its first run, {:.1}x in its later ones",
+                    first / huddle_s,
+                    warm / huddle_s
                 );
             }
         }
