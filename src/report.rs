@@ -590,6 +590,20 @@ impl Truth {
     /// Reads truth.csv, its first `freqs` bins; None when it is missing or
     /// has fewer.
     pub fn read(path: &std::path::Path, freqs: usize) -> Option<Truth> {
+        let mut t = Self::read_all(path)?;
+        // The spectra may keep only the first bins (`spectra_max_hz`).
+        if t.freqs.len() < freqs {
+            return None;
+        }
+        t.freqs.truncate(freqs);
+        for c in t.columns.values_mut() {
+            c.truncate(freqs);
+        }
+        Some(t)
+    }
+
+    /// Every row of a truth.csv.
+    fn read_all(path: &std::path::Path) -> Option<Truth> {
         let text = std::fs::read_to_string(path).ok()?;
         let mut lines = text.lines();
         let names: Vec<&str> = lines.next()?.split(',').collect();
@@ -599,18 +613,34 @@ impl Truth {
                 cols.get_mut(c)?.push(v.parse::<f64>().ok()?);
             }
         }
-        // The spectra may keep only the first bins (`spectra_max_hz`).
-        let mut freqs_col = cols.remove(0);
-        if freqs_col.len() < freqs {
-            return None;
-        }
-        freqs_col.truncate(freqs);
-        for c in &mut cols {
-            c.truncate(freqs);
-        }
+        let freqs = cols.remove(0);
         Some(Truth {
-            freqs: freqs_col,
+            freqs,
             columns: names[1..].iter().map(|n| n.to_string()).zip(cols).collect(),
+        })
+    }
+
+    /// The truth at each of `freqs` (a spectra.csv's, which may skip bins
+    /// above the bands, see [`crate::spectra::SpectraGrid`]): None unless
+    /// every one is a bin of the truth's.
+    pub fn read_at(path: &std::path::Path, freqs: &[f64]) -> Option<Truth> {
+        let all = Self::read_all(path)?;
+        let df = all.freqs.get(1)? - all.freqs[0];
+        let rows: Vec<usize> = freqs
+            .iter()
+            .map(|&f| {
+                let k = (f / df).round() as usize;
+                let t = *all.freqs.get(k)?;
+                ((t - f).abs() <= 1e-6 * df).then_some(k)
+            })
+            .collect::<Option<_>>()?;
+        Some(Truth {
+            freqs: rows.iter().map(|&k| all.freqs[k]).collect(),
+            columns: all
+                .columns
+                .into_iter()
+                .map(|(n, c)| (n, rows.iter().map(|&k| c[k]).collect()))
+                .collect(),
         })
     }
 

@@ -162,9 +162,21 @@ impl PlotData {
                 .map_or("?".to_string(), |t| format!("{}Z", &t[..t.len().min(19)]))
         };
         let df = cols[0].get(1).copied().unwrap_or(0.0);
+        // Where the rows thin out to every n-th bin (see SpectraGrid).
+        let grid = cols[0]
+            .windows(2)
+            .find(|w| w[1] - w[0] > 1.5 * df)
+            .map(|w| {
+                format!(
+                    " (a row per {:.0} above {:.1} Hz)",
+                    (w[1] - w[0]) / df,
+                    w[0]
+                )
+            })
+            .unwrap_or_default();
         let title = match &record {
             Some(r) => format!(
-                "{}   {} .. {}   {} segments (K_eff {:.0}), {:.4} Hz bins{}",
+                "{}   {} .. {}   {} segments (K_eff {:.0}), {:.4} Hz bins{grid}{}",
                 r["config"].as_str().unwrap_or("huddle"),
                 when(&r["window_start"]),
                 when(&r["window_end"]),
@@ -182,7 +194,7 @@ impl PlotData {
         let unit = record.and_then(|r| r["channels"][0]["unit"].as_str().map(String::from));
         // A truth.csv beside the spectra (a simulated fixture's), if any.
         if let Some(t) =
-            crate::report::Truth::read(&dir.join(crate::fixture::TRUTH_CSV), cols[0].len())
+            crate::report::Truth::read_at(&dir.join(crate::fixture::TRUTH_CSV), &cols[0])
         {
             for c in &mut channels {
                 c.truth = t.column(&c.id).map(<[f64]>::to_vec);
@@ -205,7 +217,7 @@ impl PlotData {
         } else {
             path.to_owned()
         };
-        let t = crate::report::Truth::read(&file, self.freqs.len()).ok_or_else(|| {
+        let t = crate::report::Truth::read_at(&file, &self.freqs).ok_or_else(|| {
             Error::Invalid(format!(
                 "{}: not a truth.csv on the spectra's {} bins (a simulated fixture's, made with the same segment_len)",
                 file.display(),

@@ -529,6 +529,40 @@ fn spectra_step_keeps_every_nth_bin_above_the_records_with_the_same_values() {
     }
 }
 
+/// `huddle plot` on a stepped spectra.csv: its title says where the rows
+/// thin out, and a truth overlay is taken at the rows' own frequencies,
+/// not row by row.
+#[test]
+fn a_plot_of_a_stepped_grid_takes_the_truth_at_its_frequencies() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (stepped, _) = replay_with_step(tmp.path(), 4, &[]);
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let data = huddle::plot::PlotData::load(&tmp.path().join("out-4-0"))
+        .unwrap()
+        .with_truth(&demo)
+        .unwrap();
+    assert!(
+        data.title.contains("(a row per 4 above 10.0 Hz)"),
+        "{}",
+        data.title
+    );
+    let truth = read_csv(&demo.join("truth.csv"));
+    let truth_f = column(&truth, "freq_hz");
+    let freqs = column(&stepped, "freq_hz");
+    assert_eq!(data.freqs, freqs);
+    for c in &data.channels {
+        let overlay = c.truth.as_ref().expect("a truth for every channel");
+        let expected = column(&truth, &c.id);
+        for (j, f) in freqs.iter().enumerate() {
+            let k = truth_f
+                .iter()
+                .position(|t| t == f)
+                .expect("a bin of the truth");
+            assert_eq!(overlay[j], expected[k], "{} at {f} Hz", c.id);
+        }
+    }
+}
+
 /// With responses removed, the whole record's matrix on a stepped grid is
 /// the every-bin one at the grid's bins: each bin is divided by its own
 /// response, not by its neighbour's.
