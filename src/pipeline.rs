@@ -654,7 +654,7 @@ impl Pipeline {
             });
             let len = self.config.spectra.segment_len as i64;
             for (start, work, energy) in segments {
-                if let (Some(gate), Some(energy)) = (&mut self.transients, &energy) {
+                if let (Some(gate), Some(energy)) = (&mut self.transients, energy) {
                     if gate.is_transient(energy) {
                         continue;
                     }

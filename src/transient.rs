@@ -48,8 +48,7 @@ impl TransientGate {
     /// Whether a segment with these channels' energies (see
     /// [`crate::spectra::Transformer::energy`]) is a transient (then
     /// counted); it joins the running median either way.
-    pub fn is_transient(&mut self, energy: &[f64]) -> bool {
-        let energy = energy.to_vec();
+    pub fn is_transient(&mut self, energy: Vec<f64>) -> bool {
         let transient = self.recent.len() >= WARM_UP
             && (0..self.channels).any(|c| {
                 self.scratch.clear();
@@ -82,16 +81,16 @@ mod tests {
     fn a_burst_in_one_channel_is_left_out_and_a_lasting_change_is_followed() {
         let mut gate = TransientGate::new(10.0, 2);
         for _ in 0..WARM_UP {
-            assert!(!gate.is_transient(&energy(1.0)));
+            assert!(!gate.is_transient(energy(1.0).to_vec()));
         }
         // 3.3x in amplitude is 10.4 dB in energy.
         let burst = [energy(1.0)[0], energy(3.3)[1]];
-        assert!(gate.is_transient(&burst));
-        assert!(!gate.is_transient(&energy(3.0)), "9.5 dB is not");
+        assert!(gate.is_transient(burst.to_vec()));
+        assert!(!gate.is_transient(energy(3.0).to_vec()), "9.5 dB is not");
         assert_eq!(gate.rejected, 1);
         // A background 20 dB louder for good: rejected until it is the median.
         let louder: Vec<bool> = (0..RECENT)
-            .map(|_| gate.is_transient(&energy(10.0)))
+            .map(|_| gate.is_transient(energy(10.0).to_vec()))
             .collect();
         let first_kept = louder.iter().position(|t| !t).unwrap();
         assert!(first_kept <= RECENT / 2, "kept after {first_kept}");
