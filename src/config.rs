@@ -822,10 +822,10 @@ impl Config {
             cut.output.spectra_max_hz = Some(top);
             let mut stepped = self.clone();
             stepped.output.spectra_step = None;
-            let default_step = if stepped.spectra_grid().step > self.spectra_grid().step {
+            let step = stepped.spectra_grid().step;
+            let default_step = if step > self.spectra_grid().step {
                 format!(
-                    "; the default output.spectra_step ({}) keeps {:.0} MB",
-                    stepped.spectra_grid().step,
+                    "; the default output.spectra_step ({step}) keeps {:.0} MB",
                     bytes(&stepped) / 1e6
                 )
             } else {

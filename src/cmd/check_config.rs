@@ -59,7 +59,7 @@ pub fn run(path: &Path) -> Result<()> {
         "every bin".to_string()
     } else {
         format!(
-            "every bin below {:.4} Hz, every {}th ({:.4} Hz apart) from there",
+            "every bin below {:.4} Hz, a row per {} bins ({:.4} Hz apart) from there",
             grid.dense as f64 * df,
             grid.step,
             grid.step as f64 * df
