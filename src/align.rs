@@ -11,13 +11,21 @@ use crate::config::{Align, Config};
 use crate::wire::Block;
 
 /// A stretch of consecutive grid positions with every channel of every
-/// sensor, in units, sample-major (all channels of position `start`, then
-/// `start + 1`, ...).
-#[derive(Debug, Clone, PartialEq)]
+/// sensor, in units, channel-major (channel `c`'s `len` values at
+/// `data[c * len..]`): the layout the segmenter's ring and the transforms
+/// read, so that a chunk is copied on as whole slices.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct AlignedChunk {
     pub start: i64,
     pub len: usize,
     pub data: Vec<f64>,
+}
+
+impl AlignedChunk {
+    /// Channel `ch`'s values, oldest first.
+    pub fn channel(&self, ch: usize) -> &[f64] {
+        &self.data[ch * self.len..(ch + 1) * self.len]
+    }
 }
 
 /// Why a block cannot be used at all: a config/data mismatch to report.
@@ -111,6 +119,21 @@ fn explained(block: &Block) -> bool {
             .header()
             .is_some_and(|h| h.flags.0 & crate::wire::binary::Flags::OVERFLOW != 0)
         || matches!(block.record, crate::wire::Record::Series(_))
+}
+
+/// Whether every value is finite. x * 0 is NaN exactly for NaN and
+/// infinities, so one sum of them tells; eight running sums, because a
+/// single one waits on each addition.
+fn all_finite(x: &[f64]) -> bool {
+    let mut acc = [0.0; 8];
+    let chunks = x.chunks_exact(8);
+    let rest = chunks.remainder().iter().fold(0.0, |a, v| a + v * 0.0);
+    for c in chunks {
+        for (a, v) in acc.iter_mut().zip(c) {
+            *a += v * 0.0;
+        }
+    }
+    acc.iter().sum::<f64>() + rest == 0.0
 }
 
 /// The merger of all sensors' streams.
@@ -334,9 +357,7 @@ impl Aligner {
             }
         }
         let rows = samples.len() / c;
-        // x * 0 is NaN exactly for NaN and infinities: one sum that
-        // vectorises tells whether any value needs looking for.
-        let all_finite = samples.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0;
+        let all_finite = all_finite(samples);
         let mut first = 0;
         while first < rows {
             // Rows up to the next one with a NaN or infinite value join a run.
@@ -446,11 +467,13 @@ impl Aligner {
         }
     }
 
-    /// The next aligned chunk, if every sensor has data for it.
-    pub fn pop(&mut self) -> Option<AlignedChunk> {
+    /// The next aligned chunk, if every sensor has data for it, into
+    /// `chunk` (its memory reused: a chunk is a frame's worth, thousands of
+    /// times an hour). False, and `chunk` untouched, if there is none yet.
+    pub fn pop_into(&mut self, chunk: &mut AlignedChunk) -> bool {
         loop {
             if self.lanes.iter().any(|l| l.runs.is_empty()) {
-                return None;
+                return false;
             }
             let cursor = match self.cursor {
                 Some(c) => c,
@@ -476,7 +499,7 @@ impl Aligner {
                 waiting |= lane.runs.is_empty();
             }
             if waiting {
-                return None;
+                return false;
             }
             let start = self.lanes.iter().map(|l| l.runs[0].first()).max().unwrap();
             if start > cursor {
@@ -491,21 +514,15 @@ impl Aligner {
                 .min()
                 .unwrap();
             let len = (end - start) as usize;
-            let mut data = vec![0.0; len * self.channels];
-            let mut offset = 0;
+            chunk.data.clear();
+            chunk.data.reserve(len * self.channels);
             for lane in &mut self.lanes {
                 let run = &mut lane.runs[0];
                 let c = lane.channels;
                 let src = &run.data[run.consumed * c..(run.consumed + len) * c];
-                // Element by element: a copy_from_slice of a row of three
-                // was a call to memmove per sample.
-                for (dst, row) in data
-                    .chunks_exact_mut(self.channels)
-                    .zip(src.chunks_exact(c))
-                {
-                    for (d, v) in dst[offset..offset + c].iter_mut().zip(row) {
-                        *d = *v;
-                    }
+                // Each channel in turn, gathered from the run's rows.
+                for ch in 0..c {
+                    chunk.data.extend(src.chunks_exact(c).map(|row| row[ch]));
                 }
                 run.consumed += len;
                 if run.consumed * c == run.data.len() {
@@ -516,10 +533,11 @@ impl Aligner {
                     run.start += run.consumed as i64;
                     run.consumed = 0;
                 }
-                offset += c;
             }
             self.cursor = Some(end);
-            return Some(AlignedChunk { start, len, data });
+            chunk.start = start;
+            chunk.len = len;
+            return true;
         }
     }
 }

@@ -11,7 +11,7 @@ use std::sync::Arc;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
-use crate::align::{Aligner, LaneHealth, Mismatch};
+use crate::align::{AlignedChunk, Aligner, LaneHealth, Mismatch};
 use crate::config::{Align, Config};
 use crate::estimate::{Estimates, Layout, estimate};
 use crate::response::ChannelResponses;
@@ -331,6 +331,8 @@ pub struct Pipeline {
     config: Config,
     layout: Layout,
     aligner: Aligner,
+    /// The aligned chunk being segmented, its memory reused.
+    chunk: AlignedChunk,
     segmenter: Segmenter,
     transformer: Transformer,
     /// Start positions of the segments in the rolling window.
@@ -452,6 +454,7 @@ impl Pipeline {
             .expect("the spectral worker thread starts");
         Self {
             aligner: Aligner::new(config),
+            chunk: AlignedChunk::default(),
             segmenter: Segmenter::new(s.segment_len, s.overlap, channels),
             transformer,
             rolling_starts: VecDeque::new(),
@@ -629,7 +632,8 @@ impl Pipeline {
             }
             return Err(m);
         }
-        while let Some(chunk) = self.aligner.pop() {
+        let mut chunk = std::mem::take(&mut self.chunk);
+        while self.aligner.pop_into(&mut chunk) {
             let capacity = self.config.spectra.average_segments;
             let mut segments = Vec::new();
             let (transformer, spare, spare_prepared) =
@@ -685,6 +689,7 @@ impl Pipeline {
                 }
             }
         }
+        self.chunk = chunk;
         Ok(())
     }
 

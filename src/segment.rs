@@ -93,7 +93,7 @@ impl Segmenter {
         let mut slot = chunk.start.rem_euclid(len as i64) as usize;
         // (segment start - origin) mod hop, for the segment ending here.
         let mut phase = (chunk.start + 1 - len as i64 - origin).rem_euclid(hop);
-        let rows = chunk.data.len() / c;
+        let rows = chunk.len;
         let mut s = 0;
         while s < rows {
             // A span of samples up to the ring's end or the next sample
@@ -102,10 +102,7 @@ impl Segmenter {
             let span = (len - slot).min(to_phase + 1).min(rows - s);
             for ch in 0..c {
                 let dst = &mut self.ring[ch * len + slot..ch * len + slot + span];
-                let src = chunk.data[s * c + ch..].iter().step_by(c);
-                for (d, v) in dst.iter_mut().zip(src) {
-                    *d = *v;
-                }
+                dst.copy_from_slice(&chunk.channel(ch)[s..s + span]);
             }
             s += span;
             slot += span;

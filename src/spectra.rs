@@ -263,10 +263,16 @@ impl Transformer {
         let im = &mut out.im[ch * bins..(ch + 1) * bins];
         let SpectraGrid { dense, step, kept } = self.grid;
         let kept_bins = &self.output[..kept];
-        let picked = kept_bins[..dense]
-            .iter()
-            .chain(kept_bins[dense..].iter().step_by(step));
-        for ((r, i), x) in re.iter_mut().zip(im.iter_mut()).zip(picked) {
+        // The dense bins and the stepped ones in loops of their own: one
+        // chained iterator was a branch per bin.
+        let (re_dense, re_stepped) = re.split_at_mut(dense);
+        let (im_dense, im_stepped) = im.split_at_mut(dense);
+        for ((r, i), x) in re_dense.iter_mut().zip(im_dense).zip(&kept_bins[..dense]) {
+            *r = x.re;
+            *i = x.im;
+        }
+        let stepped = kept_bins[dense..].iter().step_by(step);
+        for ((r, i), x) in re_stepped.iter_mut().zip(im_stepped).zip(stepped) {
             *r = x.re;
             *i = x.im;
         }
