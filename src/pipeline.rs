@@ -8,6 +8,7 @@
 
 use std::collections::VecDeque;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
@@ -166,63 +167,81 @@ struct Worker {
 /// buffers in flight stay small.
 const MAX_PREPARED_BYTES: usize = 2 << 20;
 
+/// A segment is handed to the worker to transform while fewer work items
+/// than this wait for it, else transformed here. Of the queue's four, 3
+/// was the fastest: the 1-h replay took 0.149 s, against 0.158 s when
+/// every other segment was handed over (0.164 s at 1, 0.160 s at 5).
+const HAND_OVER_BELOW: usize = 3;
+
 /// The channels between the pipeline and its worker.
 struct WorkerLinks {
     work: Receiver<Work>,
     done: SyncSender<Snapshot>,
     spare: SyncSender<Spectrum>,
     spare_prepared: SyncSender<Vec<f64>>,
+    /// Work items sent and not yet done (see [`Pipeline::backlog`]).
+    backlog: Arc<AtomicUsize>,
 }
 
 impl Worker {
     fn run(mut self, links: WorkerLinks) {
-        for item in links.work {
-            match item {
-                Work::Segment(spectrum) => self.push(spectrum, &links.spare),
-                Work::Prepared(mut prepared) => {
-                    let mut spectrum = self.spectra.pop().unwrap_or_default();
-                    self.transformer
-                        .transform_prepared(&mut prepared, &mut spectrum);
-                    let _ = links.spare_prepared.try_send(prepared);
-                    self.push(spectrum, &links.spare);
-                }
-                Work::Snapshot(r) => {
-                    let (estimates, spectra) = match r.kind {
-                        SnapshotKind::Interval => {
-                            let m = self.interval_density();
-                            (estimate(m, &self.layout, &self.history_wanted), None)
-                        }
-                        SnapshotKind::Rolling => {
-                            let m = self.window_density();
-                            let spectra = match self.spectra_every {
-                                SpectraEvery::Update => self.total_density(),
-                                SpectraEvery::End => None,
-                            };
-                            (estimate(m, &self.layout, &self.wanted), spectra)
-                        }
-                        SnapshotKind::Cumulative => {
-                            let m = self.final_density();
-                            (
-                                estimate(Arc::clone(&m), &self.layout, &self.wanted),
-                                Some(m),
-                            )
-                        }
-                    };
-                    let snap = Snapshot {
-                        estimates,
-                        spectra,
-                        start: r.start,
-                        end: r.end,
-                        kind: r.kind,
-                        segments_dropped: r.segments_dropped,
-                        segments_transient: r.segments_transient,
-                    };
-                    if links.done.send(snap).is_err() {
-                        return;
+        for item in links.work.iter() {
+            let go_on = self.handle(item, &links);
+            links.backlog.fetch_sub(1, Ordering::Relaxed);
+            if !go_on {
+                return;
+            }
+        }
+    }
+
+    /// Does one work item; false once the pipeline is gone.
+    fn handle(&mut self, item: Work, links: &WorkerLinks) -> bool {
+        match item {
+            Work::Segment(spectrum) => self.push(spectrum, &links.spare),
+            Work::Prepared(mut prepared) => {
+                let mut spectrum = self.spectra.pop().unwrap_or_default();
+                self.transformer
+                    .transform_prepared(&mut prepared, &mut spectrum);
+                let _ = links.spare_prepared.try_send(prepared);
+                self.push(spectrum, &links.spare);
+            }
+            Work::Snapshot(r) => {
+                let (estimates, spectra) = match r.kind {
+                    SnapshotKind::Interval => {
+                        let m = self.interval_density();
+                        (estimate(m, &self.layout, &self.history_wanted), None)
                     }
+                    SnapshotKind::Rolling => {
+                        let m = self.window_density();
+                        let spectra = match self.spectra_every {
+                            SpectraEvery::Update => self.total_density(),
+                            SpectraEvery::End => None,
+                        };
+                        (estimate(m, &self.layout, &self.wanted), spectra)
+                    }
+                    SnapshotKind::Cumulative => {
+                        let m = self.final_density();
+                        (
+                            estimate(Arc::clone(&m), &self.layout, &self.wanted),
+                            Some(m),
+                        )
+                    }
+                };
+                let snap = Snapshot {
+                    estimates,
+                    spectra,
+                    start: r.start,
+                    end: r.end,
+                    kind: r.kind,
+                    segments_dropped: r.segments_dropped,
+                    segments_transient: r.segments_transient,
+                };
+                if links.done.send(snap).is_err() {
+                    return false;
                 }
             }
         }
+        true
     }
 
     /// Adds a segment to the sums; the transforms given back are kept for
@@ -349,8 +368,10 @@ pub struct Pipeline {
     done: Receiver<Snapshot>,
     spare: Receiver<Spectrum>,
     spare_prepared: Receiver<Vec<f64>>,
-    /// Segments formed so far (every other one goes to the worker prepared).
-    formed: u64,
+    /// Work items sent to the worker and not yet done: a segment is handed
+    /// over untransformed only when the worker is idle or about to be, so
+    /// that the transforms go to whichever core has time for them.
+    backlog: Arc<AtomicUsize>,
     worker: Option<JoinHandle<()>>,
     /// Snapshots asked for and not yet taken.
     outstanding: usize,
@@ -447,7 +468,9 @@ impl Pipeline {
             done: done_tx,
             spare: spare_tx,
             spare_prepared: spare_prepared_tx,
+            backlog: Arc::new(AtomicUsize::new(0)),
         };
+        let backlog = Arc::clone(&links.backlog);
         let handle = std::thread::Builder::new()
             .name("huddle-spectra".into())
             .spawn(move || worker.run(links))
@@ -468,7 +491,7 @@ impl Pipeline {
             done: done_rx,
             spare: spare_rx,
             spare_prepared: spare_prepared_rx,
-            formed: 0,
+            backlog,
             worker: Some(handle),
             outstanding: 0,
             history_every: (config.output.history_every_s * config.sample_rate_hz).round() as i64,
@@ -605,6 +628,7 @@ impl Pipeline {
     }
 
     fn send(&self, work: Work) {
+        self.backlog.fetch_add(1, Ordering::Relaxed);
         self.work
             .as_ref()
             .expect("the pipeline is not finished")
@@ -642,10 +666,9 @@ impl Pipeline {
             let shared = self.transients.is_none()
                 && self.config.spectra.segment_len * self.layout.channels() * 8
                     <= MAX_PREPARED_BYTES;
-            let formed = &mut self.formed;
+            let backlog = &self.backlog;
             self.segmenter.push(&chunk, |seg| {
-                *formed += 1;
-                if shared && *formed % 2 == 0 {
+                if shared && backlog.load(Ordering::Relaxed) < HAND_OVER_BELOW {
                     let mut prepared = spare_prepared.try_recv().unwrap_or_default();
                     transformer.prepare(&seg, &mut prepared);
                     segments.push((seg.start, Work::Prepared(prepared), None));
