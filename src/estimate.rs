@@ -373,7 +373,12 @@ where
 }
 
 /// Bins gathered at a time: a tile of 9 channels fits in L2.
-const TILE: usize = 128;
+const TILE_BINS: usize = 128;
+
+thread_local! {
+    /// The gathered tile of [`estimate_with`], kept for the thread's next.
+    static TILE: std::cell::Cell<Vec<Complex64>> = const { std::cell::Cell::new(Vec::new()) };
+}
 
 /// Calls `f` for each bin of `wanted` (ascending) with its full matrix,
 /// gathered a tile at a time so that the reads stream through memory.
@@ -389,7 +394,7 @@ fn for_each_bin(
     while at < wanted.len() {
         let k0 = wanted[at];
         let mut end = at;
-        while end < wanted.len() && wanted[end] < k0 + TILE {
+        while end < wanted.len() && wanted[end] < k0 + TILE_BINS {
             end += 1;
         }
         m.gather(k0, wanted[end - 1] - k0 + 1, tile);
@@ -507,8 +512,10 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
     let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
         plans.iter().map(|_| Vec::new()).collect();
 
-    // One tile for both passes over the bins: it is a few hundred kB.
-    let mut tile = Vec::new();
+    // One tile for both passes over the bins, and for the thread's next
+    // estimate: it is a few hundred kB, and each fresh one was mapped and
+    // page-faulted in (the worker estimates at every update).
+    let mut tile = TILE.take();
     for_each_bin(&m, wanted, &mut tile, |bin, k| {
         estimate_bin(
             bin,
@@ -616,6 +623,7 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
         three_f,
         &mut tile,
     );
+    TILE.set(tile);
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,
