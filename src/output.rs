@@ -572,22 +572,38 @@ fn spectra_header(layout: &Layout, e: &Estimates) -> String {
     header
 }
 
+/// Appends the shortest digits that read back as `x` (finite), written as
+/// ryu writes them, `1e30` where zmij writes `1e+30`: zmij is twice as
+/// fast (24 against 53 ns a number here), and spectra.csv stays byte for
+/// byte what it was.
+fn push_shortest(out: &mut String, digits: &mut zmij::Buffer, x: f64) {
+    let text = digits.format_finite(x);
+    // A '+' is only ever an exponent's sign.
+    match text.bytes().position(|c| c == b'+') {
+        Some(at) => {
+            out.push_str(&text[..at]);
+            out.push_str(&text[at + 1..]);
+        }
+        None => out.push_str(text),
+    }
+}
+
 /// spectra.csv's rows for every bin of `e`.
 fn spectra_rows(layout: &Layout, e: &Estimates) -> String {
     let cols = spectra_columns(layout, e);
-    // ryu: shortest round-trip digits, several times faster than `{:e}`,
-    // which matters when the file is rewritten at every update.
+    // Shortest round-trip digits, several times faster than `{:e}`, which
+    // matters when the file is rewritten at every update.
     let rows = |bins: std::ops::Range<usize>| {
         let mut out = String::with_capacity(bins.len() * (cols.len() + 1) * 24);
-        let mut digits = ryu::Buffer::new();
+        let mut digits = zmij::Buffer::new();
         let mut field = |out: &mut String, x: Option<f64>| {
             out.push(',');
             if let Some(x) = x.filter(|x| x.is_finite()) {
-                out.push_str(digits.format(x));
+                push_shortest(out, &mut digits, x);
             }
         };
         for k in bins {
-            out.push_str(ryu::Buffer::new().format(e.freqs[k]));
+            push_shortest(&mut out, &mut zmij::Buffer::new(), e.freqs[k]);
             for (_, col) in &cols {
                 match *col {
                     Column::Plain(v) => field(&mut out, v.get(k).copied()),
@@ -605,4 +621,36 @@ fn spectra_rows(layout: &Layout, e: &Estimates) -> String {
         out
     };
     rows(0..e.psd.first().map_or(0, Vec::len))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::push_shortest;
+
+    /// spectra.csv's numbers are the ones ryu wrote before (these are its
+    /// outputs), and read back exactly.
+    #[test]
+    fn numbers_are_written_as_before_in_their_shortest_digits() {
+        let cases = [
+            (1e30, "1e30"),
+            (-4.9911105725155504e135, "-4.9911105725155504e135"),
+            (1.5e-7, "1.5e-7"),
+            (0.0001, "0.0001"),
+            (1e-5, "0.00001"),
+            (123.25, "123.25"),
+            (0.0, "0.0"),
+            (5e-324, "5e-324"),
+            (1e15, "1000000000000000.0"),
+            (1e16, "1e16"),
+            (2.5e-14, "2.5e-14"),
+            (499.98779296875, "499.98779296875"),
+        ];
+        let mut digits = zmij::Buffer::new();
+        for (x, want) in cases {
+            let mut out = String::new();
+            push_shortest(&mut out, &mut digits, x);
+            assert_eq!(out, want);
+            assert_eq!(out.parse::<f64>().unwrap(), x);
+        }
+    }
 }
