@@ -263,15 +263,20 @@ impl Transformer {
         let im = &mut out.im[ch * bins..(ch + 1) * bins];
         let SpectraGrid { dense, step, kept } = self.grid;
         let kept_bins = &self.output[..kept];
-        // The dense bins and the stepped ones in loops of their own: one
-        // chained iterator was a branch per bin.
-        let (re_dense, re_stepped) = re.split_at_mut(dense);
-        let (im_dense, im_stepped) = im.split_at_mut(dense);
-        for ((r, i), x) in re_dense.iter_mut().zip(im_dense).zip(&kept_bins[..dense]) {
+        // Contiguous bins in a loop that vectorises: a chained or
+        // `step_by` iterator was a branch or a division per bin.
+        let contiguous = if step == 1 { kept } else { dense };
+        let (re_dense, re_stepped) = re.split_at_mut(contiguous);
+        let (im_dense, im_stepped) = im.split_at_mut(contiguous);
+        for ((r, i), x) in re_dense
+            .iter_mut()
+            .zip(im_dense)
+            .zip(&kept_bins[..contiguous])
+        {
             *r = x.re;
             *i = x.im;
         }
-        let stepped = kept_bins[dense..].iter().step_by(step);
+        let stepped = kept_bins[contiguous..].iter().step_by(step);
         for ((r, i), x) in re_stepped.iter_mut().zip(im_stepped).zip(stepped) {
             *r = x.re;
             *i = x.im;
