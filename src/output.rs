@@ -13,7 +13,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::error::{IoContext, Result};
-use crate::estimate::{Estimates, Fit, Layout, estimate_fitting, estimate_with};
+use crate::estimate::{Estimates, Fit, Layout, RelativeResponse, estimate_fitting, estimate_with};
 use crate::history::{HISTORY_FILE, HistoryRecord};
 use crate::report::Record;
 use crate::spectra::CsdMatrix;
@@ -296,12 +296,21 @@ impl Outputs {
 
     /// Hands the newest spectra to the writer thread (never waits on disk).
     pub fn post_spectra(&self, m: &Arc<CsdMatrix>, layout: &Layout) {
-        self.spectra.post(Arc::clone(m), layout);
+        self.spectra.post(Arc::clone(m), layout, None, false);
     }
 
-    /// Writes the last spectra and waits until they are written.
-    pub fn finish(self, last: &Arc<CsdMatrix>, layout: &Layout) -> Result<SpectraStats> {
-        self.spectra.finish(Arc::clone(last), layout)
+    /// Hands the whole record's spectra to the writer thread, with the
+    /// relative responses its final estimates fit over them: the writer
+    /// need not fit them again (while everything else waits for it).
+    pub fn post_final_spectra(&self, last: &Estimates, layout: &Layout) {
+        let fitted = Some(last.relative.clone());
+        self.spectra
+            .post(Arc::clone(&last.matrix), layout, fitted, true);
+    }
+
+    /// Waits until the last spectra posted are written.
+    pub fn finish(self) -> Result<SpectraStats> {
+        self.spectra.finish()
     }
 }
 
@@ -325,9 +334,19 @@ pub struct SpectraStats {
     pub superseded: u64,
 }
 
+/// Spectra to write: the matrix, its layout, and the relative responses
+/// fit over its bands if known.
+type Posted = (
+    Arc<CsdMatrix>,
+    Layout,
+    Option<Vec<Option<RelativeResponse>>>,
+);
+
 #[derive(Default)]
 struct Slot {
-    latest: Option<(Arc<CsdMatrix>, Layout)>,
+    latest: Option<Posted>,
+    /// The whole record's spectra are posted: written at once.
+    last: bool,
     closing: bool,
     stats: SpectraStats,
 }
@@ -353,14 +372,14 @@ impl SpectraWriter {
                 let mut last_write = std::time::Instant::now();
                 let mut final_error: Result<()> = Ok(());
                 loop {
-                    let (m, layout) = {
+                    let (m, layout, fitted) = {
                         let mut s = slot.lock().unwrap();
                         loop {
                             let due = last_write + MIN_REWRITE;
                             let now = std::time::Instant::now();
                             match &s.latest {
                                 _ if s.closing => break,
-                                Some(_) if due <= now => break,
+                                Some(_) if due <= now || s.last => break,
                                 Some(_) => s = ready.wait_timeout(s, due - now).unwrap().0,
                                 None => s = ready.wait(s).unwrap(),
                             }
@@ -375,7 +394,7 @@ impl SpectraWriter {
                     last_write = std::time::Instant::now();
                     // A failing disk skips this version; the next is tried
                     // (the file is whole either way, old or new).
-                    let csv = |f: &mut File| write_spectra_csv(&layout, &m, f);
+                    let csv = |f: &mut File| write_spectra_csv(&layout, &m, fitted, f);
                     match replace_atomically_with(&path, durable, csv) {
                         Ok(()) => {
                             if final_error.is_err() {
@@ -397,17 +416,23 @@ impl SpectraWriter {
         Self { shared, handle }
     }
 
-    fn post(&self, m: Arc<CsdMatrix>, layout: &Layout) {
+    fn post(
+        &self,
+        m: Arc<CsdMatrix>,
+        layout: &Layout,
+        fitted: Option<Vec<Option<RelativeResponse>>>,
+        last: bool,
+    ) {
         let (slot, ready) = &*self.shared;
         let mut s = slot.lock().unwrap();
-        if s.latest.replace((m, layout.clone())).is_some() {
+        s.last |= last;
+        if s.latest.replace((m, layout.clone(), fitted)).is_some() {
             s.stats.superseded += 1;
         }
         ready.notify_one();
     }
 
-    fn finish(self, last: Arc<CsdMatrix>, layout: &Layout) -> Result<SpectraStats> {
-        self.post(last, layout);
+    fn finish(self) -> Result<SpectraStats> {
         self.shared.0.lock().unwrap().closing = true;
         self.shared.1.notify_one();
         self.handle
@@ -475,16 +500,20 @@ impl Var<'_> {
 /// chunk of rows at a time, so that neither the estimates nor the text of
 /// every bin are in memory at once (tens of MB each at long segments). The
 /// de-rotated three-channel rotates by the relative responses fit over the
-/// bands, as the records do.
+/// bands, as the records do: `fitted`, when the caller has them for `m`,
+/// else fit here.
 pub fn write_spectra_csv(
     layout: &Layout,
     m: &Arc<CsdMatrix>,
+    fitted: Option<Vec<Option<RelativeResponse>>>,
     out: &mut impl Write,
 ) -> std::io::Result<()> {
     let bands = &layout.band_bins;
-    let fitted = estimate_fitting(Arc::clone(m), layout, bands, bands);
-    out.write_all(spectra_header(layout, &fitted).as_bytes())?;
-    let relative = fitted.relative;
+    let relative =
+        fitted.unwrap_or_else(|| estimate_fitting(Arc::clone(m), layout, bands, bands).relative);
+    // The columns depend on the layout alone: an estimate of no bins names them.
+    let named = estimate_with(Arc::clone(m), layout, &[], Fit::Given(relative.clone()));
+    out.write_all(spectra_header(layout, &named).as_bytes())?;
     // Each chunk's halves are estimated and formatted on the two cores: the
     // final spectra of a replay are written while everything else waits.
     // A chunk's estimates and text are what each live rewrite adds to the

@@ -136,10 +136,12 @@ pub fn run(
             }
         )));
     };
+    // spectra.csv is written while the final record is made.
+    outputs.post_final_spectra(&snap.estimates, pipeline.layout());
     let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
     let final_record = Record::new(&pipeline, &snap, &counters, true);
     outputs.write_record(&final_record)?;
-    outputs.finish(&snap.estimates.matrix, pipeline.layout())?;
+    outputs.finish()?;
     Ok(ReplayResult {
         final_record,
         bins: config.kept_bins(),

@@ -249,10 +249,11 @@ impl Processor {
         self.write(rest)?;
         match cumulative {
             Some(snap) => {
+                self.outputs
+                    .post_final_spectra(&snap.estimates, self.pipeline.layout());
                 let record = self.record(&snap, true);
                 self.outputs.write_record(&record)?;
-                self.outputs
-                    .finish(&snap.estimates.matrix, self.pipeline.layout())?;
+                self.outputs.finish()?;
             }
             None => {
                 tracing::warn!("stopped before a single segment was complete: no final estimate")
