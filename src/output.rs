@@ -603,8 +603,8 @@ fn spectra_header(layout: &Layout, e: &Estimates) -> String {
 
 /// Appends the shortest digits that read back as `x` (finite), written as
 /// ryu writes them, `1e30` where zmij writes `1e+30`: zmij is twice as
-/// fast (24 against 53 ns a number here), and spectra.csv stays byte for
-/// byte what it was.
+/// fast on its own (21 against 46 ns for a spectra.csv number), and
+/// spectra.csv stays byte for byte what it was.
 fn push_shortest(out: &mut String, digits: &mut zmij::Buffer, x: f64) {
     let text = digits.format_finite(x);
     // A '+' is only ever an exponent's sign.
