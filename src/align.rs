@@ -122,18 +122,10 @@ fn explained(block: &Block) -> bool {
 }
 
 /// Whether every value is finite. x * 0 is NaN exactly for NaN and
-/// infinities, so one sum of them tells; eight running sums, because a
-/// single one waits on each addition.
+/// infinities, so one sum of them tells (in eight running sums: a single
+/// one waits on each addition).
 fn all_finite(x: &[f64]) -> bool {
-    let mut acc = [0.0; 8];
-    let chunks = x.chunks_exact(8);
-    let rest = chunks.remainder().iter().fold(0.0, |a, v| a + v * 0.0);
-    for c in chunks {
-        for (a, v) in acc.iter_mut().zip(c) {
-            *a += v * 0.0;
-        }
-    }
-    acc.iter().sum::<f64>() + rest == 0.0
+    crate::spectra::sum_fast_of(x, |v| v * 0.0) == 0.0
 }
 
 /// The merger of all sensors' streams.

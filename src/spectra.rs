@@ -62,12 +62,18 @@ pub fn detrend(kind: Detrend, x: &mut [f64]) {
 /// The sum of `x` with eight running partial sums: an ordered sum waits
 /// on each addition, and was a fifth of the transform's time.
 fn sum_fast(x: &[f64]) -> f64 {
+    sum_fast_of(x, |v| v)
+}
+
+/// The sum of `f(v)` over `x`, with eight running partial sums.
+#[inline(always)]
+pub(crate) fn sum_fast_of(x: &[f64], f: impl Fn(f64) -> f64) -> f64 {
     let mut acc = [0.0; 8];
     let chunks = x.chunks_exact(8);
-    let rest: f64 = chunks.remainder().iter().sum();
+    let rest: f64 = chunks.remainder().iter().map(|&v| f(v)).sum();
     for c in chunks {
-        for (a, v) in acc.iter_mut().zip(c) {
-            *a += v;
+        for (a, &v) in acc.iter_mut().zip(c) {
+            *a += f(v);
         }
     }
     acc.iter().sum::<f64>() + rest
