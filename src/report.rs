@@ -514,12 +514,14 @@ pub(crate) fn channel_records(
     for s in &layout.sensors {
         for (c, ch) in s.channels.iter().enumerate() {
             let a = s.offset + c;
+            let psd = &e.psd[a];
+            // The PSD's sampling variance per bin, for every band's interval.
+            let psd_var: Vec<f64> = psd.iter().map(|p| p * p / e.k_eff).collect();
             let bands = bands
                 .iter()
                 .zip(&band_bins)
                 .map(|(&[lo, hi], band)| {
                     let bins = &band.bins;
-                    let psd = &e.psd[a];
                     let p_sum: f64 = bins.iter().map(|&k| psd[k]).sum();
                     let coh = layout
                         .sensors
@@ -541,9 +543,8 @@ pub(crate) fn channel_records(
                         psd_db: db(p_sum / bins.len().max(1) as f64),
                         psd_rms: (!bins.is_empty()).then(|| (p_sum * df).sqrt()),
                         psd_ci90_db: {
-                            let var: Vec<f64> = psd.iter().map(|p| p * p / e.k_eff).collect();
                             let mean = p_sum / bins.len().max(1) as f64;
-                            interval_db(mean, layout.sampling.band_mean_variance(bins, &var))
+                            interval_db(mean, layout.sampling.band_mean_variance(bins, &psd_var))
                         },
                         three_channel: bins.iter().any(|&k| !e.three_channel[a][k].is_nan()).then(
                             || {
