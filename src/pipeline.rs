@@ -330,12 +330,15 @@ fn refill(
     freqs: &[f64],
     responses: &Option<ChannelResponses>,
 ) -> Arc<CsdMatrix> {
-    if let Some(m) = pool.iter_mut().find_map(|m| Arc::get_mut(m)) {
-        sum.density_into(scale, freqs, m);
-        in_units(m, responses);
-    }
-    if let Some(m) = pool.iter().find(|m| Arc::strong_count(m) == 1) {
-        return Arc::clone(m);
+    // The matrix written is the one returned: another thread may let go of
+    // an older one between two looks at the pool, and that one holds the
+    // previous density.
+    for m in pool.iter_mut() {
+        if let Some(free) = Arc::get_mut(m) {
+            sum.density_into(scale, freqs, free);
+            in_units(free, responses);
+            return Arc::clone(m);
+        }
     }
     let mut fresh = sum.density(scale, freqs);
     in_units(&mut fresh, responses);
@@ -375,6 +378,9 @@ pub struct Pipeline {
     worker: Option<JoinHandle<()>>,
     /// Snapshots asked for and not yet taken.
     outstanding: usize,
+    /// Snapshots asked of the worker so far, of every kind: a driver pairs
+    /// each with what it knew when it was asked (see [`Self::requested`]).
+    requested: u64,
     /// `output.history_every_s` in samples (0: no history).
     history_every: i64,
     next_history: Option<i64>,
@@ -494,6 +500,7 @@ impl Pipeline {
             backlog,
             worker: Some(handle),
             outstanding: 0,
+            requested: 0,
             history_every: (config.output.history_every_s * config.sample_rate_hz).round() as i64,
             next_history: None,
             interval: None,
@@ -627,7 +634,10 @@ impl Pipeline {
         }
     }
 
-    fn send(&self, work: Work) {
+    fn send(&mut self, work: Work) {
+        if matches!(work, Work::Snapshot(_)) {
+            self.requested += 1;
+        }
         self.backlog.fetch_add(1, Ordering::Relaxed);
         self.work
             .as_ref()
@@ -768,6 +778,16 @@ impl Pipeline {
     pub fn release_stall(&mut self, max_stall_s: f64) -> i64 {
         let max = (max_stall_s * self.config.sample_rate_hz).round() as i64;
         self.aligner.release_stall(max.max(1))
+    }
+
+    /// Snapshots asked for so far, of every kind, counting the ones
+    /// [`Self::finish`] asks: they come back in this order. A driver that
+    /// notes its sources' counters whenever this grows reports each update
+    /// with the counters of the moment its window closed, not of the
+    /// moment the worker was done, which would depend on the threads'
+    /// timing.
+    pub fn requested(&self) -> u64 {
+        self.requested
     }
 
     /// Updates that are ready, oldest first (never waits).

@@ -73,6 +73,7 @@ pub fn run(
         outputs = outputs.with_history(true)?;
     }
     let mut ended = vec![false; sources.len()];
+    let mut asked = Asked::default();
     let started = Instant::now();
     let mut updates = 0;
     loop {
@@ -113,8 +114,9 @@ pub fn run(
                 }
             )));
         }
+        asked.note(&pipeline, &sources);
         let snaps = pipeline.take_updates();
-        updates += write_updates(&mut outputs, &pipeline, &snaps, &sources)?;
+        updates += write_updates(&mut outputs, &pipeline, &snaps, &mut asked)?;
         if let Speed::Factor(x) = speed {
             let due = started + Duration::from_secs_f64(pipeline.aligned_seconds() / x);
             if let Some(wait) = due.checked_duration_since(Instant::now()) {
@@ -123,7 +125,8 @@ pub fn run(
         }
     }
     let (rest, cumulative) = pipeline.finish();
-    updates += write_updates(&mut outputs, &pipeline, &rest, &sources)?;
+    asked.note(&pipeline, &sources);
+    updates += write_updates(&mut outputs, &pipeline, &rest, &mut asked)?;
     let Some(snap) = cumulative else {
         return Err(Error::Invalid(format!(
             "{}: too little aligned data for one segment: {} samples aligned across all sensors, spectra.segment_len is {}; record longer, check that the captures overlap in {}, or lower segment_len",
@@ -150,19 +153,40 @@ pub fn run(
     })
 }
 
+/// The sources' counters at each snapshot the pipeline asked for, oldest
+/// first: a record shows the health of the moment its window closed.
+#[derive(Default)]
+struct Asked {
+    seen: u64,
+    counters: std::collections::VecDeque<Vec<StreamCounters>>,
+}
+
+impl Asked {
+    fn note(&mut self, pipeline: &Pipeline, sources: &[Box<dyn BlockSource>]) {
+        let now = pipeline.requested();
+        if now > self.seen {
+            let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
+            for _ in self.seen..now {
+                self.counters.push_back(counters.clone());
+            }
+            self.seen = now;
+        }
+    }
+}
+
 /// Writes the records of `snaps` and hands their spectra to the writer.
 fn write_updates(
     outputs: &mut Outputs,
     pipeline: &Pipeline,
     snaps: &[crate::pipeline::Snapshot],
-    sources: &[Box<dyn BlockSource>],
+    asked: &mut Asked,
 ) -> Result<usize> {
-    if snaps.is_empty() {
-        return Ok(0);
-    }
-    let counters: Vec<StreamCounters> = sources.iter().map(|s| s.counters()).collect();
     let mut records = 0;
     for snap in snaps {
+        let counters = asked
+            .counters
+            .pop_front()
+            .expect("every snapshot was asked for");
         if snap.kind == SnapshotKind::Interval {
             outputs.write_history(&HistoryRecord::new(pipeline, snap))?;
             continue;
