@@ -66,7 +66,7 @@ fn main() {
     let mut boards = Vec::new();
     let mut captures = Vec::new();
     for s in &mut config.sensor {
-        captures.push(std::fs::read(huddle::fixture::capture_path(&fixture, s)).unwrap());
+        captures.push(std::fs::read(huddle::source::fixture::capture_path(&fixture, s)).unwrap());
         let link = tmp.join(format!("tty-{}", s.name));
         boards.push(pty(&link));
         s.port = Some(link.to_string_lossy().into_owned());
@@ -104,7 +104,7 @@ fn main() {
             .output
             .spectra_max_hz
             .map_or("Nyquist".into(), |f| format!("{f} Hz")),
-        config.spectra_grid().len(),
+        huddle::pipeline::plan::spectra_grid(&config).len(),
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!("{:>6} {:>14} {:>10}", "minute", "CPU % of core", "RSS MB");

@@ -109,7 +109,7 @@ fn main() {
             println!(
                 "{segment_len:>8} {:>9} {label:>20} {:>10} {secs:>10.2} {:>14.1}",
                 config.spectra.average_segments,
-                config.spectra_grid().len(),
+                huddle::pipeline::plan::spectra_grid(&config).len(),
                 rss_kb as f64 / 1024.0
             );
         }

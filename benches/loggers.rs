@@ -18,7 +18,7 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use common::proc_stat;
 use huddle::config::Config;
-use huddle::mseed::SeedId;
+use huddle::format::mseed::SeedId;
 use huddle::sink::datalink::DataLink;
 use huddle::sink::sds::SdsArchive;
 use rand::{RngExt, SeedableRng};
@@ -216,7 +216,7 @@ fn main() {
             };
             if shown[g].as_ref() != Some(&end) {
                 if shown[g].is_some() && start.elapsed() > Duration::from_secs(60) {
-                    let t = huddle::response::stationxml::parse_time_ns(&end).unwrap();
+                    let t = huddle::time::parse_time_ns(&end).unwrap();
                     delays.push((now_ns() - t) as f64 / 1e9);
                 }
                 shown[g] = Some(end);

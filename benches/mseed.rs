@@ -12,7 +12,7 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-use huddle::replay::{MseedOptions, Speed, plan_mseed, replay_mseed};
+use huddle::driver::replay::{MseedOptions, Speed, plan_mseed, replay_mseed};
 use huddle::sim::scenario::Scenario;
 
 const RUNS: usize = 3;
@@ -67,9 +67,9 @@ fn main() {
         scenario.output = None;
         let fixture = tmp.join(format!("{hours}h"));
         huddle::sim::simulate_scenario(&scenario, &scenario_path, &fixture).expect("simulate");
-        let config = huddle::fixture::load_config(&fixture, None).expect("config");
+        let config = huddle::source::fixture::load_config(&fixture, None).expect("config");
         let archive = tmp.join(format!("{hours}h-sds"));
-        huddle::sink::sds::export_fixture(&fixture, &config, &archive).expect("export");
+        huddle::driver::export::export_fixture(&fixture, &config, &archive).expect("export");
         std::fs::remove_dir_all(&fixture).ok();
         for segment_len in [4096usize, 0] {
             let mut times = Vec::new();

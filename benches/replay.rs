@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use huddle::replay::{Speed, replay};
+use huddle::driver::replay::{Speed, replay};
 use huddle::sim::scenario::Scenario;
 
 const RUNS: usize = 5;

@@ -15,9 +15,9 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use huddle::config::Config;
+use huddle::format::wire::binary::{self, Flags, Frame, FrameHeader, SampleFormat};
+use huddle::format::wire::{BlockReader, BoardDecoder, StreamCounters, ascii};
 use huddle::pipeline::{Pipeline, SnapshotKind};
-use huddle::wire::binary::{self, Flags, Frame, FrameHeader, SampleFormat};
-use huddle::wire::{BlockReader, BoardDecoder, StreamCounters, ascii};
 
 /// xorshift64*: fast, seedable, no dependency.
 struct Rng(u64);
@@ -254,7 +254,7 @@ fn serialize(
     let counters: Vec<StreamCounters> = readers.iter().map(|r| *r.counters()).collect();
     for snap in &snaps {
         let text = if snap.kind == SnapshotKind::Interval {
-            serde_json::to_string(&huddle::history::HistoryRecord::new(pipeline, snap))
+            serde_json::to_string(&huddle::report::history::HistoryRecord::new(pipeline, snap))
         } else {
             let r = huddle::report::Record::new(pipeline, snap, &counters, false);
             let _ = huddle::report::table(&r, None);
@@ -321,17 +321,17 @@ fn run_bytes(target: &str, data: &[u8]) {
             std::hint::black_box(blocks);
         }
         "mseed" => {
-            for s in huddle::mseed::parse::scan(data) {
+            for s in huddle::format::mseed::parse::scan(data) {
                 std::hint::black_box(&s);
             }
-            let _ = huddle::mseed::parse::parse_record(data);
+            let _ = huddle::format::mseed::parse::parse_record(data);
         }
         "stationxml" => {
             let text = String::from_utf8_lossy(data);
-            if let Ok(epochs) = huddle::response::stationxml::parse(&text, Path::new("fuzz.xml")) {
+            if let Ok(epochs) = huddle::format::stationxml::parse(&text, Path::new("fuzz.xml")) {
                 for e in epochs.iter().filter_map(|e| e.response.as_ref()) {
                     for f in [0.01, 1.0, 50.0] {
-                        std::hint::black_box(huddle::response::evaluate(
+                        std::hint::black_box(huddle::format::response::evaluate(
                             e,
                             huddle::config::Quantity::Acceleration,
                             f,
@@ -349,6 +349,7 @@ fn run_bytes(target: &str, data: &[u8]) {
                     "a valid config serializes to a valid one: {again:?}"
                 );
                 std::hint::black_box(c.warnings());
+                std::hint::black_box(huddle::pipeline::plan::memory_warnings(&c));
             }
         }
         _ => unreachable!(),

@@ -1,10 +1,9 @@
 //! The crate's error: every variant's message names the file (and where
 //! known the line or byte offset) and what to do about it.
 
+use std::fmt;
 use std::io;
 use std::path::{Path, PathBuf};
-
-use crate::config::ConfigError;
 
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -52,3 +51,27 @@ impl<T> IoContext<T> for io::Result<T> {
         self.map_err(|e| Error::io(path, e))
     }
 }
+
+/// A config mistake: where it is and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConfigError {
+    pub path: PathBuf,
+    pub line: Option<usize>,
+    pub key: Option<String>,
+    pub message: String,
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.path.display())?;
+        if let Some(line) = self.line {
+            write!(f, ":{line}")?;
+        }
+        if let Some(key) = &self.key {
+            write!(f, ": key `{key}`")?;
+        }
+        write!(f, ": {}", self.message)
+    }
+}
+
+impl std::error::Error for ConfigError {}

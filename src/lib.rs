@@ -1,30 +1,29 @@
-//! huddle: self-noise calibration of collocated accelerometers.
+//! huddle: self-noise of collocated seismic sensors and accelerometers.
 //!
-//! Data flow one way: board streams ([`wire`]) -> captures and fixtures
-//! ([`capture`], [`fixture`]) -> alignment -> Welch segments -> spectra ->
-//! noise estimates -> outputs. [`sim`] makes fixtures whose truth is known.
+//! The modules are layers, each importing only those below it
+//! (`docs/architecture.md`, checked by `tests/layers.rs`):
+//!
+//! | layer | modules |
+//! |---|---|
+//! | drivers | [`driver`]: replay and the daemon, one wiring for both |
+//! | views | [`view`]: `tail` and `plot`, which read the outputs |
+//! | sinks | [`sink`]: estimate files, the SDS archive, DataLink, recordings |
+//! | records | [`report`]: what an update says |
+//! | pipeline | [`pipeline`]: align, segment, spectra, estimate |
+//! | sources | [`source`], [`sim`]: boards, miniSEED, SeedLink, fixtures |
+//! | config | [`config`]: the TOML as plain data |
+//! | formats | [`format`]: board frames, miniSEED, StationXML, responses |
+//! | base | [`error`], [`time`], [`net`] |
 
-pub mod align;
-pub mod capture;
 pub mod config;
-pub mod daemon;
+pub mod driver;
 pub mod error;
-pub mod estimate;
-pub mod fixture;
-pub mod history;
-pub mod mseed;
+pub mod format;
 pub mod net;
-pub mod output;
 pub mod pipeline;
-pub mod plot;
-pub mod replay;
 pub mod report;
-pub mod response;
-pub mod segment;
 pub mod sim;
 pub mod sink;
 pub mod source;
-pub mod spectra;
-pub mod tail;
-pub mod transient;
-pub mod wire;
+pub mod time;
+pub mod view;

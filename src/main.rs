@@ -264,10 +264,9 @@ fn main() -> ExitCode {
             &speed,
         ),
         Command::Run { config, config_dir } => match config_dir {
-            Some(dir) => {
-                huddle::daemon::configs_in(&dir).and_then(|p| huddle::daemon::run_groups(&p))
-            }
-            None => huddle::daemon::run(&config),
+            Some(dir) => huddle::driver::daemon::configs_in(&dir)
+                .and_then(|p| huddle::driver::daemon::run_groups(&p)),
+            None => huddle::driver::daemon::run(&config),
         },
         Command::Tail {
             dir,

@@ -114,7 +114,8 @@ impl Test {
         let mut captures = Vec::new();
         let mut names = Vec::new();
         for s in &config.sensor {
-            captures.push(std::fs::read(huddle::fixture::capture_path(&fixture, s)).unwrap());
+            captures
+                .push(std::fs::read(huddle::source::fixture::capture_path(&fixture, s)).unwrap());
             names.push(s.name.clone());
         }
         let mut cfg = config.clone();
@@ -194,12 +195,14 @@ impl Test {
 
     /// What board `i` sent, decoded: its samples and its first time.
     fn sent(&self, i: usize) -> (Vec<f64>, Option<i64>) {
-        use huddle::source::BlockSource;
+        use huddle::source::Source;
         let path = self.dir.join(format!("capture-{i}.bin"));
         std::fs::write(&path, &self.captures[i]).unwrap();
-        let mut sent =
-            huddle::source::capture::CaptureFile::open(&path, huddle::wire::BoardDecoder::binary())
-                .unwrap();
+        let mut sent = huddle::source::capture::CaptureFile::open(
+            &path,
+            huddle::format::wire::BoardDecoder::binary(),
+        )
+        .unwrap();
         let (mut want, mut t0) = (Vec::new(), None);
         while let Some(b) = sent.next_block().unwrap() {
             t0.get_or_insert(b.time_ns().expect("simulated boards are timed"));
@@ -563,7 +566,7 @@ fn run_to_the_end(t: &Test) -> Vec<Board> {
 /// (SDS layout) at the boards' time stamps, next to the raw recording.
 #[test]
 fn the_miniseed_archive_holds_every_count_sent() {
-    use huddle::source::BlockSource;
+    use huddle::source::Source;
     let tmp = tempfile::tempdir().unwrap();
     let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
     let config_path = tmp.path().join("huddle.toml");
@@ -591,7 +594,7 @@ fn the_miniseed_archive_holds_every_count_sent() {
     }
     drop(boards);
     // An ASCII board has no time to date records by: refused at the start.
-    cfg.sensor[0].format = huddle::wire::WireFormat::Ascii;
+    cfg.sensor[0].format = huddle::format::wire::WireFormat::Ascii;
     let bad = tmp.path().join("ascii.toml");
     std::fs::write(&bad, cfg.to_toml()).unwrap();
     let o = huddle(&["run", "--config", bad.to_str().unwrap()]);
@@ -654,15 +657,19 @@ fn the_daemon_removes_stationxml_responses() {
     let physical = read_csv(&tmp.path().join("out/spectra.csv"));
     let raw = read_csv(&out.join("spectra.csv"));
     let freqs = column(&raw, "freq_hz");
-    let epochs = huddle::response::stationxml::read(&inventory).unwrap();
+    let epochs = huddle::format::stationxml::read(&inventory).unwrap();
     for id in ["XX.HUD.00.HN1", "XX.HUD.20.HHZ"] {
-        let r = huddle::response::select(&epochs, id, None, &inventory).unwrap();
+        let r = huddle::format::response::select(&epochs, id, None, &inventory).unwrap();
         let (p, c) = (
             column(&physical, &format!("{id}.psd")),
             column(&raw, &format!("{id}.psd")),
         );
         for k in (1..freqs.len()).step_by(7) {
-            let h = huddle::response::evaluate(r, huddle::config::Quantity::Acceleration, freqs[k]);
+            let h = huddle::format::response::evaluate(
+                r,
+                huddle::config::Quantity::Acceleration,
+                freqs[k],
+            );
             let want = c[k] / h.norm_sqr();
             assert!(
                 ((p[k] - want) / want).abs() < 1e-9,
@@ -825,7 +832,7 @@ fn one_bad_board_or_frame_costs_only_its_own_segments() {
 /// Every packet a SeedLink server holds of `station` until it has been
 /// quiet for a second: the records, parsed. (Not the ring's very first
 /// packet: ringserver cannot serve that one over SeedLink 3.)
-fn read_ring(server: &str, network: &str, station: &str) -> Vec<huddle::mseed::DataRecord> {
+fn read_ring(server: &str, network: &str, station: &str) -> Vec<huddle::format::mseed::DataRecord> {
     use huddle::source::seedlink::{Client, Selection, Start};
     let mut client = Client::connect(server, Duration::from_secs(1)).unwrap();
     let selection = Selection {
@@ -837,7 +844,7 @@ fn read_ring(server: &str, network: &str, station: &str) -> Vec<huddle::mseed::D
     let mut out = Vec::new();
     loop {
         match client.next_packet() {
-            Ok(p) => out.push(huddle::mseed::parse::parse_record(&p.record).unwrap()),
+            Ok(p) => out.push(huddle::format::mseed::parse::parse_record(&p.record).unwrap()),
             Err(e)
                 if matches!(
                     e.kind(),
@@ -879,15 +886,15 @@ fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
     std::fs::write(&config_path, cfg.to_toml()).unwrap();
     // A ring already in use: its first packet, which SeedLink 3 cannot
     // read back from ringserver, is another station's.
-    let other = huddle::mseed::pack::pack_record(
-        &huddle::mseed::pack::ChannelSpec {
-            id: huddle::mseed::SeedId::parse("XX.OTHER.00.HNZ").unwrap(),
+    let other = huddle::format::mseed::pack::pack_record(
+        &huddle::format::mseed::pack::ChannelSpec {
+            id: huddle::format::mseed::SeedId::parse("XX.OTHER.00.HNZ").unwrap(),
             sample_rate_hz: 100.0,
             record_len: 512,
         },
         1,
         0,
-        huddle::mseed::pack::SampleSlice::Int(&[1, 2, 3]),
+        huddle::format::mseed::pack::SampleSlice::Int(&[1, 2, 3]),
         None,
     )
     .unwrap()
@@ -895,7 +902,7 @@ fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
     huddle::sink::datalink::DataLink::connect(&server.addr(), Duration::from_secs(5))
         .unwrap()
         .write(
-            &huddle::mseed::SeedId::parse("XX.OTHER.00.HNZ").unwrap(),
+            &huddle::format::mseed::SeedId::parse("XX.OTHER.00.HNZ").unwrap(),
             0,
             20_000_000,
             &other,

@@ -23,7 +23,9 @@ pub fn run(path: &Path) -> Result<()> {
                     .and_then(|v| v.as_str().map(str::to_string))
                     .unwrap_or_else(|| "now".into())
             ),
-            (None, huddle::wire::WireFormat::Mseed) => format!("{} files", sensor.paths.len()),
+            (None, huddle::format::wire::WireFormat::Mseed) => {
+                format!("{} files", sensor.paths.len())
+            }
             _ => format!(
                 "{}, {}",
                 sensor.port.as_deref().unwrap_or("no port"),
@@ -52,8 +54,8 @@ pub fn run(path: &Path) -> Result<()> {
         s.update_every_s,
         c.output.dir.display()
     );
-    let (window, total) = c.window_bytes();
-    let grid = c.spectra_grid();
+    let (window, total) = huddle::pipeline::plan::window_bytes(&c);
+    let grid = huddle::pipeline::plan::spectra_grid(&c);
     let df = c.sample_rate_hz / s.segment_len as f64;
     let above = if grid.dense >= grid.kept || grid.step == 1 {
         "every bin".to_string()
@@ -75,7 +77,10 @@ pub fn run(path: &Path) -> Result<()> {
         window / 1e6,
         total / 1e6
     );
-    for w in c.warnings() {
+    for w in huddle::pipeline::plan::memory_warnings(&c)
+        .into_iter()
+        .chain(c.warnings())
+    {
         println!("  warning: {w}");
     }
     Ok(())

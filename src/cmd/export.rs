@@ -6,14 +6,14 @@ use std::path::Path;
 use huddle::error::{Error, IoContext, Result};
 
 pub fn run(fixture: &Path, config: Option<&Path>, mseed: &Path) -> Result<()> {
-    let cfg = huddle::fixture::load_config(fixture, config)?;
+    let cfg = huddle::source::fixture::load_config(fixture, config)?;
     if mseed.exists() && std::fs::read_dir(mseed).at(mseed)?.next().is_some() {
         return Err(Error::Usage(format!(
             "{}: not empty; export writes a new archive: give an empty or new directory",
             mseed.display()
         )));
     }
-    let done = huddle::sink::sds::export_fixture(fixture, &cfg, mseed)?;
+    let done = huddle::driver::export::export_fixture(fixture, &cfg, mseed)?;
     for (id, n) in &done.records {
         println!("{id}: {n} records");
     }

@@ -1,8 +1,8 @@
 use std::path::Path;
 
-use huddle::capture::{self, CaptureSummary, ReadOptions};
 use huddle::error::{Error, Result};
-use huddle::wire::WireFormat;
+use huddle::format::wire::WireFormat;
+use huddle::source::inspect::{self, CaptureSummary, ReadOptions};
 
 pub fn run(
     path: &Path,
@@ -29,7 +29,7 @@ pub fn run(
         ascii_channels: channels,
         sample_rate_hz,
     };
-    let summary = capture::inspect(path, &opts, samples)?;
+    let summary = inspect::inspect(path, &opts, samples)?;
     if json {
         println!(
             "{}",

@@ -1,7 +1,7 @@
 use std::path::Path;
 
 use huddle::error::{Error, Result};
-use huddle::plot::{GroupBy, PlotData, PlotOptions, XAxis, plot};
+use huddle::view::plot::{GroupBy, PlotData, PlotOptions, XAxis, plot};
 
 /// "1/3" or "0.333": octaves.
 fn parse_fraction(s: &str) -> Result<f64> {
@@ -44,8 +44,8 @@ pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
     } = args;
     check_size(width, height)?;
     let smooth = smooth.map(parse_fraction).transpose()?;
-    let csv = input.join(huddle::output::SPECTRA_FILE);
-    let jsonl = input.join(huddle::output::ESTIMATES_FILE);
+    let csv = input.join(huddle::sink::outputs::SPECTRA_FILE);
+    let jsonl = input.join(huddle::sink::outputs::ESTIMATES_FILE);
     super::refuse_overwriting(out, &[input, &csv, &jsonl])?;
     let mut data = PlotData::load(input)?;
     if let Some(t) = truth {
@@ -76,15 +76,15 @@ pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
 /// `huddle plot --history`.
 pub fn run_history(input: &Path, out: &Path, svg: bool, width: u32, height: u32) -> Result<()> {
     check_size(width, height)?;
-    let history = input.join(huddle::history::HISTORY_FILE);
+    let history = input.join(huddle::report::history::HISTORY_FILE);
     super::refuse_overwriting(out, &[input, &history])?;
-    let lines = huddle::history::load(input)?;
+    let lines = huddle::report::history::load(input)?;
     let svg = svg || out.extension().is_some_and(|e| e == "svg");
     let title = lines[0]
         .config
         .clone()
         .unwrap_or_else(|| input.display().to_string());
-    huddle::plot::history::plot_history(&lines, &title, out, (width, height), svg)?;
+    huddle::view::plot::history::plot_history(&lines, &title, out, (width, height), svg)?;
     println!("wrote {} ({} intervals)", out.display(), lines.len());
     Ok(())
 }

@@ -1,8 +1,8 @@
 use std::path::{Path, PathBuf};
 
 use huddle::config::{Config, Quantity, ResponseConfig};
+use huddle::driver::replay::{self, MseedOptions, Speed};
 use huddle::error::{Error, Result};
-use huddle::replay::{self, MseedOptions, Speed};
 
 pub fn parse_speed(s: &str) -> Result<Speed> {
     if s == "max" {
@@ -50,7 +50,10 @@ impl Overrides {
 fn is_fixture(paths: &[PathBuf], config: Option<&Path>) -> bool {
     paths.len() == 1
         && paths[0].is_dir()
-        && (config.is_some() || paths[0].join(huddle::fixture::CONFIG_FILE).is_file())
+        && (config.is_some()
+            || paths[0]
+                .join(huddle::source::fixture::CONFIG_FILE)
+                .is_file())
 }
 
 pub fn run(
@@ -89,14 +92,16 @@ pub fn run(
             None => paths[0].clone(),
         };
         let fixture = &fixture;
-        let mut cfg = huddle::fixture::load_config(fixture, config.or(config_file.as_deref()))?;
+        let mut cfg =
+            huddle::source::fixture::load_config(fixture, config.or(config_file.as_deref()))?;
         overrides.apply(&mut cfg)?;
         // Never the config's output.dir: that may be a live daemon's.
         let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);
         println!("output: {}", out_dir.display());
         let sources = replay::open_sources(fixture, &cfg)?;
         let r = replay::run(&cfg, sources, &out_dir, speed, fixture)?;
-        let truth = huddle::report::Truth::read(&fixture.join(huddle::fixture::TRUTH_CSV), r.bins);
+        let truth =
+            huddle::report::Truth::read(&fixture.join(huddle::source::fixture::TRUTH_CSV), r.bins);
         print!("{}", huddle::report::table(&r.final_record, truth.as_ref()));
         return finish(&r);
     }
@@ -189,8 +194,12 @@ fn finish(r: &replay::ReplayResult) -> Result<()> {
     println!(
         "\n{} records in {}, spectra in {}",
         r.updates,
-        r.out_dir.join(huddle::output::ESTIMATES_FILE).display(),
-        r.out_dir.join(huddle::output::SPECTRA_FILE).display()
+        r.out_dir
+            .join(huddle::sink::outputs::ESTIMATES_FILE)
+            .display(),
+        r.out_dir
+            .join(huddle::sink::outputs::SPECTRA_FILE)
+            .display()
     );
     Ok(())
 }

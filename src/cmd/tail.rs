@@ -3,8 +3,8 @@ use std::time::{Duration, Instant, SystemTime};
 
 use huddle::config::Config;
 use huddle::error::{Error, IoContext, Result};
-use huddle::output::ESTIMATES_FILE;
-use huddle::tail::{Follower, Style, parse_record, render};
+use huddle::sink::outputs::ESTIMATES_FILE;
+use huddle::view::tail::{Follower, Style, parse_record, render};
 
 const POLL: Duration = Duration::from_millis(250);
 /// Without a config, updates are taken to come every minute until two
@@ -76,7 +76,7 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
         }
         // The daemon rewrites latest.json alone when a board's link changes
         // between updates: show that at once.
-        let latest_path = dir.join(huddle::output::LATEST_FILE);
+        let latest_path = dir.join(huddle::sink::outputs::LATEST_FILE);
         let modified = std::fs::metadata(&latest_path)
             .and_then(|m| m.modified())
             .ok();

@@ -5,8 +5,8 @@
 use rand::Rng;
 
 use super::scenario::SimSensor;
-use crate::wire::binary::{self, Flags, Frame, FrameHeader};
-use crate::wire::{WireFormat, ascii};
+use crate::format::wire::binary::{self, Flags, Frame, FrameHeader};
+use crate::format::wire::{WireFormat, ascii};
 
 /// What was injected, for truth.toml and the tests that check `inspect`.
 #[derive(Debug, Clone, Default, serde::Serialize)]

@@ -20,7 +20,7 @@ use serde::Serialize;
 
 use crate::config::Config;
 use crate::error::{IoContext, Result};
-use crate::fixture;
+use crate::source::fixture;
 use boards::{Injected, Timing};
 use model::quantisation_psd;
 use scenario::{Axis, Scenario, SimSensor};

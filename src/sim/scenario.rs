@@ -10,8 +10,8 @@ use toml::{Table, Value};
 use super::model::{MotionModel, NoiseModel};
 use crate::config::{Config, OneOrMany};
 use crate::error::{Error, IoContext, Result};
-use crate::wire::WireFormat;
-use crate::wire::binary::{MAX_PAYLOAD, MAX_SAMPLES_PER_CHANNEL, SampleFormat};
+use crate::format::wire::WireFormat;
+use crate::format::wire::binary::{MAX_PAYLOAD, MAX_SAMPLES_PER_CHANNEL, SampleFormat};
 
 /// The most samples per channel a scenario may ask for.
 pub const MAX_SAMPLES: f64 = 5.0e7;

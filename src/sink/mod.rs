@@ -1,7 +1,12 @@
-//! Sinks: where data and estimates go. The miniSEED archive (SDS), and
-//! DataLink to a ringserver with its on-disk spool; the estimate outputs
-//! (`output`) move here as they grow.
+//! Sinks: where data and estimates go. The estimate files (estimates.jsonl,
+//! spectra.csv, latest.json, the noise history) in [`outputs`]; the raw
+//! bytes of the boards ([`recorder`]); the miniSEED archive in the SDS
+//! layout ([`sds`], fed live by [`archiver`]); DataLink to a ringserver
+//! with its on-disk spool ([`datalink`], [`spool`]).
 
+pub mod archiver;
 pub mod datalink;
+pub mod outputs;
+pub mod recorder;
 pub mod sds;
 pub mod spool;

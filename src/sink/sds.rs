@@ -10,8 +10,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, IoContext, Result};
-use crate::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
-use crate::mseed::{SeedId, year_doy};
+use crate::format::mseed::SeedId;
+use crate::format::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
+use crate::time::year_doy;
 
 pub const RECORD_LEN: usize = 512;
 const DAY_NS: i64 = 86_400_000_000_000;
@@ -116,7 +117,7 @@ impl SdsArchive {
         for (id, _) in &channels {
             check_v2_id(id)?;
         }
-        if crate::mseed::pack::rate_factor_multiplier(rate).is_none() {
+        if crate::format::mseed::pack::rate_factor_multiplier(rate).is_none() {
             return Err(Error::Invalid(format!(
                 "{rate} Hz cannot be stated in a miniSEED 2.4 header"
             )));
@@ -317,7 +318,7 @@ impl ChannelArchive {
     }
 }
 
-/// What [`export_fixture`] wrote.
+/// What [`crate::driver::export::export_fixture`] wrote.
 pub struct Exported {
     /// Records per channel.
     pub records: Vec<(SeedId, u64)>,
@@ -325,49 +326,10 @@ pub struct Exported {
     pub untimed: u64,
 }
 
-/// Writes every sensor of `config` (read from the fixture at `dir`) into
-/// an SDS archive under `root`, at the boards' own times.
-pub fn export_fixture(dir: &Path, config: &crate::config::Config, root: &Path) -> Result<Exported> {
-    let mut sources = crate::replay::open_sources(dir, config)?;
-    let mut out = Exported {
-        records: Vec::new(),
-        untimed: 0,
-    };
-    for (s, src) in config.sensor.iter().zip(&mut sources) {
-        let ids = sensor_ids(s);
-        let mut archive: Option<SdsArchive> = None;
-        while let Some(block) = src.next_block()? {
-            let Some(t) = block.time_ns() else {
-                out.untimed += block.len() as u64;
-                continue;
-            };
-            if archive.is_none() {
-                let integer = match &block.record {
-                    crate::wire::Record::Frame(f) => f.header.format.is_integer(),
-                    _ => block.samples().iter().all(|v| v.fract() == 0.0),
-                };
-                let rate = block.sample_rate_hz().unwrap_or(config.sample_rate_hz);
-                archive = Some(SdsArchive::new(
-                    root,
-                    ids.iter().map(|id| (id.clone(), integer)).collect(),
-                    rate,
-                )?);
-            }
-            let a = archive.as_mut().expect("made above");
-            a.push(t, block.samples(), block.continuity.restart)?;
-        }
-        if let Some(mut a) = archive {
-            a.flush()?;
-            out.records.extend(ids.into_iter().zip(a.records()));
-        }
-    }
-    Ok(out)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mseed::{Samples, parse_record, scan};
+    use crate::format::mseed::{Samples, parse_record, scan};
 
     fn read(path: &Path) -> Vec<(i64, Vec<i32>)> {
         let b = std::fs::read(path).unwrap();
@@ -389,7 +351,7 @@ mod tests {
         let id = SeedId::parse("XX.HUD..HNZ").unwrap();
         let mut a = SdsArchive::new(dir.path(), vec![(id.clone(), true)], 100.0).unwrap();
         // 20 s across midnight of 2026-01-01, then a 5 s gap, then 10 s more.
-        let midnight = crate::mseed::days_from_year_doy(2026, 2) * DAY_NS;
+        let midnight = crate::time::days_from_year_doy(2026, 2) * DAY_NS;
         let t0 = midnight - 10 * 1_000_000_000;
         let first: Vec<f64> = (0..2000).map(|i| (i % 97) as f64).collect();
         a.push(t0, &first, false).unwrap();

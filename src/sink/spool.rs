@@ -21,7 +21,7 @@ use std::sync::{Condvar, Mutex};
 use std::time::Duration;
 
 use super::sds::PackedRecord;
-use crate::mseed::SeedId;
+use crate::format::mseed::SeedId;
 
 struct Segment {
     number: u64,

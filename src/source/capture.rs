@@ -3,9 +3,9 @@
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
-use super::BlockSource;
+use super::{Next, Source};
 use crate::error::{IoContext, Result};
-use crate::wire::{Block, BlockReader, BoardDecoder, StreamCounters};
+use crate::format::wire::{BlockReader, BoardDecoder, StreamCounters};
 
 pub struct CaptureFile {
     path: PathBuf,
@@ -21,9 +21,12 @@ impl CaptureFile {
     }
 }
 
-impl BlockSource for CaptureFile {
-    fn next_block(&mut self) -> Result<Option<Block>> {
-        self.reader.next_block().at(&self.path)
+impl Source for CaptureFile {
+    fn next(&mut self) -> Result<Next> {
+        Ok(match self.reader.next_block().at(&self.path)? {
+            Some(b) => Next::Block(b),
+            None => Next::End,
+        })
     }
 
     fn counters(&self) -> StreamCounters {

@@ -6,8 +6,8 @@
 
 use std::collections::VecDeque;
 
-use crate::mseed::Samples;
-use crate::wire::{Block, Continuity, Record, Series, StreamCounters};
+use crate::format::mseed::Samples;
+use crate::format::wire::{Block, Continuity, Record, Series, StreamCounters};
 
 /// One channel: contiguous stretches not yet emitted.
 #[derive(Default)]

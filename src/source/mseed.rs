@@ -12,12 +12,12 @@ use std::os::unix::fs::FileExt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use super::BlockSource;
 use super::merge::ChannelMerger;
-use crate::capture::utc;
+use super::{Next, Source};
 use crate::error::{Error, IoContext, Result};
-use crate::mseed::{RecordError, SeedId, parse_record, scan};
-use crate::wire::{Block, StreamCounters};
+use crate::format::mseed::{RecordError, SeedId, parse_record, scan};
+use crate::format::wire::StreamCounters;
+use crate::time::utc;
 
 /// A record that could not be used: where, and why.
 #[derive(Debug, Clone)]
@@ -130,7 +130,7 @@ fn starts_with_record(path: &Path) -> bool {
         .and_then(|f| f.read_at(&mut head, 0))
         .is_ok_and(|n| {
             matches!(
-                crate::mseed::parse_header(&head[..n]),
+                crate::format::mseed::parse_header(&head[..n]),
                 Ok(_) | Err(RecordError::Truncated { .. })
             )
         })
@@ -422,8 +422,8 @@ impl MseedSensor {
     }
 }
 
-impl BlockSource for MseedSensor {
-    fn next_block(&mut self) -> Result<Option<Block>> {
+impl Source for MseedSensor {
+    fn next(&mut self) -> Result<Next> {
         loop {
             // Every channel needs data before anything can be put side by side.
             // Decoding a few records ahead makes long blocks: the channels'
@@ -439,10 +439,10 @@ impl BlockSource for MseedSensor {
                 }
             }
             if ended {
-                return Ok(None);
+                return Ok(Next::End);
             }
             if let Some(block) = self.merger.next_block() {
-                return Ok(Some(block));
+                return Ok(Next::Block(block));
             }
         }
     }

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use huddle::config::{Align, Config, ConfigError, Detrend, Window};
-use huddle::wire::WireFormat;
+use huddle::format::wire::WireFormat;
 
 const EXAMPLE: &str = include_str!("../../config/huddle.toml");
 
@@ -188,7 +188,10 @@ fn spectra_step_of_zero_is_refused_and_one_keeps_every_bin() {
     assert!(e.line.is_some());
     let c = parse(&with("1")).unwrap();
     assert_eq!(c.output.spectra_step, Some(1));
-    assert_eq!(c.spectra_grid().len(), c.kept_bins());
+    assert_eq!(
+        huddle::pipeline::plan::spectra_grid(&c).len(),
+        huddle::pipeline::plan::kept_bins(&c)
+    );
     assert_eq!(parse(&c.to_toml()).unwrap(), c);
 }
 

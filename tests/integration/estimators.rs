@@ -616,7 +616,7 @@ fn relative_rotation_gain_and_time_offset() {
 /// without the correction it is the -n/K of the theory.
 #[test]
 fn bias_correction_by_monte_carlo() {
-    use huddle::replay::{Speed, replay};
+    use huddle::driver::replay::{Speed, replay};
     use huddle::sim::scenario::Scenario;
     let tmp = tempfile::tempdir().unwrap();
     let seg = 1024;
@@ -695,7 +695,7 @@ fn bias_correction_by_monte_carlo() {
 /// the nine channels, for two of the methods of each band:
 /// [three-channel (or de-rotated), multi-axis].
 fn coverage(k: usize, orientations: [[f64; 3]; 3], rotated: bool, realizations: usize) -> [f64; 2] {
-    use huddle::replay::{Speed, replay};
+    use huddle::driver::replay::{Speed, replay};
     use huddle::sim::scenario::Scenario;
     let tmp = tempfile::tempdir().unwrap();
     let (seg, band) = (256, [2.0, 45.0]);

@@ -85,7 +85,11 @@ fn outputs(tmp: &Path) -> Vec<String> {
     );
     let records = read(paced.join("estimates.jsonl"));
     let last = String::from_utf8(records).unwrap();
-    add("paced", "final-record", last.lines().last().unwrap().as_bytes());
+    add(
+        "paced",
+        "final-record",
+        last.lines().last().unwrap().as_bytes(),
+    );
     for f in &files[1..] {
         add("paced", f, &read(paced.join(f)));
     }

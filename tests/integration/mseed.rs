@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use crate::common::{column, huddle, read_csv, replay_ok, stderr, stdout};
 use huddle::config::Quantity;
-use huddle::mseed::{Samples, parse_record, scan};
+use huddle::format::mseed::{Samples, parse_record, scan};
 use serde_json::Value;
 
 fn data(p: &str) -> PathBuf {
@@ -39,7 +39,7 @@ fn copy_huddle(dir: &Path, inventory: bool) {
 }
 
 /// Every record of a file, decoded and concatenated: (samples, first record).
-fn read_all(path: &Path) -> (Vec<f64>, Vec<huddle::mseed::DataRecord>, usize) {
+fn read_all(path: &Path) -> (Vec<f64>, Vec<huddle::format::mseed::DataRecord>, usize) {
     let bytes = std::fs::read(path).unwrap();
     let mut values = Vec::new();
     let mut records = Vec::new();
@@ -191,9 +191,9 @@ fn real_anmo_steim2_records_match_obspy() {
 
 #[test]
 fn responses_equal_obspy_evalresp_within_0_01_db() {
-    let epochs = huddle::response::stationxml::read(&data("huddle/station.xml")).unwrap();
+    let epochs = huddle::format::stationxml::read(&data("huddle/station.xml")).unwrap();
     let expected = json("huddle/expected.json");
-    let t = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
+    let t = huddle::time::parse_time_ns("2026-05-04T00:00:00").unwrap();
     let inv = data("huddle/station.xml");
     let mut checked = 0;
     for (key, want) in expected["response"].as_object().unwrap() {
@@ -204,13 +204,18 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
             _ => Quantity::Displacement,
         };
         let band = if loc == "20" { "HH" } else { "HN" };
-        let r = huddle::response::select(&epochs, &format!("XX.HUD.{loc}.{band}Z"), Some(t), &inv)
-            .unwrap();
+        let r = huddle::format::response::select(
+            &epochs,
+            &format!("XX.HUD.{loc}.{band}Z"),
+            Some(t),
+            &inv,
+        )
+        .unwrap();
         let freqs = want["freqs"].as_array().unwrap();
         let amps = want["amp"].as_array().unwrap();
         for (f, a) in freqs.iter().zip(amps) {
             let (f, a) = (f.as_f64().unwrap(), a.as_f64().unwrap());
-            let ours = huddle::response::evaluate(r, quantity, f).norm();
+            let ours = huddle::format::response::evaluate(r, quantity, f).norm();
             let err_db = 20.0 * (ours / a).log10();
             assert!(
                 err_db.abs() < 0.01,
@@ -222,21 +227,22 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
     assert!(checked >= 300);
     // Another epoch of the same channel has three times the gain: the
     // data's time picks the right one; a time outside every epoch is named.
-    let old = huddle::response::stationxml::parse_time_ns("2015-01-01T00:00:00").unwrap();
-    let new = huddle::response::select(&epochs, "XX.HUD.00.HNZ", Some(t), &inv).unwrap();
-    let before = huddle::response::select(&epochs, "XX.HUD.00.HNZ", Some(old), &inv).unwrap();
-    let ratio = huddle::response::evaluate(before, Quantity::Acceleration, 1.0).norm()
-        / huddle::response::evaluate(new, Quantity::Acceleration, 1.0).norm();
+    let old = huddle::time::parse_time_ns("2015-01-01T00:00:00").unwrap();
+    let new = huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(t), &inv).unwrap();
+    let before =
+        huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(old), &inv).unwrap();
+    let ratio = huddle::format::response::evaluate(before, Quantity::Acceleration, 1.0).norm()
+        / huddle::format::response::evaluate(new, Quantity::Acceleration, 1.0).norm();
     assert!((ratio - 3.0).abs() < 1e-9, "{ratio}");
-    let far = huddle::response::stationxml::parse_time_ns("2040-01-01T00:00:00").unwrap();
-    let err = huddle::response::select(&epochs, "XX.HUD.00.HNZ", Some(far), &inv)
+    let far = huddle::time::parse_time_ns("2040-01-01T00:00:00").unwrap();
+    let err = huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(far), &inv)
         .unwrap_err()
         .to_string();
     assert!(
         err.contains("XX.HUD.00.HNZ") && err.contains("2040-01-01"),
         "{err}"
     );
-    let err = huddle::response::select(&epochs, "XX.HUD.30.HNZ", Some(t), &inv)
+    let err = huddle::format::response::select(&epochs, "XX.HUD.30.HNZ", Some(t), &inv)
         .unwrap_err()
         .to_string();
     assert!(err.contains("no channel XX.HUD.30.HNZ"), "{err}");
@@ -400,7 +406,7 @@ fn bad_inputs_name_the_file_and_the_fix() {
 /// decoded counts at the board times, and which replays with no config.
 #[test]
 fn export_archive_reads_back_exactly_and_replays() {
-    use huddle::source::BlockSource;
+    use huddle::source::Source;
     let tmp = tempfile::tempdir().unwrap();
     let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
     let sds = tmp.path().join("sds");
@@ -418,8 +424,8 @@ fn export_archive_reads_back_exactly_and_replays() {
     assert!(catalog.problems.is_empty());
     for s in &config.sensor {
         let mut capture = huddle::source::capture::CaptureFile::open(
-            &huddle::fixture::capture_path(&demo, s),
-            huddle::wire::BoardDecoder::binary(),
+            &huddle::source::fixture::capture_path(&demo, s),
+            huddle::format::wire::BoardDecoder::binary(),
         )
         .unwrap();
         let (mut want, mut t0) = (Vec::new(), None);
@@ -430,7 +436,7 @@ fn export_archive_reads_back_exactly_and_replays() {
         let ids: Vec<_> = s
             .channels
             .iter()
-            .map(|c| huddle::mseed::SeedId::parse(&format!("XX.{}..{c}", s.name)).unwrap())
+            .map(|c| huddle::format::mseed::SeedId::parse(&format!("XX.{}..{c}", s.name)).unwrap())
             .collect();
         let mut archived = catalog.open(&s.name, &ids, 200.0);
         let (mut got, mut g0) = (Vec::new(), None);
@@ -460,11 +466,11 @@ fn export_archive_reads_back_exactly_and_replays() {
 /// multi-axis floor finds each sensor's noise.
 #[test]
 fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
-    use huddle::source::BlockSource;
+    use huddle::source::Source;
     let tmp = tempfile::tempdir().unwrap();
     let ids: Vec<_> = ["BH1", "BH2", "BHZ"]
         .iter()
-        .map(|c| huddle::mseed::SeedId::parse(&format!("IU.ANMO.10.{c}")).unwrap())
+        .map(|c| huddle::format::mseed::SeedId::parse(&format!("IU.ANMO.10.{c}")).unwrap())
         .collect();
     let mut catalog = huddle::source::mseed::Catalog::scan(&[data("anmo")]).unwrap();
     let mut anmo = catalog.open("IU.ANMO.10", &ids, 40.0);
@@ -502,7 +508,7 @@ fn virtual_huddle_on_real_anmo_motion_finds_the_added_noise() {
         let chans = ["HH1", "HH2", "HHZ"]
             .iter()
             .map(|ch| {
-                let id = huddle::mseed::SeedId {
+                let id = huddle::format::mseed::SeedId {
                     network: String::new(),
                     station: format!("V{v}"),
                     location: String::new(),
@@ -624,7 +630,7 @@ fn state_of_health_and_slower_streams_are_left_out() {
     let dir = tmp.path().join("logger");
     std::fs::create_dir(&dir).unwrap();
     copy_huddle(&dir, false);
-    let t0 = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
+    let t0 = huddle::time::parse_time_ns("2026-05-04T00:00:00").unwrap();
     for (cha, rate) in [
         ("LCE", 1.0),
         ("VM1", 0.1),
@@ -634,7 +640,7 @@ fn state_of_health_and_slower_streams_are_left_out() {
         ("LN1", 1.0),
         ("LN2", 1.0),
     ] {
-        let id = huddle::mseed::SeedId::parse(&format!("XX.HUD.00.{cha}")).unwrap();
+        let id = huddle::format::mseed::SeedId::parse(&format!("XX.HUD.00.{cha}")).unwrap();
         let mut a =
             huddle::sink::sds::SdsArchive::new(&dir.join("soh"), vec![(id, true)], rate).unwrap();
         let n = (600.0 * rate) as usize;
@@ -677,7 +683,7 @@ fn state_of_health_and_slower_streams_are_left_out() {
 /// channel is a gap of the sensor, a record repeated is an overlap dropped.
 #[test]
 fn gaps_and_overlaps_follow_the_record_times() {
-    use huddle::source::BlockSource;
+    use huddle::source::Source;
     let tmp = tempfile::tempdir().unwrap();
     let bytes = std::fs::read(data("huddle/XX.HUD.00.mseed")).unwrap();
     let records: Vec<(String, &[u8], usize)> = scan(&bytes)
@@ -740,14 +746,14 @@ fn gaps_and_overlaps_follow_the_record_times() {
 fn mixed_rates_and_an_ambiguous_config_are_refused_with_the_fix() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("mixed");
-    let t0 = huddle::response::stationxml::parse_time_ns("2026-05-04T00:00:00").unwrap();
+    let t0 = huddle::time::parse_time_ns("2026-05-04T00:00:00").unwrap();
     for (sta, rates) in [
         ("A", [100.0, 100.0]),
         ("B", [100.0, 100.0]),
         ("C", [100.0, 50.0]),
     ] {
         for (cha, rate) in ["HNZ", "HN1"].iter().zip(rates) {
-            let id = huddle::mseed::SeedId::parse(&format!("XX.{sta}..{cha}")).unwrap();
+            let id = huddle::format::mseed::SeedId::parse(&format!("XX.{sta}..{cha}")).unwrap();
             let mut a = huddle::sink::sds::SdsArchive::new(&dir, vec![(id, true)], rate).unwrap();
             let v: Vec<f64> = (0..(60.0 * rate) as usize)
                 .map(|i| (i % 11) as f64)

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use crate::common::*;
-use huddle::plot::noise_models::{in_unit_db, nhnm_db, nlnm_db};
+use huddle::view::plot::noise_models::{in_unit_db, nhnm_db, nlnm_db};
 
 /// Decodes a PNG into (width, height, RGB rows).
 fn read_png(path: &Path) -> (u32, u32, Vec<[u8; 3]>) {

@@ -8,11 +8,11 @@ use std::path::Path;
 
 use crate::common::*;
 use huddle::config::{Config, Detrend, Window};
+use huddle::format::wire::BoardDecoder;
 use huddle::pipeline::Pipeline;
-use huddle::source::BlockSource;
+use huddle::pipeline::spectra::CsdMatrix;
+use huddle::source::Source;
 use huddle::source::capture::CaptureFile;
-use huddle::spectra::CsdMatrix;
-use huddle::wire::BoardDecoder;
 use rustfft::num_complex::Complex64;
 
 fn scenario(duration_s: f64, extra_s2: &str, spectra: &str) -> String {
@@ -62,7 +62,7 @@ fn cumulative_matrix(dir: &Path) -> (Config, std::sync::Arc<CsdMatrix>) {
     let config = Config::from_file(&dir.join("huddle.toml")).unwrap();
     let mut pipeline = Pipeline::new(&config);
     for (s, sensor) in config.sensor.iter().enumerate() {
-        let path = huddle::fixture::capture_path(dir, sensor);
+        let path = huddle::source::fixture::capture_path(dir, sensor);
         let mut src = CaptureFile::open(&path, BoardDecoder::binary()).unwrap();
         // Feed sensor by sensor: the aligner holds what it must.
         while let Some(b) = src.next_block().unwrap() {
@@ -177,7 +177,7 @@ fn spectra_equal_a_direct_dft_for_every_window_and_detrend() {
         let data = flat(data);
         let len = 64;
         let hop = len - (overlap * len as f64).round() as usize;
-        let w = huddle::spectra::window(window, len);
+        let w = huddle::pipeline::spectra::window(window, len);
         let (direct, count) =
             direct_csd(&data, len, hop, &w, detrend, config.sample_rate_hz, |_| {
                 false
@@ -217,7 +217,7 @@ fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
     let touches = |start: usize| lost.iter().any(|&(a, b)| start < b && start + 512 > a);
     let (_, data) = read_fixture(&whole);
     let data = flat(data);
-    let w = huddle::spectra::window(Window::Hann, 512);
+    let w = huddle::pipeline::spectra::window(Window::Hann, 512);
     let (direct, count) = direct_csd(&data, 512, 256, &w, Detrend::Mean, 100.0, touches);
     let all = (60_000 - 512) / 256 + 1;
     let dropped = (0..all).filter(|m| touches(m * 256)).count();
@@ -537,7 +537,7 @@ fn a_plot_of_a_stepped_grid_takes_the_truth_at_its_frequencies() {
     let tmp = tempfile::tempdir().unwrap();
     let (stepped, _) = replay_with_step(tmp.path(), 4, &[]);
     let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
-    let data = huddle::plot::PlotData::load(&tmp.path().join("out-4-0"))
+    let data = huddle::view::plot::PlotData::load(&tmp.path().join("out-4-0"))
         .unwrap()
         .with_truth(&demo)
         .unwrap();
@@ -573,7 +573,7 @@ fn a_stepped_grid_removes_each_bins_own_response() {
     config.output.bands_hz = vec![[0.1, 1.0], [1.0, 10.0]];
     let bins = config.spectra.segment_len / 2 + 1;
     // 1/H different at every bin and channel.
-    let responses = huddle::response::ChannelResponses {
+    let responses = huddle::format::response::ChannelResponses {
         inverse: (0..9)
             .map(|a| {
                 (0..bins)
@@ -593,7 +593,7 @@ fn a_stepped_grid_removes_each_bins_own_response() {
             huddle::pipeline::SpectraEvery::End,
         );
         for (s, sensor) in config.sensor.iter().enumerate() {
-            let path = huddle::fixture::capture_path(&demo, sensor);
+            let path = huddle::source::fixture::capture_path(&demo, sensor);
             let mut src = CaptureFile::open(&path, BoardDecoder::binary()).unwrap();
             while let Some(b) = src.next_block().unwrap() {
                 pipeline.push(s, &b).unwrap();
@@ -602,8 +602,10 @@ fn a_stepped_grid_removes_each_bins_own_response() {
         pipeline.finish().1.unwrap().estimates.matrix
     };
     let (every, stepped) = (matrix(1), matrix(5));
-    let grid: Vec<usize> = config.spectra_grid().bins().collect();
-    assert_eq!(config.spectra_grid().step, 5);
+    let grid: Vec<usize> = huddle::pipeline::plan::spectra_grid(&config)
+        .bins()
+        .collect();
+    assert_eq!(huddle::pipeline::plan::spectra_grid(&config).step, 5);
     assert_eq!(stepped.bins(), grid.len());
     for (i, &k) in grid.iter().enumerate() {
         assert_eq!(stepped.freqs[i], every.freqs[k]);

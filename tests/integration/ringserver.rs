@@ -7,8 +7,8 @@ use std::time::{Duration, Instant};
 
 use crate::common::ringserver::Ringserver;
 
-use huddle::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
-use huddle::mseed::{Samples, SeedId};
+use huddle::format::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
+use huddle::format::mseed::{Samples, SeedId};
 use huddle::source::seedlink::{Client, Selection, Start, sequence_distance};
 
 const START_NS: i64 = 1_780_272_000_000_000_000; // 2026-06-01
@@ -97,7 +97,7 @@ fn ringserver_seedlink_delivers_every_record_and_resumes_after_a_sequence_number
     // Every record, byte for byte, in the order written; consecutive numbers.
     for (i, ((_, record), w)) in got.iter().zip(&written).enumerate() {
         assert_eq!(record, &w.3, "record {i} ({} at {})", w.0, w.1);
-        let parsed = huddle::mseed::parse::parse_record(record).unwrap();
+        let parsed = huddle::format::mseed::parse::parse_record(record).unwrap();
         assert_eq!(parsed.samples, Samples::Int(w.2.clone()));
     }
     for pair in got.windows(2) {
@@ -161,7 +161,7 @@ fn last_record(path: &std::path::Path) -> serde_json::Value {
 
 fn hidden_huddle(dir: &std::path::Path) -> Hidden {
     use crate::common::{huddle, stderr};
-    use huddle::wire::WireFormat;
+    use huddle::format::wire::WireFormat;
     let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
     let mut config = huddle::config::Config::from_file(&demo.join("huddle.toml")).unwrap();
     for (i, s) in config.sensor.iter_mut().enumerate() {
@@ -211,7 +211,7 @@ fn hidden_huddle(dir: &std::path::Path) -> Hidden {
         }
         let bytes = std::fs::read(&p).unwrap();
         for chunk in bytes.chunks(512) {
-            let r = huddle::mseed::parse::parse_record(chunk).unwrap();
+            let r = huddle::format::mseed::parse::parse_record(chunk).unwrap();
             let h = &r.header;
             let step = 1e9 / h.sample_rate_hz;
             let last = h.start_ns + ((h.samples - 1) as f64 * step).round() as i64;
@@ -286,7 +286,7 @@ impl LiveRun {
         paths: &[std::path::PathBuf],
     ) -> LiveRun {
         use huddle::config::LinkStart;
-        use huddle::wire::WireFormat;
+        use huddle::format::wire::WireFormat;
         let mut c = hidden.config.clone();
         for s in &mut c.sensor {
             s.format = WireFormat::Seedlink;

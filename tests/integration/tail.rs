@@ -8,7 +8,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use crate::common::*;
-use huddle::tail::{Style, parse_record, render};
+use huddle::view::tail::{Style, parse_record, render};
 
 fn data(name: &str) -> String {
     std::fs::read_to_string(

@@ -2,8 +2,8 @@
 //! random corruption, random chunking, and arbitrary bytes.
 
 use bytes::BytesMut;
-use huddle::wire::binary::{self, Flags, Frame, FrameHeader, SampleFormat};
-use huddle::wire::{BoardDecoder, Record};
+use huddle::format::wire::binary::{self, Flags, Frame, FrameHeader, SampleFormat};
+use huddle::format::wire::{BoardDecoder, Record};
 use proptest::prelude::*;
 use tokio_util::codec::Decoder;
 

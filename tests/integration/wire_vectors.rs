@@ -2,8 +2,8 @@
 //! fed whole, one byte at a time and in random chunks.
 
 use bytes::BytesMut;
-use huddle::wire::binary::{self, Frame, SampleFormat};
-use huddle::wire::{Block, BoardDecoder, Record, ascii};
+use huddle::format::wire::binary::{self, Frame, SampleFormat};
+use huddle::format::wire::{Block, BoardDecoder, Record, ascii};
 use serde_json::Value;
 use tokio_util::codec::Decoder;
 

@@ -7,9 +7,9 @@ pub mod ringserver;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use huddle::capture::{ReadOptions, decode_file};
 use huddle::config::Config;
-use huddle::fixture;
+use huddle::source::fixture;
+use huddle::source::inspect::{ReadOptions, decode_file};
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 

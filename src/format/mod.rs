@@ -1,0 +1,9 @@
+//! Formats: what knows only bytes, samples and numbers, and no config,
+//! stage or file layout. Board frames and lines ([`wire`]), miniSEED
+//! ([`mseed`]), StationXML ([`stationxml`]) and the evaluation of the
+//! responses it describes ([`response`]).
+
+pub mod mseed;
+pub mod response;
+pub mod stationxml;
+pub mod wire;

@@ -1,0 +1,296 @@
+//! Instrument responses: each channel's transfer function from ground
+//! motion to counts, read from StationXML and evaluated as evalresp (and
+//! so ObsPy) does: the product of every stage's filter and gain, with
+//! FIR filters normalised to unity at 0 Hz when their sum is off by more
+//! than 2 %. Removing it turns spectra into (m/s^2)^2/Hz (or velocity,
+//! displacement), where Peterson's models apply to any sensor.
+//!
+//! Why removal is exact for both estimators: channel a records
+//! `X_a = H_a U_a`, so `S_ab = H_a conj(H_b) S^U_ab`. Dividing the whole
+//! matrix by `H_a conj(H_b)` gives the spectra of U; the three-channel and
+//! multi-axis noise of U then equal those of X divided by `|H_a|^2`, since
+//! each term of `S_ii - S_ij S_kj^-1 S_ki` carries the same `H_i conj(H_i)`.
+
+use std::f64::consts::PI;
+use std::path::Path;
+
+use rustfft::num_complex::Complex64;
+
+use super::stationxml::{ChannelEpoch, Filter, PzKind, Response};
+use crate::error::{Error, Result};
+use crate::time::utc;
+use serde::{Deserialize, Serialize};
+
+/// The physical quantity spectra are given in once the response is removed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Quantity {
+    /// m/s^2: where Peterson's models and ObsPy's PPSD are.
+    #[default]
+    Acceleration,
+    Velocity,
+    Displacement,
+}
+
+impl Quantity {
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Acceleration => "m/s^2",
+            Quantity::Velocity => "m/s",
+            Quantity::Displacement => "m",
+        }
+    }
+
+    /// Powers of i*omega that turn this quantity into acceleration.
+    pub fn derivatives_to_acceleration(self) -> i32 {
+        match self {
+            Quantity::Acceleration => 0,
+            Quantity::Velocity => 1,
+            Quantity::Displacement => 2,
+        }
+    }
+}
+
+/// evalresp's tolerance before it normalises a FIR filter's gain.
+const FIR_NORM_TOL: f64 = 0.02;
+
+/// What motion a response takes in: the order of the time derivative of
+/// displacement (0 displacement, 1 velocity, 2 acceleration) and the scale
+/// of its unit to metres.
+fn motion_of(units: &str) -> Option<(i32, f64)> {
+    let u = units.trim().to_ascii_uppercase().replace(' ', "");
+    let (length, rest) = ["NM", "MM", "CM", "M"]
+        .iter()
+        .find_map(|p| u.strip_prefix(p).map(|r| (*p, r)))?;
+    let scale = match length {
+        "NM" => 1e-9,
+        "MM" => 1e-3,
+        "CM" => 1e-2,
+        _ => 1.0,
+    };
+    let order = match rest {
+        "" => 0,
+        "/S" | "/SEC" => 1,
+        "/S**2" | "/S^2" | "/S2" | "/S/S" | "/SEC**2" | "/SEC^2" | "/SEC/SEC" => 2,
+        _ => return None,
+    };
+    Some((order, scale))
+}
+
+/// Evaluates one stage's filter (without its gain) at `f` Hz.
+fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
+    let w = 2.0 * PI * f;
+    let z_of = || {
+        let t = 1.0 / input_rate.unwrap_or(1.0);
+        Complex64::from_polar(1.0, w * t)
+    };
+    match filter {
+        Filter::PolesZeros {
+            kind,
+            a0,
+            zeros,
+            poles,
+        } => {
+            let s = match kind {
+                PzKind::LaplaceRadians => Complex64::new(0.0, w),
+                PzKind::LaplaceHertz => Complex64::new(0.0, f),
+                PzKind::Digital => z_of(),
+            };
+            let num: Complex64 = zeros.iter().map(|z| s - z).product();
+            let den: Complex64 = poles.iter().map(|p| s - p).product();
+            num / den * a0
+        }
+        Filter::Coefficients {
+            analog,
+            numerator,
+            denominator,
+        } => {
+            if numerator.is_empty() && denominator.is_empty() {
+                return Complex64::new(1.0, 0.0);
+            }
+            let poly = |c: &[f64], x: Complex64| -> Complex64 {
+                c.iter()
+                    .rev()
+                    .fold(Complex64::new(0.0, 0.0), |acc, &v| acc * x + v)
+            };
+            let (x, num) = match analog {
+                Some(PzKind::LaplaceHertz) => {
+                    let s = Complex64::new(0.0, f);
+                    (s, poly(numerator, s))
+                }
+                Some(_) => {
+                    let s = Complex64::new(0.0, w);
+                    (s, poly(numerator, s))
+                }
+                None => {
+                    // Sum of c_k z^-k.
+                    let zi = z_of().inv();
+                    let mut num = poly(numerator, zi);
+                    if denominator.is_empty() {
+                        let sum: f64 = numerator.iter().sum();
+                        if numerator.len() > 1 && sum != 0.0 && (sum - 1.0).abs() > FIR_NORM_TOL {
+                            num /= sum;
+                        }
+                    }
+                    (zi, num)
+                }
+            };
+            if denominator.is_empty() {
+                num
+            } else {
+                num / poly(denominator, x)
+            }
+        }
+        Filter::None | Filter::Unsupported(_) => Complex64::new(1.0, 0.0),
+    }
+}
+
+/// A channel's response as counts per unit of `quantity` at `f` Hz.
+pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
+    let mut h = Complex64::new(1.0, 0.0);
+    let mut any_gain = false;
+    for s in &r.stages {
+        h *= filter_at(&s.filter, s.input_rate, f);
+        if let Some(g) = s.gain {
+            h *= g;
+            any_gain = true;
+        }
+    }
+    if !any_gain {
+        h *= r.sensitivity.unwrap_or(1.0);
+    }
+    // From the input's motion to the wanted one: each derivative is i*omega.
+    let (order, scale) = motion_of(&r.input_units).unwrap_or((2, 1.0));
+    let want = 2 - quantity.derivatives_to_acceleration();
+    let iw = Complex64::new(0.0, 2.0 * PI * f);
+    h / scale * iw.powi(order - want)
+}
+
+/// Checks that `r` can be evaluated: a motion input and known stages.
+fn check(r: &Response, what: &str) -> Result<()> {
+    if motion_of(&r.input_units).is_none() {
+        return Err(Error::Invalid(format!(
+            "{what}: the response's input units are {:?}, not a motion (m, m/s or m/s**2); huddle needs the response of a seismometer or accelerometer",
+            r.input_units
+        )));
+    }
+    for s in &r.stages {
+        if let Filter::Unsupported(kind) = &s.filter {
+            return Err(Error::Invalid(format!(
+                "{what}: stage {} is {kind}, which huddle does not evaluate; give a StationXML with poles and zeros, coefficients or FIR stages",
+                s.number
+            )));
+        }
+        let digital = matches!(
+            s.filter,
+            Filter::PolesZeros {
+                kind: PzKind::Digital,
+                ..
+            } | Filter::Coefficients { analog: None, .. }
+        );
+        if digital && s.input_rate.is_none_or(|r| r <= 0.0) {
+            let trivial = matches!(&s.filter, Filter::Coefficients { numerator, denominator, .. } if numerator.len() <= 1 && denominator.is_empty());
+            if !trivial {
+                return Err(Error::Invalid(format!(
+                    "{what}: digital stage {} has no <Decimation><InputSampleRate>; the inventory is incomplete",
+                    s.number
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Picks the epoch of `id` (`NET.STA.LOC.CHA`) valid at `time_ns`.
+pub fn select<'a>(
+    epochs: &'a [ChannelEpoch],
+    id: &str,
+    time_ns: Option<i64>,
+    inventory: &Path,
+) -> Result<&'a Response> {
+    let parts: Vec<&str> = id.split('.').collect();
+    let matching: Vec<&ChannelEpoch> = epochs
+        .iter()
+        .filter(|e| {
+            [&e.network, &e.station, &e.location, &e.channel]
+                .iter()
+                .zip(&parts)
+                .all(|(a, b)| a.as_str() == *b)
+        })
+        .collect();
+    let chosen = match time_ns {
+        Some(t) => matching
+            .iter()
+            .find(|e| e.start_ns.is_none_or(|s| s <= t) && e.end_ns.is_none_or(|end| t < end)),
+        None => matching.iter().max_by_key(|e| e.start_ns),
+    };
+    let when = time_ns.map_or("(time unknown: the latest epoch)".to_string(), utc);
+    let Some(epoch) = chosen else {
+        let have = if matching.is_empty() {
+            format!(
+                "it has no channel {id} (it has {})",
+                epochs
+                    .iter()
+                    .take(12)
+                    .map(|e| format!("{}.{}.{}.{}", e.network, e.station, e.location, e.channel))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        } else {
+            format!(
+                "its epochs of {id} are {}",
+                matching
+                    .iter()
+                    .map(|e| format!(
+                        "{} to {} (line {})",
+                        e.start_ns.map_or("-".into(), utc),
+                        e.end_ns.map_or("open".into(), utc),
+                        e.line
+                    ))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        };
+        return Err(Error::Invalid(format!(
+            "{}: no response for {id} at {when}: {have}; give the inventory of this station for the time of the data",
+            inventory.display()
+        )));
+    };
+    let Some(r) = &epoch.response else {
+        return Err(Error::Invalid(format!(
+            "{}: line {}: channel {id} has no <Response>; give an inventory at the response level",
+            inventory.display(),
+            epoch.line
+        )));
+    };
+    check(
+        r,
+        &format!("{}: line {}: {id}", inventory.display(), epoch.line),
+    )?;
+    Ok(r)
+}
+
+/// Per channel (in layout order), 1/H at every FFT bin (made by
+/// [`crate::source::inventory::responses_for`]): what the spectra
+/// are multiplied by. DC is set to 0 (a response is rarely defined there).
+#[derive(Debug, Clone)]
+pub struct ChannelResponses {
+    pub inverse: Vec<Vec<Complex64>>,
+    pub quantity: Quantity,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn motion_units() {
+        assert_eq!(motion_of("M/S**2"), Some((2, 1.0)));
+        assert_eq!(motion_of("m/s"), Some((1, 1.0)));
+        assert_eq!(motion_of("NM/S"), Some((1, 1e-9)));
+        assert_eq!(motion_of("M"), Some((0, 1.0)));
+        assert_eq!(motion_of("V"), None);
+        assert_eq!(motion_of("COUNTS"), None);
+        assert_eq!(motion_of("PA"), None);
+    }
+}

@@ -1,0 +1,247 @@
+//! FDSN StationXML (1.1 and 1.2): the channel epochs and their response
+//! stages. Only what evaluating a response needs is kept.
+
+use crate::time::parse_time_ns;
+use std::path::Path;
+
+use rustfft::num_complex::Complex64;
+
+use crate::error::{Error, IoContext, Result};
+
+/// One channel epoch: codes, validity and response.
+#[derive(Debug, Clone)]
+pub struct ChannelEpoch {
+    pub network: String,
+    pub station: String,
+    pub location: String,
+    pub channel: String,
+    pub start_ns: Option<i64>,
+    pub end_ns: Option<i64>,
+    pub response: Option<Response>,
+    /// Line of the `<Channel>` element, for messages.
+    pub line: u32,
+}
+
+#[derive(Debug, Clone)]
+pub struct Response {
+    /// Units the first stage (else the overall sensitivity) takes in.
+    pub input_units: String,
+    pub sensitivity: Option<f64>,
+    pub stages: Vec<Stage>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Stage {
+    pub number: u32,
+    pub filter: Filter,
+    pub gain: Option<f64>,
+    /// The rate into this stage (its decimation's input), for digital filters.
+    pub input_rate: Option<f64>,
+}
+
+#[derive(Debug, Clone)]
+pub enum Filter {
+    /// `s = i*2*pi*f` (Laplace, rad/s), `s = i*f` (Laplace, Hz) or
+    /// `z = exp(i*2*pi*f/rate)` (digital).
+    PolesZeros {
+        kind: PzKind,
+        a0: f64,
+        zeros: Vec<Complex64>,
+        poles: Vec<Complex64>,
+    },
+    /// A rational transfer function of coefficients (FIR when no
+    /// denominator); `analog` ones are polynomials in s = i*2*pi*f.
+    Coefficients {
+        analog: Option<PzKind>,
+        numerator: Vec<f64>,
+        denominator: Vec<f64>,
+    },
+    /// A gain-only stage.
+    None,
+    /// What this evaluator does not handle (ResponseList, Polynomial).
+    Unsupported(String),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PzKind {
+    LaplaceRadians,
+    LaplaceHertz,
+    Digital,
+}
+
+fn child<'a>(n: roxmltree::Node<'a, 'a>, name: &str) -> Option<roxmltree::Node<'a, 'a>> {
+    n.children().find(|c| c.tag_name().name() == name)
+}
+
+fn children<'a>(
+    n: roxmltree::Node<'a, 'a>,
+    name: &'a str,
+) -> impl Iterator<Item = roxmltree::Node<'a, 'a>> + 'a {
+    n.children().filter(move |c| c.tag_name().name() == name)
+}
+
+fn number(n: Option<roxmltree::Node>) -> Option<f64> {
+    n.and_then(|n| n.text()).and_then(|t| t.trim().parse().ok())
+}
+
+fn units(n: roxmltree::Node) -> Option<String> {
+    child(n, "InputUnits")
+        .and_then(|u| child(u, "Name"))
+        .and_then(|x| x.text())
+        .map(|t| t.trim().to_string())
+}
+
+/// Reads every channel epoch of a StationXML file.
+pub fn read(path: &Path) -> Result<Vec<ChannelEpoch>> {
+    let text = std::fs::read_to_string(path).at(path)?;
+    parse(&text, path)
+}
+
+/// Parses StationXML text (`path` names it in errors).
+pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
+    let doc = roxmltree::Document::parse(text).map_err(|e| {
+        Error::Invalid(format!(
+            "{}: not valid XML ({e}); give an FDSN StationXML file",
+            path.display()
+        ))
+    })?;
+    let root = doc.root_element();
+    if root.tag_name().name() != "FDSNStationXML" {
+        return Err(Error::Invalid(format!(
+            "{}: the root element is <{}>, not <FDSNStationXML>; give an FDSN StationXML file (e.g. from an FDSN station service or ObsPy's inventory.write(..., format=\"STATIONXML\"))",
+            path.display(),
+            root.tag_name().name()
+        )));
+    }
+    let mut out = Vec::new();
+    for net in children(root, "Network") {
+        for sta in children(net, "Station") {
+            for cha in children(sta, "Channel") {
+                let attr =
+                    |n: roxmltree::Node, a: &str| n.attribute(a).unwrap_or("").trim().to_string();
+                out.push(ChannelEpoch {
+                    network: attr(net, "code"),
+                    station: attr(sta, "code"),
+                    location: attr(cha, "locationCode").trim_matches('-').to_string(),
+                    channel: attr(cha, "code"),
+                    start_ns: cha.attribute("startDate").and_then(parse_time_ns),
+                    end_ns: cha.attribute("endDate").and_then(parse_time_ns),
+                    response: child(cha, "Response").map(response),
+                    line: doc.text_pos_at(cha.range().start).row,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn response(r: roxmltree::Node) -> Response {
+    let sens = child(r, "InstrumentSensitivity");
+    let mut stages: Vec<Stage> = children(r, "Stage").map(stage).collect();
+    stages.sort_by_key(|s| s.number);
+    let first_units = children(r, "Stage")
+        .filter_map(|s| {
+            s.children()
+                .find_map(|f| units(f).filter(|_| f.is_element()))
+        })
+        .next();
+    Response {
+        input_units: first_units
+            .or_else(|| sens.and_then(units))
+            .unwrap_or_default(),
+        sensitivity: number(sens.and_then(|s| child(s, "Value"))),
+        stages,
+    }
+}
+
+fn complex_list(n: roxmltree::Node, name: &str) -> Vec<Complex64> {
+    children(n, name)
+        .map(|p| {
+            Complex64::new(
+                number(child(p, "Real")).unwrap_or(0.0),
+                number(child(p, "Imaginary")).unwrap_or(0.0),
+            )
+        })
+        .collect()
+}
+
+fn pz_kind(s: &str) -> PzKind {
+    let s = s.to_ascii_uppercase();
+    if s.contains("HERTZ") {
+        PzKind::LaplaceHertz
+    } else if s.contains("DIGITAL") {
+        PzKind::Digital
+    } else {
+        PzKind::LaplaceRadians
+    }
+}
+
+fn stage(s: roxmltree::Node) -> Stage {
+    let stage_number = s
+        .attribute("number")
+        .and_then(|n| n.trim().parse().ok())
+        .unwrap_or(0);
+    let gain = number_of(s, "StageGain");
+    let input_rate = child(s, "Decimation").and_then(|d| number(child(d, "InputSampleRate")));
+    let filter = if let Some(pz) = child(s, "PolesZeros") {
+        Filter::PolesZeros {
+            kind: pz_kind(
+                child(pz, "PzTransferFunctionType")
+                    .and_then(|t| t.text())
+                    .unwrap_or(""),
+            ),
+            a0: number(child(pz, "NormalizationFactor")).unwrap_or(1.0),
+            zeros: complex_list(pz, "Zero"),
+            poles: complex_list(pz, "Pole"),
+        }
+    } else if let Some(c) = child(s, "Coefficients") {
+        let kind = child(c, "CfTransferFunctionType")
+            .and_then(|t| t.text())
+            .unwrap_or("DIGITAL");
+        let values = |name| children(c, name).filter_map(|n| number(Some(n))).collect();
+        Filter::Coefficients {
+            analog: (!kind.to_ascii_uppercase().contains("DIGITAL")).then(|| pz_kind(kind)),
+            numerator: values("Numerator"),
+            denominator: values("Denominator"),
+        }
+    } else if let Some(f) = child(s, "FIR") {
+        let c: Vec<f64> = children(f, "NumeratorCoefficient")
+            .filter_map(|n| number(Some(n)))
+            .collect();
+        let symmetry = child(f, "Symmetry")
+            .and_then(|t| t.text())
+            .unwrap_or("NONE")
+            .trim()
+            .to_ascii_uppercase();
+        let full = match symmetry.as_str() {
+            "EVEN" => c.iter().chain(c.iter().rev()).copied().collect(),
+            "ODD" if !c.is_empty() => c
+                .iter()
+                .chain(c[..c.len() - 1].iter().rev())
+                .copied()
+                .collect(),
+            _ => c,
+        };
+        Filter::Coefficients {
+            analog: None,
+            numerator: full,
+            denominator: Vec::new(),
+        }
+    } else if child(s, "ResponseList").is_some() {
+        Filter::Unsupported("a ResponseList stage".into())
+    } else if child(s, "Polynomial").is_some() {
+        Filter::Unsupported("a Polynomial stage (a non-linear sensor)".into())
+    } else {
+        Filter::None
+    };
+    Stage {
+        number: stage_number,
+        filter,
+        gain,
+        input_rate,
+    }
+}
+
+fn number_of(s: roxmltree::Node, name: &str) -> Option<f64> {
+    child(s, name).and_then(|g| number(child(g, "Value")))
+}

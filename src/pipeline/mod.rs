@@ -1,0 +1,811 @@
+//! The processing pipeline both `replay` and the daemon drive:
+//! blocks -> align -> segments -> spectra -> rolling and cumulative sums ->
+//! estimates at every update. Memory is bounded by the rolling window.
+//!
+//! Two stages on two threads: this one aligns, cuts and transforms
+//! segments; a spectral worker keeps the sums and computes the estimates,
+//! so the two cores share the work. Updates come back in order.
+
+pub mod align;
+pub mod estimate;
+mod fastsum;
+pub mod plan;
+pub mod segment;
+pub mod spectra;
+pub mod transient;
+
+use std::collections::VecDeque;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
+
+use crate::config::{Align, Config};
+use crate::format::response::ChannelResponses;
+use crate::format::wire::Block;
+use crate::pipeline::align::{AlignedChunk, Aligner, LaneHealth, Mismatch};
+use crate::pipeline::estimate::{Estimates, Layout, estimate};
+use crate::pipeline::segment::Segmenter;
+use crate::pipeline::spectra::{CsdMatrix, CsdSum, Rolling, Spectrum, Transformer};
+use crate::pipeline::transient::TransientGate;
+
+/// An estimate and the stretch of data it covers.
+#[derive(Debug, Clone)]
+pub struct Snapshot {
+    /// Estimated at the bins of the configured bands (see [`plan::band_bins`]).
+    /// `estimates.matrix` holds the records' bins (see [`plan::record_bins`]),
+    /// and every kept bin for the cumulative snapshot.
+    pub estimates: Estimates,
+    /// The whole record so far at every kept bin, for spectra.csv: on the
+    /// cumulative snapshot, and on rolling ones with
+    /// [`SpectraEvery::Update`] (unless the writer still holds the last).
+    pub spectra: Option<Arc<CsdMatrix>>,
+    /// Grid positions [start, end) covered by the averaged segments.
+    pub start: i64,
+    pub end: i64,
+    pub kind: SnapshotKind,
+    /// Segments dropped so far because they touched a gap.
+    pub segments_dropped: u64,
+    /// Segments left out as transients (`spectra.reject_transients`): so
+    /// far, or in the interval for [`SnapshotKind::Interval`].
+    pub segments_transient: u64,
+}
+
+/// What a snapshot averages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SnapshotKind {
+    /// The rolling window: a line of estimates.jsonl.
+    Rolling,
+    /// The segments of one `output.history_every_s` interval only: a line
+    /// of noise-history.jsonl.
+    Interval,
+    /// Every segment since the start: the final record.
+    Cumulative,
+}
+
+impl Snapshot {
+    /// Since the start of the record.
+    pub fn cumulative(&self) -> bool {
+        self.kind == SnapshotKind::Cumulative
+    }
+}
+
+/// What the worker is asked to do, in order.
+enum Work {
+    /// A segment's transforms.
+    Segment(Spectrum),
+    /// A segment detrended and windowed, for the worker to transform: every
+    /// other segment, so that both cores share the transforms.
+    Prepared(Vec<f64>),
+    Snapshot(Request),
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Request {
+    start: i64,
+    end: i64,
+    kind: SnapshotKind,
+    segments_dropped: u64,
+    segments_transient: u64,
+}
+
+/// The first of `next`, `next + every`, ... after `end`, in one step: the
+/// data may jump far ahead (a board's index), and a loop would spin.
+fn next_after(next: i64, end: i64, every: i64) -> i64 {
+    let steps = (end - next) / every + 1;
+    next.saturating_add(steps.saturating_mul(every))
+}
+
+/// Which snapshots carry the spectra at every kept bin (for spectra.csv,
+/// which shows the whole record so far).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpectraEvery {
+    /// Every update (the daemon, a replay at a set speed).
+    Update,
+    /// The final, cumulative snapshot only: a replay at full speed writes
+    /// spectra.csv once, at the end.
+    End,
+}
+
+/// The spectral stage: rolling and cumulative sums, estimates.
+struct Worker {
+    rolling: Rolling,
+    layout: Layout,
+    wanted: Vec<usize>,
+    history_wanted: Vec<usize>,
+    scale: Vec<f64>,
+    freqs: Vec<f64>,
+    /// Matrices handed out before: one nobody holds any more is refilled
+    /// rather than allocating (and page-faulting) megabytes per update.
+    matrices: Vec<Arc<CsdMatrix>>,
+    /// The same for the whole record's at every kept bin.
+    totals: Vec<Arc<CsdMatrix>>,
+    spectra_every: SpectraEvery,
+    /// 1/H per channel and bin, when responses are removed.
+    responses: Option<ChannelResponses>,
+    /// For the [`Work::Prepared`] segments.
+    transformer: Transformer,
+    /// Transforms to write them into, from those the window gave back;
+    /// at most `keep_spectra` (none when it is given no segments to
+    /// transform).
+    spectra: Vec<Spectrum>,
+    keep_spectra: usize,
+}
+
+/// The largest segment (all channels, in bytes) the worker is handed to
+/// transform: longer ones are transformed where they are cut, so that the
+/// buffers in flight stay small.
+const MAX_PREPARED_BYTES: usize = 2 << 20;
+
+/// A segment is handed to the worker to transform while fewer work items
+/// than this wait for it, else transformed here. Of the queue's four, 3
+/// was the fastest: the 1-h replay took 0.149 s, against 0.158 s when
+/// every other segment was handed over (0.164 s at 1, 0.160 s at 5).
+const HAND_OVER_BELOW: usize = 3;
+
+/// The channels between the pipeline and its worker.
+struct WorkerLinks {
+    work: Receiver<Work>,
+    done: SyncSender<Snapshot>,
+    spare: SyncSender<Spectrum>,
+    spare_prepared: SyncSender<Vec<f64>>,
+    /// Work items sent and not yet done (see [`Pipeline::backlog`]).
+    backlog: Arc<AtomicUsize>,
+}
+
+impl Worker {
+    fn run(mut self, links: WorkerLinks) {
+        for item in links.work.iter() {
+            let go_on = self.handle(item, &links);
+            links.backlog.fetch_sub(1, Ordering::Relaxed);
+            if !go_on {
+                return;
+            }
+        }
+    }
+
+    /// Does one work item; false once the pipeline is gone.
+    fn handle(&mut self, item: Work, links: &WorkerLinks) -> bool {
+        match item {
+            Work::Segment(spectrum) => self.push(spectrum, &links.spare),
+            Work::Prepared(mut prepared) => {
+                let mut spectrum = self.spectra.pop().unwrap_or_default();
+                self.transformer
+                    .transform_prepared(&mut prepared, &mut spectrum);
+                let _ = links.spare_prepared.try_send(prepared);
+                self.push(spectrum, &links.spare);
+            }
+            Work::Snapshot(r) => {
+                let (estimates, spectra) = match r.kind {
+                    SnapshotKind::Interval => {
+                        let m = self.interval_density();
+                        (estimate(m, &self.layout, &self.history_wanted), None)
+                    }
+                    SnapshotKind::Rolling => {
+                        let m = self.window_density();
+                        let spectra = match self.spectra_every {
+                            SpectraEvery::Update => self.total_density(),
+                            SpectraEvery::End => None,
+                        };
+                        (estimate(m, &self.layout, &self.wanted), spectra)
+                    }
+                    SnapshotKind::Cumulative => {
+                        let m = self.final_density();
+                        (
+                            estimate(Arc::clone(&m), &self.layout, &self.wanted),
+                            Some(m),
+                        )
+                    }
+                };
+                let snap = Snapshot {
+                    estimates,
+                    spectra,
+                    start: r.start,
+                    end: r.end,
+                    kind: r.kind,
+                    segments_dropped: r.segments_dropped,
+                    segments_transient: r.segments_transient,
+                };
+                if links.done.send(snap).is_err() {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// Adds a segment to the sums; the transforms given back are kept for
+    /// the worker's own, or sent back for reuse.
+    fn push(&mut self, spectrum: Spectrum, spare: &SyncSender<Spectrum>) {
+        if let Some(old) = self.rolling.push(spectrum) {
+            if self.spectra.len() < self.keep_spectra {
+                self.spectra.push(old);
+            } else {
+                let _ = spare.try_send(old);
+            }
+        }
+    }
+
+    /// The density of the segments since the last history interval, in
+    /// the interval's own sums (at every bin they are tens of MB).
+    fn interval_density(&mut self) -> Arc<CsdMatrix> {
+        let sum = self.rolling.take_interval();
+        let mut m = sum.into_density(&self.scale, &self.freqs);
+        in_units(&mut m, &self.responses);
+        Arc::new(m)
+    }
+
+    /// The density of the rolling window.
+    fn window_density(&mut self) -> Arc<CsdMatrix> {
+        let sum = self.rolling.window();
+        refill(
+            &mut self.matrices,
+            3,
+            sum,
+            &self.scale,
+            &self.freqs,
+            &self.responses,
+        )
+    }
+
+    /// The density of the whole record, at its end (the last thing asked):
+    /// made in the total's own memory once everything else is let go.
+    fn final_density(&mut self) -> Arc<CsdMatrix> {
+        let empty = Rolling::new(0, 0, 0, self.layout.channels());
+        let total = std::mem::replace(&mut self.rolling, empty).into_total();
+        self.matrices.clear();
+        self.totals.clear();
+        self.spectra.clear();
+        let mut m = total.into_density(&self.scale, &self.freqs);
+        in_units(&mut m, &self.responses);
+        Arc::new(m)
+    }
+
+    /// The density of the whole record so far at every kept bin; None when
+    /// the spectra writer still holds both of the last two (it is behind,
+    /// and would skip this version anyway): at long segments each is tens
+    /// of MB.
+    fn total_density(&mut self) -> Option<Arc<CsdMatrix>> {
+        const MOST: usize = 2;
+        let held = |m: &Arc<CsdMatrix>| Arc::strong_count(m) > 1;
+        if self.totals.len() >= MOST && self.totals.iter().all(held) {
+            return None;
+        }
+        let sum = self.rolling.total();
+        Some(refill(
+            &mut self.totals,
+            MOST,
+            sum,
+            &self.scale,
+            &self.freqs,
+            &self.responses,
+        ))
+    }
+}
+
+/// Divides out the channels' responses, when removed (physical units).
+fn in_units(m: &mut CsdMatrix, responses: &Option<ChannelResponses>) {
+    if let Some(r) = responses {
+        m.remove_response(&r.inverse);
+    }
+}
+
+/// The density of `sum`, in a matrix of `pool` nobody holds any more, else
+/// in a new one (kept in the pool while it holds fewer than `most`).
+fn refill(
+    pool: &mut Vec<Arc<CsdMatrix>>,
+    most: usize,
+    sum: &CsdSum,
+    scale: &[f64],
+    freqs: &[f64],
+    responses: &Option<ChannelResponses>,
+) -> Arc<CsdMatrix> {
+    // The matrix written is the one returned: another thread may let go of
+    // an older one between two looks at the pool, and that one holds the
+    // previous density.
+    for m in pool.iter_mut() {
+        if let Some(free) = Arc::get_mut(m) {
+            sum.density_into(scale, freqs, free);
+            in_units(free, responses);
+            return Arc::clone(m);
+        }
+    }
+    let mut fresh = sum.density(scale, freqs);
+    in_units(&mut fresh, responses);
+    let m = Arc::new(fresh);
+    if pool.len() < most {
+        pool.push(Arc::clone(&m));
+    }
+    m
+}
+
+pub struct Pipeline {
+    config: Config,
+    layout: Layout,
+    aligner: Aligner,
+    /// The aligned chunk being segmented, its memory reused.
+    chunk: AlignedChunk,
+    segmenter: Segmenter,
+    transformer: Transformer,
+    /// Start positions of the segments in the rolling window.
+    rolling_starts: VecDeque<i64>,
+    first_segment: Option<i64>,
+    last_segment: Option<i64>,
+    update_every: i64,
+    next_update: Option<i64>,
+    /// Index alignment: a (position, board time) pair to date positions by.
+    time_base: Option<(i64, i64)>,
+    /// End of the newest aligned chunk.
+    aligned_end: Option<i64>,
+    work: Option<SyncSender<Work>>,
+    done: Receiver<Snapshot>,
+    spare: Receiver<Spectrum>,
+    spare_prepared: Receiver<Vec<f64>>,
+    /// Work items sent to the worker and not yet done: a segment is handed
+    /// over untransformed only when the worker is idle or about to be, so
+    /// that the transforms go to whichever core has time for them.
+    backlog: Arc<AtomicUsize>,
+    worker: Option<JoinHandle<()>>,
+    /// Snapshots asked for and not yet taken.
+    outstanding: usize,
+    /// Snapshots asked of the worker so far, of every kind: a driver pairs
+    /// each with what it knew when it was asked (see [`Self::requested`]).
+    requested: u64,
+    /// `output.history_every_s` in samples (0: no history).
+    history_every: i64,
+    next_history: Option<i64>,
+    /// First segment start and last segment end of the current interval.
+    interval: Option<(i64, i64)>,
+    transients: Option<TransientGate>,
+    transients_before_interval: u64,
+    /// The config as given, and which of its sensors the pipeline uses
+    /// (all but those excluded for data that cannot fit, see [`Self::push`]).
+    full: Config,
+    active: Vec<usize>,
+    excluded: Vec<Excluded>,
+    all_responses: Option<ChannelResponses>,
+    spectra: SpectraEvery,
+}
+
+/// A sensor left out of the estimates, and why.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Excluded {
+    pub sensor: String,
+    pub reason: String,
+}
+
+/// The fewest sensors estimates need.
+pub const MIN_SENSORS: usize = 3;
+
+impl Pipeline {
+    pub fn new(config: &Config) -> Self {
+        Self::with_responses(config, None, SpectraEvery::Update)
+    }
+
+    /// A pipeline whose spectra have `responses` removed (physical units).
+    pub fn with_responses(
+        config: &Config,
+        responses: Option<ChannelResponses>,
+        spectra: SpectraEvery,
+    ) -> Self {
+        let mut p = Self::build(config, responses.clone(), spectra);
+        p.all_responses = responses;
+        p
+    }
+
+    /// The pipeline for `config`'s sensors, all of them active.
+    fn build(config: &Config, responses: Option<ChannelResponses>, spectra: SpectraEvery) -> Self {
+        let mut layout = Layout::new(config);
+        if let Some(r) = &responses {
+            for s in &mut layout.sensors {
+                s.unit = r.quantity.unit().to_string();
+            }
+        }
+        let channels = layout.channels();
+        let s = &config.spectra;
+        let grid = plan::spectra_grid(config);
+        let mut transformer = Transformer::new(s, config.sample_rate_hz, channels, grid);
+        if s.reject_transients {
+            transformer.measure_energy();
+        }
+        let bins = transformer.bins();
+        // The transforms, and so every sum and matrix, are at the grid's
+        // bins: so are the responses.
+        let responses = responses.map(|r| ChannelResponses {
+            inverse: r.inverse.iter().map(|h| grid.sample(h)).collect(),
+            quantity: r.quantity,
+        });
+        let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
+        let worker = Worker {
+            rolling: Rolling::new(s.average_segments, grid.dense, bins, channels),
+            layout: layout.clone(),
+            wanted: plan::band_bins(config),
+            history_wanted: plan::history_bins(config),
+            scale: transformer.scale().to_vec(),
+            freqs: transformer.freqs().to_vec(),
+            matrices: Vec::new(),
+            totals: Vec::new(),
+            spectra_every: spectra,
+            responses,
+            transformer: transformer.clone(),
+            spectra: Vec::new(),
+            keep_spectra: if long { 0 } else { 2 },
+        };
+        // A few segments in flight keep both cores busy; more only costs
+        // memory. Long segments are each megabytes and all transformed
+        // here: one at a time is handed over, and the worker keeps none.
+        let (work_tx, work_rx) = sync_channel(if long { 1 } else { 4 });
+        let (done_tx, done_rx) = sync_channel(64);
+        // A transform reused is one not allocated and page-faulted in again.
+        let (spare_tx, spare_rx) = sync_channel(8);
+        let (spare_prepared_tx, spare_prepared_rx) = sync_channel(4);
+        let links = WorkerLinks {
+            work: work_rx,
+            done: done_tx,
+            spare: spare_tx,
+            spare_prepared: spare_prepared_tx,
+            backlog: Arc::new(AtomicUsize::new(0)),
+        };
+        let backlog = Arc::clone(&links.backlog);
+        let handle = std::thread::Builder::new()
+            .name("huddle-spectra".into())
+            .spawn(move || worker.run(links))
+            .expect("the spectral worker thread starts");
+        Self {
+            aligner: Aligner::new(config),
+            chunk: AlignedChunk::default(),
+            segmenter: Segmenter::new(s.segment_len, s.overlap, channels),
+            transformer,
+            rolling_starts: VecDeque::new(),
+            first_segment: None,
+            last_segment: None,
+            update_every: ((s.update_every_s * config.sample_rate_hz).round() as i64).max(1),
+            next_update: None,
+            time_base: None,
+            aligned_end: None,
+            work: Some(work_tx),
+            done: done_rx,
+            spare: spare_rx,
+            spare_prepared: spare_prepared_rx,
+            backlog,
+            worker: Some(handle),
+            outstanding: 0,
+            requested: 0,
+            history_every: (config.output.history_every_s * config.sample_rate_hz).round() as i64,
+            next_history: None,
+            interval: None,
+            transients_before_interval: 0,
+            transients: s
+                .reject_transients
+                .then(|| TransientGate::new(s.transient_threshold_db, channels)),
+            layout,
+            config: config.clone(),
+            full: config.clone(),
+            active: (0..config.sensor.len()).collect(),
+            excluded: Vec::new(),
+            all_responses: None,
+            spectra,
+        }
+    }
+
+    /// Leaves config sensor `sensor` out from now on: the estimates start
+    /// again with the others (a window of mixed layouts would mean nothing).
+    fn exclude(&mut self, sensor: usize, reason: String) {
+        let active: Vec<usize> = self
+            .active
+            .iter()
+            .copied()
+            .filter(|&s| s != sensor)
+            .collect();
+        let mut reduced = self.full.clone();
+        reduced.sensor = active
+            .iter()
+            .map(|&s| self.full.sensor[s].clone())
+            .collect();
+        let responses = self.all_responses.as_ref().map(|r| {
+            let mut offset = 0;
+            let mut keep = Vec::new();
+            for (i, s) in self.full.sensor.iter().enumerate() {
+                if active.contains(&i) {
+                    keep.extend(r.inverse[offset..offset + s.channels.len()].iter().cloned());
+                }
+                offset += s.channels.len();
+            }
+            ChannelResponses {
+                inverse: keep,
+                quantity: r.quantity,
+            }
+        });
+        let mut fresh = Self::build(&reduced, responses, self.spectra);
+        fresh.full = std::mem::replace(&mut self.full, reduced);
+        fresh.active = active;
+        fresh.all_responses = self.all_responses.take();
+        fresh.excluded = std::mem::take(&mut self.excluded);
+        fresh.excluded.push(Excluded {
+            sensor: fresh.full.sensor[sensor].label().to_string(),
+            reason,
+        });
+        // The old worker ends when its queue closes; what it still had to
+        // say was about the old layout.
+        *self = fresh;
+    }
+
+    /// Whether config sensor `sensor` has been left out.
+    pub fn lane_is_excluded(&self, sensor: usize) -> bool {
+        self.lane(sensor).is_none()
+    }
+
+    /// Sensors left out of the estimates so far.
+    pub fn excluded(&self) -> &[Excluded] {
+        &self.excluded
+    }
+
+    /// The config sensor of each sensor of the layout.
+    pub fn active(&self) -> &[usize] {
+        &self.active
+    }
+
+    /// The lane of config sensor `sensor`, if it is active.
+    fn lane(&self, sensor: usize) -> Option<usize> {
+        self.active.iter().position(|&s| s == sensor)
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// Alignment figures of config sensor `sensor` (none once excluded).
+    pub fn lane_health(&self, sensor: usize) -> LaneHealth {
+        self.lane(sensor)
+            .map_or_else(LaneHealth::default, |l| self.aligner.health(l))
+    }
+
+    /// Where config sensor `sensor`'s data end so far (replay feeds the one
+    /// furthest behind); an excluded sensor is never waited for.
+    pub fn buffered_end(&self, sensor: usize) -> Option<i64> {
+        match self.lane(sensor) {
+            Some(l) => self.aligner.buffered_end(l),
+            None => Some(i64::MAX),
+        }
+    }
+
+    /// Aligned positions seen, from the first to the newest.
+    pub fn aligned_samples(&self) -> i64 {
+        match (self.segmenter.origin(), self.aligned_end) {
+            (Some(o), Some(e)) => e - o,
+            _ => 0,
+        }
+    }
+
+    /// Seconds of aligned data since the first aligned sample.
+    pub fn aligned_seconds(&self) -> f64 {
+        self.aligned_samples() as f64 / self.config.sample_rate_hz
+    }
+
+    /// The grid origin (first aligned position), once known.
+    pub fn origin(&self) -> Option<i64> {
+        self.segmenter.origin()
+    }
+
+    /// Board time (ns since 1970) of a grid position, where known.
+    pub fn position_time_ns(&self, pos: i64) -> Option<i64> {
+        match self.config.align {
+            Align::Time => Some(self.aligner.position_to_time_ns(pos)),
+            Align::Index => self.time_base.map(|(p0, t0)| {
+                t0.saturating_add(
+                    (pos.saturating_sub(p0) as f64 * 1e9 / self.config.sample_rate_hz).round()
+                        as i64,
+                )
+            }),
+        }
+    }
+
+    fn send(&mut self, work: Work) {
+        if matches!(work, Work::Snapshot(_)) {
+            self.requested += 1;
+        }
+        self.backlog.fetch_add(1, Ordering::Relaxed);
+        self.work
+            .as_ref()
+            .expect("the pipeline is not finished")
+            .send(work)
+            .expect("the spectral worker runs");
+    }
+
+    /// Adds a decoded block of config sensor `sensor` and processes
+    /// whatever becomes aligned; updates that fall due are collected by
+    /// [`Self::take_updates`]. A block that cannot fit the config (channel
+    /// count, rate) is refused; its sensor is then left out, if enough
+    /// others remain, so that one bad board does not stop the rest.
+    pub fn push(&mut self, sensor: usize, block: &Block) -> Result<(), Mismatch> {
+        let Some(lane) = self.lane(sensor) else {
+            return Ok(());
+        };
+        if self.time_base.is_none() && self.config.align == Align::Index && lane == 0 {
+            self.time_base = block
+                .time_ns()
+                .map(|t| (block.first_index().min(1 << 62) as i64, t));
+        }
+        if let Err(m) = self.aligner.push(lane, block) {
+            if self.active.len() > MIN_SENSORS {
+                self.exclude(sensor, m.to_string());
+            }
+            return Err(m);
+        }
+        let mut chunk = std::mem::take(&mut self.chunk);
+        while self.aligner.pop_into(&mut chunk) {
+            let capacity = self.config.spectra.average_segments;
+            let mut segments = Vec::new();
+            let (transformer, spare, spare_prepared) =
+                (&mut self.transformer, &self.spare, &self.spare_prepared);
+            // The transient gate needs every transform here, in order.
+            let shared = self.transients.is_none()
+                && self.config.spectra.segment_len * self.layout.channels() * 8
+                    <= MAX_PREPARED_BYTES;
+            let backlog = &self.backlog;
+            self.segmenter.push(&chunk, |seg| {
+                if shared && backlog.load(Ordering::Relaxed) < HAND_OVER_BELOW {
+                    let mut prepared = spare_prepared.try_recv().unwrap_or_default();
+                    transformer.prepare(&seg, &mut prepared);
+                    segments.push((seg.start, Work::Prepared(prepared), None));
+                } else {
+                    let mut spectrum = spare.try_recv().unwrap_or_default();
+                    transformer.transform(&seg, &mut spectrum);
+                    let energy = transformer.energy().map(<[f64]>::to_vec);
+                    segments.push((seg.start, Work::Segment(spectrum), energy));
+                }
+            });
+            let len = self.config.spectra.segment_len as i64;
+            for (start, work, energy) in segments {
+                if let (Some(gate), Some(energy)) = (&mut self.transients, energy) {
+                    if gate.is_transient(energy) {
+                        continue;
+                    }
+                }
+                self.send(work);
+                let interval = self.interval.get_or_insert((start, start + len));
+                interval.1 = start + len;
+                self.rolling_starts.push_back(start);
+                if self.rolling_starts.len() > capacity {
+                    self.rolling_starts.pop_front();
+                }
+                self.first_segment.get_or_insert(start);
+                self.last_segment = Some(start);
+            }
+            let end = chunk.start + chunk.len as i64;
+            self.aligned_end = Some(end);
+            let origin = self.segmenter.origin().unwrap_or(chunk.start);
+            let next = *self.next_update.get_or_insert(origin + self.update_every);
+            if end >= next {
+                self.next_update = Some(next_after(next, end, self.update_every));
+                self.request_rolling();
+            }
+            if self.history_every > 0 {
+                let next = *self.next_history.get_or_insert(origin + self.history_every);
+                if end >= next {
+                    self.next_history = Some(next_after(next, end, self.history_every));
+                    self.request_interval();
+                }
+            }
+        }
+        self.chunk = chunk;
+        Ok(())
+    }
+
+    /// Segments left out as transients so far.
+    fn transients(&self) -> u64 {
+        self.transients.as_ref().map_or(0, |g| g.rejected)
+    }
+
+    /// Asks for the estimate of the segments since the last interval.
+    fn request_interval(&mut self) {
+        let Some((start, end)) = self.interval.take() else {
+            return;
+        };
+        let transients = self.transients();
+        self.send(Work::Snapshot(Request {
+            start,
+            end,
+            kind: SnapshotKind::Interval,
+            segments_dropped: self.segmenter.dropped(),
+            segments_transient: transients - self.transients_before_interval,
+        }));
+        self.transients_before_interval = transients;
+        self.outstanding += 1;
+    }
+
+    fn request_rolling(&mut self) {
+        let (Some(&first), Some(&last)) = (self.rolling_starts.front(), self.rolling_starts.back())
+        else {
+            return;
+        };
+        let len = self.config.spectra.segment_len as i64;
+        self.send(Work::Snapshot(Request {
+            start: first,
+            end: last + len,
+            kind: SnapshotKind::Rolling,
+            segments_dropped: self.segmenter.dropped(),
+            segments_transient: self.transients(),
+        }));
+        self.outstanding += 1;
+    }
+
+    /// Config sensors alignment is waiting for (nothing buffered).
+    pub fn waiting_for(&self) -> Vec<usize> {
+        self.aligner
+            .waiting_for()
+            .into_iter()
+            .map(|l| self.active[l])
+            .collect()
+    }
+
+    /// Lets the other sensors go on when one has stalled for more than
+    /// `max_stall_s` of their data (see [`Aligner::release_stall`]).
+    pub fn release_stall(&mut self, max_stall_s: f64) -> i64 {
+        let max = (max_stall_s * self.config.sample_rate_hz).round() as i64;
+        self.aligner.release_stall(max.max(1))
+    }
+
+    /// Snapshots asked for so far, of every kind, counting the ones
+    /// [`Self::finish`] asks: they come back in this order. A driver that
+    /// notes its sources' counters whenever this grows reports each update
+    /// with the counters of the moment its window closed, not of the
+    /// moment the worker was done, which would depend on the threads'
+    /// timing.
+    pub fn requested(&self) -> u64 {
+        self.requested
+    }
+
+    /// Updates that are ready, oldest first (never waits).
+    pub fn take_updates(&mut self) -> Vec<Snapshot> {
+        let ready: Vec<Snapshot> = self.done.try_iter().collect();
+        self.outstanding -= ready.len();
+        ready
+    }
+
+    /// Ends the record: every update still coming (with the history of the
+    /// last, partial interval), then the cumulative estimate since the
+    /// start (None if no segment was formed).
+    pub fn finish(&mut self) -> (Vec<Snapshot>, Option<Snapshot>) {
+        if self.history_every > 0 {
+            self.request_interval();
+        }
+        let len = self.config.spectra.segment_len as i64;
+        let cumulative = match (self.first_segment, self.last_segment) {
+            (Some(first), Some(last)) => {
+                self.send(Work::Snapshot(Request {
+                    start: first,
+                    end: last + len,
+                    kind: SnapshotKind::Cumulative,
+                    segments_dropped: self.segmenter.dropped(),
+                    segments_transient: self.transients(),
+                }));
+                true
+            }
+            _ => false,
+        };
+        let mut updates: Vec<Snapshot> = (0..self.outstanding)
+            .map(|_| self.done.recv().expect("the spectral worker answers"))
+            .collect();
+        self.outstanding = 0;
+        let last = if cumulative {
+            Some(self.done.recv().expect("the spectral worker answers"))
+        } else {
+            None
+        };
+        self.work = None;
+        if let Some(h) = self.worker.take() {
+            h.join().expect("the spectral worker ends cleanly");
+        }
+        // The transforms given back are done with: their memory is the
+        // final spectra's.
+        while self.spare.try_recv().is_ok() {}
+        while self.spare_prepared.try_recv().is_ok() {}
+        updates.retain(|s| !s.cumulative());
+        (updates, last)
+    }
+}

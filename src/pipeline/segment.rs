@@ -1,0 +1,130 @@
+//! Welch segmentation: a ring buffer of the newest `segment_len` aligned
+//! samples, cut into overlapping segments on a fixed grid that starts at the
+//! first aligned sample. A fixed grid means a gap only removes the segments
+//! that touch it: the others are the very segments of a gap-free record.
+
+use crate::pipeline::align::AlignedChunk;
+
+/// One segment: `len` positions of every channel, read in place from the
+/// ring buffer (channel-major, each channel's oldest sample at `split`).
+pub struct Segment<'a> {
+    pub start: i64,
+    len: usize,
+    split: usize,
+    ring: &'a [f64],
+}
+
+impl Segment<'_> {
+    /// Channel `ch` in time order, as two slices (older part first).
+    pub fn channel(&self, ch: usize) -> (&[f64], &[f64]) {
+        let ring = &self.ring[ch * self.len..(ch + 1) * self.len];
+        (&ring[self.split..], &ring[..self.split])
+    }
+}
+
+pub struct Segmenter {
+    len: usize,
+    hop: usize,
+    channels: usize,
+    /// Grid origin: the first aligned position.
+    origin: Option<i64>,
+    /// Channel-major: `ring[c * len + (position mod len)]`.
+    ring: Vec<f64>,
+    /// Consecutive positions held, ending at `next - 1`.
+    filled: usize,
+    next: i64,
+    /// Segments emitted so far.
+    emitted: u64,
+}
+
+/// Samples from one segment's start to the next's.
+pub fn hop(len: usize, overlap: f64) -> usize {
+    (len - (overlap * len as f64).round() as usize).max(1)
+}
+
+impl Segmenter {
+    pub fn new(len: usize, overlap: f64, channels: usize) -> Self {
+        let hop = hop(len, overlap);
+        Self {
+            len,
+            hop,
+            channels,
+            origin: None,
+            ring: vec![0.0; len * channels],
+            filled: 0,
+            next: 0,
+            emitted: 0,
+        }
+    }
+
+    pub fn origin(&self) -> Option<i64> {
+        self.origin
+    }
+
+    pub fn emitted(&self) -> u64 {
+        self.emitted
+    }
+
+    /// Grid segments that end at or before `end` (exclusive), whether or not
+    /// they could be formed: the difference to `emitted` is what gaps cost.
+    pub fn expected(&self, end: i64) -> u64 {
+        match self.origin {
+            Some(o) if end - o >= self.len as i64 => {
+                ((end - o - self.len as i64) / self.hop as i64) as u64 + 1
+            }
+            _ => 0,
+        }
+    }
+
+    /// Segments dropped because they touched a gap, up to the newest position.
+    pub fn dropped(&self) -> u64 {
+        self.expected(self.next) - self.emitted
+    }
+
+    /// Feeds a chunk; calls `on_segment` for every complete grid segment.
+    pub fn push(&mut self, chunk: &AlignedChunk, mut on_segment: impl FnMut(Segment)) {
+        let origin = *self.origin.get_or_insert(chunk.start);
+        if chunk.start != self.next {
+            self.filled = 0;
+        }
+        let (c, len, hop) = (self.channels, self.len, self.hop as i64);
+        // The ring slot and the grid phase move on by one per sample: two
+        // divisions per sample were most of this loop's time.
+        let mut slot = chunk.start.rem_euclid(len as i64) as usize;
+        // (segment start - origin) mod hop, for the segment ending here.
+        let mut phase = (chunk.start + 1 - len as i64 - origin).rem_euclid(hop);
+        let rows = chunk.len;
+        let mut s = 0;
+        while s < rows {
+            // A span of samples up to the ring's end or the next sample
+            // that may end a segment, copied a channel at a time.
+            let to_phase = ((hop - phase) % hop) as usize;
+            let span = (len - slot).min(to_phase + 1).min(rows - s);
+            for ch in 0..c {
+                let dst = &mut self.ring[ch * len + slot..ch * len + slot + span];
+                dst.copy_from_slice(&chunk.channel(ch)[s..s + span]);
+            }
+            s += span;
+            slot += span;
+            if slot == len {
+                slot = 0;
+            }
+            self.filled = (self.filled + span).min(len);
+            phase = (phase + span as i64) % hop;
+            // The span's last sample ends a grid segment when it was at
+            // phase 0 (the phase has moved on by one since).
+            let start = chunk.start + s as i64 - len as i64;
+            if span == to_phase + 1 && self.filled == len && start >= origin {
+                // The oldest sample sits at the next slot.
+                self.emitted += 1;
+                on_segment(Segment {
+                    start,
+                    len,
+                    split: slot,
+                    ring: &self.ring,
+                });
+            }
+        }
+        self.next = chunk.start + chunk.len as i64;
+    }
+}

@@ -1,0 +1,1045 @@
+//! Spectra: each Welch segment is detrended, windowed and transformed; the
+//! outer products of the transforms are summed into the full Hermitian
+//! cross-spectral matrix of all channels, per bin. f64 throughout: at 80 dB
+//! SNR the noise is the difference of numbers 1e8 apart.
+//!
+//! Convention: `S_ab = E[X_a X_b*]`, one-sided, density scaling in
+//! unit^2/Hz, i.e. `scipy.signal.csd(b, a, scaling="density")`
+//! (scipy conjugates its first argument).
+
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+use realfft::{RealFftPlanner, RealToComplex};
+use rustfft::num_complex::Complex64;
+
+use super::fastsum::sum_fast;
+use crate::config::{Detrend, SpectraConfig, Window};
+use crate::pipeline::segment::Segment;
+
+/// The window's samples (periodic, as scipy's `get_window` makes them for
+/// spectral analysis).
+pub fn window(kind: Window, len: usize) -> Vec<f64> {
+    let tau = 2.0 * std::f64::consts::PI;
+    (0..len)
+        .map(|i| {
+            let x = tau * i as f64 / len as f64;
+            match kind {
+                Window::Hann => 0.5 - 0.5 * x.cos(),
+                Window::Hamming => 0.54 - 0.46 * x.cos(),
+                Window::Rectangular => 1.0,
+            }
+        })
+        .collect()
+}
+
+/// Removes the segment's mean or least-squares line, in place.
+pub fn detrend(kind: Detrend, x: &mut [f64]) {
+    let n = x.len() as f64;
+    match kind {
+        Detrend::None => {}
+        Detrend::Mean => {
+            let mean = x.iter().sum::<f64>() / n;
+            x.iter_mut().for_each(|v| *v -= mean);
+        }
+        Detrend::Linear => {
+            // Fit against t centred on 0, so slope and mean decouple.
+            let mid = (n - 1.0) / 2.0;
+            let mean = x.iter().sum::<f64>() / n;
+            let (mut stt, mut sty) = (0.0, 0.0);
+            for (i, v) in x.iter().enumerate() {
+                let t = i as f64 - mid;
+                stt += t * t;
+                sty += t * v;
+            }
+            let slope = if stt > 0.0 { sty / stt } else { 0.0 };
+            for (i, v) in x.iter_mut().enumerate() {
+                *v -= mean + slope * (i as f64 - mid);
+            }
+        }
+    }
+}
+
+/// One segment's transforms: channel-major, real and imaginary parts apart
+/// (`re[c * bins + k]`), so the accumulation loops run over contiguous f64.
+#[derive(Debug, Clone, Default)]
+pub struct Spectrum {
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
+}
+
+impl Spectrum {
+    /// The first `bins` bins of each of `channels` channels, into `out`.
+    pub fn narrow_into(&self, channels: usize, bins: usize, out: &mut Spectrum) {
+        let stride = self.re.len() / channels;
+        out.re.clear();
+        out.im.clear();
+        // Exactly: grown by doubling, a window of copies would take twice
+        // the memory it needs.
+        out.re.reserve_exact(channels * bins);
+        out.im.reserve_exact(channels * bins);
+        for a in 0..channels {
+            let (re, im) = channel_bins(self, a, stride, 0, bins);
+            out.re.extend_from_slice(re);
+            out.im.extend_from_slice(im);
+        }
+    }
+}
+
+/// Turns segments into per-bin transforms of every channel.
+pub struct Transformer {
+    channels: usize,
+    window: Vec<f64>,
+    detrend: Detrend,
+    fft: Arc<dyn RealToComplex<f64>>,
+    /// Prepared channels, reused.
+    prepared: Vec<f64>,
+    output: Vec<Complex64>,
+    scratch: Vec<Complex64>,
+    /// Density scale per bin of the grid: 1 / (fs sum w^2), doubled
+    /// except DC and Nyquist.
+    scale: Vec<f64>,
+    freqs: Vec<f64>,
+    grid: SpectraGrid,
+    /// Per channel, the last transform's energy (see [`Self::measure_energy`]).
+    energy: Option<Vec<f64>>,
+}
+
+impl Transformer {
+    /// Transforms keeping the bins of `grid` (from DC; at most all of
+    /// them): what the sums and outputs need, so that long segments with
+    /// low bands cost only their bins' memory.
+    pub fn new(
+        spectra: &SpectraConfig,
+        sample_rate_hz: f64,
+        channels: usize,
+        grid: SpectraGrid,
+    ) -> Self {
+        let len = spectra.segment_len;
+        let window = window(spectra.window, len);
+        let fft = RealFftPlanner::<f64>::new().plan_fft_forward(len);
+        let all = len / 2 + 1;
+        let grid = SpectraGrid::new(grid.dense.min(all), grid.kept.min(all), grid.step);
+        let u: f64 = window.iter().map(|w| w * w).sum();
+        let scale = grid
+            .bins()
+            .map(|k| {
+                let edge = k == 0 || (len % 2 == 0 && k == len / 2);
+                (if edge { 1.0 } else { 2.0 }) / (sample_rate_hz * u)
+            })
+            .collect();
+        Self {
+            channels,
+            prepared: Vec::new(),
+            output: fft.make_output_vec(),
+            scratch: fft.make_scratch_vec(),
+            fft,
+            window,
+            detrend: spectra.detrend,
+            scale,
+            freqs: grid
+                .bins()
+                .map(|k| k as f64 * sample_rate_hz / len as f64)
+                .collect(),
+            grid,
+            energy: None,
+        }
+    }
+
+    /// Each channel's energy over every kept bin but DC (its grid's or
+    /// not), measured at each transform from now on: what the transient
+    /// gate compares.
+    pub fn measure_energy(&mut self) {
+        self.energy = Some(vec![0.0; self.channels]);
+    }
+
+    /// The energies of the last transform, if measured.
+    pub fn energy(&self) -> Option<&[f64]> {
+        self.energy.as_deref()
+    }
+
+    pub fn bins(&self) -> usize {
+        self.scale.len()
+    }
+
+    pub fn freqs(&self) -> &[f64] {
+        &self.freqs
+    }
+
+    pub fn scale(&self) -> &[f64] {
+        &self.scale
+    }
+
+    /// Transforms every channel of a segment into `out`, a channel at a
+    /// time (one channel's buffer, not the segment's).
+    pub fn transform(&mut self, seg: &Segment, out: &mut Spectrum) {
+        let len = self.window.len();
+        let mut prepared = std::mem::take(&mut self.prepared);
+        prepared.resize(len, 0.0);
+        self.size(out);
+        for ch in 0..self.channels {
+            self.prepare_channel(seg, ch, &mut prepared);
+            self.transform_channel(&mut prepared, ch, out);
+        }
+        self.prepared = prepared;
+    }
+
+    /// Detrends and windows every channel of a segment into `out`
+    /// (channel-major, `segment_len` per channel): all [`Self::transform_prepared`]
+    /// needs, so that another thread can take the transform over.
+    pub fn prepare(&self, seg: &Segment, out: &mut Vec<f64>) {
+        let len = self.window.len();
+        out.resize(len * self.channels, 0.0);
+        for (ch, input) in out.chunks_exact_mut(len).enumerate() {
+            self.prepare_channel(seg, ch, input);
+        }
+    }
+
+    /// Detrends and windows channel `ch` of a segment into `input`.
+    fn prepare_channel(&self, seg: &Segment, ch: usize, input: &mut [f64]) {
+        let len = self.window.len();
+        let (older, newer) = seg.channel(ch);
+        debug_assert_eq!(older.len() + newer.len(), len);
+        if self.detrend == Detrend::Linear {
+            input[..older.len()].copy_from_slice(older);
+            input[older.len()..].copy_from_slice(newer);
+            detrend(Detrend::Linear, input);
+            for (v, w) in input.iter_mut().zip(&self.window) {
+                *v *= w;
+            }
+        } else {
+            // Mean removal and window in the one pass that copies.
+            let mean = match self.detrend {
+                Detrend::Mean => (sum_fast(older) + sum_fast(newer)) / len as f64,
+                _ => 0.0,
+            };
+            let (head, tail) = input.split_at_mut(older.len());
+            let (w_head, w_tail) = self.window.split_at(older.len());
+            for (part, (src, w)) in [(head, (older, w_head)), (tail, (newer, w_tail))] {
+                for ((v, x), w) in part.iter_mut().zip(src).zip(w) {
+                    *v = (x - mean) * w;
+                }
+            }
+        }
+    }
+
+    /// Transforms prepared channels (see [`Self::prepare`]; they are used
+    /// as scratch) into `out`.
+    pub fn transform_prepared(&mut self, prepared: &mut [f64], out: &mut Spectrum) {
+        let len = self.window.len();
+        self.size(out);
+        for (ch, input) in prepared.chunks_exact_mut(len).enumerate() {
+            self.transform_channel(input, ch, out);
+        }
+    }
+
+    fn size(&self, out: &mut Spectrum) {
+        let n = self.bins() * self.channels;
+        out.re.resize(n, 0.0);
+        out.im.resize(n, 0.0);
+    }
+
+    /// Transforms one prepared channel (used as scratch) into channel `ch`
+    /// of `out`, at the grid's bins.
+    fn transform_channel(&mut self, input: &mut [f64], ch: usize, out: &mut Spectrum) {
+        let bins = self.bins();
+        self.fft
+            .process_with_scratch(input, &mut self.output, &mut self.scratch)
+            .expect("buffers are sized by the plan");
+        let re = &mut out.re[ch * bins..(ch + 1) * bins];
+        let im = &mut out.im[ch * bins..(ch + 1) * bins];
+        let SpectraGrid { dense, step, kept } = self.grid;
+        let kept_bins = &self.output[..kept];
+        // Contiguous bins in a loop that vectorises: a chained or
+        // `step_by` iterator was a branch or a division per bin.
+        let contiguous = if step == 1 { kept } else { dense };
+        let (re_dense, re_stepped) = re.split_at_mut(contiguous);
+        let (im_dense, im_stepped) = im.split_at_mut(contiguous);
+        for ((r, i), x) in re_dense
+            .iter_mut()
+            .zip(im_dense)
+            .zip(&kept_bins[..contiguous])
+        {
+            *r = x.re;
+            *i = x.im;
+        }
+        let stepped = kept_bins[contiguous..].iter().step_by(step);
+        for ((r, i), x) in re_stepped.iter_mut().zip(im_stepped).zip(stepped) {
+            *r = x.re;
+            *i = x.im;
+        }
+        if let Some(energy) = &mut self.energy {
+            energy[ch] = kept_bins[1..]
+                .iter()
+                .map(|x| x.re * x.re + x.im * x.im)
+                .sum();
+        }
+    }
+}
+
+impl Clone for Transformer {
+    /// Another transformer with the same plan, and buffers of its own.
+    fn clone(&self) -> Self {
+        Self {
+            channels: self.channels,
+            window: self.window.clone(),
+            detrend: self.detrend,
+            fft: Arc::clone(&self.fft),
+            prepared: Vec::new(),
+            output: self.fft.make_output_vec(),
+            scratch: self.fft.make_scratch_vec(),
+            scale: self.scale.clone(),
+            freqs: self.freqs.clone(),
+            grid: self.grid,
+            energy: self.energy.clone(),
+        }
+    }
+}
+
+/// Index of pair (a, b), a <= b, in the packed upper triangle of `n` channels.
+fn pair_index(n: usize, a: usize, b: usize) -> usize {
+    a * n - a * (a + 1) / 2 + b
+}
+
+/// Where each pair (a, b) of `c` channels starts in a packed sum of `bins`
+/// bins per pair, for every a and b.
+fn pair_offsets(c: usize, bins: usize) -> Vec<usize> {
+    (0..c * c)
+        .map(|ab| {
+            let (a, b) = (ab / c, ab % c);
+            pair_index(c, a.min(b), a.max(b)) * bins
+        })
+        .collect()
+}
+
+/// A running sum of segment outer products `X_a X_b*`, pair-major
+/// (`re[p * bins + k]`, upper triangle).
+#[derive(Debug, Clone)]
+pub struct CsdSum {
+    channels: usize,
+    bins: usize,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    count: u64,
+}
+
+/// Whether to run the accumulation kernels compiled for AVX2 and FMA: they
+/// are most of the work and vectorise twice as wide (checked once).
+fn wide_simd() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        static WIDE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        *WIDE.get_or_init(|| {
+            std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+        })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
+/// Defines `$name`, which runs the `#[inline(always)]` kernel `$kernel`
+/// compiled for AVX2+FMA when the CPU has them, else for the baseline.
+macro_rules! dispatch {
+    ($name:ident, $wide:ident, $kernel:ident, ($($arg:ident: $ty:ty),*)) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn $wide($($arg: $ty),*) {
+            $kernel($($arg),*)
+        }
+
+        fn $name($($arg: $ty),*) {
+            #[cfg(target_arch = "x86_64")]
+            if wide_simd() {
+                // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
+                return unsafe { $wide($($arg),*) };
+            }
+            $kernel($($arg),*)
+        }
+    };
+}
+
+dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize));
+dispatch!(fold_products, fold_products_wide, fold_products_kernel, (new: &Spectrum, old: Option<&Spectrum>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));
+
+/// Channel `a`'s bins `from..to` of `x`, whose channels are `stride` bins
+/// apart (a sum may cover fewer bins than the transforms keep).
+#[inline(always)]
+fn channel_bins(x: &Spectrum, a: usize, stride: usize, from: usize, to: usize) -> (&[f64], &[f64]) {
+    let r = a * stride + from..a * stride + to;
+    (&x.re[r.clone()], &x.im[r])
+}
+
+/// Pair `p`'s bins `from..to` of `sum`.
+#[inline(always)]
+fn pair_bins(sum: &mut CsdSum, p: usize, from: usize, to: usize) -> (&mut [f64], &mut [f64]) {
+    let r = p * sum.bins + from..p * sum.bins + to;
+    (&mut sum.re[r.clone()], &mut sum.im[r])
+}
+
+/// One pass over the window's bins: `window += P(new) - P(old)` (only
+/// `+ P(new)` while the window fills), `interval += P(new)` and
+/// `total += P(new)`, P the outer products. The total's further bins are
+/// [`add_products`]'.
+#[inline(always)]
+fn fold_products_kernel(
+    new: &Spectrum,
+    old: Option<&Spectrum>,
+    window: &mut CsdSum,
+    interval: &mut CsdSum,
+    total: &mut CsdSum,
+) {
+    let (c, bins) = (window.channels, window.bins);
+    let stride = new.re.len() / c;
+    let mut p = 0;
+    for a in 0..c {
+        let (nar, nai) = channel_bins(new, a, stride, 0, bins);
+        for b in a..c {
+            let (nbr, nbi) = channel_bins(new, b, stride, 0, bins);
+            let (wr, wi) = pair_bins(window, p, 0, bins);
+            let (ir, ii) = pair_bins(interval, p, 0, bins);
+            let (tr, ti) = pair_bins(total, p, 0, bins);
+            match old {
+                Some(old) => {
+                    let (oar, oai) = channel_bins(old, a, stride, 0, bins);
+                    let (obr, obi) = channel_bins(old, b, stride, 0, bins);
+                    for k in 0..bins {
+                        let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
+                        let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
+                        wr[k] += nr - (oar[k] * obr[k] + oai[k] * obi[k]);
+                        wi[k] += ni - (oai[k] * obr[k] - oar[k] * obi[k]);
+                        ir[k] += nr;
+                        ii[k] += ni;
+                        tr[k] += nr;
+                        ti[k] += ni;
+                    }
+                }
+                None => {
+                    for k in 0..bins {
+                        let nr = nar[k] * nbr[k] + nai[k] * nbi[k];
+                        let ni = nai[k] * nbr[k] - nar[k] * nbi[k];
+                        wr[k] += nr;
+                        wi[k] += ni;
+                        ir[k] += nr;
+                        ii[k] += ni;
+                        tr[k] += nr;
+                        ti[k] += ni;
+                    }
+                }
+            }
+            p += 1;
+        }
+    }
+}
+
+/// `sum += X_a X_b*` for every pair at bins `from..` of one segment: the
+/// very arithmetic of [`fold_products_kernel`], so that either gives the
+/// same sums.
+#[inline(always)]
+fn add_products_kernel(sum: &mut CsdSum, x: &Spectrum, from: usize) {
+    let (c, bins) = (sum.channels, sum.bins);
+    let stride = x.re.len() / c;
+    let mut p = 0;
+    for a in 0..c {
+        let (ar, ai) = channel_bins(x, a, stride, from, bins);
+        for b in a..c {
+            let (br, bi) = channel_bins(x, b, stride, from, bins);
+            let (sr, si) = pair_bins(sum, p, from, bins);
+            for k in 0..bins - from {
+                sr[k] += ar[k] * br[k] + ai[k] * bi[k];
+                si[k] += ai[k] * br[k] - ar[k] * bi[k];
+            }
+            p += 1;
+        }
+    }
+}
+
+/// The bins the transforms keep, the whole record is summed at, and
+/// spectra.csv shows: every bin below `dense` (the rolling window's, where
+/// the records are), then every `step`-th bin from `dense` up to the
+/// `kept` ones. The transformer keeps these bins alone, so that what is
+/// summed and handed between threads downstream is this grid's entries.
+///
+/// Long segments give far more bins above the bands than any plot of a
+/// noise floor can use (65536 samples at 1 kHz: 29,000 bins from 50 to
+/// 500 Hz), and at every one the whole record's sums alone take 24 MB for
+/// nine channels, the daemon's copies for spectra.csv as much again each.
+/// Every value on the grid is the very one a sum at every bin gives there.
+/// (In flight, a transform of every bin was 4.7 MB at 65536 samples; one
+/// of the grid is 1.2 MB.)
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SpectraGrid {
+    pub dense: usize,
+    pub step: usize,
+    pub kept: usize,
+}
+
+/// spectra.csv's rows per octave just above the records' bins, at least,
+/// when the step is not given (and more at higher octaves).
+pub const SPECTRA_ROWS_PER_OCTAVE: usize = 512;
+
+impl SpectraGrid {
+    /// The grid for records up to bin `records` (exclusive) of `kept`
+    /// bins: a window that covers every bin (see [`Rolling`]) makes it
+    /// dense throughout.
+    pub fn new(records: usize, kept: usize, step: usize) -> Self {
+        let dense = Rolling::window_bins(records, kept);
+        let step = if dense >= kept { 1 } else { step.max(1) };
+        Self { dense, step, kept }
+    }
+
+    /// The step that keeps [`SPECTRA_ROWS_PER_OCTAVE`] rows per octave at
+    /// the records' top (bin `records - 1`): 1 up to segments of about
+    /// 16384 samples at 1 kHz with bands to 50 Hz.
+    pub fn default_step(records: usize) -> usize {
+        (records.saturating_sub(1) / SPECTRA_ROWS_PER_OCTAVE).max(1)
+    }
+
+    /// How many bins the grid has.
+    pub fn len(&self) -> usize {
+        self.dense + (self.kept - self.dense).div_ceil(self.step)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The FFT bin of each of the grid's entries, in order.
+    pub fn bins(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.dense).chain((self.dense..self.kept).step_by(self.step))
+    }
+
+    /// `values` (one per kept bin) at the grid's bins.
+    pub fn sample<T: Copy>(&self, values: &[T]) -> Vec<T> {
+        self.bins().map(|k| values[k]).collect()
+    }
+}
+
+impl CsdSum {
+    pub fn new(bins: usize, channels: usize) -> Self {
+        let n = bins * channels * (channels + 1) / 2;
+        Self {
+            channels,
+            bins,
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            count: 0,
+        }
+    }
+
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+
+    pub fn add(&mut self, x: &Spectrum) {
+        add_products(self, x, 0);
+        self.count += 1;
+    }
+
+    /// The averaged density matrix, written into `out` when it has this
+    /// shape (reusing its memory), else into a new one.
+    pub fn density_into(&self, scale: &[f64], freqs: &[f64], out: &mut CsdMatrix) {
+        if out.re.len() != self.re.len() || out.channels != self.channels {
+            *out = self.density(scale, freqs);
+            return;
+        }
+        let n = self.count.max(1) as f64;
+        for (dst, src) in [(&mut out.re, &self.re), (&mut out.im, &self.im)] {
+            for (d, s) in dst
+                .chunks_exact_mut(self.bins)
+                .zip(src.chunks_exact(self.bins))
+            {
+                for ((d, s), f) in d.iter_mut().zip(s).zip(scale) {
+                    *d = s * (f / n);
+                }
+            }
+        }
+        out.segments = self.count;
+    }
+
+    /// The averaged density matrix, in this sum's own memory (the whole
+    /// record's at every bin is the largest thing a long segment keeps).
+    pub fn into_density(mut self, scale: &[f64], freqs: &[f64]) -> CsdMatrix {
+        let n = self.count.max(1) as f64;
+        let factor: Vec<f64> = scale.iter().map(|s| s / n).collect();
+        for v in [&mut self.re, &mut self.im] {
+            for row in v.chunks_exact_mut(self.bins) {
+                row.iter_mut().zip(&factor).for_each(|(x, f)| *x *= f);
+            }
+        }
+        let c = self.channels;
+        CsdMatrix {
+            channels: c,
+            bins: self.bins,
+            offsets: pair_offsets(c, self.bins),
+            re: self.re,
+            im: self.im,
+            freqs: freqs.to_vec(),
+            segments: self.count,
+        }
+    }
+
+    /// The averaged density matrix.
+    pub fn density(&self, scale: &[f64], freqs: &[f64]) -> CsdMatrix {
+        let n = self.count.max(1) as f64;
+        let factor: Vec<f64> = scale.iter().map(|s| s / n).collect();
+        let apply = |v: &[f64]| -> Vec<f64> {
+            let mut out = Vec::with_capacity(v.len());
+            for row in v.chunks_exact(self.bins) {
+                out.extend(row.iter().zip(&factor).map(|(x, f)| x * f));
+            }
+            out
+        };
+        let c = self.channels;
+        CsdMatrix {
+            channels: c,
+            bins: self.bins,
+            offsets: pair_offsets(c, self.bins),
+            re: apply(&self.re),
+            im: apply(&self.im),
+            freqs: freqs.to_vec(),
+            segments: self.count,
+        }
+    }
+}
+
+/// The averaged cross-spectral density matrix of all channels, per bin.
+#[derive(Debug, Clone)]
+pub struct CsdMatrix {
+    channels: usize,
+    bins: usize,
+    /// Start of pair (a, b)'s bins, for every a and b.
+    offsets: Vec<usize>,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    pub freqs: Vec<f64>,
+    pub segments: u64,
+}
+
+impl CsdMatrix {
+    /// Divides out each channel's response: `S_ab * inv_a * conj(inv_b)`
+    /// with `inv` = 1/H per channel and bin.
+    pub fn remove_response(&mut self, inv: &[Vec<Complex64>]) {
+        let c = self.channels;
+        for a in 0..c {
+            for b in a..c {
+                let at = pair_index(c, a, b) * self.bins;
+                let (re, im) = (
+                    &mut self.re[at..at + self.bins],
+                    &mut self.im[at..at + self.bins],
+                );
+                for (((r, i), ha), hb) in re.iter_mut().zip(im.iter_mut()).zip(&inv[a]).zip(&inv[b])
+                {
+                    let v = Complex64::new(*r, *i) * ha * hb.conj();
+                    (*r, *i) = (v.re, v.im);
+                }
+            }
+        }
+    }
+
+    pub fn bins(&self) -> usize {
+        self.bins
+    }
+
+    /// Bins `from..to` alone, as a matrix of their own (bin 0 is `from`).
+    pub fn slice(&self, from: usize, to: usize) -> CsdMatrix {
+        let c = self.channels;
+        let pairs = c * (c + 1) / 2;
+        let n = to - from;
+        let part = |v: &[f64]| -> Vec<f64> {
+            let mut out = Vec::with_capacity(pairs * n);
+            for p in 0..pairs {
+                out.extend_from_slice(&v[p * self.bins + from..p * self.bins + to]);
+            }
+            out
+        };
+        CsdMatrix {
+            channels: c,
+            bins: n,
+            offsets: pair_offsets(c, n),
+            re: part(&self.re),
+            im: part(&self.im),
+            freqs: self.freqs[from..to].to_vec(),
+            segments: self.segments,
+        }
+    }
+
+    pub fn channels(&self) -> usize {
+        self.channels
+    }
+
+    /// Bins `k0 .. k0 + len` as full Hermitian matrices, bin-major:
+    /// `out[(k - k0) * c * c + a * c + b] = S_ab(k)`. Each pair's bins are
+    /// read in order, so estimating from the copy streams through memory
+    /// instead of jumping between ~c^2 arrays at every bin.
+    pub fn gather(&self, k0: usize, len: usize, out: &mut Vec<Complex64>) {
+        let c = self.channels;
+        let cc = c * c;
+        out.clear();
+        out.resize(len * cc, Complex64::default());
+        for a in 0..c {
+            for b in a..c {
+                let at = pair_index(c, a, b) * self.bins + k0;
+                let (re, im) = (&self.re[at..at + len], &self.im[at..at + len]);
+                for (t, (&r, &i)) in re.iter().zip(im).enumerate() {
+                    out[t * cc + a * c + b] = Complex64::new(r, i);
+                    out[t * cc + b * c + a] = Complex64::new(r, -i);
+                }
+            }
+        }
+    }
+
+    /// S_ab at bin k, unit^2/Hz.
+    #[inline]
+    pub fn get(&self, k: usize, a: usize, b: usize) -> Complex64 {
+        let i = self.offsets[a * self.channels + b] + k;
+        let im = if a <= b { self.im[i] } else { -self.im[i] };
+        Complex64::new(self.re[i], im)
+    }
+
+    /// The auto-spectrum (PSD) of channel a at bin k.
+    #[inline]
+    pub fn psd(&self, k: usize, a: usize) -> f64 {
+        self.re[self.offsets[a * self.channels + a] + k]
+    }
+}
+
+/// The sums a pipeline keeps over its segments:
+/// - the rolling window over the newest `capacity` segments, at the
+///   records' bins (what its snapshots estimate);
+/// - the current history interval, at the same bins;
+/// - the total since the start, at every kept bin (the whole record's
+///   spectra, and spectra.csv).
+///
+/// It keeps the window's transforms at the window's bins only (10x
+/// smaller than their outer products for nine channels, and a tenth of
+/// the bins at the default bands and long segments); a leaving segment's
+/// products are taken out of the window. One pass over the window's bins
+/// rolls the window and adds to the interval and the total; the total's
+/// further bins are added in a pass of their own, by the same arithmetic.
+///
+/// Taking a segment out cancels what adding it put in, exactly only in
+/// exact arithmetic: a segment a million times louder than the window
+/// (a spike) leaves rounding errors of 1e-16 of itself, which are 1e-10 of
+/// what stays. So when a segment leaves whose power in some bin exceeds
+/// the window's by [`RESUM_RATIO`], the window is summed afresh from the
+/// transforms it holds.
+pub struct Rolling {
+    capacity: usize,
+    /// The transforms themselves when the window has every kept bin, else
+    /// copies of its bins.
+    held: VecDeque<Spectrum>,
+    window: CsdSum,
+    interval: CsdSum,
+    total: CsdSum,
+    /// A copy that left the window, for the next one.
+    spare_copy: Option<Spectrum>,
+    /// Times the window was summed afresh.
+    pub resums: u64,
+}
+
+/// A leaving segment this much louder than the window, in any bin, makes
+/// the window be summed afresh.
+pub const RESUM_RATIO: f64 = 1e5;
+
+impl Rolling {
+    /// A window (and interval) over `window_bins` (at most `kept`) of
+    /// transforms of `kept` bins.
+    pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
+        let window_bins = Self::window_bins(window_bins, kept);
+        Self {
+            capacity,
+            held: VecDeque::with_capacity(capacity + 1),
+            window: CsdSum::new(window_bins, channels),
+            interval: CsdSum::new(window_bins, channels),
+            total: CsdSum::new(kept, channels),
+            spare_copy: None,
+            resums: 0,
+        }
+    }
+
+    /// The bins a window asked for `wanted` of `kept` covers: more than
+    /// half the bins, and a window at every bin holds the transforms
+    /// themselves and sums the total in its own pass, which is faster than
+    /// copies and a pass of the total's own.
+    fn window_bins(wanted: usize, kept: usize) -> usize {
+        if 2 * wanted > kept { kept } else { wanted }
+    }
+
+    /// Bytes a window of these dimensions takes: its transforms (or
+    /// copies), and the total.
+    pub fn footprint(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+    ) -> (usize, usize) {
+        let window = capacity * channels * Self::window_bins(window_bins, kept) * 16;
+        let total = channels * (channels + 1) / 2 * kept * 16;
+        (window, total)
+    }
+
+    /// Adds a segment; returns the transforms done with, for reuse.
+    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let every_bin = bins == self.total.bins;
+        let full = self.held.len() == self.capacity;
+        let old = full.then(|| self.held.pop_front().unwrap());
+        let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+        let given_back = if every_bin {
+            fold_products(&spectrum, old.as_ref(), w, i, t);
+            self.held.push_back(spectrum);
+            None
+        } else {
+            let mut copy = self.spare_copy.take().unwrap_or_default();
+            spectrum.narrow_into(c, bins, &mut copy);
+            fold_products(&copy, old.as_ref(), w, i, t);
+            add_products(t, &spectrum, bins);
+            self.held.push_back(copy);
+            Some(spectrum)
+        };
+        if old.is_none() {
+            self.window.count += 1;
+        }
+        self.interval.count += 1;
+        self.total.count += 1;
+        let Some(old) = old else {
+            return given_back;
+        };
+        if self.outweighs_window(&old) {
+            self.resum();
+        }
+        match given_back {
+            // A copy left: kept for the next.
+            Some(spectrum) => {
+                self.spare_copy = Some(old);
+                Some(spectrum)
+            }
+            None => Some(old),
+        }
+    }
+
+    /// Whether `x`'s power in some bin of some channel exceeds the
+    /// window's by [`RESUM_RATIO`].
+    fn outweighs_window(&self, x: &Spectrum) -> bool {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let stride = x.re.len() / c;
+        (0..c).any(|a| {
+            let p = pair_index(c, a, a) * bins;
+            let w = &self.window.re[p..p + bins];
+            let (re, im) = channel_bins(x, a, stride, 0, bins);
+            (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
+        })
+    }
+
+    /// Sums the window afresh from the transforms it holds.
+    fn resum(&mut self) {
+        let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
+        for x in &self.held {
+            fresh.add(x);
+        }
+        self.window = fresh;
+        self.resums += 1;
+    }
+
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    /// The sum over the window.
+    pub fn window(&self) -> &CsdSum {
+        &self.window
+    }
+
+    /// The sum over every segment so far, at every kept bin.
+    pub fn total(&self) -> &CsdSum {
+        &self.total
+    }
+
+    /// The total, for the end of the record: the window's transforms are
+    /// let go first, so that the final spectra have their memory.
+    pub fn into_total(self) -> CsdSum {
+        self.total
+    }
+
+    /// Ends the current history interval: its sum (the window's bins).
+    pub fn take_interval(&mut self) -> CsdSum {
+        let fresh = CsdSum::new(self.interval.bins, self.interval.channels);
+        std::mem::replace(&mut self.interval, fresh)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pair_index_packs_the_upper_triangle() {
+        let n = 5;
+        let mut expect = 0;
+        for a in 0..n {
+            for b in a..n {
+                assert_eq!(pair_index(n, a, b), expect);
+                expect += 1;
+            }
+        }
+    }
+
+    /// The rolling sums equal plain sums over the window and over everything.
+    #[test]
+    fn a_spike_that_leaves_the_window_leaves_no_error_behind() {
+        let (bins, channels, capacity) = (64, 3, 10);
+        let spectrum = |seed: usize, scale: f64| {
+            let v = |i: usize| (((seed * 7919 + i * 104_729) % 1000) as f64 / 500.0 - 1.0) * scale;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 7)).collect(),
+            }
+        };
+        for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
+            let mut rolling = Rolling::new(capacity, bins, bins, channels);
+            for n in 0..40 {
+                rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
+            }
+            let mut direct = CsdSum::new(bins, channels);
+            for n in 30..40 {
+                direct.add(&spectrum(n, 1.0));
+            }
+            let w = rolling.window();
+            for (x, y) in
+                w.re.iter()
+                    .zip(&direct.re)
+                    .chain(w.im.iter().zip(&direct.im))
+            {
+                assert!((x - y).abs() <= 1e-9 * y.abs().max(1e-3), "{x} vs {y}");
+            }
+            assert_eq!(rolling.resums, 1);
+        }
+    }
+
+    #[test]
+    fn history_intervals_partition_the_cumulative_sum() {
+        let (bins, channels) = (4, 2);
+        let spectrum = |seed: usize| Spectrum {
+            re: (0..bins * channels).map(|i| (seed + i) as f64).collect(),
+            im: (0..bins * channels)
+                .map(|i| (seed * i) as f64 * 0.5)
+                .collect(),
+        };
+        let mut rolling = Rolling::new(3, bins, bins, channels);
+        let mut intervals = Vec::new();
+        for n in 0..20 {
+            rolling.push(spectrum(n));
+            if n % 7 == 6 {
+                intervals.push(rolling.take_interval());
+            }
+        }
+        assert_eq!(
+            intervals.iter().map(|i| i.count).collect::<Vec<_>>(),
+            [7, 7]
+        );
+        let mut second = CsdSum::new(bins, channels);
+        (7..14).for_each(|n| second.add(&spectrum(n)));
+        assert_eq!(intervals[1].re, second.re);
+        assert_eq!(rolling.total().count, 20);
+    }
+
+    #[test]
+    fn rolling_window_and_cumulative_match_direct_sums() {
+        let (bins, channels) = (5, 3);
+        let spectrum = |seed: usize| {
+            let v = |i: usize| ((seed * 31 + i * 17) % 23) as f64 - 11.0;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 100)).collect(),
+            }
+        };
+        // Pair p's first `n` bins of a sum.
+        let head = |s: &CsdSum, n: usize| -> Vec<(f64, f64)> {
+            let pairs = channels * (channels + 1) / 2;
+            (0..pairs)
+                .flat_map(|p| (0..n).map(move |k| (p, k)))
+                .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
+                .collect()
+        };
+        for window_bins in [bins, 2] {
+            for capacity in [1, 3, 8, 20] {
+                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
+                for n in 1..=30 {
+                    rolling.push(spectrum(n));
+                    let mut window = CsdSum::new(bins, channels);
+                    let mut all = CsdSum::new(bins, channels);
+                    for m in 1..=n {
+                        all.add(&spectrum(m));
+                        if m + capacity > n {
+                            window.add(&spectrum(m));
+                        }
+                    }
+                    let w = rolling.window();
+                    assert_eq!((w.count, w.bins), (window.count, window_bins));
+                    assert_eq!(head(w, window_bins), head(&window, window_bins));
+                    // Bit for bit: a window over fewer bins must not change
+                    // the whole-record sums.
+                    let c = rolling.total();
+                    assert_eq!((c.count, &c.re, &c.im), (all.count, &all.re, &all.im));
+                }
+            }
+        }
+    }
+
+    /// A transformer on a stepped grid keeps the very values of the every-bin
+    /// transform at the grid's bins, with their frequencies and scales.
+    #[test]
+    fn a_grid_transform_is_the_full_one_at_the_grids_bins() {
+        let config = SpectraConfig {
+            segment_len: 64,
+            ..SpectraConfig::default()
+        };
+        let (channels, kept) = (2, 33);
+        let input: Vec<f64> = (0..64 * channels)
+            .map(|i| ((i * 7919) % 101) as f64 - 50.0)
+            .collect();
+        let run = |grid: SpectraGrid| {
+            let mut t = Transformer::new(&config, 100.0, channels, grid);
+            let mut out = Spectrum::default();
+            t.transform_prepared(&mut input.clone(), &mut out);
+            (t.freqs().to_vec(), t.scale().to_vec(), out)
+        };
+        let (f_all, s_all, all) = run(SpectraGrid::new(kept, kept, 1));
+        for step in [1, 2, 5, 40] {
+            let grid = SpectraGrid::new(6, kept, step);
+            let (f, s, x) = run(grid);
+            let at: Vec<usize> = grid.bins().collect();
+            assert_eq!(at.len(), grid.len());
+            assert_eq!(f, at.iter().map(|&k| f_all[k]).collect::<Vec<_>>());
+            assert_eq!(s, at.iter().map(|&k| s_all[k]).collect::<Vec<_>>());
+            for c in 0..channels {
+                for (j, &k) in at.iter().enumerate() {
+                    assert_eq!(x.re[c * at.len() + j], all.re[c * kept + k], "step {step}");
+                    assert_eq!(x.im[c * at.len() + j], all.im[c * kept + k], "step {step}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_default_grid_keeps_512_rows_per_octave_above_the_records() {
+        // 65536 samples at 1 kHz, records to 50 Hz (bin 3277): every 6th
+        // bin above, 0.092 Hz apart, 50 / 0.092 = 546 rows per octave.
+        let grid = SpectraGrid::new(3278, 32769, SpectraGrid::default_step(3278));
+        assert_eq!((grid.dense, grid.step), (3278, 6));
+        assert_eq!(grid.len(), 3278 + 4916);
+        assert_eq!(grid.bins().last(), Some(3278 + 4915 * 6));
+        // 16384 samples: every bin.
+        assert_eq!(SpectraGrid::default_step(820), 1);
+        // A window over most bins covers every one, and so does the grid.
+        let wide = SpectraGrid::new(1500, 2049, 6);
+        assert_eq!((wide.dense, wide.step, wide.len()), (2049, 1, 2049));
+    }
+
+    #[test]
+    fn linear_detrend_removes_a_line() {
+        let mut x: Vec<f64> = (0..10).map(|i| 3.0 + 0.5 * i as f64).collect();
+        detrend(Detrend::Linear, &mut x);
+        assert!(x.iter().all(|v| v.abs() < 1e-12));
+    }
+}

@@ -1,0 +1,145 @@
+//! The DataLink sender: one thread per group that sends the spool's
+//! records to the server in order, each acknowledged before the next, and
+//! reconnects with backoff when the link fails. The archiver only ever
+//! appends to the spool, so a slow or absent server never reaches it.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::report::{DatalinkHealth, LinkState};
+use crate::sink::datalink::{DataLink, fit_records};
+use crate::sink::spool::Spool;
+use crate::source::link::{BACKOFF_MAX, BACKOFF_START};
+
+pub type SharedDatalink = Arc<Mutex<DatalinkHealth>>;
+
+/// Starts the sender. After `closing` is set it sends what is left while
+/// the link holds, then ends; the rest waits in the spool for next time.
+pub fn spawn(
+    server: String,
+    timeout: Duration,
+    spool: Arc<Spool>,
+    health: SharedDatalink,
+    closing: Arc<AtomicBool>,
+) -> JoinHandle<()> {
+    std::thread::Builder::new()
+        .name("huddle-datalink".into())
+        .spawn(move || {
+            Sender {
+                server,
+                timeout,
+                spool,
+                health,
+            }
+            .run(&closing)
+        })
+        .expect("the DataLink thread starts")
+}
+
+struct Sender {
+    server: String,
+    timeout: Duration,
+    spool: Arc<Spool>,
+    health: SharedDatalink,
+}
+
+impl Sender {
+    fn set_state(&self, state: LinkState) -> bool {
+        let mut h = self.health.lock().unwrap();
+        let changed = h.state != state;
+        h.state = state;
+        changed
+    }
+
+    fn run(self, closing: &AtomicBool) {
+        let mut link: Option<DataLink> = None;
+        let mut backoff = BACKOFF_START;
+        let mut ever_up = false;
+        let mut retry_at = Instant::now();
+        loop {
+            // Closing is set after the last records were spooled: looked
+            // at first, the figures below include them.
+            let closing_now = closing.load(Ordering::Acquire);
+            let stats = self.spool.stats();
+            {
+                let mut h = self.health.lock().unwrap();
+                h.spooled = stats.records;
+                h.dropped = h.dropped.max(stats.dropped);
+            }
+            if closing_now && (stats.records == 0 || link.is_none()) {
+                if stats.records > 0 {
+                    tracing::warn!(server = %self.server, records = stats.records, "stopping with records not sent to DataLink: they wait in the spool for the next start");
+                }
+                return;
+            }
+            let Some((place, record)) = (match self.spool.peek(Duration::from_millis(200)) {
+                Ok(p) => p,
+                Err(e) => {
+                    tracing::error!("cannot read the DataLink spool: {e}");
+                    std::thread::sleep(Duration::from_secs(1));
+                    continue;
+                }
+            }) else {
+                continue;
+            };
+            if link.is_none() {
+                if Instant::now() < retry_at {
+                    std::thread::sleep(Duration::from_millis(100));
+                    continue;
+                }
+                match DataLink::connect(&self.server, self.timeout) {
+                    Ok(l) => {
+                        if ever_up {
+                            self.health.lock().unwrap().reconnects += 1;
+                        }
+                        ever_up = true;
+                        self.set_state(LinkState::Up);
+                        tracing::info!(server = %self.server, packet_size = l.packet_size, spooled = stats.records, "DataLink connected: sending");
+                        backoff = BACKOFF_START;
+                        link = Some(l);
+                    }
+                    Err(e) => {
+                        if self.set_state(LinkState::Down) {
+                            tracing::warn!(server = %self.server, "cannot reach the DataLink server: {e}; records wait in the spool ({} now), retrying every {BACKOFF_MAX:?} at most", stats.records);
+                        }
+                        retry_at = Instant::now() + backoff;
+                        backoff = (backoff * 2).min(BACKOFF_MAX);
+                        if closing_now {
+                            return;
+                        }
+                        continue;
+                    }
+                }
+            }
+            let l = link.as_mut().expect("connected above");
+            let parts = match fit_records(&record.bytes, l.packet_size) {
+                Ok(p) => p,
+                Err(why) => {
+                    tracing::error!(channel = %record.id, "a record cannot be sent ({why}): dropped");
+                    self.health.lock().unwrap().dropped += 1;
+                    let _ = self.spool.ack(place);
+                    continue;
+                }
+            };
+            let sent = parts
+                .iter()
+                .try_for_each(|(start, last, bytes)| l.write(&record.id, *start, *last, bytes));
+            match sent {
+                Ok(()) => {
+                    if let Err(e) = self.spool.ack(place) {
+                        tracing::error!("cannot move the DataLink spool on: {e}");
+                    }
+                    self.health.lock().unwrap().sent += 1;
+                }
+                Err(e) => {
+                    link = None;
+                    self.set_state(LinkState::Down);
+                    tracing::warn!(server = %self.server, "DataLink lost ({e}); records wait in the spool, reconnecting");
+                    retry_at = Instant::now() + BACKOFF_START;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,225 @@
+//! A live link, board or SeedLink station, as the rest of the daemon sees
+//! it: its state and health ([`LinkHealth`], shared under a mutex with the
+//! task that reads it), and its feed, the bounded queue of blocks between
+//! that task and the pipeline. The pipeline's end of a feed is a
+//! [`LiveFeed`], a [`Source`] like any recording's, so that replay and the
+//! daemon drive the pipeline the same way. A link never waits on the
+//! feed: a full queue costs counted loss, never a stalled read.
+
+use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use serde::Serialize;
+
+use super::{Next, Source};
+use crate::error::Result;
+use crate::format::wire::{Block, StreamCounters};
+
+/// A live board's link: its state and what could not keep up.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct LinkHealth {
+    pub state: LinkState,
+    /// Times the port was opened again after being lost.
+    pub reconnects: u64,
+    /// Failed attempts to open the port.
+    pub open_failures: u64,
+    /// Bytes read but not recorded (recorder queue full or disk failing).
+    pub bytes_not_recorded: u64,
+    /// Blocks decoded but not processed (processing queue full).
+    pub blocks_not_processed: u64,
+    /// Blocks decoded but not archived as miniSEED (archive queue full or
+    /// disk failing), with `daemon.mseed_dir`.
+    pub blocks_not_archived: u64,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LinkState {
+    /// Not opened yet, or being reopened.
+    #[default]
+    Connecting,
+    Up,
+    /// Lost or cannot be opened: retrying with backoff.
+    Down,
+}
+
+impl std::fmt::Display for LinkState {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            LinkState::Connecting => "connecting",
+            LinkState::Up => "up",
+            LinkState::Down => "down",
+        })
+    }
+}
+
+pub const BACKOFF_START: Duration = Duration::from_millis(500);
+pub const BACKOFF_MAX: Duration = Duration::from_secs(30);
+
+/// What the other threads see of a board.
+#[derive(Debug, Default)]
+pub struct BoardStatus {
+    pub link: LinkHealth,
+    pub counters: StreamCounters,
+}
+
+pub type SharedStatus = Arc<Mutex<BoardStatus>>;
+
+/// A link's life as the health figures show it, for boards and SeedLink
+/// stations alike: its state, failed opens, reconnects.
+pub struct LinkLife {
+    status: SharedStatus,
+    ever_up: bool,
+}
+
+impl LinkLife {
+    pub fn new(status: SharedStatus) -> Self {
+        Self {
+            status,
+            ever_up: false,
+        }
+    }
+
+    /// Sets the state; true if it changed.
+    pub fn set(&self, state: LinkState) -> bool {
+        let mut s = self.status.lock().unwrap();
+        let changed = s.link.state != state;
+        s.link.state = state;
+        changed
+    }
+
+    /// An open that failed; true if the link just went down (log it once).
+    pub fn open_failed(&self) -> bool {
+        self.status.lock().unwrap().link.open_failures += 1;
+        self.set(LinkState::Down)
+    }
+
+    /// An open that worked (a reconnect, after the first).
+    pub fn connected(&mut self) {
+        if std::mem::replace(&mut self.ever_up, true) {
+            self.status.lock().unwrap().link.reconnects += 1;
+        }
+        self.set(LinkState::Up);
+    }
+}
+
+/// A decoded block of board `sensor`, for the pipeline.
+pub struct SensorBlock {
+    pub sensor: usize,
+    pub block: Block,
+}
+
+/// The daemon's wake-up: every link of a group rings it after handing a
+/// block on, and the processor waits on it between ticks. One pending ring
+/// is enough, so it never fills.
+#[derive(Clone)]
+pub struct Doorbell(SyncSender<()>);
+
+/// The processor's side of the [`Doorbell`].
+pub struct Bell(Receiver<()>);
+
+/// A group's doorbell and the processor's side of it.
+pub fn doorbell() -> (Doorbell, Bell) {
+    let (tx, rx) = sync_channel(1);
+    (Doorbell(tx), Bell(rx))
+}
+
+impl Doorbell {
+    fn ring(&self) {
+        let _ = self.0.try_send(());
+    }
+}
+
+impl Bell {
+    /// Waits up to `timeout` for a ring; false once every link is gone.
+    pub fn wait(&self, timeout: Duration) -> bool {
+        use std::sync::mpsc::RecvTimeoutError;
+        !matches!(
+            self.0.recv_timeout(timeout),
+            Err(RecvTimeoutError::Disconnected)
+        )
+    }
+}
+
+/// A link's end of its feed.
+#[derive(Clone)]
+pub struct FeedTx {
+    blocks: SyncSender<Block>,
+    bell: Doorbell,
+}
+
+/// A feed of `capacity` blocks for link `name`: the link's end, and the
+/// pipeline's, which reads the link's health from `status`.
+pub fn feed(
+    name: &str,
+    capacity: usize,
+    bell: &Doorbell,
+    status: SharedStatus,
+) -> (FeedTx, LiveFeed) {
+    let (tx, rx) = sync_channel(capacity);
+    (
+        FeedTx {
+            blocks: tx,
+            bell: bell.clone(),
+        },
+        LiveFeed {
+            name: name.to_string(),
+            blocks: rx,
+            status,
+        },
+    )
+}
+
+/// The pipeline's end of a link's feed.
+pub struct LiveFeed {
+    name: String,
+    blocks: Receiver<Block>,
+    status: SharedStatus,
+}
+
+impl Source for LiveFeed {
+    fn next(&mut self) -> Result<Next> {
+        Ok(match self.blocks.try_recv() {
+            Ok(b) => Next::Block(b),
+            Err(TryRecvError::Empty) => Next::Pending,
+            Err(TryRecvError::Disconnected) => Next::End,
+        })
+    }
+
+    fn counters(&self) -> StreamCounters {
+        self.status.lock().unwrap().counters
+    }
+
+    fn link(&self) -> Option<LinkHealth> {
+        Some(self.status.lock().unwrap().link)
+    }
+
+    fn describe(&self) -> String {
+        self.name.clone()
+    }
+}
+
+/// Hands sensor `sensor`'s block to its feed and a copy to the archive,
+/// never waiting: returns (1, 0) or (0, 1) for a queue that was full, as
+/// counts of blocks not processed and not archived.
+pub fn hand_on(
+    sensor: usize,
+    block: Block,
+    feed: &FeedTx,
+    archive: Option<&SyncSender<SensorBlock>>,
+) -> (u64, u64) {
+    let mut not_archived = 0;
+    if let Some(archive) = archive {
+        let copy = SensorBlock {
+            sensor,
+            block: block.clone(),
+        };
+        if archive.try_send(copy).is_err() {
+            not_archived = 1;
+        }
+    }
+    let lost = u64::from(feed.blocks.try_send(block).is_err());
+    feed.bell.ring();
+    (lost, not_archived)
+}

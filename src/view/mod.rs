@@ -1,0 +1,6 @@
+//! Views: what reads the outputs back for a person. `tail` follows
+//! estimates.jsonl in a terminal, `plot` draws spectra.csv and the noise
+//! history.
+
+pub mod plot;
+pub mod tail;
