@@ -13,6 +13,7 @@ mod estimators;
 mod faults;
 mod golden;
 mod inspect;
+mod layers;
 mod mseed;
 mod plot;
 mod replay;
