@@ -123,7 +123,11 @@ fn every_import_goes_down_the_layers_and_none_runs_in_a_circle() {
             continue; // lib.rs declares every layer
         }
         let Some(own) = rank(&module[0]) else {
-            panic!("{}: module {} is in no layer of LAYERS", file.display(), module[0]);
+            panic!(
+                "{}: module {} is in no layer of LAYERS",
+                file.display(),
+                module[0]
+            );
         };
         let text = code(&std::fs::read_to_string(file).unwrap());
         for path in named(module, &text) {
@@ -133,7 +137,10 @@ fn every_import_goes_down_the_layers_and_none_runs_in_a_circle() {
             if target.is_empty() || &target == module {
                 continue;
             }
-            edges.entry(module.clone()).or_default().push(target.clone());
+            edges
+                .entry(module.clone())
+                .or_default()
+                .push(target.clone());
             if target[0] == module[0] {
                 continue;
             }
@@ -149,7 +156,11 @@ fn every_import_goes_down_the_layers_and_none_runs_in_a_circle() {
             }
         }
     }
-    assert!(upward.is_empty(), "imports up the layers:\n{}", upward.join("\n"));
+    assert!(
+        upward.is_empty(),
+        "imports up the layers:\n{}",
+        upward.join("\n")
+    );
 
     // A circle among files: a file that reaches itself again.
     fn reaches(
@@ -176,14 +187,20 @@ fn every_import_goes_down_the_layers_and_none_runs_in_a_circle() {
         .filter(|m| reaches(m, m, &edges, &mut Vec::new()))
         .map(|m| modules[m].display().to_string())
         .collect();
-    assert!(circles.is_empty(), "files in a circle of imports: {circles:?}");
+    assert!(
+        circles.is_empty(),
+        "files in a circle of imports: {circles:?}"
+    );
 }
 
 #[test]
 fn the_layer_check_sees_an_upward_import() {
     // The checker itself: a path from a low layer to a high one is named.
     let module = vec!["config".to_string()];
-    let paths = named(&module, "use crate::pipeline::plan::kept_bins;\nuse super::x;");
+    let paths = named(
+        &module,
+        "use crate::pipeline::plan::kept_bins;\nuse super::x;",
+    );
     assert_eq!(paths[0], ["pipeline", "plan", "kept_bins"]);
     assert_eq!(paths[1], ["x"]);
     assert!(rank("pipeline") > rank("config"));
