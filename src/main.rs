@@ -71,7 +71,8 @@ enum Command {
         /// Use this config instead of the fixture's huddle.toml.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
-        /// Output directory (default: the config's output.dir).
+        /// Output directory (default: ./huddle-out/<name of the first PATH>;
+        /// never the config's output.dir, which may be a live daemon's).
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// "max", or a factor of real time (1 paces like live hardware).
