@@ -17,8 +17,9 @@ pub mod transient;
 use std::collections::VecDeque;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, SyncSender, TrySendError, sync_channel};
 use std::thread::JoinHandle;
+use std::time::Duration;
 
 use crate::config::{Align, Config};
 use crate::format::response::ChannelResponses;
@@ -348,6 +349,9 @@ pub struct Pipeline {
     worker: Option<JoinHandle<()>>,
     /// Snapshots asked for and not yet taken.
     outstanding: usize,
+    /// Snapshots taken from the worker while waiting to send it work, for
+    /// [`Self::take_updates`], in order.
+    ready: VecDeque<Snapshot>,
     /// Snapshots asked of the worker so far, of every kind: a driver pairs
     /// each with what it knew when it was asked (see [`Self::requested`]).
     requested: u64,
@@ -470,6 +474,7 @@ impl Pipeline {
             backlog,
             worker: Some(handle),
             outstanding: 0,
+            ready: VecDeque::new(),
             requested: 0,
             history_every: (config.output.history_every_s * config.sample_rate_hz).round() as i64,
             next_history: None,
@@ -609,11 +614,29 @@ impl Pipeline {
             self.requested += 1;
         }
         self.backlog.fetch_add(1, Ordering::Relaxed);
-        self.work
-            .as_ref()
-            .expect("the pipeline is not finished")
-            .send(work)
-            .expect("the spectral worker runs");
+        let queue = self.work.as_ref().expect("the pipeline is not finished");
+        let mut work = work;
+        // The worker may be waiting to hand back a snapshot nobody has
+        // taken yet (a catch-up pushes minutes of data between two looks
+        // at the updates): take its snapshots while waiting for room, or
+        // the two threads would wait on each other for good.
+        loop {
+            match queue.try_send(work) {
+                Ok(()) => return,
+                Err(TrySendError::Full(w)) => {
+                    work = w;
+                    match self.done.recv_timeout(Duration::from_millis(1)) {
+                        Ok(snap) => {
+                            self.outstanding -= 1;
+                            self.ready.push_back(snap);
+                        }
+                        Err(RecvTimeoutError::Timeout) => {}
+                        Err(RecvTimeoutError::Disconnected) => panic!("the spectral worker runs"),
+                    }
+                }
+                Err(TrySendError::Disconnected(_)) => panic!("the spectral worker runs"),
+            }
+        }
     }
 
     /// Adds a decoded block of config sensor `sensor` and processes
@@ -762,8 +785,10 @@ impl Pipeline {
 
     /// Updates that are ready, oldest first (never waits).
     pub fn take_updates(&mut self) -> Vec<Snapshot> {
-        let ready: Vec<Snapshot> = self.done.try_iter().collect();
-        self.outstanding -= ready.len();
+        let done: Vec<Snapshot> = self.done.try_iter().collect();
+        self.outstanding -= done.len();
+        let mut ready: Vec<Snapshot> = self.ready.drain(..).collect();
+        ready.extend(done);
         ready
     }
 
@@ -788,9 +813,10 @@ impl Pipeline {
             }
             _ => false,
         };
-        let mut updates: Vec<Snapshot> = (0..self.outstanding)
-            .map(|_| self.done.recv().expect("the spectral worker answers"))
-            .collect();
+        let mut updates: Vec<Snapshot> = self.ready.drain(..).collect();
+        updates.extend(
+            (0..self.outstanding).map(|_| self.done.recv().expect("the spectral worker answers")),
+        );
         self.outstanding = 0;
         let last = if cumulative {
             Some(self.done.recv().expect("the spectral worker answers"))

@@ -643,3 +643,56 @@ fn a_full_speed_replay_gives_what_a_paced_one_gives() {
     }
     assert_eq!(fast, paced, "the final spectra");
 }
+
+/// A catch-up: far more updates fall due while blocks are pushed than the
+/// worker can queue (64), and nobody takes them until the end (as a
+/// daemon's processor draining a SeedLink ring's minutes in one go). The
+/// pipeline must take the worker's snapshots itself while it waits for
+/// room, or the two threads wait on each other for good (issue #27).
+#[test]
+fn a_catch_up_with_more_updates_than_the_queue_holds_does_not_wedge() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = simulate(
+        tmp.path(),
+        &scenario(600.0, "", "segment_len = 256\nupdate_every_s = 3.0"),
+    );
+    let config = Config::from_file(&dir.join("huddle.toml")).unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut pipeline = Pipeline::new(&config);
+        let mut sources: Vec<CaptureFile> = config
+            .sensor
+            .iter()
+            .map(|s| {
+                let path = huddle::source::fixture::capture_path(&dir, s);
+                CaptureFile::open(&path, BoardDecoder::binary()).unwrap()
+            })
+            .collect();
+        // Round robin, block by block, and no look at the updates.
+        let mut live = true;
+        while live {
+            live = false;
+            for (s, src) in sources.iter_mut().enumerate() {
+                if let Some(b) = src.next_block().unwrap() {
+                    pipeline.push(s, &b).unwrap();
+                    live = true;
+                }
+            }
+        }
+        let asked = pipeline.requested();
+        let mut got = pipeline.take_updates().len() as u64;
+        let (rest, last) = pipeline.finish();
+        got += rest.len() as u64 + u64::from(last.is_some());
+        tx.send((asked, got)).unwrap();
+    });
+    let (asked, got) = rx
+        .recv_timeout(std::time::Duration::from_secs(120))
+        .expect("the pipeline wedged: the worker and the pusher wait on each other");
+    assert!(
+        asked > 150,
+        "{asked} updates asked: more than the queue's 64"
+    );
+    // Every update asked for comes back, the final one included (finish
+    // asks for one more, the history interval's, when there is one).
+    assert!(got >= asked, "{got} of {asked} updates came back");
+}
