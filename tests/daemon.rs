@@ -107,7 +107,12 @@ fn sensor(name: &str, format: &str, extra: &str) -> String {
 impl Test {
     /// Simulates the boards' data and writes the daemon's config.
     fn new(tmp: &Path, sensors: &[String], max_stall_s: f64) -> Test {
-        let scenario = format!("{SCENARIO}{}", sensors.concat());
+        Test::with_scenario(tmp, SCENARIO, sensors, max_stall_s)
+    }
+
+    /// As [`Test::new`], from another scenario head.
+    fn with_scenario(tmp: &Path, head: &str, sensors: &[String], max_stall_s: f64) -> Test {
+        let scenario = format!("{head}{}", sensors.concat());
         let fixture = simulate(&tmp.join("sim"), &scenario);
         let config = huddle::config::Config::from_file(&fixture.join("huddle.toml")).unwrap();
         let mut text = String::new();
@@ -339,8 +344,10 @@ fn a_board_unplugged_and_plugged_back() {
             let l = t.latest().unwrap();
             assert_eq!(l["health"][0]["link"]["state"], "up");
             assert_eq!(l["health"][2]["link"]["state"], "up");
-            // Long enough for reopening to fail at least once (first try after 0.5 s).
-            std::thread::sleep(Duration::from_millis(1500));
+            // Long enough for reopening to fail at least once (first try
+            // after 0.5 s), and for the silence to be a stall
+            // (max_stall_s = 2 s of wall time).
+            std::thread::sleep(Duration::from_millis(2500));
         }
         if k == back_at {
             boards[1] = Some(Board::plug(&t.link(1)));
@@ -981,4 +988,131 @@ fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
         );
         assert_eq!(got, want, "{}: the ring holds every count sent", s.name);
     }
+}
+
+/// Issue #27 with boards: three boards send a whole hour as fast as the
+/// ptys take it, with an update every second of data (3,600 of them in a
+/// burst). Records come while the data flow, SIGTERM ends the run within
+/// 10 s with exit 0, and the final record has every segment a replay of
+/// the recording has.
+#[test]
+fn an_hour_sent_as_fast_as_the_ports_take_it_at_an_update_a_second() {
+    let tmp = tempfile::tempdir().unwrap();
+    let head = SCENARIO
+        .replace("duration_s = 60.0", "duration_s = 3600.0")
+        .replace("update_every_s = 5.0", "update_every_s = 1.0");
+    let t = Test::with_scenario(tmp.path(), &head, &three_binary_sensors(), 10.0);
+    let boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    let writers: Vec<_> = boards
+        .into_iter()
+        .zip(t.captures.clone())
+        .map(|(mut b, bytes)| {
+            std::thread::spawn(move || {
+                b.send(&bytes);
+                b
+            })
+        })
+        .collect();
+    wait_until("an estimate", Duration::from_secs(60), || {
+        !t.records().is_empty()
+    });
+    let boards: Vec<Board> = writers.into_iter().map(|w| w.join().unwrap()).collect();
+    // The estimates catch up with all that was sent (a debug build
+    // estimates slower than the ports deliver).
+    wait_until("the estimates caught up", Duration::from_secs(180), || {
+        t.latest()
+            .is_some_and(|l| l["window_end_s"].as_f64().unwrap_or(0.0) > 3590.0)
+    });
+    let took = Instant::now();
+    kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGTERM).unwrap();
+    let mut daemon = daemon;
+    let status = daemon.0.wait().unwrap();
+    let took = took.elapsed();
+    assert!(status.success(), "exit {status:?}\n{}", t.log());
+    assert!(took < Duration::from_secs(10), "SIGTERM took {took:?}");
+    let records = t.records();
+    let last = records.last().unwrap();
+    assert_eq!(last["final"], true, "the last line is the final record");
+    assert!(
+        records.len() > 3000,
+        "{} records for 3,600 s of data at one a second",
+        records.len()
+    );
+    let (_, replay_records) = replay(&t.recording(), &tmp.path().join("replayed"));
+    assert_eq!(
+        last["segments"],
+        replay_records.last().unwrap()["segments"],
+        "the final record has every segment of the recording: {}\n{}",
+        last["health"],
+        t.log()
+    );
+    drop(boards);
+}
+
+/// Issue #27: `WATCHDOG=1` comes from the processing loop itself, so a
+/// daemon whose processing is really stuck stops sending it, and systemd
+/// restarts it. Stuck for real: estimates.jsonl is a FIFO nobody reads
+/// (an output that stops taking writes, as a hung network mount does), so
+/// the processing thread blocks in write(2) once the pipe's 64 KiB are
+/// full, while the process and its readers live on.
+#[test]
+fn the_watchdog_stops_when_processing_is_stuck() {
+    use std::os::unix::net::UnixDatagram;
+    let tmp = tempfile::tempdir().unwrap();
+    let head = SCENARIO.replace("update_every_s = 5.0", "update_every_s = 1.0");
+    let t = Test::with_scenario(tmp.path(), &head, &three_binary_sensors(), 10.0);
+    std::fs::create_dir_all(tmp.path().join("out")).unwrap();
+    nix::unistd::mkfifo(
+        &tmp.path().join("out/estimates.jsonl"),
+        nix::sys::stat::Mode::from_bits_truncate(0o644),
+    )
+    .unwrap();
+    let socket_path = tmp.path().join("notify.sock");
+    let socket = UnixDatagram::bind(&socket_path).unwrap();
+    socket
+        .set_read_timeout(Some(Duration::from_millis(50)))
+        .unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let _daemon = t.start_with(&[("NOTIFY_SOCKET", socket_path.to_str().unwrap())]);
+    // The watchdog's pings, by when they came.
+    let mut pings: Vec<Instant> = Vec::new();
+    let start = Instant::now();
+    let mut buf = [0u8; 4096];
+    let mut k = 0;
+    while start.elapsed() < Duration::from_secs(20) {
+        if k < PIECES {
+            for (i, b) in boards.iter_mut().enumerate() {
+                b.send(t.piece(i, k, PIECES));
+            }
+            k += 1;
+        }
+        while let Ok(n) = socket.recv(&mut buf) {
+            let msg = String::from_utf8_lossy(&buf[..n]);
+            if msg.lines().any(|l| l == "WATCHDOG=1") {
+                pings.push(Instant::now());
+            }
+        }
+        // Stuck: no ping for 3 s while data still came.
+        if k == PIECES
+            && pings
+                .last()
+                .is_some_and(|p| p.elapsed() > Duration::from_secs(3))
+        {
+            break;
+        }
+    }
+    assert!(
+        pings.len() >= 3,
+        "the watchdog was fed while processing ran: {} pings",
+        pings.len()
+    );
+    let quiet = pings.last().unwrap().elapsed();
+    assert!(
+        quiet > Duration::from_secs(3),
+        "processing is stuck in write(2), yet the watchdog was fed {quiet:?} ago\n{}",
+        t.log()
+    );
+    // Every board is still read: only processing is stuck.
+    assert!(!t.log().contains("board lost"), "{}", t.log());
 }

@@ -152,6 +152,12 @@ impl Wiring {
         Ok(())
     }
 
+    /// Gives up every block the sources still queue, counted in their
+    /// links' health (see [`Source::abandon`]); returns how many.
+    pub fn abandon(&mut self) -> u64 {
+        self.sources.iter_mut().map(|s| s.abandon()).sum()
+    }
+
     /// Notes what the sources say for each snapshot asked since last time.
     fn note(&mut self) {
         let now = self.pipeline.requested();

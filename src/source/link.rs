@@ -198,6 +198,12 @@ impl Source for LiveFeed {
     fn describe(&self) -> String {
         self.name.clone()
     }
+
+    fn abandon(&mut self) -> u64 {
+        let n = self.blocks.try_iter().count() as u64;
+        self.status.lock().unwrap().link.blocks_not_processed += n;
+        n
+    }
 }
 
 /// Hands sensor `sensor`'s block to its feed and a copy to the archive,

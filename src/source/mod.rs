@@ -45,6 +45,13 @@ pub trait Source: Send {
     /// For messages: the file(s) read, or the link.
     fn describe(&self) -> String;
 
+    /// Gives up what is queued and not read yet (a daemon out of time to
+    /// drain at shutdown); returns how many blocks, counted in the link's
+    /// health. A recording has nothing queued.
+    fn abandon(&mut self) -> u64 {
+        0
+    }
+
     /// For recordings, which never wait: the next block, or None at the
     /// end. A live source with nothing yet is an error here.
     fn next_block(&mut self) -> Result<Option<Block>> {

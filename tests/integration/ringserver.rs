@@ -650,3 +650,92 @@ fn ringserver_data_gone_from_the_ring_are_a_counted_gap() {
     }
     assert!(last["segments"].as_u64().unwrap() < hidden.file_final["segments"].as_u64().unwrap());
 }
+
+/// Issue #27: a ring that already holds the whole huddle (`start =
+/// "ring"`), taken in a burst, with segments of 1024, a 300-segment window
+/// and an update every 1, 10 or 600 s of data: records come while the
+/// links catch up, SIGTERM ends the run within 10 s with exit 0, and the
+/// final record covers every segment the file's replay has.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_a_catch_up_at_any_update_rate_writes_records_and_stops_in_time() {
+    use crate::common::{huddle, stderr};
+    let tmp = tempfile::tempdir().unwrap();
+    let mut hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    feed(&server.addr(), &hidden.records);
+    let c = &mut hidden.config;
+    c.spectra.segment_len = 1024;
+    c.spectra.overlap = 0.5;
+    c.spectra.average_segments = 300;
+    c.output.bands_hz = vec![[1.0, 10.0]];
+    c.output.history_every_s = 0.0;
+    c.daemon.max_stall_s = 60.0;
+    for every in [1.0, 10.0, 600.0] {
+        let dir = tmp.path().join(format!("every-{every}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut config = hidden.config.clone();
+        config.spectra.update_every_s = every;
+        // The file's segments with the same settings.
+        let mut file = config.clone();
+        for s in &mut file.sensor {
+            s.format = huddle::format::wire::WireFormat::Mseed;
+            s.port = None;
+            s.paths = vec![tmp.path().join("sds")];
+        }
+        let replay_config = dir.join("replay.toml");
+        std::fs::write(&replay_config, file.to_toml()).unwrap();
+        let out = dir.join("file-out");
+        let o = huddle(&[
+            "replay",
+            tmp.path().join("sds").to_str().unwrap(),
+            "--config",
+            replay_config.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let file_final = last_record(&out.join("estimates.jsonl"));
+        let run = Hidden {
+            dir: dir.clone(),
+            config,
+            records: Vec::new(),
+            file_final: file_final.clone(),
+            ends: hidden.ends.clone(),
+        };
+        let mut live = LiveRun::new(&run, &server.addr());
+        live.start();
+        live.wait_for(&hidden.ends, "the whole ring");
+        // Records while running, not only at the end.
+        let estimates = dir.join("live-out/estimates.jsonl");
+        let t = Instant::now();
+        while std::fs::read_to_string(&estimates).map_or(0, |s| s.lines().count()) == 0 {
+            assert!(
+                t.elapsed() < Duration::from_secs(30),
+                "update_every_s = {every}: no record 30 s after the ring was taken\n{}",
+                live.log()
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let t = Instant::now();
+        live.signal(nix::sys::signal::Signal::SIGTERM);
+        let stopped = t.elapsed();
+        assert!(
+            stopped < Duration::from_secs(10),
+            "update_every_s = {every}: SIGTERM took {stopped:?}"
+        );
+        let last = live.final_record();
+        assert_eq!(
+            last["segments"], file_final["segments"],
+            "update_every_s = {every}: the final record covers every segment"
+        );
+        let rolling = std::fs::read_to_string(&estimates).unwrap().lines().count() - 1;
+        // Ten minutes of data: about 600 / every rolling records.
+        if every <= 10.0 {
+            assert!(
+                rolling as f64 >= 0.8 * 594.0 / every,
+                "update_every_s = {every}: {rolling} rolling records"
+            );
+        }
+    }
+}

@@ -309,6 +309,7 @@ fn start(
         feeds,
         bell,
         Arc::clone(reopen),
+        Arc::clone(stop_links),
         responses,
         datalink,
     );

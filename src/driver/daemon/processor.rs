@@ -24,6 +24,12 @@ use crate::source::link::Bell;
 
 const TICK: Duration = Duration::from_millis(100);
 
+/// How long a stopping daemon drains what the links handed on before it
+/// writes the final record anyway: systemd kills at 90 s, and issue #27
+/// asks for 10 s in all. What is left is counted (`blocks_not_processed`)
+/// and still in the recording.
+const DRAIN_LIMIT: Duration = Duration::from_secs(5);
+
 /// How far ahead (seconds of data) the others may get of a sensor that is
 /// still sending: links catching up from a SeedLink ring deliver minutes
 /// of data in a second, not evenly (one link may still be in its backoff
@@ -36,6 +42,8 @@ struct Processor {
     config: Config,
     wiring: Wiring,
     reopen: Arc<AtomicBool>,
+    /// Set at SIGTERM: from then on the drain is bounded by [`DRAIN_LIMIT`].
+    stop: Arc<AtomicBool>,
     /// Sensors whose blocks disagree with the config (logged once each).
     mismatch_logged: Vec<bool>,
     stalled: bool,
@@ -115,14 +123,14 @@ impl Processor {
             tracing::info!("output files reopened");
         }
         let waiting = self.wiring.pipeline.waiting_for();
-        // A board's data come as they are made: data held back is a
-        // stall. A SeedLink station's may come in a burst from the ring
-        // after a reconnect: its stall is silence, in wall time, as well.
+        // A stall is silence, in wall time, as well as data held back:
+        // a SeedLink ring after a reconnect, or boards sending a backlog
+        // as fast as their ports take it, come in bursts, unevenly, and a
+        // link that still sends is only behind (issue #27).
         let max_stall_s = self.config.daemon.max_stall_s;
-        let silent = waiting.iter().all(|&i| {
-            self.config.sensor[i].format != crate::format::wire::WireFormat::Seedlink
-                || self.last_block[i].elapsed().as_secs_f64() >= max_stall_s
-        });
+        let silent = waiting
+            .iter()
+            .all(|&i| self.last_block[i].elapsed().as_secs_f64() >= max_stall_s);
         let released = self.wiring.pipeline.release_stall(if silent {
             max_stall_s
         } else {
@@ -213,7 +221,19 @@ impl Processor {
     /// record.
     fn run(mut self, bell: Bell) -> Result<()> {
         let mut last_tick = Instant::now();
+        let mut stopping: Option<Instant> = None;
+        let mut abandoned = 0;
         'run: loop {
+            if stopping.is_none() && self.stop.load(Ordering::Relaxed) {
+                stopping = Some(Instant::now());
+            }
+            if stopping.is_some_and(|t| t.elapsed() >= DRAIN_LIMIT) {
+                let left = self.wiring.abandon();
+                abandoned += left;
+                if stopping.is_some_and(|t| t.elapsed() >= 2 * DRAIN_LIMIT) {
+                    break 'run;
+                }
+            }
             loop {
                 match self.wiring.pull()? {
                     Pulled::Block(i, refused) => self.pushed(i, refused),
@@ -233,6 +253,12 @@ impl Processor {
                 // spin while it ends.
                 std::thread::sleep(Duration::from_millis(10));
             }
+        }
+        if abandoned > 0 {
+            tracing::warn!(
+                blocks = abandoned,
+                "stopping: {DRAIN_LIMIT:?} of draining was not enough; {abandoned} blocks are left out of the final record (counted as blocks_not_processed; the recording has them)"
+            );
         }
         let datalink = self.datalink.as_ref().map(|d| *d.lock().unwrap());
         let (rest, last) = self.wiring.finish(|r| r.datalink = datalink)?;
@@ -296,6 +322,7 @@ pub fn spawn(
     feeds: Vec<Box<dyn Source>>,
     bell: Bell,
     reopen: Arc<AtomicBool>,
+    stop: Arc<AtomicBool>,
     responses: Option<ChannelResponses>,
     datalink: Option<SharedDatalink>,
 ) -> JoinHandle<Result<()>> {
@@ -314,6 +341,7 @@ pub fn spawn(
                 ),
                 config,
                 reopen,
+                stop,
                 mismatch_logged: vec![false; n],
                 stalled: false,
                 last_record: None,
