@@ -54,7 +54,8 @@ pub struct DaemonConfig {
     pub record_rotate: String,
     #[serde(skip)]
     pub record_rotate_s: f64,
-    /// How much data a stalled board may hold the others back.
+    /// How long (in wall time, and seconds of the others' data) a silent
+    /// board or station holds the others back before its gap is declared.
     pub max_stall_s: f64,
     /// tracing filter, e.g. "info" or "huddle=debug"; RUST_LOG overrides it.
     pub log_level: String,
