@@ -1116,3 +1116,144 @@ fn the_watchdog_stops_when_processing_is_stuck() {
     // Every board is still read: only processing is stuck.
     assert!(!t.log().contains("board lost"), "{}", t.log());
 }
+
+/// A fake server on 127.0.0.1 that runs `serve` on every connection (one
+/// at a time) until the test ends; the connections it took, counted.
+fn fake_server(
+    serve: impl Fn(std::net::TcpStream) + Send + 'static,
+) -> (String, std::sync::Arc<std::sync::atomic::AtomicUsize>) {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = listener.local_addr().unwrap().to_string();
+    let taken = std::sync::Arc::new(AtomicUsize::new(0));
+    let count = std::sync::Arc::clone(&taken);
+    std::thread::spawn(move || {
+        for stream in listener.incoming().flatten() {
+            count.fetch_add(1, Ordering::Relaxed);
+            let _ = stream.set_read_timeout(Some(Duration::from_secs(5)));
+            serve(stream);
+        }
+    });
+    (addr, taken)
+}
+
+/// One DataLink packet from `stream`: header and data.
+fn datalink_packet(stream: &mut std::net::TcpStream) -> Option<(String, Vec<u8>)> {
+    use std::io::Read;
+    let mut pre = [0u8; 3];
+    stream.read_exact(&mut pre).ok()?;
+    let mut header = vec![0u8; pre[2] as usize];
+    stream.read_exact(&mut header).ok()?;
+    let header = String::from_utf8_lossy(&header).into_owned();
+    let size: usize = match header.split_whitespace().collect::<Vec<_>>()[..] {
+        ["WRITE", _, _, _, _, size] => size.parse().ok()?,
+        _ => 0,
+    };
+    let mut data = vec![0u8; size];
+    stream.read_exact(&mut data).ok()?;
+    Some((header, data))
+}
+
+fn datalink_reply(stream: &mut std::net::TcpStream, header: &str) {
+    let mut packet = b"DL".to_vec();
+    packet.push(header.len() as u8);
+    packet.extend_from_slice(header.as_bytes());
+    let _ = stream.write_all(&packet);
+}
+
+/// The daemon's resident memory, from /proc.
+fn rss_mb(pid: u32) -> f64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map_or(0.0, |kb| kb / 1024.0)
+}
+
+/// Issue #22, finding 1: a DataLink server whose OK claims a message of
+/// 2^50 bytes. huddle refused to allocate it; it drops the link, counts
+/// and logs it, connects again, and the estimates go on.
+#[test]
+fn a_datalink_reply_that_claims_a_huge_message_costs_only_the_link() {
+    let (addr, taken) = fake_server(|mut s| {
+        let _ = datalink_packet(&mut s); // ID
+        datalink_reply(
+            &mut s,
+            "ID DataLink 2018.078 :: DLPROTO:1.0 PACKETSIZE:512 WRITE",
+        );
+        if datalink_packet(&mut s).is_some() {
+            datalink_reply(&mut s, "OK 1 1125899906842624");
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    });
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let config_path = tmp.path().join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    for (i, s) in cfg.sensor.iter_mut().enumerate() {
+        s.id = Some(format!("XX.B{}.00", i + 1));
+        s.channels = vec!["HN1".into(), "HN2".into(), "HNZ".into()];
+    }
+    cfg.daemon.datalink = Some(addr);
+    cfg.daemon.state_dir = tmp.path().join("state");
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let mut daemon = t.start();
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(daemon.0.try_wait().unwrap().is_none(), "{}", t.log());
+    feed(&t, &mut boards, 0..PIECES, 20);
+    wait_until("a second connection", Duration::from_secs(20), || {
+        taken.load(std::sync::atomic::Ordering::Relaxed) >= 2
+    });
+    assert!(!t.records().is_empty(), "estimates go on\n{}", t.log());
+    assert!(t.log().contains("claims a message of"), "{}", t.log());
+    t.stop(daemon);
+}
+
+/// Issue #22, finding 2: a SeedLink server that answers HELLO with bytes
+/// and no end of line. huddle read them without bound (300 MB/s); now it
+/// takes 1 KiB, drops the link and tries again, in bounded memory, and the
+/// boards' estimates go on.
+#[test]
+fn a_seedlink_hello_without_an_end_of_line_is_refused_in_bounded_memory() {
+    let (addr, taken) = fake_server(|mut s| {
+        let junk = vec![b'A'; 64 * 1024];
+        let t = Instant::now();
+        while t.elapsed() < Duration::from_secs(3) && s.write_all(&junk).is_ok() {}
+    });
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 1.0);
+    let config_path = tmp.path().join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    let mut station = cfg.sensor[0].clone();
+    station.name = "station".into();
+    station.format = huddle::format::wire::WireFormat::Seedlink;
+    station.port = None;
+    station.server = Some(addr);
+    station.id = Some("XX.SL.00".into());
+    station.channels = vec!["HHZ".into(), "HH1".into(), "HH2".into()];
+    cfg.sensor.push(station);
+    cfg.align = huddle::config::Align::Time;
+    cfg.daemon.state_dir = tmp.path().join("state");
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let mut daemon = t.start();
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(daemon.0.try_wait().unwrap().is_none(), "{}", t.log());
+    let mut peak: f64 = 0.0;
+    for k in 0..PIECES {
+        for (i, b) in boards.iter_mut().enumerate() {
+            b.send(t.piece(i, k, PIECES));
+        }
+        peak = peak.max(rss_mb(daemon.0.id()));
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(taken.load(std::sync::atomic::Ordering::Relaxed) >= 1);
+    assert!(
+        peak < 100.0,
+        "{peak:.0} MB while the server sent no end of line"
+    );
+    assert!(t.log().contains("with no end"), "{}", t.log());
+    t.stop(daemon);
+}

@@ -17,6 +17,15 @@ use crate::format::mseed::{Samples, SeedId, parse_record};
 /// What a server takes when its ID reply names no packet size.
 pub const DEFAULT_PACKET_SIZE: usize = 512;
 
+/// The longest OK or ERROR message taken from a server: ringserver's are
+/// a line of text. A reply that claims more is refused unread (libdali
+/// reads replies into a fixed buffer), never allocated.
+pub const MAX_REPLY_MESSAGE: usize = 4096;
+
+/// The packet sizes a server's ID may name: miniSEED records of 128 bytes
+/// to 64 KiB; anything else is refused.
+const PACKET_SIZES: std::ops::RangeInclusive<usize> = 128..=65536;
+
 pub struct DataLink {
     stream: TcpStream,
     /// The server's ID reply, e.g. "ID DataLink 2018.078 :: DLPROTO:1.0 PACKETSIZE:512 WRITE".
@@ -63,6 +72,13 @@ impl DataLink {
             .find_map(|w| w.strip_prefix("PACKETSIZE:"))
             .and_then(|s| s.parse::<usize>().ok())
         {
+            if !PACKET_SIZES.contains(&size) {
+                return Err(protocol_error(format!(
+                    "the server's ID names PACKETSIZE:{size}; a miniSEED record is {} to {} bytes",
+                    PACKET_SIZES.start(),
+                    PACKET_SIZES.end()
+                )));
+            }
             link.packet_size = size;
         }
         if !header.split_whitespace().any(|w| w == "WRITE") {
@@ -105,6 +121,11 @@ impl DataLink {
             let size: usize = words[2]
                 .parse()
                 .map_err(|_| protocol_error(format!("a reply {header:?}")))?;
+            if size > MAX_REPLY_MESSAGE {
+                return Err(protocol_error(format!(
+                    "a reply {header:?} claims a message of {size} bytes, more than the {MAX_REPLY_MESSAGE} taken: not a DataLink server"
+                )));
+            }
             data.resize(size, 0);
             self.stream.read_exact(&mut data)?;
         }

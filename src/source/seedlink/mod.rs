@@ -59,6 +59,10 @@ pub struct Client {
     heard: Instant,
 }
 
+/// The longest reply line taken from a server (HELLO's two lines, OK,
+/// ERROR): SeedLink's are a few dozen bytes.
+pub const MAX_LINE: usize = 1024;
+
 fn protocol_error(what: String) -> io::Error {
     io::Error::new(io::ErrorKind::InvalidData, what)
 }
@@ -100,15 +104,27 @@ impl Client {
         stream.write_all(b"\r\n")
     }
 
+    /// One line of the server's, at most [`MAX_LINE`] bytes: a server
+    /// that sends more with no end of line is refused, never read on
+    /// without bound (libslink reads its replies into a fixed buffer too).
     fn line(&mut self) -> io::Result<String> {
-        let mut line = String::new();
-        if self.reader.read_line(&mut line)? == 0 {
+        let mut line = Vec::new();
+        let n = (&mut self.reader)
+            .take(MAX_LINE as u64 + 1)
+            .read_until(b'\n', &mut line)?;
+        if n == 0 {
             return Err(io::Error::new(
                 io::ErrorKind::UnexpectedEof,
                 "the server closed the link",
             ));
         }
-        Ok(line.trim_end().to_string())
+        if line.last() != Some(&b'\n') && line.len() > MAX_LINE {
+            return Err(protocol_error(format!(
+                "a reply line of more than {MAX_LINE} bytes with no end, starting {:?}: not a SeedLink server",
+                String::from_utf8_lossy(&line[..line.len().min(40)])
+            )));
+        }
+        Ok(String::from_utf8_lossy(&line).trim_end().to_string())
     }
 
     /// Sends `command` and expects "OK".
