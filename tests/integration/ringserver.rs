@@ -663,6 +663,22 @@ fn ringserver_a_catch_up_at_any_update_rate_writes_records_and_stops_in_time() {
     let tmp = tempfile::tempdir().unwrap();
     let mut hidden = hidden_huddle(tmp.path());
     let server = Ringserver::start(&tmp.path().join("rs"));
+    // A ring already in use: its first packet, which SeedLink 3 cannot
+    // read back from ringserver, is another station's.
+    let other = SeedId::parse("XX.OTHER.00.HNZ").unwrap();
+    let (first, _) = huddle::format::mseed::pack::pack_record(
+        &huddle::format::mseed::pack::ChannelSpec {
+            id: other.clone(),
+            sample_rate_hz: 100.0,
+            record_len: 512,
+        },
+        1,
+        0,
+        huddle::format::mseed::pack::SampleSlice::Int(&[1, 2, 3]),
+        None,
+    )
+    .unwrap();
+    feed(&server.addr(), &[(other, 0, 20_000_000, first)]);
     feed(&server.addr(), &hidden.records);
     let c = &mut hidden.config;
     c.spectra.segment_len = 1024;
