@@ -174,7 +174,18 @@ fn check(r: &Response, what: &str) -> Result<()> {
             r.input_units
         )));
     }
+    if let Some(s) = r.sensitivity.filter(|s| !s.is_finite() || *s == 0.0) {
+        return Err(Error::Invalid(format!(
+            "{what}: the overall sensitivity is {s}; a response needs a finite, non-zero one: fix the inventory"
+        )));
+    }
     for s in &r.stages {
+        if let Some(g) = s.gain.filter(|g| !g.is_finite() || *g == 0.0) {
+            return Err(Error::Invalid(format!(
+                "{what}: stage {} has gain {g}; every stage needs a finite, non-zero gain: fix the inventory",
+                s.number
+            )));
+        }
         if let Filter::Unsupported(kind) = &s.filter {
             return Err(Error::Invalid(format!(
                 "{what}: stage {} is {kind}, which huddle does not evaluate; give a StationXML with poles and zeros, coefficients or FIR stages",
@@ -218,10 +229,33 @@ pub fn select<'a>(
                 .all(|(a, b)| a.as_str() == *b)
         })
         .collect();
+    let span = |e: &ChannelEpoch| {
+        format!(
+            "{} to {} (line {})",
+            e.start_ns.map_or("-".into(), utc),
+            e.end_ns.map_or("open".into(), utc),
+            e.line
+        )
+    };
     let chosen = match time_ns {
-        Some(t) => matching
-            .iter()
-            .find(|e| e.start_ns.is_none_or(|s| s <= t) && e.end_ns.is_none_or(|end| t < end)),
+        Some(t) => {
+            let valid: Vec<&&ChannelEpoch> = matching
+                .iter()
+                .filter(|e| e.start_ns.is_none_or(|s| s <= t) && e.end_ns.is_none_or(|end| t < end))
+                .collect();
+            // Two epochs at once would make the result depend on their
+            // order in the file.
+            if let [a, b, ..] = valid[..] {
+                return Err(Error::Invalid(format!(
+                    "{}: {id} has two epochs at {}: {} and {}; an inventory gives one response per channel and time: fix the epochs",
+                    inventory.display(),
+                    utc(t),
+                    span(a),
+                    span(b)
+                )));
+            }
+            valid.first().copied()
+        }
         None => matching.iter().max_by_key(|e| e.start_ns),
     };
     let when = time_ns.map_or("(time unknown: the latest epoch)".to_string(), utc);
@@ -241,12 +275,7 @@ pub fn select<'a>(
                 "its epochs of {id} are {}",
                 matching
                     .iter()
-                    .map(|e| format!(
-                        "{} to {} (line {})",
-                        e.start_ns.map_or("-".into(), utc),
-                        e.end_ns.map_or("open".into(), utc),
-                        e.line
-                    ))
+                    .map(|e| span(e))
                     .collect::<Vec<_>>()
                     .join(", ")
             )

@@ -97,8 +97,50 @@ pub fn read(path: &Path) -> Result<Vec<ChannelEpoch>> {
     parse(&text, path)
 }
 
+/// The deepest nesting of elements taken: StationXML's is about a dozen
+/// (FDSNStationXML, Network, Station, Channel, Response, Stage, ...), and
+/// a parser and the code that walks its tree should not meet 20,000.
+pub const MAX_DEPTH: usize = 256;
+
+/// The line where the elements of `text` first nest deeper than
+/// [`MAX_DEPTH`], if they do: a count of open and closed tags that skips
+/// comments, declarations and processing instructions, good enough to
+/// bound what a real parser is then given.
+fn too_deep(text: &str) -> Option<usize> {
+    let b = text.as_bytes();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while let Some(at) = b[i..].iter().position(|&c| c == b'<') {
+        let start = i + at;
+        let end = match b[start..].iter().position(|&c| c == b'>') {
+            Some(e) => start + e,
+            None => return None,
+        };
+        let tag = &b[start + 1..end];
+        match tag.first() {
+            Some(b'/') => depth = depth.saturating_sub(1),
+            Some(b'?' | b'!') => {}
+            _ if tag.last() == Some(&b'/') => {}
+            _ => {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Some(1 + b[..start].iter().filter(|&&c| c == b'\n').count());
+                }
+            }
+        }
+        i = end + 1;
+    }
+    None
+}
+
 /// Parses StationXML text (`path` names it in errors).
 pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
+    if let Some(line) = too_deep(text) {
+        return Err(Error::Invalid(format!(
+            "{}: line {line}: elements nested more than {MAX_DEPTH} deep; StationXML nests a dozen, so this is no inventory: give an FDSN StationXML file",
+            path.display()
+        )));
+    }
     let doc = roxmltree::Document::parse(text).map_err(|e| {
         Error::Invalid(format!(
             "{}: not valid XML ({e}); give an FDSN StationXML file",

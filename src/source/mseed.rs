@@ -96,29 +96,48 @@ fn component_rank(channel: &str) -> (u8, String) {
 }
 
 /// Lists the files under `paths`: files as given; directories walked,
-/// keeping the files that start with a miniSEED record.
+/// keeping the regular files that start with a miniSEED record. Named
+/// pipes, devices and sockets are passed over (opening a FIFO would wait
+/// for a writer for good), and a directory met again through a symlink is
+/// walked once.
 fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    use std::os::unix::fs::MetadataExt;
     let mut out = Vec::new();
+    let mut walked = std::collections::HashSet::new();
     for p in paths {
         let meta = std::fs::metadata(p).at(p)?;
         if meta.is_dir() {
             let mut stack = vec![p.clone()];
             while let Some(dir) = stack.pop() {
+                let Ok(m) = std::fs::metadata(&dir) else {
+                    continue;
+                };
+                if !walked.insert((m.dev(), m.ino())) {
+                    continue;
+                }
                 let mut entries: Vec<PathBuf> = std::fs::read_dir(&dir)
                     .at(&dir)?
                     .filter_map(|e| e.ok().map(|e| e.path()))
                     .collect();
                 entries.sort();
                 for e in entries {
-                    if e.is_dir() {
+                    let Ok(m) = std::fs::metadata(&e) else {
+                        continue;
+                    };
+                    if m.is_dir() {
                         stack.push(e);
-                    } else if starts_with_record(&e) {
+                    } else if m.is_file() && starts_with_record(&e) {
                         out.push(e);
                     }
                 }
             }
-        } else {
+        } else if meta.is_file() {
             out.push(p.clone());
+        } else {
+            return Err(Error::Invalid(format!(
+                "{}: not a regular file (a pipe, device or socket); give miniSEED files or directories",
+                p.display()
+            )));
         }
     }
     Ok(out)

@@ -791,3 +791,150 @@ fn mixed_rates_and_an_ambiguous_config_are_refused_with_the_fix() {
         stderr(&o)
     );
 }
+
+/// Issue #22, finding 3: a miniSEED 3 record with a valid CRC whose header
+/// claims 2^32 - 1 samples (16 GiB to reserve) is a corrupt record, named
+/// and refused at once.
+#[test]
+fn a_v3_record_claiming_more_samples_than_it_can_hold_is_refused() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/mseed/codec/v3-steim2-512.mseed");
+    let bytes = std::fs::read(path).unwrap();
+    let scanned = huddle::format::mseed::scan(&bytes).next().unwrap();
+    let length = scanned.result.unwrap().length;
+    let mut record = bytes[..length].to_vec();
+    record[24..28].copy_from_slice(&u32::MAX.to_le_bytes());
+    record[28..32].copy_from_slice(&[0; 4]);
+    let crc = huddle::format::mseed::crc32c(&record);
+    record[28..32].copy_from_slice(&crc.to_le_bytes());
+    let t = std::time::Instant::now();
+    let e = huddle::format::mseed::parse::parse_record(&record).unwrap_err();
+    assert!(t.elapsed() < std::time::Duration::from_secs(1));
+    assert!(e.to_string().contains("at most"), "{e}");
+}
+
+/// Issue #22, finding 10: StationXML nested 20,000 levels deep is refused
+/// with its line, not a stack overflow.
+#[test]
+fn stationxml_nested_twenty_thousand_deep_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("deep.xml");
+    let mut xml = String::from("<?xml version=\"1.0\"?>\n<FDSNStationXML>\n");
+    for _ in 0..20_000 {
+        xml.push_str("<Network>");
+    }
+    for _ in 0..20_000 {
+        xml.push_str("</Network>");
+    }
+    xml.push_str("\n</FDSNStationXML>\n");
+    std::fs::write(&path, xml).unwrap();
+    let e = huddle::format::stationxml::read(&path)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 3") && e.contains("nested more than 256"),
+        "{e}"
+    );
+    // Through the binary too: a clean error, exit 65 or 78, no crash.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
+    let out = tmp.path().join("out");
+    let o = crate::common::huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--inventory",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        matches!(o.status.code(), Some(65 | 78)),
+        "{:?}: {}",
+        o.status,
+        crate::common::stderr(&o)
+    );
+    assert!(crate::common::stderr(&o).contains("nested more than 256"));
+}
+
+/// Issue #22, finding 11: two epochs of one channel valid at the data's
+/// time are refused with both named (the first in the file used to win:
+/// -119 or -59 dB by order), and so is a stage gain of 0 or NaN, with the
+/// SEED id; never all-`-` outputs with exit 0.
+#[test]
+fn overlapping_epochs_and_zero_or_nan_gains_are_refused_with_the_channel() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
+    let xml = std::fs::read_to_string(dir.join("station.xml")).unwrap();
+    let start = xml.find("      <Channel code=\"HNZ\"").unwrap();
+    let end = xml[start..].find("</Channel>").unwrap() + start + "</Channel>\n".len();
+    let epoch = &xml[start..end];
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |name: &str, text: String| {
+        let inv = tmp.path().join(format!("{name}.xml"));
+        std::fs::write(&inv, text).unwrap();
+        let o = crate::common::huddle(&[
+            "replay",
+            dir.to_str().unwrap(),
+            "--inventory",
+            inv.to_str().unwrap(),
+            "--out",
+            tmp.path().join(name).to_str().unwrap(),
+        ]);
+        assert!(!o.status.success(), "{name}: refused");
+        crate::common::stderr(&o)
+    };
+    // The same epoch twice, the second with another sensitivity.
+    let twice = xml.replacen(
+        epoch,
+        &format!("{epoch}{}", epoch.replacen("408000.0", "408.0", 1)),
+        1,
+    );
+    let e = run("overlap", twice);
+    assert!(e.contains("two epochs") && e.contains("HNZ"), "{e}");
+    assert!(e.contains("(line 15)") && e.contains("(line 137)"), "{e}");
+    for bad in ["0.0", "NaN"] {
+        let gain = xml.replacen("<Value>1.02</Value>", &format!("<Value>{bad}</Value>"), 1);
+        let e = run(&format!("gain-{bad}"), gain);
+        assert!(
+            e.contains("HNZ") && e.contains("finite, non-zero gain"),
+            "{bad}: {e}"
+        );
+    }
+}
+
+/// Issue #22, finding 9: a named pipe in the directory replayed is passed
+/// over (it blocked the walk for good), and two symlinks back to the
+/// directory are walked once (they blew the walk up).
+#[test]
+fn the_walk_passes_over_pipes_and_symlink_loops() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    std::fs::create_dir_all(&data).unwrap();
+    copy_huddle(&data, false);
+    nix::unistd::mkfifo(
+        &data.join("a-pipe.mseed"),
+        nix::sys::stat::Mode::from_bits_truncate(0o644),
+    )
+    .unwrap();
+    std::os::unix::fs::symlink(".", data.join("loop1")).unwrap();
+    std::os::unix::fs::symlink("..", data.join("loop2")).unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let out = tmp.path().join("out");
+    let d = data.clone();
+    std::thread::spawn(move || {
+        let o = crate::common::huddle(&[
+            "replay",
+            d.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let _ = tx.send(o);
+    });
+    let o = rx
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("the walk does not hang on a pipe");
+    assert!(o.status.success(), "{}", crate::common::stderr(&o));
+    assert!(
+        crate::common::stdout(&o).contains("miniSEED: 4 file(s), 3 sensors"),
+        "each file once: {}",
+        crate::common::stdout(&o)
+    );
+}

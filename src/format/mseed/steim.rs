@@ -21,6 +21,12 @@ pub enum SteimError {
     Integrity { expected: i32, found: i32 },
     #[error("a Steim-2 word has an undefined sub-code")]
     BadCode,
+    #[error("the header says {expected} samples; {frames} Steim frames hold at most {most}")]
+    TooMany {
+        expected: usize,
+        most: usize,
+        frames: usize,
+    },
 }
 
 fn word(data: &[u8], i: usize, order: ByteOrder) -> u32 {
@@ -94,6 +100,17 @@ pub fn decode(
     }
     if frames == 0 {
         return Err(SteimError::ShortData { expected, found: 0 });
+    }
+    // The most a frame can hold: 15 words of differences, 4 each in
+    // Steim-1, 7 in Steim-2. A header that claims more (2^32 samples in a
+    // 125-byte record) is refused before anything is reserved for them.
+    let most = frames * 15 * if level == 1 { 4 } else { 7 };
+    if expected > most {
+        return Err(SteimError::TooMany {
+            expected,
+            most,
+            frames,
+        });
     }
     let x0 = word(data, 1, order) as i32;
     let xn = word(data, 2, order) as i32;
@@ -267,5 +284,18 @@ mod tests {
         let (mut bytes, n) = encode_steim2(&samples, 0, 7);
         bytes[20] ^= 0x10;
         assert!(decode(&bytes, n, 2, ByteOrder::Big).is_err());
+    }
+
+    #[test]
+    fn a_count_the_frames_cannot_hold_is_refused_before_anything_is_reserved() {
+        let samples: Vec<i32> = (0..10).collect();
+        let (bytes, _) = encode_steim2(&samples, 0, 1);
+        // One frame: at most 105 Steim-2 samples, 60 Steim-1.
+        let e = decode(&bytes, 1 << 32, 2, ByteOrder::Big).unwrap_err();
+        assert!(matches!(e, SteimError::TooMany { most: 105, .. }), "{e}");
+        assert!(matches!(
+            decode(&bytes, 61, 1, ByteOrder::Big),
+            Err(SteimError::TooMany { most: 60, .. })
+        ));
     }
 }
