@@ -1257,3 +1257,49 @@ fn a_seedlink_hello_without_an_end_of_line_is_refused_in_bounded_memory() {
     assert!(t.log().contains("with no end"), "{}", t.log());
     t.stop(daemon);
 }
+
+/// Issue #22, finding 13: one broken config in `--config-dir` no longer
+/// stops the others from starting, and a group whose output directory is
+/// another's through a symlink is left out (both wrote one estimates.jsonl).
+#[test]
+fn a_broken_config_or_a_symlinked_output_costs_only_its_group() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let groups = tmp.path().join("groups");
+    std::fs::create_dir_all(&groups).unwrap();
+    let good = std::fs::read_to_string(tmp.path().join("huddle.toml")).unwrap();
+    std::fs::write(groups.join("a.toml"), &good).unwrap();
+    std::fs::write(groups.join("b.toml"), "sample_rate_hz = [").unwrap();
+    std::os::unix::fs::symlink(tmp.path().join("out"), tmp.path().join("alias")).unwrap();
+    let mut alias = huddle::config::Config::parse(&good, Path::new("a.toml")).unwrap();
+    alias.output.dir = tmp.path().join("alias");
+    std::fs::write(groups.join("c.toml"), alias.to_toml()).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let mut daemon = Daemon(
+        Command::new(env!("CARGO_BIN_EXE_huddle"))
+            .args(["run", "--config-dir", groups.to_str().unwrap()])
+            .env("RUST_LOG", "huddle=debug")
+            .stdout(Stdio::null())
+            .stderr(File::create(tmp.path().join("daemon.log")).unwrap())
+            .spawn()
+            .unwrap(),
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(daemon.0.try_wait().unwrap().is_none(), "{}", t.log());
+    feed(&t, &mut boards, 0..PIECES, 20);
+    wait_until("an estimate of group a", Duration::from_secs(20), || {
+        !t.records().is_empty()
+    });
+    let log = t.log();
+    assert_eq!(
+        log_lines(&log, &["a group is left out", "b.toml"]),
+        1,
+        "{log}"
+    );
+    assert_eq!(
+        log_lines(&log, &["a group is left out", "both write to"]),
+        1,
+        "{log}"
+    );
+    t.stop(daemon);
+}

@@ -215,35 +215,90 @@ pub fn configs_in(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
 /// Runs every group on one runtime until SIGTERM or SIGINT. Groups must
 /// not share an output directory.
 pub fn run_groups(config_paths: &[std::path::PathBuf]) -> Result<()> {
-    let configs = config_paths
-        .iter()
-        .map(|p| load_config(p))
-        .collect::<Result<Vec<_>>>()?;
-    init_logging(&configs[0].daemon.log_level);
-    tracing::info!(groups = configs.len(), "huddle run starting");
-    for (i, c) in configs.iter().enumerate() {
-        if let Some(j) = configs[..i]
-            .iter()
-            .position(|o| o.output.dir == c.output.dir)
-        {
-            return Err(Error::Usage(format!(
-                "{} and {} both write to {}; give each group its own output.dir",
-                config_paths[j].display(),
-                config_paths[i].display(),
-                c.output.dir.display()
-            )));
+    // One bad config costs only its own group: with several, it is logged
+    // and the others start; with one (or none good), it is the run's error.
+    let mut loaded = Vec::new();
+    let mut refused = Vec::new();
+    for p in config_paths {
+        match load_config(p) {
+            Ok(c) => loaded.push((p.clone(), c)),
+            Err(e) if config_paths.len() > 1 => refused.push(e),
+            Err(e) => return Err(e),
         }
     }
-    let groups = config_paths
-        .iter()
-        .zip(configs)
-        .map(|(p, c)| Group::open(p, c))
-        .collect::<Result<Vec<_>>>()?;
+    if loaded.is_empty() {
+        return Err(refused.remove(0));
+    }
+    init_logging(&loaded[0].1.daemon.log_level);
+    for e in &refused {
+        tracing::error!("a group is left out: {e}; the other groups start");
+    }
+    // Two groups writing one directory (by any path) would interleave
+    // their files: the later one is left out.
+    let mut groups = Vec::new();
+    let mut taken: Vec<(std::path::PathBuf, std::path::PathBuf)> = Vec::new();
+    for (path, config) in loaded {
+        let dirs = group_dirs(&config);
+        if let Some((dir, other)) = dirs.iter().find_map(|d| taken.iter().find(|(t, _)| t == d)) {
+            let e = Error::Usage(format!(
+                "{} and {} both write to {}; give each group its own output.dir and record_dir",
+                other.display(),
+                path.display(),
+                dir.display()
+            ));
+            if config_paths.len() == 1 {
+                return Err(e);
+            }
+            tracing::error!("a group is left out: {e}");
+            continue;
+        }
+        taken.extend(dirs.into_iter().map(|d| (d, path.clone())));
+        groups.push(Group::open(&path, config)?);
+    }
+    if groups.is_empty() {
+        return Err(Error::Usage(
+            "no group could start: every config was refused (see the log)".into(),
+        ));
+    }
+    tracing::info!(groups = groups.len(), "huddle run starting");
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .map_err(|e| Error::Invalid(format!("cannot start the runtime: {e}")))?;
     runtime.block_on(serve(groups))
+}
+
+/// The directories a group writes, as the file system names them (through
+/// every symlink): the output, and the recordings where it has boards.
+fn group_dirs(config: &Config) -> Vec<std::path::PathBuf> {
+    let has_boards = config.sensor.iter().any(|s| s.port.is_some());
+    std::iter::once(&config.output.dir)
+        .chain(has_boards.then_some(&config.daemon.record_dir))
+        .map(|d| resolved(d))
+        .collect()
+}
+
+/// `path` with every symlink resolved, as far as it exists; the rest as
+/// given (a directory a group will make).
+fn resolved(path: &Path) -> std::path::PathBuf {
+    let mut rest = Vec::new();
+    let mut at = path.to_path_buf();
+    loop {
+        if let Ok(real) = std::fs::canonicalize(&at) {
+            return rest.into_iter().rev().fold(real, |p, part| p.join(part));
+        }
+        match (at.parent(), at.file_name()) {
+            (Some(parent), Some(name)) => {
+                rest.push(name.to_owned());
+                at = if parent.as_os_str().is_empty() {
+                    std::path::PathBuf::from(".")
+                } else {
+                    parent.to_path_buf()
+                };
+            }
+            _ => return path.to_path_buf(),
+        }
+    }
 }
 
 /// What runs for one group, to be stopped and joined.
