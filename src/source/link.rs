@@ -31,6 +31,22 @@ pub struct LinkHealth {
     /// Blocks decoded but not archived as miniSEED (archive queue full or
     /// disk failing), with `daemon.mseed_dir`.
     pub blocks_not_archived: u64,
+    /// SeedLink records set aside for a time far from now (more than
+    /// [`FUTURE_LIMIT_NS`] ahead of the host's clock): they neither move
+    /// the station's clock nor its saved state.
+    pub records_quarantined: u64,
+}
+
+/// How far ahead of the host's clock a live record's time may be: a
+/// digitizer's clock may be off by seconds, a GPS week rollover or a
+/// corrupt header by years.
+pub const FUTURE_LIMIT_NS: i64 = 3_600_000_000_000;
+
+/// Nanoseconds since 1970 by the host's clock.
+pub fn now_ns() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos() as i64)
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]

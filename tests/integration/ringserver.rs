@@ -755,3 +755,69 @@ fn ringserver_a_catch_up_at_any_update_rate_writes_records_and_stops_in_time() {
         }
     }
 }
+
+/// Issue #22, finding 4: one record dated 2100 in the middle of a station's
+/// stream is set aside and counted; the station is not silenced, its saved
+/// state does not move to 2100, and the run is the file's to the last
+/// digit. A saved state that points into the future is ignored at start.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_a_record_dated_2100_is_quarantined_and_silences_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    live.start();
+    live.wait_connected(1);
+    let half = hidden.records.len() / 2;
+    feed(&server.addr(), &hidden.records[..half]);
+    let id = SeedId::parse("XX.HS1.00.HN1").unwrap();
+    let in_2100 = huddle::time::parse_time_ns("2100-01-01T00:00:00").unwrap();
+    let (bytes, _) = huddle::format::mseed::pack::pack_record(
+        &huddle::format::mseed::pack::ChannelSpec {
+            id: id.clone(),
+            sample_rate_hz: 200.0,
+            record_len: 512,
+        },
+        1,
+        in_2100,
+        huddle::format::mseed::pack::SampleSlice::Int(&[7; 100]),
+        None,
+    )
+    .unwrap();
+    feed(
+        &server.addr(),
+        &[(id, in_2100, in_2100 + 495_000_000, bytes)],
+    );
+    feed(&server.addr(), &hidden.records[half..]);
+    live.wait_for(&hidden.ends, "everything");
+    let saved = live.saved_ends();
+    assert!(
+        saved.values().all(|&e| e < in_2100),
+        "the saved state stays in the data's time: {saved:?}"
+    );
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let last = live.final_record();
+    assert_eq!(
+        last["health"][0]["link"]["records_quarantined"], 1,
+        "{}",
+        last["health"][0]
+    );
+    assert_same_as_the_file(&last, &hidden);
+    let log = live.log();
+    assert_eq!(log.matches("set aside").count(), 1, "{log}");
+    // A state left in 2100 by an older huddle is ignored at start.
+    let state = live.state.join("live").join("seedlink-XX.HS1.00.json");
+    let text = std::fs::read_to_string(&state).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["ends_ns"]["HN1"] = serde_json::json!(in_2100);
+    std::fs::write(&state, v.to_string()).unwrap();
+    live.start();
+    live.wait_connected(2);
+    let t = Instant::now();
+    while !live.log().contains("points more than an hour past") {
+        assert!(t.elapsed() < Duration::from_secs(10), "{}", live.log());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+}

@@ -23,6 +23,7 @@ use crate::format::mseed::parse_record;
 use crate::source::link::{
     BACKOFF_MAX, BACKOFF_START, FeedTx, LinkLife, LinkState, SensorBlock, SharedStatus, hand_on,
 };
+use crate::source::link::{FUTURE_LIMIT_NS, now_ns};
 use crate::source::merge::ChannelMerger;
 use crate::source::seedlink::{Client, Selection, Start};
 
@@ -46,6 +47,15 @@ impl Position {
     pub fn load(path: &Path, server: &str) -> Option<Position> {
         let text = std::fs::read_to_string(path).ok()?;
         match serde_json::from_str::<Position>(&text) {
+            // A state saved from a misdated record would drop every sample
+            // before that date: the station would stay silent for good.
+            Ok(p)
+                if p.server == server
+                    && p.ends_ns.values().any(|&e| e > now_ns() + FUTURE_LIMIT_NS) =>
+            {
+                tracing::warn!(file = %path.display(), ends = ?p.ends_ns, "the saved SeedLink state points more than an hour past this host's clock; it is ignored, starting as configured");
+                None
+            }
             Ok(p) if p.server == server => Some(p),
             Ok(_) => None,
             Err(e) => {
@@ -91,6 +101,8 @@ pub struct StationLink {
     pub status: SharedStatus,
     pub feed: FeedTx,
     pub archive: Option<SyncSender<SensorBlock>>,
+    /// In a run of quarantined records (logged once per run).
+    quarantining: AtomicBool,
 }
 
 /// Why a link ended.
@@ -143,6 +155,7 @@ impl StationLink {
             status,
             feed,
             archive,
+            quarantining: AtomicBool::new(false),
         }
     }
 
@@ -324,6 +337,16 @@ impl StationLink {
         if h.samples == 0 {
             return true;
         }
+        // One record from the far future would move the station's clock
+        // and its saved state there, and silence it for good.
+        if h.start_ns > now_ns() + FUTURE_LIMIT_NS {
+            if !self.quarantining.swap(true, Ordering::Relaxed) {
+                tracing::warn!(sensor = %self.name, channel = %h.id, start = %crate::time::utc(h.start_ns), "a record dated more than an hour ahead of this host's clock is set aside (counted as records_quarantined); check the digitizer's clock");
+            }
+            self.status.lock().unwrap().link.records_quarantined += 1;
+            return true;
+        }
+        self.quarantining.store(false, Ordering::Relaxed);
         if (h.sample_rate_hz - self.rate).abs() > 1e-6 * self.rate {
             merger.counters.header_rejects += 1;
             if !std::mem::replace(rate_logged, true) {
