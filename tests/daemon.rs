@@ -1303,3 +1303,114 @@ fn a_broken_config_or_a_symlinked_output_costs_only_its_group() {
     );
     t.stop(daemon);
 }
+
+/// A config of the three simulated boards with SEED ids, sending to a
+/// DataLink server at `addr`.
+fn datalink_test(tmp: &Path, addr: String) -> Test {
+    let t = Test::new(tmp, &three_binary_sensors(), 10.0);
+    let config_path = tmp.join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    for (i, s) in cfg.sensor.iter_mut().enumerate() {
+        s.id = Some(format!("XX.B{}.00", i + 1));
+        s.channels = vec!["HN1".into(), "HN2".into(), "HNZ".into()];
+    }
+    cfg.daemon.datalink = Some(addr);
+    cfg.daemon.state_dir = tmp.join("state");
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    t
+}
+
+/// A fake DataLink server: ID, then each WRITE answered by `answer(n)`
+/// (n counts the writes from 0), as (header, message).
+fn datalink_server(
+    answer: impl Fn(usize) -> (String, Vec<u8>) + Send + Sync + 'static,
+) -> (String, std::sync::Arc<std::sync::atomic::AtomicUsize>) {
+    let answer = std::sync::Arc::new(answer);
+    let writes = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+    fake_server(move |mut s| {
+        let _ = datalink_packet(&mut s); // ID
+        datalink_reply(
+            &mut s,
+            "ID DataLink 2018.078 :: DLPROTO:1.0 PACKETSIZE:512 WRITE",
+        );
+        while datalink_packet(&mut s).is_some() {
+            let n = writes.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let (header, message) = answer(n);
+            datalink_reply(&mut s, &header);
+            let _ = s.write_all(&message);
+        }
+    })
+}
+
+/// Issue #22, finding 8: the server refuses one record (ERROR). It is set
+/// aside and counted as dropped, and the link goes on with the others: it
+/// was sent again forever, reconnecting every 0.5 s, and nothing else.
+#[test]
+fn a_record_the_datalink_server_refuses_is_set_aside_and_the_link_goes_on() {
+    let (addr, connections) = datalink_server(|n| {
+        if n == 0 {
+            let why = b"record refused".to_vec();
+            (format!("ERROR 0 {}", why.len()), why)
+        } else {
+            (format!("OK {n} 0"), Vec::new())
+        }
+    });
+    let tmp = tempfile::tempdir().unwrap();
+    let t = datalink_test(tmp.path(), addr);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 20);
+    wait_until(
+        "records sent after the refused one",
+        Duration::from_secs(20),
+        || {
+            t.latest()
+                .is_some_and(|l| l["datalink"]["sent"].as_u64().unwrap_or(0) >= 10)
+        },
+    );
+    let l = t.latest().unwrap();
+    assert_eq!(l["datalink"]["dropped"], 1, "{}", l["datalink"]);
+    assert_eq!(
+        connections.load(std::sync::atomic::Ordering::Relaxed),
+        1,
+        "one connection: a refusal is no reason to reconnect"
+    );
+    assert_eq!(log_lines(&t.log(), &["refused a record"]), 1, "{}", t.log());
+    t.stop(daemon);
+}
+
+/// Issue #22, finding 7: a server that takes a record every half second,
+/// with minutes of records queued: SIGTERM ends within 10 s and the rest
+/// waits in the spool (it waited for the whole backlog: some 20 minutes).
+#[test]
+fn sigterm_does_not_wait_for_a_slow_datalink_servers_backlog() {
+    let (addr, _) = datalink_server(|n| {
+        std::thread::sleep(Duration::from_millis(500));
+        (format!("OK {n} 0"), Vec::new())
+    });
+    let tmp = tempfile::tempdir().unwrap();
+    let t = datalink_test(tmp.path(), addr);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let mut daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 5);
+    wait_until("a backlog in the spool", Duration::from_secs(20), || {
+        t.latest()
+            .is_some_and(|l| l["datalink"]["spooled"].as_u64().unwrap_or(0) >= 20)
+    });
+    let took = Instant::now();
+    kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGTERM).unwrap();
+    let status = daemon.0.wait().unwrap();
+    let took = took.elapsed();
+    assert!(status.success(), "{}", t.log());
+    assert!(
+        took < Duration::from_secs(10),
+        "SIGTERM took {took:?}\n{}",
+        t.log()
+    );
+    assert!(
+        t.log()
+            .contains("they wait in the spool for the next start"),
+        "{}",
+        t.log()
+    );
+}

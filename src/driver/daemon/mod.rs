@@ -363,8 +363,10 @@ fn start(
         outputs,
         feeds,
         bell,
-        Arc::clone(reopen),
-        Arc::clone(stop_links),
+        processor::Signals {
+            reopen: Arc::clone(reopen),
+            stop: Arc::clone(stop_links),
+        },
         responses,
         datalink,
     );

@@ -316,13 +316,19 @@ pub fn status_line(record: &Record) -> String {
 
 /// Starts the processing thread of a group: `feeds` holds one source per
 /// config sensor, the pipeline's end of each link.
+/// What the main thread tells a group's processor: reopen the outputs
+/// (SIGHUP), stop (SIGTERM, SIGINT).
+pub struct Signals {
+    pub reopen: Arc<AtomicBool>,
+    pub stop: Arc<AtomicBool>,
+}
+
 pub fn spawn(
     config: Config,
     outputs: Outputs,
     feeds: Vec<Box<dyn Source>>,
     bell: Bell,
-    reopen: Arc<AtomicBool>,
-    stop: Arc<AtomicBool>,
+    signals: Signals,
     responses: Option<ChannelResponses>,
     datalink: Option<SharedDatalink>,
 ) -> JoinHandle<Result<()>> {
@@ -340,8 +346,8 @@ pub fn spawn(
                     true,
                 ),
                 config,
-                reopen,
-                stop,
+                reopen: signals.reopen,
+                stop: signals.stop,
                 mismatch_logged: vec![false; n],
                 stalled: false,
                 last_record: None,

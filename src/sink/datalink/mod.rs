@@ -26,6 +26,25 @@ pub const MAX_REPLY_MESSAGE: usize = 4096;
 /// to 64 KiB; anything else is refused.
 const PACKET_SIZES: std::ops::RangeInclusive<usize> = 128..=65536;
 
+/// Why a record was not written.
+#[derive(Debug)]
+pub enum WriteError {
+    /// The server answered ERROR for this record: the link itself is fine,
+    /// and sending the record again would be refused again.
+    Refused(String),
+    /// The link failed (or the server broke the protocol): reconnect.
+    Link(io::Error),
+}
+
+impl std::fmt::Display for WriteError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            WriteError::Refused(why) => write!(f, "the server refused the record: {why}"),
+            WriteError::Link(e) => e.fmt(f),
+        }
+    }
+}
+
 pub struct DataLink {
     stream: TcpStream,
     /// The server's ID reply, e.g. "ID DataLink 2018.078 :: DLPROTO:1.0 PACKETSIZE:512 WRITE".
@@ -140,7 +159,7 @@ impl DataLink {
         start_ns: i64,
         last_ns: i64,
         record: &[u8],
-    ) -> io::Result<()> {
+    ) -> Result<(), WriteError> {
         let header = format!(
             "WRITE {} {} {} A {}",
             stream_id(id),
@@ -148,15 +167,19 @@ impl DataLink {
             last_ns.div_euclid(1000),
             record.len()
         );
-        self.send(&header, record)?;
-        let (reply, message) = self.reply()?;
+        self.send(&header, record).map_err(WriteError::Link)?;
+        let (reply, message) = self.reply().map_err(WriteError::Link)?;
         if reply.starts_with("OK") {
             Ok(())
-        } else {
-            Err(protocol_error(format!(
-                "the server refused a record of {id}: {reply} {}",
-                String::from_utf8_lossy(&message)
+        } else if reply.starts_with("ERROR") {
+            Err(WriteError::Refused(format!(
+                "{reply} {}",
+                String::from_utf8_lossy(&message).trim()
             )))
+        } else {
+            Err(WriteError::Link(protocol_error(format!(
+                "the server answered {reply:?} to a WRITE of {id}"
+            ))))
         }
     }
 }

@@ -9,14 +9,20 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::report::{DatalinkHealth, LinkState};
-use crate::sink::datalink::{DataLink, fit_records};
+use crate::sink::datalink::{DataLink, WriteError, fit_records};
 use crate::sink::spool::Spool;
 use crate::source::link::{BACKOFF_MAX, BACKOFF_START};
 
 pub type SharedDatalink = Arc<Mutex<DatalinkHealth>>;
 
+/// How long a closing sender goes on sending: systemd kills at 90 s, and
+/// the processor drains for 5 s in parallel. What is left waits in the
+/// spool for the next start.
+const SEND_AT_CLOSE: Duration = Duration::from_secs(5);
+
 /// Starts the sender. After `closing` is set it sends what is left while
-/// the link holds, then ends; the rest waits in the spool for next time.
+/// the link holds, for at most [`SEND_AT_CLOSE`], then ends; the rest
+/// waits in the spool for next time.
 pub fn spawn(
     server: String,
     timeout: Duration,
@@ -58,6 +64,11 @@ impl Sender {
         let mut backoff = BACKOFF_START;
         let mut ever_up = false;
         let mut retry_at = Instant::now();
+        // Records set aside here (refused by the server, or too large to
+        // split), beside those the full spool dropped.
+        let mut set_aside = 0u64;
+        let mut refusing = false;
+        let mut closing_since: Option<Instant> = None;
         loop {
             // Closing is set after the last records were spooled: looked
             // at first, the figures below include them.
@@ -66,9 +77,13 @@ impl Sender {
             {
                 let mut h = self.health.lock().unwrap();
                 h.spooled = stats.records;
-                h.dropped = h.dropped.max(stats.dropped);
+                h.dropped = stats.dropped + set_aside;
             }
-            if closing_now && (stats.records == 0 || link.is_none()) {
+            // At shutdown, send for a bounded time: the rest waits in the
+            // spool for the next start (a slow server must not hold SIGTERM).
+            let out_of_time = closing_now
+                && closing_since.get_or_insert_with(Instant::now).elapsed() >= SEND_AT_CLOSE;
+            if closing_now && (stats.records == 0 || link.is_none() || out_of_time) {
                 if stats.records > 0 {
                     tracing::warn!(server = %self.server, records = stats.records, "stopping with records not sent to DataLink: they wait in the spool for the next start");
                 }
@@ -118,7 +133,7 @@ impl Sender {
                 Ok(p) => p,
                 Err(why) => {
                     tracing::error!(channel = %record.id, "a record cannot be sent ({why}): dropped");
-                    self.health.lock().unwrap().dropped += 1;
+                    set_aside += 1;
                     let _ = self.spool.ack(place);
                     continue;
                 }
@@ -132,8 +147,20 @@ impl Sender {
                         tracing::error!("cannot move the DataLink spool on: {e}");
                     }
                     self.health.lock().unwrap().sent += 1;
+                    refusing = false;
                 }
-                Err(e) => {
+                Err(WriteError::Refused(why)) => {
+                    // Sent again it would be refused again, and nothing
+                    // behind it would go: set aside, counted, and on.
+                    if !std::mem::replace(&mut refusing, true) {
+                        tracing::error!(server = %self.server, channel = %record.id, "the DataLink server refused a record ({why}); it is set aside (counted as dropped) and the link goes on");
+                    }
+                    set_aside += 1;
+                    if let Err(e) = self.spool.ack(place) {
+                        tracing::error!("cannot move the DataLink spool on: {e}");
+                    }
+                }
+                Err(WriteError::Link(e)) => {
                     link = None;
                     self.set_state(LinkState::Down);
                     tracing::warn!(server = %self.server, "DataLink lost ({e}); records wait in the spool, reconnecting");
