@@ -880,15 +880,9 @@ fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
         .unwrap_or(60);
     let tmp = tempfile::tempdir().unwrap();
     let mut server = Ringserver::start(&tmp.path().join("rs"));
-    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let t = datalink_test(tmp.path(), server.addr());
     let config_path = tmp.path().join("huddle.toml");
     let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
-    for (i, s) in cfg.sensor.iter_mut().enumerate() {
-        s.id = Some(format!("XX.B{}.00", i + 1));
-        s.channels = vec!["HN1".into(), "HN2".into(), "HNZ".into()];
-    }
-    cfg.daemon.datalink = Some(server.addr());
-    cfg.daemon.state_dir = tmp.path().join("state");
     cfg.daemon.link_timeout_s = 1.0;
     std::fs::write(&config_path, cfg.to_toml()).unwrap();
     // A ring already in use: its first packet, which SeedLink 3 cannot
@@ -1188,16 +1182,7 @@ fn a_datalink_reply_that_claims_a_huge_message_costs_only_the_link() {
         std::thread::sleep(Duration::from_millis(200));
     });
     let tmp = tempfile::tempdir().unwrap();
-    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
-    let config_path = tmp.path().join("huddle.toml");
-    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
-    for (i, s) in cfg.sensor.iter_mut().enumerate() {
-        s.id = Some(format!("XX.B{}.00", i + 1));
-        s.channels = vec!["HN1".into(), "HN2".into(), "HNZ".into()];
-    }
-    cfg.daemon.datalink = Some(addr);
-    cfg.daemon.state_dir = tmp.path().join("state");
-    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let t = datalink_test(tmp.path(), addr);
     let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
     let mut daemon = t.start();
     std::thread::sleep(Duration::from_millis(300));

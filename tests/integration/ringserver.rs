@@ -159,9 +159,39 @@ fn last_record(path: &std::path::Path) -> serde_json::Value {
     serde_json::from_str(text.lines().last().expect("a record")).unwrap()
 }
 
+/// Replays the SDS archive `sds` with `config`'s sensors as miniSEED
+/// into `dir/file-out`: its records, and the final one.
+fn replay_file(
+    sds: &std::path::Path,
+    config: &huddle::config::Config,
+    dir: &std::path::Path,
+) -> (usize, serde_json::Value) {
+    use crate::common::{huddle, stderr};
+    let mut file = config.clone();
+    for s in &mut file.sensor {
+        s.format = huddle::format::wire::WireFormat::Mseed;
+        s.port = None;
+        s.paths = vec![sds.to_owned()];
+    }
+    let replay_config = dir.join("replay.toml");
+    std::fs::write(&replay_config, file.to_toml()).unwrap();
+    let out = dir.join("file-out");
+    let o = huddle(&[
+        "replay",
+        sds.to_str().unwrap(),
+        "--config",
+        replay_config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let estimates = out.join("estimates.jsonl");
+    let records = std::fs::read_to_string(&estimates).unwrap().lines().count();
+    (records, last_record(&estimates))
+}
+
 fn hidden_huddle(dir: &std::path::Path) -> Hidden {
     use crate::common::{huddle, stderr};
-    use huddle::format::wire::WireFormat;
     let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
     let mut config = huddle::config::Config::from_file(&demo.join("huddle.toml")).unwrap();
     for (i, s) in config.sensor.iter_mut().enumerate() {
@@ -181,25 +211,7 @@ fn hidden_huddle(dir: &std::path::Path) -> Hidden {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     // The file's estimates.
-    let mut file = config.clone();
-    for s in &mut file.sensor {
-        s.format = WireFormat::Mseed;
-        s.port = None;
-        s.paths = vec![sds.clone()];
-    }
-    let replay_config = dir.join("replay.toml");
-    std::fs::write(&replay_config, file.to_toml()).unwrap();
-    let out = dir.join("file-out");
-    let o = huddle(&[
-        "replay",
-        sds.to_str().unwrap(),
-        "--config",
-        replay_config.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let file_final = last_record(&out.join("estimates.jsonl"));
+    let (_, file_final) = replay_file(&sds, &config, dir);
     // Every record, as a digitizer would send them: in time order.
     let mut records = Vec::new();
     let mut ends = std::collections::BTreeMap::new();
@@ -659,7 +671,6 @@ fn ringserver_data_gone_from_the_ring_are_a_counted_gap() {
 #[test]
 #[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
 fn ringserver_a_catch_up_at_any_update_rate_writes_records_and_stops_in_time() {
-    use crate::common::{huddle, stderr};
     let tmp = tempfile::tempdir().unwrap();
     let mut hidden = hidden_huddle(tmp.path());
     let server = Ringserver::start(&tmp.path().join("rs"));
@@ -693,25 +704,7 @@ fn ringserver_a_catch_up_at_any_update_rate_writes_records_and_stops_in_time() {
         let mut config = hidden.config.clone();
         config.spectra.update_every_s = every;
         // The file's segments with the same settings.
-        let mut file = config.clone();
-        for s in &mut file.sensor {
-            s.format = huddle::format::wire::WireFormat::Mseed;
-            s.port = None;
-            s.paths = vec![tmp.path().join("sds")];
-        }
-        let replay_config = dir.join("replay.toml");
-        std::fs::write(&replay_config, file.to_toml()).unwrap();
-        let out = dir.join("file-out");
-        let o = huddle(&[
-            "replay",
-            tmp.path().join("sds").to_str().unwrap(),
-            "--config",
-            replay_config.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let file_final = last_record(&out.join("estimates.jsonl"));
+        let (file_records, file_final) = replay_file(&tmp.path().join("sds"), &config, &dir);
         let run = Hidden {
             dir: dir.clone(),
             config,
@@ -745,14 +738,16 @@ fn ringserver_a_catch_up_at_any_update_rate_writes_records_and_stops_in_time() {
             last["segments"], file_final["segments"],
             "update_every_s = {every}: the final record covers every segment"
         );
-        let rolling = std::fs::read_to_string(&estimates).unwrap().lines().count() - 1;
-        // Ten minutes of data: about 600 / every rolling records.
-        if every <= 10.0 {
-            assert!(
-                rolling as f64 >= 0.8 * 594.0 / every,
-                "update_every_s = {every}: {rolling} rolling records"
-            );
-        }
+        // Nothing coalesced or skipped: an update per `every` seconds of
+        // the 594 s aligned, and the final record. (A replay of the file
+        // writes fewer: its blocks are several records long, and an
+        // aligned chunk asks for one update however many fall due in it.)
+        let live_records = std::fs::read_to_string(&estimates).unwrap().lines().count();
+        let want = (594.0 / every).floor() + 1.0;
+        assert!(
+            (live_records as f64 - want).abs() <= 3.0,
+            "update_every_s = {every}: {live_records} records, about {want} due ({file_records} in the file's replay)"
+        );
     }
 }
 
