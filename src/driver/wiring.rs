@@ -47,8 +47,14 @@ struct Noted {
     links: Vec<Option<LinkHealth>>,
 }
 
+/// One group's sources, pipeline and outputs, driven the same way by
+/// replay and by the daemon's processing thread.
 pub struct Wiring {
+    /// Open for the drivers' own questions (stalls, alignment health,
+    /// pacing) and nothing else: blocks go in through [`Wiring::pull`].
     pub pipeline: Pipeline,
+    /// Open for what only a driver does to them: reopen at SIGHUP, rewrite
+    /// latest.json when a link changes.
     pub outputs: Outputs,
     sources: Vec<Box<dyn Source>>,
     ended: Vec<bool>,
