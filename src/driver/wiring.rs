@@ -30,7 +30,7 @@ pub enum Pulled {
     Idle,
     /// A recording ended: nothing more can be aligned. For live links:
     /// every one has ended.
-    End(usize),
+    End,
 }
 
 /// What the sources said at each snapshot the pipeline asked for, oldest
@@ -114,7 +114,7 @@ impl Wiring {
                 .min_by_key(|&i| self.pipeline.buffered_end(i).unwrap_or(i64::MIN));
             let Some(i) = behind else {
                 return Ok(if self.ended.iter().all(|&e| e) || !self.live {
-                    Pulled::End(self.ended.iter().position(|&e| e).unwrap_or(0))
+                    Pulled::End
                 } else {
                     Pulled::Idle
                 });
@@ -129,7 +129,7 @@ impl Wiring {
                 Next::End => {
                     self.ended[i] = true;
                     if !self.live {
-                        return Ok(Pulled::End(i));
+                        return Ok(Pulled::End);
                     }
                 }
             }
@@ -165,17 +165,23 @@ impl Wiring {
     }
 
     /// Notes what the sources say for each snapshot asked since last time.
+    /// (Replay only: live, a record shows the links as they are.)
     fn note(&mut self) {
         let now = self.pipeline.requested();
-        if now > self.asked.seen {
-            let noted = Noted {
-                counters: self.counters(),
-                links: self.links(),
-            };
+        if !self.live && now > self.asked.seen {
+            let noted = self.noted_now();
             for _ in self.asked.seen..now {
                 self.asked.noted.push_back(noted.clone());
             }
             self.asked.seen = now;
+        }
+    }
+
+    /// What the sources say now.
+    fn noted_now(&self) -> Noted {
+        Noted {
+            counters: self.counters(),
+            links: self.links(),
         }
     }
 
@@ -203,26 +209,24 @@ impl Wiring {
     ) -> Result<Vec<Record>> {
         let mut records = Vec::new();
         for snap in &snaps {
-            let noted = self
-                .asked
-                .noted
-                .pop_front()
-                .expect("every snapshot was asked for");
+            // Live, the freshest health is the most useful (and timing is
+            // not reproducible anyway).
+            let noted = if self.live {
+                None
+            } else {
+                Some(
+                    self.asked
+                        .noted
+                        .pop_front()
+                        .expect("every snapshot was asked for"),
+                )
+            };
             if snap.kind == SnapshotKind::Interval {
                 self.outputs
                     .write_history(&HistoryRecord::new(&self.pipeline, snap))?;
                 continue;
             }
-            // Live, the freshest health is the most useful (and timing is
-            // not reproducible anyway).
-            let noted = if self.live {
-                Noted {
-                    counters: self.counters(),
-                    links: self.links(),
-                }
-            } else {
-                noted
-            };
+            let noted = noted.unwrap_or_else(|| self.noted_now());
             let mut record = self.record(snap, &noted, false);
             decorate(&mut record);
             self.outputs.write_record(&record)?;
@@ -249,10 +253,7 @@ impl Wiring {
         };
         self.outputs
             .post_final_spectra(&snap.estimates, self.pipeline.layout());
-        let noted = Noted {
-            counters: self.counters(),
-            links: self.links(),
-        };
+        let noted = self.noted_now();
         let mut record = self.record(&snap, &noted, true);
         decorate(&mut record);
         self.outputs.write_record(&record)?;

@@ -238,7 +238,7 @@ impl Processor {
                 match self.wiring.pull()? {
                     Pulled::Block(i, refused) => self.pushed(i, refused),
                     Pulled::Idle => break,
-                    Pulled::End(_) => break 'run,
+                    Pulled::End => break 'run,
                 }
                 // A long catch-up still ticks: stalls, records, watchdog.
                 if last_tick.elapsed() >= TICK {
