@@ -1310,9 +1310,20 @@ fn datalink_test(tmp: &Path, addr: String) -> Test {
 fn datalink_server(
     answer: impl Fn(usize) -> (String, Vec<u8>) + Send + Sync + 'static,
 ) -> (String, std::sync::Arc<std::sync::atomic::AtomicUsize>) {
+    let (addr, connections, _) = counting_datalink_server(answer);
+    (addr, connections)
+}
+
+type Counter = std::sync::Arc<std::sync::atomic::AtomicUsize>;
+
+/// As [`datalink_server`], counting the writes too.
+fn counting_datalink_server(
+    answer: impl Fn(usize) -> (String, Vec<u8>) + Send + Sync + 'static,
+) -> (String, Counter, Counter) {
     let answer = std::sync::Arc::new(answer);
     let writes = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
-    fake_server(move |mut s| {
+    let counted = std::sync::Arc::clone(&writes);
+    let (addr, connections) = fake_server(move |mut s| {
         let _ = datalink_packet(&mut s); // ID
         datalink_reply(
             &mut s,
@@ -1324,7 +1335,8 @@ fn datalink_server(
             datalink_reply(&mut s, &header);
             let _ = s.write_all(&message);
         }
-    })
+    });
+    (addr, connections, counted)
 }
 
 /// Issue #22, finding 8: the server refuses one record (ERROR). It is set
@@ -1395,6 +1407,188 @@ fn sigterm_does_not_wait_for_a_slow_datalink_servers_backlog() {
     assert!(
         t.log()
             .contains("they wait in the spool for the next start"),
+        "{}",
+        t.log()
+    );
+}
+
+/// An address where no server listens (connections are refused).
+fn no_server() -> String {
+    let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    l.local_addr().unwrap().to_string()
+}
+
+/// Points the config's DataLink at `addr` and archives miniSEED too, so a
+/// test can count every record packed.
+fn set_datalink(t: &Test, addr: &str) {
+    let path = t.dir.join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&path).unwrap();
+    cfg.daemon.datalink = Some(addr.to_owned());
+    cfg.daemon.mseed_dir = Some(t.dir.join("sds"));
+    std::fs::write(&path, cfg.to_toml()).unwrap();
+}
+
+/// Records in the miniSEED archive: every record packed.
+fn archived_records(t: &Test) -> usize {
+    fn walk(dir: &Path, n: &mut usize) {
+        for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                walk(&p, n);
+            } else {
+                let bytes = std::fs::read(&p).unwrap();
+                *n += huddle::format::mseed::scan(&bytes).count();
+            }
+        }
+    }
+    let mut n = 0;
+    walk(&t.dir.join("sds"), &mut n);
+    n
+}
+
+/// The spool's segment files, oldest first.
+fn spool_segments(t: &Test) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(t.dir.join("state/huddle/datalink-spool"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "spool"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Starts the daemon again (no boards) with a server that takes every
+/// record, and waits until `want` records came and no more follow.
+fn resend_the_spool(t: &Test, want: usize) {
+    let (addr, _, writes) = counting_datalink_server(|n| (format!("OK {n} 0"), Vec::new()));
+    set_datalink(t, &addr);
+    let count = || writes.load(std::sync::atomic::Ordering::Relaxed);
+    let mut daemon = t.start();
+    wait_until("the spool sent", Duration::from_secs(30), || {
+        count() >= want
+    });
+    std::thread::sleep(Duration::from_secs(1));
+    assert_eq!(count(), want, "{}", t.log());
+    let took = Instant::now();
+    kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGTERM).unwrap();
+    assert!(daemon.0.wait().unwrap().success(), "{}", t.log());
+    assert!(took.elapsed() < Duration::from_secs(10));
+}
+
+/// A small tmpfs mounted on a directory, unmounted when dropped.
+struct Tmpfs(PathBuf);
+
+impl Tmpfs {
+    /// `None` where mounting is not allowed (not root): the test skips.
+    fn mount(dir: &Path, kib: u32) -> Option<Tmpfs> {
+        std::fs::create_dir_all(dir).unwrap();
+        let ok = Command::new("mount")
+            .args(["-t", "tmpfs", "-o", &format!("size={kib}k"), "tmpfs"])
+            .arg(dir)
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+        ok.then(|| Tmpfs(dir.to_owned()))
+    }
+}
+
+impl Drop for Tmpfs {
+    fn drop(&mut self) {
+        let _ = Command::new("umount").arg("-l").arg(&self.0).status();
+    }
+}
+
+/// Issue #22, finding 5: the disk under the spool fills while records
+/// queue for an absent server. The appends that fail are cut off again
+/// and counted (`unwritable`), logged once; when space returns the spool
+/// is written again; SIGTERM ends at once; and the next start sends every
+/// record written, none deleted (it misaligned the spool, jammed the
+/// sender, hung SIGTERM and deleted some 60 KB uncounted at the next start).
+#[test]
+fn a_full_disk_under_the_spool_costs_only_the_records_it_could_not_take() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = datalink_test(tmp.path(), no_server());
+    set_datalink(&t, &no_server());
+    let Some(_fs) = Tmpfs::mount(&t.dir.join("state"), 256) else {
+        eprintln!("skipped: cannot mount a tmpfs here (needs root)");
+        return;
+    };
+    // Fill it, then leave 24 KiB: a few dozen records.
+    let filler = t.dir.join("state/filler");
+    {
+        let mut f = File::create(&filler).unwrap();
+        while f.write_all(&[0u8; 4096]).is_ok() {}
+        let len = f.metadata().unwrap().len();
+        f.set_len(len.saturating_sub(24 << 10)).unwrap();
+    }
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let mut daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES / 2, 20);
+    wait_until("the spool's disk full", Duration::from_secs(20), || {
+        t.log().contains("cannot write the DataLink spool")
+    });
+    std::fs::remove_file(&filler).unwrap();
+    feed(&t, &mut boards, PIECES / 2..PIECES, 20);
+    wait_until("the spool written again", Duration::from_secs(20), || {
+        t.log().contains("the DataLink spool is written again")
+    });
+    std::thread::sleep(Duration::from_millis(500));
+    let took = Instant::now();
+    kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGTERM).unwrap();
+    assert!(daemon.0.wait().unwrap().success(), "{}", t.log());
+    assert!(took.elapsed() < Duration::from_secs(10), "{}", t.log());
+    assert_eq!(
+        log_lines(&t.log(), &["cannot write the DataLink spool"]),
+        1,
+        "{}",
+        t.log()
+    );
+    let l = t.latest().unwrap();
+    let unwritable = l["datalink"]["dropped_why"]["unwritable"].as_u64().unwrap() as usize;
+    let packed = archived_records(&t);
+    assert!(
+        unwritable > 0 && unwritable < packed,
+        "{unwritable} of {packed}"
+    );
+    resend_the_spool(&t, packed - unwritable);
+    assert!(!t.log().contains("damaged"), "{}", t.log());
+}
+
+/// Issue #22, finding 6: the spool is damaged between runs, a bad id byte
+/// in one entry and a bad length field in another. The next start skips
+/// the two by their framing, counts them, and sends every other record;
+/// SIGTERM ends at once (one jammed the sender for good and hung SIGTERM;
+/// the other deleted 858 of 863 records uncounted).
+#[test]
+fn a_spool_damaged_between_runs_costs_only_its_damaged_entries() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = datalink_test(tmp.path(), no_server());
+    set_datalink(&t, &no_server());
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 10);
+    std::thread::sleep(Duration::from_millis(500));
+    t.stop(daemon);
+    let packed = archived_records(&t);
+    let segment = &spool_segments(&t)[0];
+    let mut bytes = std::fs::read(segment).unwrap();
+    // Entries: "HSP2", u32 body length, u32 CRC, body (u16 id length, id...).
+    let mut starts = vec![0usize];
+    while let Some(&at) = starts.last() {
+        let len = u32::from_be_bytes(bytes[at + 4..at + 8].try_into().unwrap()) as usize;
+        if at + 12 + len >= bytes.len() {
+            break;
+        }
+        starts.push(at + 12 + len);
+    }
+    assert!(starts.len() > 10, "{} entries", starts.len());
+    bytes[starts[3] + 12 + 3] ^= 0x20; // an id byte
+    bytes[starts[7] + 4..starts[7] + 8].copy_from_slice(&0x4000_0000u32.to_be_bytes());
+    std::fs::write(segment, &bytes).unwrap();
+    resend_the_spool(&t, packed - 2);
+    assert_eq!(
+        log_lines(&t.log(), &["2 damaged spool entries"]),
+        1,
         "{}",
         t.log()
     );

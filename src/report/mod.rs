@@ -139,10 +139,31 @@ pub struct DatalinkHealth {
     pub sent: u64,
     /// Records waiting in the spool.
     pub spooled: u64,
-    /// Records dropped unsent: the spool was full, or a record the server
-    /// cannot take.
+    /// Records dropped unsent, all reasons together (`dropped_why`).
     pub dropped: u64,
+    pub dropped_why: DatalinkDropped,
     pub reconnects: u64,
+}
+
+/// Records the DataLink sink lost unsent, by why: an operator must be able
+/// to tell a small spool from a failing disk from a refusing server.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct DatalinkDropped {
+    /// The spool was full: its oldest unsent records made room.
+    pub full: u64,
+    /// The server refused them, or they cannot fit its packets.
+    pub refused: u64,
+    /// Entries found torn or corrupted in the spool.
+    pub damaged: u64,
+    /// Appends to the spool that failed (a full or failing disk).
+    pub unwritable: u64,
+}
+
+impl DatalinkDropped {
+    /// All of them.
+    pub fn total(&self) -> u64 {
+        self.full + self.refused + self.damaged + self.unwritable
+    }
 }
 
 #[derive(Debug, Clone, Serialize)]

@@ -70,7 +70,11 @@ impl Archiver {
         };
         for record in archive.take_packed() {
             match spool.append(&record) {
-                Ok(0) => self.spool_failing = false,
+                Ok(0) => {
+                    if std::mem::take(&mut self.spool_failing) {
+                        tracing::info!("the DataLink spool is written again");
+                    }
+                }
                 Ok(dropped) => {
                     tracing::warn!(
                         dropped,
@@ -80,10 +84,9 @@ impl Archiver {
                 Err(e) => {
                     if !std::mem::replace(&mut self.spool_failing, true) {
                         tracing::error!(
-                            "cannot write the DataLink spool: {e}; records are not sent (counted as not archived)"
+                            "cannot write the DataLink spool: {e}; records are not sent (counted in datalink.dropped_why.unwritable)"
                         );
                     }
-                    self.statuses[i].lock().unwrap().link.blocks_not_archived += 1;
                 }
             }
         }

@@ -68,6 +68,7 @@ impl Sender {
         // split), beside those the full spool dropped.
         let mut set_aside = 0u64;
         let mut refusing = false;
+        let mut unreadable = false;
         let mut closing_since: Option<Instant> = None;
         loop {
             // Closing is set after the last records were spooled: looked
@@ -77,7 +78,11 @@ impl Sender {
             {
                 let mut h = self.health.lock().unwrap();
                 h.spooled = stats.records;
-                h.dropped = stats.dropped + set_aside;
+                h.dropped_why = crate::report::DatalinkDropped {
+                    refused: set_aside,
+                    ..stats.lost
+                };
+                h.dropped = h.dropped_why.total();
             }
             // At shutdown, send for a bounded time: the rest waits in the
             // spool for the next start (a slow server must not hold SIGTERM).
@@ -90,9 +95,21 @@ impl Sender {
                 return;
             }
             let Some((place, record)) = (match self.spool.peek(Duration::from_millis(200)) {
-                Ok(p) => p,
+                Ok(p) => {
+                    if std::mem::take(&mut unreadable) {
+                        tracing::info!("the DataLink spool is read again");
+                    }
+                    p
+                }
                 Err(e) => {
-                    tracing::error!("cannot read the DataLink spool: {e}");
+                    if !std::mem::replace(&mut unreadable, true) {
+                        tracing::error!(
+                            "cannot read the DataLink spool: {e}; retrying every second"
+                        );
+                    }
+                    if closing_now {
+                        return;
+                    }
                     std::thread::sleep(Duration::from_secs(1));
                     continue;
                 }
@@ -134,7 +151,7 @@ impl Sender {
                 Err(why) => {
                     tracing::error!(channel = %record.id, "a record cannot be sent ({why}): dropped");
                     set_aside += 1;
-                    let _ = self.spool.ack(place);
+                    self.spool.ack(place);
                     continue;
                 }
             };
@@ -143,9 +160,7 @@ impl Sender {
                 .try_for_each(|(start, last, bytes)| l.write(&record.id, *start, *last, bytes));
             match sent {
                 Ok(()) => {
-                    if let Err(e) = self.spool.ack(place) {
-                        tracing::error!("cannot move the DataLink spool on: {e}");
-                    }
+                    self.spool.ack(place);
                     self.health.lock().unwrap().sent += 1;
                     refusing = false;
                 }
@@ -156,9 +171,7 @@ impl Sender {
                         tracing::error!(server = %self.server, channel = %record.id, "the DataLink server refused a record ({why}); it is set aside (counted as dropped) and the link goes on");
                     }
                     set_aside += 1;
-                    if let Err(e) = self.spool.ack(place) {
-                        tracing::error!("cannot move the DataLink spool on: {e}");
-                    }
+                    self.spool.ack(place);
                 }
                 Err(WriteError::Link(e)) => {
                     link = None;
