@@ -15,7 +15,8 @@ use std::sync::Arc;
 use super::merge::ChannelMerger;
 use super::{Next, Source};
 use crate::error::{Error, IoContext, Result};
-use crate::format::mseed::{RecordError, SeedId, parse_record, scan};
+use crate::format::mseed::file::{WINDOW, scan_file};
+use crate::format::mseed::{RecordError, SeedId, parse_record};
 use crate::format::wire::StreamCounters;
 use crate::time::utc;
 
@@ -163,14 +164,14 @@ impl Catalog {
         let mut problems = Vec::new();
         let mut refused = BTreeMap::new();
         for (fi, path) in files.iter().enumerate() {
-            let bytes = std::fs::read(path).at(path)?;
+            let file = File::open(path).at(path)?;
             let mut good = 0;
-            for s in scan(&bytes) {
+            let len = scan_file(&file, WINDOW, |s| {
                 match s.result {
                     Ok(h) => {
                         good += 1;
                         if h.samples == 0 || h.sample_rate_hz <= 0.0 {
-                            continue; // log or empty records: no samples to use
+                            return; // log or empty records: no samples to use
                         }
                         channels.entry(h.id).or_default().push(Entry {
                             file: fi,
@@ -192,12 +193,12 @@ impl Catalog {
                         });
                     }
                 }
-            }
+            })
+            .at(path)?;
             if good == 0 {
                 return Err(Error::Invalid(format!(
-                    "{}: no miniSEED record in {} bytes{}; give miniSEED files (2.4 or 3) or directories of them",
+                    "{}: no miniSEED record in {len} bytes{}; give miniSEED files (2.4 or 3) or directories of them",
                     path.display(),
-                    bytes.len(),
                     problems
                         .last()
                         .filter(|p| p.path == *path)
@@ -371,13 +372,13 @@ impl Catalog {
         MseedSensor {
             name: name.to_string(),
             files: Arc::clone(&self.files),
-            handles: vec![None; self.files.len()].into_iter().collect(),
             lanes: channels
                 .iter()
                 .map(|id| Lane {
                     id: id.clone(),
                     entries: self.channels.remove(id).unwrap_or_default(),
                     next: 0,
+                    open: None,
                 })
                 .collect(),
             merger,
@@ -392,6 +393,9 @@ struct Lane {
     id: SeedId,
     entries: Vec<Entry>,
     next: usize,
+    /// The file this lane reads now (index, handle): one per lane, so a
+    /// day in 15,000 small files costs a few descriptors, not 15,000.
+    open: Option<(usize, File)>,
 }
 
 /// Samples each channel is decoded ahead of what has been emitted.
@@ -401,7 +405,6 @@ const AHEAD: usize = 4096;
 pub struct MseedSensor {
     name: String,
     files: Arc<Vec<PathBuf>>,
-    handles: Vec<Option<Arc<File>>>,
     lanes: Vec<Lane>,
     merger: ChannelMerger,
     /// Records that failed to decode (also counted as `crc_failures`).
@@ -417,10 +420,11 @@ impl MseedSensor {
         };
         self.lanes[l].next += 1;
         let path = &self.files[e.file];
-        if self.handles[e.file].is_none() {
-            self.handles[e.file] = Some(Arc::new(File::open(path).at(path)?));
+        let lane = &mut self.lanes[l];
+        if lane.open.as_ref().is_none_or(|(i, _)| *i != e.file) {
+            lane.open = Some((e.file, File::open(path).at(path)?));
         }
-        let file = self.handles[e.file].as_ref().expect("opened above");
+        let file = &lane.open.as_ref().expect("opened above").1;
         self.buf.resize(e.length, 0);
         file.read_exact_at(&mut self.buf, e.offset).at(path)?;
         self.merger.counters.bytes += e.length as u64;

@@ -938,3 +938,106 @@ fn the_walk_passes_over_pipes_and_symlink_loops() {
         crate::common::stdout(&o)
     );
 }
+
+/// Runs `huddle` with at most `files` descriptors open (`ulimit -n`).
+fn huddle_with_fd_limit(files: u32, args: &[&str]) -> std::process::Output {
+    std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!("ulimit -n {files} && exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_huddle"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Issue #22, finding 12 (descriptors): the fixture's records, one file
+/// each, replay under a limit of 64 open files to the same estimates as
+/// the four files (every file stayed open: 15,507 small files failed at
+/// the usual 1,024).
+#[test]
+fn a_record_per_file_replays_with_few_descriptors_open() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (whole, split) = (tmp.path().join("whole"), tmp.path().join("split"));
+    std::fs::create_dir_all(&whole).unwrap();
+    std::fs::create_dir_all(&split).unwrap();
+    copy_huddle(&whole, false);
+    let mut n = 0;
+    for f in ["XX.HUD.00", "XX.HUD.10", "XX.HUD.20.a", "XX.HUD.20.b"] {
+        let bytes = std::fs::read(data(&format!("huddle/{f}.mseed"))).unwrap();
+        for s in scan(&bytes) {
+            let len = s.result.unwrap().length;
+            let name = split.join(format!("{f}.{:05}.mseed", s.offset));
+            std::fs::write(name, &bytes[s.offset..s.offset + len]).unwrap();
+            n += 1;
+        }
+    }
+    assert!(n > 200, "{n} records");
+    let estimates = |dir: &Path, out: &str| {
+        let out = tmp.path().join(out);
+        let o = huddle_with_fd_limit(
+            64,
+            &[
+                "replay",
+                dir.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+        );
+        assert!(o.status.success(), "{}", crate::common::stderr(&o));
+        std::fs::read_to_string(out.join("estimates.jsonl")).unwrap()
+    };
+    let a = estimates(&whole, "a");
+    let b = estimates(&split, "b");
+    assert_eq!(a.lines().count(), b.lines().count());
+    // The records name their source files' count; the spectra are the same.
+    let spectra = |t: &str| -> Vec<serde_json::Value> {
+        t.lines()
+            .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap()["sensors"].clone())
+            .collect()
+    };
+    assert_eq!(spectra(&a), spectra(&b));
+}
+
+/// Issue #22, finding 12 (memory): a file with half a gigabyte after its
+/// records (a sparse hole here) is walked in pieces, so the replay's peak
+/// memory stays far below the file's size (it read each file whole: a
+/// 2 GiB file cost 2.1 GB).
+#[test]
+fn a_huge_file_is_walked_in_bounded_memory() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data_dir = tmp.path().join("data");
+    std::fs::create_dir_all(&data_dir).unwrap();
+    copy_huddle(&data_dir, false);
+    let big = data_dir.join("XX.HUD.00.mseed");
+    let f = std::fs::OpenOptions::new().write(true).open(&big).unwrap();
+    f.set_len(f.metadata().unwrap().len() + (512 << 20))
+        .unwrap();
+    let out = tmp.path().join("out");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_huddle"))
+        .args(["replay", data_dir.to_str().unwrap(), "--out"])
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let status_path = format!("/proc/{}/status", child.id());
+    let mut peak_kb = 0u64;
+    while child.try_wait().unwrap().is_none() {
+        if let Ok(s) = std::fs::read_to_string(&status_path) {
+            for l in s.lines().filter(|l| l.starts_with("VmHWM:")) {
+                let kb = l.split_whitespace().nth(1).and_then(|v| v.parse().ok());
+                peak_kb = peak_kb.max(kb.unwrap_or(0));
+            }
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", crate::common::stderr(&o));
+    assert!(peak_kb > 0, "the peak was read");
+    assert!(
+        peak_kb < 128 << 10,
+        "peak {} MB for a 512 MiB file",
+        peak_kb >> 10
+    );
+    assert!(out.join("estimates.jsonl").exists());
+}

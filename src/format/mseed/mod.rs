@@ -9,6 +9,7 @@
 //! from a record is checked, so bad bytes give an error, never a panic.
 //! ObsPy (libmseed) writes the test fixtures this reader is checked on.
 
+pub mod file;
 pub mod pack;
 pub mod parse;
 pub mod steim;
