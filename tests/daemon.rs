@@ -1593,3 +1593,63 @@ fn a_spool_damaged_between_runs_costs_only_its_damaged_entries() {
         t.log()
     );
 }
+
+/// A station of a SeedLink server at `addr`, added to `t`'s config.
+fn add_seedlink_station(t: &Test, addr: &str) {
+    let config_path = t.dir.join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    let mut station = cfg.sensor[0].clone();
+    station.name = "station".into();
+    station.format = huddle::format::wire::WireFormat::Seedlink;
+    station.port = None;
+    station.server = Some(addr.to_owned());
+    station.id = Some("XX.SL.00".into());
+    station.channels = vec!["HHZ".into(), "HH1".into(), "HH2".into()];
+    cfg.sensor.push(station);
+    cfg.align = huddle::config::Align::Time;
+    cfg.daemon.state_dir = t.dir.join("state");
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+}
+
+/// Issue #22, finding 13 (log floods): a SeedLink server that takes the
+/// whole handshake and then hangs up, every time. The link backs off as a
+/// failed open does and logs its drops at 1, 2, 4 ... in a row (it logged
+/// a connect and a loss twice a second, for good).
+#[test]
+fn a_server_that_hangs_up_after_every_handshake_does_not_flood_the_log() {
+    use std::io::{BufRead, BufReader};
+    let (addr, taken) = fake_server(|s| {
+        let mut lines = BufReader::new(s.try_clone().unwrap()).lines();
+        let mut s = s;
+        while let Some(Ok(line)) = lines.next() {
+            let reply = match line.split_whitespace().next() {
+                Some("HELLO") => "SeedLink v3.1 (fake)\r\nhangs up\r\n",
+                Some("END") => return, // and hang up
+                _ => "OK\r\n",
+            };
+            let _ = s.write_all(reply.as_bytes());
+        }
+    });
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 1.0);
+    add_seedlink_station(&t, &addr);
+    let _boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    std::thread::sleep(Duration::from_secs(8));
+    let handshakes = taken.load(std::sync::atomic::Ordering::Relaxed);
+    t.stop(daemon);
+    let log = t.log();
+    let lost = log_lines(&log, &["SeedLink lost"]);
+    let connected = log_lines(&log, &["INFO", "SeedLink connected"]);
+    // Backing off 0.5, 1, 2, 4 s: about 5 handshakes in 8 s, not 16.
+    assert!(
+        (2..=7).contains(&handshakes),
+        "{handshakes} handshakes\n{log}"
+    );
+    assert!(
+        lost <= 4,
+        "{lost} lines of 'SeedLink lost' for {handshakes} drops\n{log}"
+    );
+    assert_eq!(connected, 1, "{log}");
+    assert!(log.contains("times in a row"), "{log}");
+}

@@ -340,8 +340,9 @@ impl<'de> Deserialize<'de> for OneOrMany {
 /// `NET.STA.LOC` with SEED-safe codes (station not blank).
 pub fn is_seed_sensor_id(id: &str) -> bool {
     let parts: Vec<&str> = id.split('.').collect();
-    let code = |c: &str| c.len() <= 8 && c.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-');
-    parts.len() == 3 && !parts[1].is_empty() && parts.iter().all(|c| code(c))
+    parts.len() == 3
+        && !parts[1].is_empty()
+        && parts.iter().all(|c| crate::format::mseed::is_seed_code(c))
 }
 
 /// The least line rate (bit/s, 8N1) that carries `channels` at `rate_hz`:

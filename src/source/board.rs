@@ -12,7 +12,7 @@ use tokio::sync::watch;
 use tokio_util::codec::Decoder;
 
 use super::link::{
-    BACKOFF_MAX, BACKOFF_START, FeedTx, LinkLife, LinkState, SensorBlock, SharedStatus, hand_on,
+    BACKOFF_MAX, BACKOFF_START, FeedTx, LinkLife, SensorBlock, SharedStatus, hand_on,
 };
 use super::port::ByteSource;
 use crate::format::wire::BoardDecoder;
@@ -64,9 +64,11 @@ impl<S: ByteSource> Reader<S> {
                     continue;
                 }
             };
-            life.connected();
-            tracing::info!(sensor = %self.name, port = %self.source.describe(), "board connected");
-            backoff = BACKOFF_START;
+            if life.connected() {
+                tracing::info!(sensor = %self.name, port = %self.source.describe(), "board connected");
+            } else {
+                tracing::debug!(sensor = %self.name, port = %self.source.describe(), "board connected");
+            }
             // A partial frame from before the break is junk now.
             buf.clear();
             let why = loop {
@@ -80,11 +82,14 @@ impl<S: ByteSource> Reader<S> {
                     Ok(n) => self.take(&read[..n], &mut buf),
                 }
             };
-            life.set(LinkState::Down);
-            tracing::warn!(sensor = %self.name, port = %self.source.describe(), "board lost ({why}); reopening");
+            let dropped = life.dropped();
+            if dropped.log {
+                tracing::warn!(sensor = %self.name, port = %self.source.describe(), "board lost ({why}); reopening{}", dropped.note());
+            }
+            let pause = dropped.pause(&mut backoff);
             tokio::select! {
                 _ = stop.changed() => return,
-                _ = tokio::time::sleep(BACKOFF_START) => {}
+                _ = tokio::time::sleep(pause) => {}
             }
         }
     }

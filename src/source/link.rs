@@ -83,10 +83,28 @@ pub struct BoardStatus {
 pub type SharedStatus = Arc<Mutex<BoardStatus>>;
 
 /// A link's life as the health figures show it, for boards and SeedLink
-/// stations alike: its state, failed opens, reconnects.
+/// stations alike: its state, failed opens, reconnects. It also tells a
+/// steady link from one that drops soon after every open (a server that
+/// accepts and hangs up, a port that opens and ends): such flapping backs
+/// off as failed opens do, and is logged at 1, 2, 4, 8 ... drops in a row,
+/// not twice a second for good.
 pub struct LinkLife {
     status: SharedStatus,
     ever_up: bool,
+    connected_at: Option<std::time::Instant>,
+    flaps: u64,
+}
+
+/// A link up for less than this when it drops has flapped.
+pub const STEADY: Duration = Duration::from_secs(10);
+
+/// What to do about a link that dropped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dropped {
+    /// Drops in a row, each within [`STEADY`] of its open (0: it was steady).
+    pub flaps: u64,
+    /// Whether to log this one.
+    pub log: bool,
 }
 
 impl LinkLife {
@@ -94,6 +112,8 @@ impl LinkLife {
         Self {
             status,
             ever_up: false,
+            connected_at: None,
+            flaps: 0,
         }
     }
 
@@ -111,12 +131,55 @@ impl LinkLife {
         self.set(LinkState::Down)
     }
 
-    /// An open that worked (a reconnect, after the first).
-    pub fn connected(&mut self) {
+    /// An open that worked (a reconnect, after the first); true if it is
+    /// worth logging (not one more open of a flapping link).
+    pub fn connected(&mut self) -> bool {
         if std::mem::replace(&mut self.ever_up, true) {
             self.status.lock().unwrap().link.reconnects += 1;
         }
+        self.connected_at = Some(std::time::Instant::now());
         self.set(LinkState::Up);
+        self.flaps == 0
+    }
+
+    /// The link dropped after an open.
+    pub fn dropped(&mut self) -> Dropped {
+        self.set(LinkState::Down);
+        let steady = self
+            .connected_at
+            .take()
+            .is_none_or(|t| t.elapsed() >= STEADY);
+        self.flaps = if steady { 0 } else { self.flaps + 1 };
+        Dropped {
+            flaps: self.flaps,
+            log: self.flaps.is_power_of_two() || self.flaps == 0,
+        }
+    }
+}
+
+impl Dropped {
+    /// The pause before the next open, and the backoff after it: a steady
+    /// link reopens at once, a flapping one backs off as failed opens do.
+    pub fn pause(&self, backoff: &mut Duration) -> Duration {
+        if self.flaps == 0 {
+            *backoff = BACKOFF_START;
+            return BACKOFF_START;
+        }
+        let now = *backoff;
+        *backoff = (*backoff * 2).min(BACKOFF_MAX);
+        now
+    }
+
+    /// What a log line adds about flapping.
+    pub fn note(&self) -> String {
+        match self.flaps {
+            0 => String::new(),
+            n => format!(
+                " (it has dropped within {}s of opening {n} times in a row; backing off, logged again at {} drops)",
+                STEADY.as_secs(),
+                2 * n
+            ),
+        }
     }
 }
 

@@ -163,6 +163,7 @@ impl Catalog {
         let mut channels: BTreeMap<SeedId, Vec<Entry>> = BTreeMap::new();
         let mut problems = Vec::new();
         let mut refused = BTreeMap::new();
+        let (mut usable, mut unusable) = (0, None);
         for (fi, path) in files.iter().enumerate() {
             let file = File::open(path).at(path)?;
             let mut good = 0;
@@ -196,7 +197,9 @@ impl Catalog {
             })
             .at(path)?;
             if good == 0 {
-                return Err(Error::Invalid(format!(
+                // A file without one record costs only itself, unless no
+                // file has any: then it is most likely not miniSEED at all.
+                let why = format!(
                     "{}: no miniSEED record in {len} bytes{}; give miniSEED files (2.4 or 3) or directories of them",
                     path.display(),
                     problems
@@ -204,8 +207,14 @@ impl Catalog {
                         .filter(|p| p.path == *path)
                         .map(|p| format!(" (at byte {}: {})", p.offset, p.message))
                         .unwrap_or_default()
-                )));
+                );
+                unusable.get_or_insert(why);
+            } else {
+                usable += 1;
             }
+        }
+        if let (0, Some(why)) = (usable, unusable) {
+            return Err(Error::Invalid(why));
         }
         for entries in channels.values_mut() {
             entries.sort_by_key(|e| (e.start_ns, e.file, e.offset));

@@ -1041,3 +1041,61 @@ fn a_huge_file_is_walked_in_bounded_memory() {
     );
     assert!(out.join("estimates.jsonl").exists());
 }
+
+/// The records of `path` (miniSEED 3) with the source identifier `sid`,
+/// their CRCs made good again.
+fn with_source_id(path: &Path, sid: &str) -> Vec<u8> {
+    let bytes = std::fs::read(path).unwrap();
+    let mut out = Vec::new();
+    let mut at = 0;
+    while at + 40 <= bytes.len() {
+        let r = &bytes[at..];
+        let sid_len = r[33] as usize;
+        let extra = u16::from_le_bytes([r[34], r[35]]) as usize;
+        let data = u32::from_le_bytes(r[36..40].try_into().unwrap()) as usize;
+        let mut rec = r[..40].to_vec();
+        rec[33] = sid.len() as u8;
+        rec.extend_from_slice(sid.as_bytes());
+        rec.extend_from_slice(&r[40 + sid_len..40 + sid_len + extra + data]);
+        rec[28..32].copy_from_slice(&[0; 4]);
+        let crc = huddle::format::mseed::crc32c(&rec);
+        rec[28..32].copy_from_slice(&crc.to_le_bytes());
+        out.extend_from_slice(&rec);
+        at += 40 + sid_len + extra + data;
+    }
+    out
+}
+
+/// Issue #22, finding 13: a miniSEED 3 file whose source identifier has a
+/// dot in its station code (or no station) costs only its own records,
+/// listed where they are; the replay of the others goes on (it aborted
+/// the whole replay with a config error, exit 78).
+#[test]
+fn an_odd_v3_source_id_costs_only_its_own_records() {
+    let v3 = data("codec/v3-steim2-512.mseed");
+    for sid in [
+        "FDSN:XX_A.B_00_H_N_Z",
+        "FDSN:XX__00_H_N_Z",
+        "FDSN:XX_S/A_00_H_N_Z",
+    ] {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("data");
+        std::fs::create_dir_all(&dir).unwrap();
+        copy_huddle(&dir, false);
+        std::fs::write(dir.join("odd.mseed"), with_source_id(&v3, sid)).unwrap();
+        let out = tmp.path().join("out");
+        let o = huddle(&[
+            "replay",
+            dir.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{sid}: {}", stderr(&o));
+        let text = stdout(&o);
+        assert!(text.contains("3 sensors"), "{sid}: {text}");
+        assert!(
+            text.contains("record(s) refused") && text.contains(&format!("{sid:?} is not")),
+            "{sid}: {text}"
+        );
+    }
+}

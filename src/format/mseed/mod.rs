@@ -70,7 +70,25 @@ pub struct SeedId {
     pub channel: String,
 }
 
+/// Whether `code` can be one code of a SEED id as huddle writes and names
+/// them: at most 8 letters, digits or '-' (FDSN source identifiers allow
+/// no more). A dot, space or '/' would make `NET.STA.LOC.CHA` ambiguous,
+/// or a file name unsafe.
+pub fn is_seed_code(code: &str) -> bool {
+    code.len() <= 8 && code.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-')
+}
+
 impl SeedId {
+    /// Whether every code is one (`is_seed_code`), with a station and a
+    /// channel: the only ids a record may give.
+    pub fn is_valid(&self) -> bool {
+        [&self.network, &self.station, &self.location, &self.channel]
+            .iter()
+            .all(|c| is_seed_code(c))
+            && !self.station.is_empty()
+            && !self.channel.is_empty()
+    }
+
     /// `NET.STA.LOC`: the sensor a channel belongs to.
     pub fn sensor(&self) -> String {
         format!("{}.{}.{}", self.network, self.station, self.location)

@@ -50,9 +50,7 @@ fn u32_at(b: &[u8], at: usize, order: ByteOrder) -> u32 {
 fn code(bytes: &[u8]) -> Option<String> {
     let s = std::str::from_utf8(bytes).ok()?;
     let t = s.trim_matches(|c: char| c == ' ' || c == '\0');
-    t.bytes()
-        .all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_')
-        .then(|| t.to_string())
+    super::is_seed_code(t).then(|| t.to_string())
 }
 
 /// ns since 1970 of a calendar instant (`fract_ns` below the second).
@@ -271,7 +269,7 @@ fn locate_v3(b: &[u8]) -> Result<Located, RecordError> {
     };
     let Some(id) = id.clone() else {
         return Err(corrupt(format!(
-            "source identifier {:?} is not FDSN:NET_STA_LOC_B_S_SS",
+            "source identifier {:?} is not FDSN:NET_STA_LOC_B_S_SS with codes of up to 8 letters, digits or '-' (and a station)",
             sid.unwrap_or("(not text)")
         )));
     };
@@ -299,12 +297,13 @@ fn parse_sid(sid: &str) -> Option<SeedId> {
     let [net, sta, loc, band, source, sub] = parts[..] else {
         return None;
     };
-    Some(SeedId {
+    let id = SeedId {
         network: net.into(),
         station: sta.into(),
         location: loc.into(),
         channel: format!("{band}{source}{sub}"),
-    })
+    };
+    id.is_valid().then_some(id)
 }
 
 /// Parses and decodes the record at the start of `b`.

@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 use crate::config::{LinkStart, SensorConfig};
 use crate::format::mseed::parse_record;
 use crate::source::link::{
-    BACKOFF_MAX, BACKOFF_START, FeedTx, LinkLife, LinkState, SensorBlock, SharedStatus, hand_on,
+    BACKOFF_MAX, BACKOFF_START, FeedTx, LinkLife, SensorBlock, SharedStatus, hand_on,
 };
 use crate::source::link::{FUTURE_LIMIT_NS, now_ns};
 use crate::source::merge::ChannelMerger;
@@ -103,6 +103,8 @@ pub struct StationLink {
     pub archive: Option<SyncSender<SensorBlock>>,
     /// In a run of quarantined records (logged once per run).
     quarantining: AtomicBool,
+    /// Saving the position fails (logged once until it works again).
+    save_failing: AtomicBool,
 }
 
 /// Why a link ended.
@@ -156,6 +158,7 @@ impl StationLink {
             feed,
             archive,
             quarantining: AtomicBool::new(false),
+            save_failing: AtomicBool::new(false),
         }
     }
 
@@ -210,9 +213,12 @@ impl StationLink {
                     continue;
                 }
             };
-            life.connected();
-            tracing::info!(sensor = %self.name, server = %self.server, station = %format!("{}.{}", self.selection.network, self.selection.station), "SeedLink connected");
-            backoff = BACKOFF_START;
+            let station = format!("{}.{}", self.selection.network, self.selection.station);
+            if life.connected() {
+                tracing::info!(sensor = %self.name, server = %self.server, station = %station, "SeedLink connected");
+            } else {
+                tracing::debug!(sensor = %self.name, server = %self.server, station = %station, "SeedLink connected");
+            }
             let resumed = position.sequence.is_some() && !by_time;
             by_time = false;
             let ended = self.stream(
@@ -231,18 +237,31 @@ impl StationLink {
                     by_time = true;
                 }
                 Ended::Lost(why) => {
-                    life.set(LinkState::Down);
-                    tracing::warn!(sensor = %self.name, server = %self.server, "SeedLink lost ({why}); reconnecting");
-                    sleep_unless_stopped(&stop, BACKOFF_START);
+                    let dropped = life.dropped();
+                    if dropped.log {
+                        tracing::warn!(sensor = %self.name, server = %self.server, "SeedLink lost ({why}); reconnecting{}", dropped.note());
+                    }
+                    sleep_unless_stopped(&stop, dropped.pause(&mut backoff));
                 }
             }
         }
         self.save(&position);
     }
 
+    /// Saves the position; a failure is logged once until a save works
+    /// again (it is tried every few seconds while data flow).
     fn save(&self, position: &Position) {
-        if let Err(e) = position.save(&self.state_path) {
-            tracing::error!(file = %self.state_path.display(), "cannot save the SeedLink position: {e}; a restart would begin as configured");
+        match position.save(&self.state_path) {
+            Ok(()) => {
+                if self.save_failing.swap(false, Ordering::Relaxed) {
+                    tracing::info!(file = %self.state_path.display(), "the SeedLink position is saved again");
+                }
+            }
+            Err(e) => {
+                if !self.save_failing.swap(true, Ordering::Relaxed) {
+                    tracing::error!(file = %self.state_path.display(), "cannot save the SeedLink position: {e}; a restart would begin as configured (logged again when it works)");
+                }
+            }
         }
     }
 
