@@ -13,8 +13,10 @@ use super::parse::{RecordError, Scanned, scan};
 
 /// The window a file is read in.
 pub const WINDOW: usize = 4 << 20;
-/// The longest record a window grows to hold; a longer one is reported as
-/// truncated where it starts, and the walk goes on after its first byte.
+/// The longest record a window grows to hold; a longer one (that the file
+/// does hold) is reported as truncated where it starts, and the walk goes
+/// on after its first byte: the one place where the walk in pieces
+/// differs from the walk of the whole.
 const MAX_RECORD: usize = 64 << 20;
 /// How far back of a window's end junk is looked at again: a record start
 /// needs up to this many bytes to be told from junk.
@@ -53,15 +55,29 @@ pub fn scan_file(file: &File, window: usize, mut each: impl FnMut(Scanned)) -> i
                 }
                 Err(RecordError::NotARecord) if k == last && !at_end => {
                     // Junk to the window's end: it may go on in the next.
-                    junk.get_or_insert(offset);
-                    next = (offset as u64 + 1).max(end - OVERLAP);
+                    // Its last OVERLAP bytes had too few after them to be
+                    // told from a record's start: they are looked at again.
+                    let resume = (offset as u64).max(end - OVERLAP);
+                    if resume > offset as u64 {
+                        junk.get_or_insert(offset);
+                    }
+                    next = resume;
                     break;
                 }
                 Err(RecordError::NotARecord) if s.offset == 0 && junk.is_some() => {
                     continue; // more of the junk already begun
                 }
-                Err(RecordError::Truncated { .. }) if !at_end => {
+                Err(RecordError::Truncated { need, .. })
+                    if !at_end && (offset + need) as u64 <= len =>
+                {
+                    // Longer than any window grows: refused where it
+                    // starts, and the walk goes on after its first byte.
                     next = offset as u64 + 1;
+                }
+                Err(RecordError::Truncated { .. }) => {
+                    // Cut short by the file's end: the walk ends, as the
+                    // walk of the whole file does.
+                    next = len;
                 }
                 _ => {}
             }
@@ -135,7 +151,10 @@ mod tests {
         bytes.extend_from_slice(&good[..good.len() / 3]);
         let want = whole(&bytes);
         assert!(want.len() > 10, "{want:?}");
-        for window in [512, 600, 777, 1000, 4096, 1 << 20] {
+        // Every window from 512 to 1600 bytes: so every record start and
+        // every junk byte falls at some window's end (the fuzzer found a
+        // record start one byte before a window's end taken for junk).
+        for window in (512..1600).chain([4096, 1 << 20]) {
             assert_eq!(walk(&bytes, window), want, "window {window}");
         }
     }

@@ -1,13 +1,23 @@
 //! A fuzzer that runs on stable Rust, with overflow checks and debug
 //! assertions on (the dev profile): structure-aware inputs for the wire
 //! decoders, the miniSEED reader, StationXML, the config and the whole
-//! pipeline, each run under `catch_unwind`. An input that panics is saved
-//! under `target/fuzz-crashes/` and the run exits 1.
+//! pipeline, and (`peers.rs`) for what peers and disks say: DataLink
+//! replies, SeedLink lines and packets, miniSEED 3 headers behind a good
+//! CRC, the DataLink spool. Each input runs under `catch_unwind`, with
+//! its memory counted and its time taken: an input that panics, allocates
+//! more than 64 MiB or takes more than 5 s is saved under
+//! `target/fuzz-crashes/` and the run exits 1.
 //!
 //!   cargo run --example fuzz -- [--seconds N] [--seed S] [--target NAME]
 //!
-//! Targets: binary, ascii, mseed, stationxml, config, pipeline (default:
-//! all, in turn). `.ci/run` runs it for two minutes.
+//! Targets: binary, ascii, mseed, mseed3, stationxml, config, datalink,
+//! seedlink, spool, pipeline (default: all, in turn). `.ci/run` runs it
+//! for two minutes.
+
+mod peers;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use std::io::Cursor;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -18,6 +28,51 @@ use huddle::config::Config;
 use huddle::format::wire::binary::{self, Flags, Frame, FrameHeader, SampleFormat};
 use huddle::format::wire::{BlockReader, BoardDecoder, StreamCounters, ascii};
 use huddle::pipeline::{Pipeline, SnapshotKind};
+
+/// The system allocator, counting: bytes held now, and the most held
+/// since the last reset, so an input that makes huddle reserve what a
+/// header claims is caught even when the reservation succeeds.
+struct Counting;
+
+static HELD: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+fn held(more: usize) {
+    let now = HELD.fetch_add(more, Ordering::Relaxed) + more;
+    PEAK.fetch_max(now, Ordering::Relaxed);
+}
+
+// SAFETY: every call is passed to `System` unchanged; only counted.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        held(layout.size());
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        held(layout.size());
+        unsafe { System.alloc_zeroed(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        HELD.fetch_sub(layout.size(), Ordering::Relaxed);
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if new_size > layout.size() {
+            held(new_size - layout.size());
+        } else {
+            HELD.fetch_sub(layout.size() - new_size, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// The most one input may hold at once, beyond what was held before it.
+const MEMORY_LIMIT: usize = 64 << 20;
+/// The longest one input may take.
+const TIME_LIMIT: Duration = Duration::from_secs(5);
 
 /// xorshift64*: fast, seedable, no dependency.
 struct Rng(u64);
@@ -294,7 +349,7 @@ fn corpus(target: &str) -> Vec<Vec<u8>> {
             .collect(),
         "stationxml" => vec![read("tests/data/mseed/huddle/station.xml")],
         "config" => vec![read("config/huddle.toml")],
-        _ => Vec::new(),
+        other => peers::corpus(other, root),
     }
 }
 
@@ -352,7 +407,60 @@ fn run_bytes(target: &str, data: &[u8]) {
                 std::hint::black_box(huddle::pipeline::plan::memory_warnings(&c));
             }
         }
-        _ => unreachable!(),
+        other => peers::run(other, data),
+    }
+}
+
+/// StationXML mutations that keep it XML-shaped: an element's opening tag
+/// repeated (deep nesting), a stretch repeated (many epochs, stages), a
+/// number swapped for an extreme; or bytes, as for any target.
+fn mutate_xml(rng: &mut Rng, data: &mut Vec<u8>) {
+    let opens: Vec<usize> = (0..data.len().saturating_sub(1))
+        .filter(|&i| data[i] == b'<' && data[i + 1].is_ascii_alphabetic())
+        .collect();
+    if opens.is_empty() || rng.chance(3) {
+        mutate(rng, data);
+        return;
+    }
+    let at = rng.pick(&opens);
+    let end = (at..data.len())
+        .find(|&i| data[i] == b'>')
+        .map_or(data.len(), |i| i + 1);
+    match rng.below(3) {
+        0 => {
+            let tag = data[at..end].to_vec();
+            let times = rng.pick(&[2, 100, 300, 1000]);
+            let piece: Vec<u8> = tag
+                .iter()
+                .copied()
+                .cycle()
+                .take(tag.len() * times)
+                .collect();
+            data.splice(at..at, piece);
+        }
+        1 => {
+            let to = (end + rng.below(4000)).min(data.len());
+            let piece = data[at..to].to_vec();
+            for _ in 0..rng.pick(&[1, 10, 50]) {
+                data.splice(to..to, piece.iter().copied());
+            }
+        }
+        _ => {
+            let to = (end..data.len())
+                .find(|&i| data[i] == b'<')
+                .unwrap_or(data.len());
+            let value = rng.pick(&[
+                "0",
+                "-0",
+                "NaN",
+                "inf",
+                "1e308",
+                "-1e-308",
+                "",
+                "99999999999999999999",
+            ]);
+            data.splice(end..to, value.bytes());
+        }
     }
 }
 
@@ -408,8 +516,12 @@ fn main() {
         "binary",
         "ascii",
         "mseed",
+        "mseed3",
         "stationxml",
         "config",
+        "datalink",
+        "seedlink",
+        "spool",
         "pipeline",
     ];
     let targets: Vec<&str> = match arg("--target") {
@@ -444,10 +556,27 @@ fn main() {
                     for _ in 0..1 + rng.below(3) {
                         mutate_config(&mut rng, &mut data);
                     }
+                } else if *target == "stationxml" {
+                    mutate_xml(&mut rng, &mut data);
                 } else {
                     mutate(&mut rng, &mut data);
                 }
+                let before = HELD.load(Ordering::Relaxed);
+                PEAK.store(before, Ordering::Relaxed);
+                let t = Instant::now();
                 let r = catch_unwind(AssertUnwindSafe(|| run_bytes(target, &data)));
+                let (took, most) = (t.elapsed(), PEAK.load(Ordering::Relaxed) - before);
+                let r = r.and_then(|()| {
+                    if most > MEMORY_LIMIT || took > TIME_LIMIT {
+                        eprintln!(
+                            "fuzz: {target}: an input held {} MiB and took {took:?}",
+                            most >> 20
+                        );
+                        Err(Box::new("over the limits") as Box<dyn std::any::Any + Send>)
+                    } else {
+                        Ok(())
+                    }
+                });
                 (data, r)
             };
             runs += 1;
