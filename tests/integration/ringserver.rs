@@ -816,3 +816,102 @@ fn ringserver_a_record_dated_2100_is_quarantined_and_silences_nothing() {
     }
     live.signal(nix::sys::signal::Signal::SIGTERM);
 }
+
+/// A SeedLink server of its own (no ringserver): each connection names a
+/// station, and gets that station's records of `hidden` in packets, with
+/// `extra` after the station's first `at` records when it is `station`.
+fn fake_seedlink(hidden: &Hidden, station: &str, at: usize, extra: Vec<u8>) -> String {
+    use std::io::{BufRead, BufReader, Write};
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let addr = listener.local_addr().unwrap().to_string();
+    let records: Vec<(String, Vec<u8>)> = hidden
+        .records
+        .iter()
+        .map(|(id, _, _, bytes)| (id.station.clone(), bytes.clone()))
+        .collect();
+    let station = station.to_owned();
+    std::thread::spawn(move || {
+        for s in listener.incoming().flatten() {
+            let (records, station, extra) = (records.clone(), station.clone(), extra.clone());
+            std::thread::spawn(move || {
+                let mut lines = BufReader::new(s.try_clone().unwrap()).lines();
+                let mut s = s;
+                let mut asked = String::new();
+                while let Some(Ok(line)) = lines.next() {
+                    let words: Vec<&str> = line.split_whitespace().collect();
+                    match words.first().copied() {
+                        Some("HELLO") => {
+                            let _ = s.write_all(b"SeedLink v3.1 (fake)\r\nhuddle tests\r\n");
+                        }
+                        Some("STATION") => {
+                            asked = words.get(1).unwrap_or(&"").to_string();
+                            let _ = s.write_all(b"OK\r\n");
+                        }
+                        Some("END") => break,
+                        _ => {
+                            let _ = s.write_all(b"OK\r\n");
+                        }
+                    }
+                }
+                let mine = records.iter().filter(|(sta, _)| *sta == asked);
+                let mut seq = 0u32;
+                let mut send = |bytes: &[u8]| {
+                    seq += 1;
+                    let mut packet = format!("SL{seq:06X}").into_bytes();
+                    packet.extend_from_slice(bytes);
+                    packet.resize(520, 0);
+                    s.write_all(&packet).is_ok()
+                };
+                for (k, (_, bytes)) in mine.enumerate() {
+                    if k == at && asked == station && !send(&extra) {
+                        return;
+                    }
+                    if !send(bytes) {
+                        return;
+                    }
+                }
+                std::thread::sleep(Duration::from_secs(60));
+            });
+        }
+    });
+    addr
+}
+
+/// Issue #22, finding 3, through the binary: in the middle of a station's
+/// stream, one SeedLink packet carries a miniSEED 3 record with a good CRC
+/// that claims 2^32 - 1 samples (16 GiB to reserve). It is refused and
+/// counted, logged once, and the run is the file's to the last digit.
+#[test]
+fn a_seedlink_record_claiming_four_billion_samples_costs_only_itself() {
+    let v3 = std::fs::read(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/mseed/codec/v3-steim2-512.mseed"),
+    )
+    .unwrap();
+    let scanned = huddle::format::mseed::scan(&v3).next().unwrap();
+    let mut record = v3[..scanned.result.unwrap().length].to_vec();
+    record[24..28].copy_from_slice(&u32::MAX.to_le_bytes());
+    record[28..32].fill(0);
+    let crc = huddle::format::mseed::crc32c(&record);
+    record[28..32].copy_from_slice(&crc.to_le_bytes());
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = fake_seedlink(&hidden, "HS1", 20, record);
+    let mut live = LiveRun::new(&hidden, &server);
+    live.start();
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let last = live.final_record();
+    assert_eq!(
+        last["health"][0]["stream"]["crc_failures"], 1,
+        "{}",
+        last["health"][0]
+    );
+    assert_same_as_the_file(&last, &hidden);
+    assert_eq!(
+        live.log().matches("cannot be decoded").count(),
+        1,
+        "{}",
+        live.log()
+    );
+}

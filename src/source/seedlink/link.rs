@@ -105,6 +105,8 @@ pub struct StationLink {
     quarantining: AtomicBool,
     /// Saving the position fails (logged once until it works again).
     save_failing: AtomicBool,
+    /// Records do not decode (logged once until one does again).
+    undecodable: AtomicBool,
 }
 
 /// Why a link ended.
@@ -159,6 +161,7 @@ impl StationLink {
             archive,
             quarantining: AtomicBool::new(false),
             save_failing: AtomicBool::new(false),
+            undecodable: AtomicBool::new(false),
         }
     }
 
@@ -339,11 +342,14 @@ impl StationLink {
             Ok(r) => r,
             Err(e) => {
                 merger.counters.crc_failures += 1;
-                tracing::debug!(sensor = %self.name, "a SeedLink record cannot be decoded: {e}");
+                if !self.undecodable.swap(true, Ordering::Relaxed) {
+                    tracing::warn!(sensor = %self.name, server = %self.server, "a SeedLink record cannot be decoded ({e}): left out, counted as crc_failures (logged once until one decodes again)");
+                }
                 self.publish(merger);
                 return true;
             }
         };
+        self.undecodable.store(false, Ordering::Relaxed);
         let h = &record.header;
         let lane = self
             .channels
