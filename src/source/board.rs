@@ -79,7 +79,10 @@ impl<S: ByteSource> Reader<S> {
                 match n {
                     Ok(0) => break "end of stream".to_string(),
                     Err(e) => break e.to_string(),
-                    Ok(n) => self.take(&read[..n], &mut buf),
+                    Ok(n) => {
+                        life.delivered();
+                        self.take(&read[..n], &mut buf)
+                    }
                 }
             };
             let dropped = life.dropped();

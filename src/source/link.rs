@@ -84,18 +84,20 @@ pub type SharedStatus = Arc<Mutex<BoardStatus>>;
 
 /// A link's life as the health figures show it, for boards and SeedLink
 /// stations alike: its state, failed opens, reconnects. It also tells a
-/// steady link from one that drops soon after every open (a server that
-/// accepts and hangs up, a port that opens and ends): such flapping backs
-/// off as failed opens do, and is logged at 1, 2, 4, 8 ... drops in a row,
-/// not twice a second for good.
+/// steady link from one that drops soon after every open with nothing
+/// delivered (a server that accepts and hangs up, a port that opens and
+/// ends): such flapping backs off as failed opens do, and is logged at 1,
+/// 2, 4, 8 ... drops in a row, not twice a second for good.
 pub struct LinkLife {
     status: SharedStatus,
     ever_up: bool,
     connected_at: Option<std::time::Instant>,
+    delivered: bool,
     flaps: u64,
 }
 
-/// A link up for less than this when it drops has flapped.
+/// A link up for less than this, with nothing delivered, when it drops
+/// has flapped.
 pub const STEADY: Duration = Duration::from_secs(10);
 
 /// What to do about a link that dropped.
@@ -113,6 +115,7 @@ impl LinkLife {
             status,
             ever_up: false,
             connected_at: None,
+            delivered: false,
             flaps: 0,
         }
     }
@@ -138,17 +141,24 @@ impl LinkLife {
             self.status.lock().unwrap().link.reconnects += 1;
         }
         self.connected_at = Some(std::time::Instant::now());
+        self.delivered = false;
         self.set(LinkState::Up);
         self.flaps == 0
+    }
+
+    /// The open link delivered data: whenever it drops, it was no flap.
+    pub fn delivered(&mut self) {
+        self.delivered = true;
     }
 
     /// The link dropped after an open.
     pub fn dropped(&mut self) -> Dropped {
         self.set(LinkState::Down);
-        let steady = self
-            .connected_at
-            .take()
-            .is_none_or(|t| t.elapsed() >= STEADY);
+        let steady = self.delivered
+            || self
+                .connected_at
+                .take()
+                .is_none_or(|t| t.elapsed() >= STEADY);
         self.flaps = if steady { 0 } else { self.flaps + 1 };
         Dropped {
             flaps: self.flaps,

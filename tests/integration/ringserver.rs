@@ -108,7 +108,9 @@ fn ringserver_seedlink_delivers_every_record_and_resumes_after_a_sequence_number
     // A new link resumes after the 30th packet kept: nothing again, nothing lost.
     let kept = got[29].0;
     let mut client = Client::connect(&server.addr(), Duration::from_millis(500)).unwrap();
-    client.subscribe(&selection, Start::After(kept)).unwrap();
+    client
+        .subscribe(&selection, Start::After(kept, None))
+        .unwrap();
     let rest = receive(&mut client, got.len() - 30);
     assert_eq!(rest[0].0, got[30].0, "resumed at the packet after {kept}");
     assert_eq!(rest, got[30..].to_vec());
@@ -503,6 +505,66 @@ fn ringserver_restarted_mid_stream_costs_no_segment() {
     let log = live.log();
     assert!(log.contains("SeedLink lost"), "{log}");
     assert_same_as_the_file(&live.final_record(), &hidden);
+}
+
+/// Issue #22, finding 14: ringserver killed (SIGKILL) mid-stream and
+/// started again discards its ring and numbers packets from 1 again. A
+/// link resumed with `DATA seq` alone was placed at a stranger's packet of
+/// that number (or past the ring's end, waiting for good): the group lost
+/// 25-31 s per station, here the whole second half of one. Resumed with
+/// `DATA seq time`, ringserver finds its packet `seq` is not the one taken
+/// and starts from that time: with the links back before the data, the
+/// run is the file's to the last digit; with the data first, ringserver
+/// cannot serve the first packet of its new ring over SeedLink 3 (the
+/// limit `start = "ring"` documents), so at most that one record of one
+/// station is lost, and counted as a gap.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_killed_and_started_with_a_new_ring_costs_no_segment() {
+    for links_first in [true, false] {
+        let tmp = tempfile::tempdir().unwrap();
+        let hidden = hidden_huddle(tmp.path());
+        let mut server = Ringserver::start(&tmp.path().join("rs"));
+        let mut live = LiveRun::new(&hidden, &server.addr());
+        live.start();
+        live.wait_connected(1);
+        let half = hidden.records.len() / 2;
+        feed(&server.addr(), &hidden.records[..half]);
+        live.wait_for(&ends_of(&hidden.records[..half], 200.0), "the first half");
+        server.kill();
+        std::thread::sleep(Duration::from_millis(1500));
+        server.start_again();
+        if links_first {
+            live.wait_connected(2);
+        }
+        feed(&server.addr(), &hidden.records[half..]);
+        live.wait_for(&hidden.ends, "everything");
+        live.signal(nix::sys::signal::Signal::SIGTERM);
+        let last = live.final_record();
+        if links_first {
+            assert_same_as_the_file(&last, &hidden);
+            continue;
+        }
+        let gaps: Vec<u64> = last["health"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|h| h["stream"]["gap_samples"].as_u64().unwrap())
+            .collect();
+        let (segments, file) = (
+            last["segments"].as_u64(),
+            hidden.file_final["segments"].as_u64(),
+        );
+        // One record of 512 bytes holds some 200 to 400 samples.
+        assert!(
+            gaps.iter().filter(|&&g| g > 0).count() <= 1 && gaps.iter().all(|&g| g <= 450),
+            "gap samples per station {gaps:?}"
+        );
+        assert!(
+            segments.unwrap() + 3 >= file.unwrap(),
+            "{segments:?} of {file:?}"
+        );
+    }
 }
 
 /// The hidden huddle, a ringserver and `huddle run` following it, its

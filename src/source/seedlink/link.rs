@@ -38,6 +38,10 @@ pub struct Position {
     pub server: String,
     /// The last packet taken.
     pub sequence: Option<u32>,
+    /// The data start of that packet's record (ns since 1970): a resume
+    /// names it, so a server whose ring was numbered anew is found out.
+    #[serde(default)]
+    pub packet_start_ns: Option<i64>,
     /// Per channel code: ns since 1970 just after its last sample.
     pub ends_ns: BTreeMap<String, i64>,
 }
@@ -192,7 +196,7 @@ impl StationLink {
                 let earliest_end = position.ends_ns.values().min().copied();
                 let start = match (position.sequence, self.start) {
                     (Some(_), _) if by_time => Start::Time(earliest_end.unwrap_or(0)),
-                    (Some(seq), _) => Start::After(seq),
+                    (Some(seq), _) => Start::After(seq, position.packet_start_ns),
                     (None, LinkStart::Now) => Start::Next,
                     // ringserver cannot serve the very first packet of
                     // its ring over SeedLink 3 (a TIME request skips it,
@@ -222,6 +226,7 @@ impl StationLink {
             } else {
                 tracing::debug!(sensor = %self.name, server = %self.server, station = %station, "SeedLink connected");
             }
+            let before = position.sequence;
             let resumed = position.sequence.is_some() && !by_time;
             by_time = false;
             let ended = self.stream(
@@ -233,6 +238,9 @@ impl StationLink {
                 resumed,
             );
             self.save(&position);
+            if position.sequence != before {
+                life.delivered();
+            }
             match ended {
                 Ended::Stopped => break,
                 Ended::Gone => {
@@ -276,8 +284,10 @@ impl StationLink {
         position: &mut Position,
         stop: &AtomicBool,
         rate_logged: &mut bool,
-        mut resumed: bool,
+        resumed: bool,
     ) -> Ended {
+        // Each channel's first record after a resume must continue it.
+        let mut unchecked = vec![resumed; self.channels.len()];
         let mut saved = Instant::now();
         let mut dirty = false;
         let mut pinged = false;
@@ -313,10 +323,19 @@ impl StationLink {
                 Err(e) => return Ended::Lost(e.to_string()),
             };
             pinged = false;
-            if !self.take(&packet.record, merger, position, rate_logged, &mut resumed) {
+            if !self.take(
+                &packet.record,
+                merger,
+                position,
+                rate_logged,
+                &mut unchecked,
+            ) {
                 return Ended::Gone;
             }
             position.sequence = Some(packet.sequence);
+            position.packet_start_ns = crate::format::mseed::parse_header(&packet.record)
+                .ok()
+                .map(|h| h.start_ns);
             dirty = true;
             if saved.elapsed() >= SAVE_EVERY {
                 self.save(position);
@@ -326,16 +345,16 @@ impl StationLink {
     }
 
     /// One record: onto the grid, and what every channel has, onwards.
-    /// With `resumed` (a link resumed after a saved packet), the first
-    /// record is checked to continue its channel; false if it comes after
-    /// a gap (then nothing is taken).
+    /// After a resume, each channel's first record (`unchecked`) is
+    /// checked to continue the channel; false if one comes after a gap
+    /// (then nothing is taken, and the link asks again by time).
     fn take(
         &self,
         bytes: &[u8],
         merger: &mut ChannelMerger,
         position: &mut Position,
         rate_logged: &mut bool,
-        resumed: &mut bool,
+        unchecked: &mut [bool],
     ) -> bool {
         merger.counters.bytes += bytes.len() as u64;
         let record = match parse_record(bytes) {
@@ -380,7 +399,7 @@ impl StationLink {
             self.publish(merger);
             return true;
         }
-        if std::mem::replace(resumed, false) {
+        if std::mem::replace(&mut unchecked[lane], false) {
             let continues = merger
                 .expected(lane)
                 .is_none_or(|e| merger.position(h.start_ns) <= e + 1);

@@ -44,7 +44,9 @@ pub struct Selection {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Start {
     Next,
-    After(u32),
+    /// After a packet taken earlier: its sequence number, and the data
+    /// start of its record if known.
+    After(u32, Option<i64>),
     /// ns since 1970.
     Time(i64),
 }
@@ -151,8 +153,16 @@ impl Client {
             Start::Next => self.command("DATA")?,
             // DATA names the next packet wanted (ringserver starts with
             // it, as libslink expects): the one after the last kept.
-            Start::After(seq) => {
-                self.command(&format!("DATA {:06X}", (seq + 1) % SEQUENCE_MODULUS))?
+            // With the data start of that packet too (as libslink sends
+            // it), ringserver checks that its packet `seq` is still the one
+            // we took; if not (its ring was discarded and numbered anew) it
+            // starts from that time instead of from a stranger's packet.
+            Start::After(seq, start_ns) => {
+                let next = (seq + 1) % SEQUENCE_MODULUS;
+                match start_ns {
+                    Some(t) => self.command(&format!("DATA {next:06X} {}", seedlink_time(t)))?,
+                    None => self.command(&format!("DATA {next:06X}"))?,
+                }
             }
             Start::Time(ns) => self.command(&format!("TIME {}", seedlink_time(ns)))?,
         }

@@ -102,6 +102,13 @@ impl Ringserver {
         let _ = self.child.wait();
     }
 
+    /// Kills it (SIGKILL, as the OOM killer or a power cut would): the ring
+    /// is not saved, and the next start begins a new one.
+    pub fn kill(&mut self) {
+        kill(Pid::from_raw(self.child.id() as i32), Signal::SIGKILL).unwrap();
+        let _ = self.child.wait();
+    }
+
     /// Starts it again on the same port and ring.
     pub fn start_again(&mut self) {
         self.child = spawn(&self.dir, self.port, self.starts, self.ring_bytes);
