@@ -1612,9 +1612,10 @@ fn add_seedlink_station(t: &Test, addr: &str) {
 }
 
 /// Issue #22, finding 13 (log floods): a SeedLink server that takes the
-/// whole handshake and then hangs up, every time. The link backs off as a
-/// failed open does and logs its drops at 1, 2, 4 ... in a row (it logged
-/// a connect and a loss twice a second, for good).
+/// whole handshake and then hangs up, every time, and a state that cannot
+/// be saved. The link backs off as a failed open does and logs its drops
+/// at 1, 2, 4 ... in a row, and the failed save once (it logged a connect,
+/// a loss and a failed save twice a second, for good).
 #[test]
 fn a_server_that_hangs_up_after_every_handshake_does_not_flood_the_log() {
     use std::io::{BufRead, BufReader};
@@ -1633,6 +1634,8 @@ fn a_server_that_hangs_up_after_every_handshake_does_not_flood_the_log() {
     let tmp = tempfile::tempdir().unwrap();
     let t = Test::new(tmp.path(), &three_binary_sensors(), 1.0);
     add_seedlink_station(&t, &addr);
+    // And its state cannot be saved: a directory where the file goes.
+    std::fs::create_dir_all(t.dir.join("state/huddle/seedlink-XX.SL.00.json.tmp")).unwrap();
     let _boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
     let daemon = t.start();
     std::thread::sleep(Duration::from_secs(8));
@@ -1652,4 +1655,9 @@ fn a_server_that_hangs_up_after_every_handshake_does_not_flood_the_log() {
     );
     assert_eq!(connected, 1, "{log}");
     assert!(log.contains("times in a row"), "{log}");
+    assert_eq!(
+        log_lines(&log, &["cannot save the SeedLink position"]),
+        1,
+        "{log}"
+    );
 }
