@@ -488,23 +488,38 @@ fn assert_same_as_the_file(live: &serde_json::Value, hidden: &Hidden) {
 #[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
 fn ringserver_restarted_mid_stream_costs_no_segment() {
     let tmp = tempfile::tempdir().unwrap();
-    let hidden = hidden_huddle(tmp.path());
-    let mut server = Ringserver::start(&tmp.path().join("rs"));
+    let (hidden, live) = through_a_restart(tmp.path(), Ringserver::stop, false);
+    assert!(live.log().contains("SeedLink lost"), "{}", live.log());
+    assert_same_as_the_file(&live.final_record(), &hidden);
+}
+
+/// The hidden huddle streamed through a ringserver that `restart` ends
+/// mid-stream before it is started again; with `links_first`, the second
+/// half is sent only when the links are back. Returns when the run has
+/// taken everything and stopped.
+fn through_a_restart(
+    tmp: &std::path::Path,
+    restart: fn(&mut Ringserver),
+    links_first: bool,
+) -> (Hidden, LiveRun) {
+    let hidden = hidden_huddle(tmp);
+    let mut server = Ringserver::start(&tmp.join("rs"));
     let mut live = LiveRun::new(&hidden, &server.addr());
     live.start();
     live.wait_connected(1);
     let half = hidden.records.len() / 2;
     feed(&server.addr(), &hidden.records[..half]);
     live.wait_for(&ends_of(&hidden.records[..half], 200.0), "the first half");
-    server.stop();
+    restart(&mut server);
     std::thread::sleep(Duration::from_millis(1500));
     server.start_again();
+    if links_first {
+        live.wait_connected(2);
+    }
     feed(&server.addr(), &hidden.records[half..]);
     live.wait_for(&hidden.ends, "everything");
     live.signal(nix::sys::signal::Signal::SIGTERM);
-    let log = live.log();
-    assert!(log.contains("SeedLink lost"), "{log}");
-    assert_same_as_the_file(&live.final_record(), &hidden);
+    (hidden, live)
 }
 
 /// Issue #22, finding 14: ringserver killed (SIGKILL) mid-stream and
@@ -523,23 +538,7 @@ fn ringserver_restarted_mid_stream_costs_no_segment() {
 fn ringserver_killed_and_started_with_a_new_ring_costs_no_segment() {
     for links_first in [true, false] {
         let tmp = tempfile::tempdir().unwrap();
-        let hidden = hidden_huddle(tmp.path());
-        let mut server = Ringserver::start(&tmp.path().join("rs"));
-        let mut live = LiveRun::new(&hidden, &server.addr());
-        live.start();
-        live.wait_connected(1);
-        let half = hidden.records.len() / 2;
-        feed(&server.addr(), &hidden.records[..half]);
-        live.wait_for(&ends_of(&hidden.records[..half], 200.0), "the first half");
-        server.kill();
-        std::thread::sleep(Duration::from_millis(1500));
-        server.start_again();
-        if links_first {
-            live.wait_connected(2);
-        }
-        feed(&server.addr(), &hidden.records[half..]);
-        live.wait_for(&hidden.ends, "everything");
-        live.signal(nix::sys::signal::Signal::SIGTERM);
+        let (hidden, live) = through_a_restart(tmp.path(), Ringserver::kill, links_first);
         let last = live.final_record();
         if links_first {
             assert_same_as_the_file(&last, &hidden);

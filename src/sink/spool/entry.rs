@@ -164,17 +164,23 @@ pub(crate) fn legacy_entries(bytes: &[u8]) -> Option<Vec<PackedRecord>> {
     (!out.is_empty()).then_some(out)
 }
 
+/// A record for the tests: `len` bytes of `i`, times from `i`.
+#[cfg(test)]
+pub(super) fn test_record(i: i64, len: usize) -> PackedRecord {
+    PackedRecord {
+        id: SeedId::parse("XX.A.00.HHZ").unwrap(),
+        start_ns: i,
+        last_ns: i + 9,
+        bytes: vec![i as u8; len],
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn record(i: i64) -> PackedRecord {
-        PackedRecord {
-            id: SeedId::parse("XX.A.00.HHZ").unwrap(),
-            start_ns: i,
-            last_ns: i + 9,
-            bytes: vec![i as u8; 100],
-        }
+        test_record(i, 100)
     }
 
     fn segment(n: i64) -> Vec<u8> {
