@@ -17,6 +17,8 @@ use rustfft::num_complex::Complex64;
 use serde::Serialize;
 
 use crate::config::Config;
+use crate::format::wire::WireFormat;
+use crate::pipeline::frame::Frame;
 use crate::pipeline::spectra::CsdMatrix;
 
 /// Above this (pivot-ratio estimate of the) condition number of `S_kj` a
@@ -149,6 +151,9 @@ pub struct SensorSlot {
     pub unit: String,
     /// Index of the sensor's first channel among all channels.
     pub offset: usize,
+    /// The frame its orientation is told in: east-north-up for SEED data
+    /// (miniSEED files, SeedLink), the channels' own for boards.
+    pub frame: crate::pipeline::frame::Frame,
 }
 
 impl Layout {
@@ -164,6 +169,10 @@ impl Layout {
                     channels: s.channels.clone(),
                     unit: s.unit.clone(),
                     offset,
+                    frame: match s.format {
+                        WireFormat::Mseed | WireFormat::Seedlink => Frame::of_seed(&s.channels),
+                        _ => Frame::Channels,
+                    },
                 };
                 offset += s.channels.len();
                 slot
@@ -263,6 +272,15 @@ pub struct RelativeResponse {
     pub yaw_deg: f64,
     pub pitch_deg: Option<f64>,
     pub roll_deg: Option<f64>,
+    /// The frame yaw, pitch and roll are told in: "ENU" (east, north, up,
+    /// from SEED orientation codes: yaw is about the vertical,
+    /// counterclockwise seen from above) or "channels" (a board's x, y, z).
+    pub frame: &'static str,
+    /// In the ENU frame: how far the sensor's north axis is turned east of
+    /// the reference's, clockwise seen from above (the seismological
+    /// azimuth; minus the yaw).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub azimuth_deg: Option<f64>,
     /// Relative gain of each channel (row norms of A_i A_j^-1).
     pub gain: Vec<f64>,
     /// How much sensor i's record lags the reference's, seconds.
@@ -603,13 +621,7 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
             .enumerate()
             .map(|(i, (plan, good))| {
                 let p = plan.as_ref()?;
-                fit_response(
-                    &m,
-                    &layout.sensors[0].name,
-                    &layout.sensors[i].channels,
-                    p.n,
-                    good,
-                )
+                fit_response(&m, &layout.sensors[0].name, &layout.sensors[i], p.n, good)
             })
             .collect(),
     };
@@ -912,7 +924,7 @@ fn response_terms(
 fn fit_response(
     m: &CsdMatrix,
     reference: &str,
-    channels: &[String],
+    sensor: &SensorSlot,
     n: usize,
     good: Vec<(usize, Matrix3<Complex64>)>,
 ) -> Option<RelativeResponse> {
@@ -990,7 +1002,7 @@ fn fit_response(
             .min_by(|a, b| a.0.total_cmp(&b.0));
         match best {
             Some((_, c, rotation)) => {
-                reversed_channel = channels.get(c).cloned();
+                reversed_channel = sensor.channels.get(c).cloned();
                 closest = rotation;
             }
             None => {
@@ -1002,8 +1014,8 @@ fn fit_response(
         }
     }
     // M = Q_i Q_j^T maps j's readings to i's; i's orientation relative to
-    // j is its transpose.
-    let r = closest.transpose();
+    // j is its transpose, told in the sensor's frame.
+    let r = sensor.frame.apply(&closest.transpose());
     let rotation_deg = ((r.trace() - 1.0) / 2.0)
         .clamp(-1.0, 1.0)
         .acos()
@@ -1023,6 +1035,8 @@ fn fit_response(
         yaw_deg: yaw,
         pitch_deg: pitch,
         roll_deg: roll,
+        frame: sensor.frame.name(),
+        azimuth_deg: matches!(sensor.frame, Frame::Enu(_)).then_some(-yaw),
         gain,
         time_offset_s: tau,
         bins: good.len(),

@@ -9,6 +9,7 @@
 pub mod align;
 pub mod estimate;
 mod fastsum;
+pub mod frame;
 pub mod plan;
 pub mod segment;
 pub mod spectra;

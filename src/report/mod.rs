@@ -707,12 +707,15 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
     for r in &record.relative_response {
         match &r.response {
             Some(x) => out.push_str(&format!(
-                "{:<10} rotation {:.3} deg (yaw {:.3}, pitch {}, roll {}), gain [{}], time offset {:.6} s over {} bins{}\n",
+                "{:<10} rotation {:.3} deg ({}: yaw {:.3}, pitch {}, roll {}{}), gain [{}], time offset {:.6} s over {} bins{}\n",
                 r.sensor,
                 x.rotation_deg,
+                x.frame,
                 x.yaw_deg,
                 x.pitch_deg.map_or("-".into(), |v| format!("{v:.3}")),
                 x.roll_deg.map_or("-".into(), |v| format!("{v:.3}")),
+                x.azimuth_deg
+                    .map_or(String::new(), |v| format!("; azimuth {v:.3}")),
                 x.gain.iter().map(|g| format!("{g:.4}")).collect::<Vec<_>>().join(", "),
                 x.time_offset_s,
                 x.bins,

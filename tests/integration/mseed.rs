@@ -1099,3 +1099,81 @@ fn an_odd_v3_source_id_costs_only_its_own_records() {
         );
     }
 }
+
+/// Issue #23, item 5: sensors turned +3 and -5 degrees about the vertical,
+/// written as miniSEED with SEED codes (read back Z, N, E) are reported as
+/// yaw +3 and -5 in an east-north-up frame, azimuth -3 and +5 (they came
+/// out as roll, the angles taken in Z, N, E order as if x, y, z). Both
+/// N/E and 1/2 codes.
+#[test]
+fn yaw_turns_of_seed_sensors_are_reported_as_yaw() {
+    for (east, north) in [("HNE", "HNN"), ("HN2", "HN1")] {
+        let tmp = tempfile::tempdir().unwrap();
+        let mut scenario = String::from(
+            r#"
+seed = 5
+duration_s = 900.0
+sample_rate_hz = 100.0
+[motion]
+background_psd = [1.0e-10, 8.0e-11, 6.0e-11]
+background_corr = 0.3
+background_band_hz = [0.5, 25.0]
+[spectra]
+segment_len = 512
+update_every_s = 300.0
+[output]
+bands_hz = [[1.0, 10.0]]
+"#,
+        );
+        for (i, yaw) in [0.0, 3.0, -5.0].iter().enumerate() {
+            scenario += &format!(
+                r#"
+[[sensor]]
+name = "y{i}"
+channels = ["{east}", "{north}", "HNZ"]
+counts_per_unit = 1.0e9
+unit = "m/s^2"
+format = "binary"
+orientation_deg = [{yaw}, 0.0, 0.0]
+noise_psd = 1.0e-15
+"#
+            );
+        }
+        let fixture = crate::common::simulate(&tmp.path().join("sim"), &scenario);
+        let mut config = huddle::config::Config::from_file(&fixture.join("huddle.toml")).unwrap();
+        for (i, s) in config.sensor.iter_mut().enumerate() {
+            s.id = Some(format!("XX.Y{i}.00"));
+        }
+        let named = tmp.path().join("named.toml");
+        std::fs::write(&named, config.to_toml()).unwrap();
+        let sds = tmp.path().join("sds");
+        let o = huddle(&[
+            "export",
+            fixture.to_str().unwrap(),
+            "--config",
+            named.to_str().unwrap(),
+            "--mseed",
+            sds.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = tmp.path().join("out");
+        let o = replay_ok(&sds, &out, &[]);
+        assert!(stdout(&o).contains("(ENU: yaw"), "{}", stdout(&o));
+        let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+        let last: Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+        let r = last["relative_response"].as_array().unwrap();
+        for (k, want) in [(1, 3.0), (2, -5.0)] {
+            let x = &r[k - 1];
+            assert_eq!(x["sensor"], format!("XX.Y{k}.00"));
+            assert_eq!(x["frame"], "ENU");
+            let yaw = x["yaw_deg"].as_f64().unwrap();
+            assert!((yaw - want).abs() < 0.02, "{east}: yaw {yaw} for {want}");
+            let azimuth = x["azimuth_deg"].as_f64().unwrap();
+            assert!((azimuth + want).abs() < 0.02, "{east}: azimuth {azimuth}");
+            for key in ["pitch_deg", "roll_deg"] {
+                let v = x[key].as_f64().unwrap();
+                assert!(v.abs() < 0.02, "{east}: {key} {v}");
+            }
+        }
+    }
+}
