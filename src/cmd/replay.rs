@@ -143,12 +143,12 @@ pub fn run(
     }
     if !plan.ignored.is_empty() {
         println!(
-            "  left out (not seismic components, or a slower stream of the same instrument): {}",
+            "  left out: {}",
             plan.ignored
                 .iter()
                 .map(|i| i.to_string())
                 .collect::<Vec<_>>()
-                .join(" ")
+                .join(", ")
         );
     }
     println!(

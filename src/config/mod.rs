@@ -240,7 +240,7 @@ pub const MAX_AVERAGE_SEGMENTS: usize = 1_000_000;
 /// The most memory the rolling window's transforms may take, bytes.
 pub const MAX_WINDOW_BYTES: f64 = 16.0 * (1u64 << 30) as f64;
 /// Units the outputs know; Peterson's models exist for the first two.
-pub const UNITS: [&str; 5] = ["m/s^2", "m/s", "m", "counts", "V"];
+pub const UNITS: [&str; 6] = ["m/s^2", "m/s", "m", "Pa", "counts", "V"];
 pub const LOG_LEVELS: [&str; 5] = ["error", "warn", "info", "debug", "trace"];
 /// A year: the longest history interval.
 pub const MAX_HISTORY_S: f64 = 3.2e7;

@@ -228,7 +228,7 @@ pub struct MseedPlan {
     /// The files and directories given.
     pub paths: Vec<PathBuf>,
     /// Channels left out: not seismic components, or slower streams.
-    pub ignored: Vec<crate::format::mseed::SeedId>,
+    pub ignored: Vec<crate::source::mseed::LeftOut>,
     /// Seconds every channel covers.
     pub common_s: f64,
 }
@@ -274,15 +274,24 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     let grouping = catalog.sensors()?;
     let groups = grouping.sensors;
     if groups.len() < 3 {
+        let found: Vec<String> = catalog.channel_ids().map(|id| id.to_string()).collect();
+        let left: Vec<String> = grouping.ignored.iter().map(|l| l.to_string()).collect();
         return Err(Error::Invalid(format!(
-            "{} sensor(s) in {} file(s) ({}); a huddle test needs at least three NET.STA.LOC; give the files of every sensor",
+            "{} sensor(s) in {} file(s) ({}); a huddle test needs at least three NET.STA.LOC; give the files of every sensor. The files hold {} channel(s): {}{}",
             groups.len(),
             catalog.files().len(),
             groups
                 .iter()
                 .map(|g| g.name.as_str())
                 .collect::<Vec<_>>()
-                .join(", ")
+                .join(", "),
+            found.len(),
+            found.join(" "),
+            if left.is_empty() {
+                String::new()
+            } else {
+                format!("; left out: {}", left.join(", "))
+            }
         )));
     }
     let mut rate = None;

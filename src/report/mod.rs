@@ -457,6 +457,9 @@ impl Record {
                 .iter()
                 .zip(&e.relative)
                 .skip(1)
+                // A single channel has no rotation to estimate: no entry,
+                // rather than a message about a multi-axis SNR it cannot have.
+                .filter(|(s, _)| s.channels.len() > 1)
                 .map(|(s, r)| {
                     let withheld =
                         withheld_because(r.as_ref(), e.segments, config.spectra.min_segments);
@@ -702,8 +705,11 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
         }
     }
     out.push_str(
-        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n\nrelative to the first sensor:\n",
+        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
     );
+    if !record.relative_response.is_empty() {
+        out.push_str("\nrelative to the first sensor:\n");
+    }
     for r in &record.relative_response {
         match &r.response {
             Some(x) => out.push_str(&format!(

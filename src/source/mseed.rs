@@ -74,7 +74,29 @@ pub struct SensorGroup {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grouping {
     pub sensors: Vec<SensorGroup>,
-    pub ignored: Vec<SeedId>,
+    pub ignored: Vec<LeftOut>,
+}
+
+/// A channel left out of the sensors, and why: an operator whose files give
+/// no sensor must see what was found and what to give instead.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LeftOut {
+    pub id: SeedId,
+    pub why: &'static str,
+}
+
+impl std::fmt::Display for LeftOut {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} ({})", self.id, self.why)
+    }
+}
+
+/// Whether a channel is a pressure sensor's (SEED instrument code D:
+/// infrasound, barometers, hydrophones): one channel each, grouped into
+/// sensors where no seismic channel is present.
+pub fn is_pressure(channel: &str) -> bool {
+    let c: Vec<char> = channel.chars().collect();
+    c.len() == 3 && c[1] == 'D'
 }
 
 /// Whether a channel can be a seismic sensor's component: a SEED code with
@@ -244,12 +266,22 @@ impl Catalog {
     pub fn sensors(&self) -> Result<Grouping> {
         let mut by_location: BTreeMap<String, Vec<SeedId>> = BTreeMap::new();
         let mut ignored = Vec::new();
+        // Pressure channels make the sensors of a huddle of pressure
+        // sensors; beside seismic ones they are left out (and said so).
+        let seismic = self.channels.keys().any(|id| is_seismic(&id.channel));
         for id in self.channels.keys() {
-            if is_seismic(&id.channel) {
+            let why = if is_seismic(&id.channel) || (!seismic && is_pressure(&id.channel)) {
                 by_location.entry(id.sensor()).or_default().push(id.clone());
+                continue;
+            } else if is_pressure(&id.channel) {
+                "a pressure channel: used where no seismic channel is given"
             } else {
-                ignored.push(id.clone());
-            }
+                "not a sensor's component: state of health, mass position or other"
+            };
+            ignored.push(LeftOut {
+                id: id.clone(),
+                why,
+            });
         }
         let mut sensors = Vec::new();
         for (name, channels) in by_location {
@@ -297,7 +329,10 @@ impl Catalog {
                         channels: chans,
                     });
                 } else {
-                    ignored.extend(chans);
+                    ignored.extend(chans.into_iter().map(|id| LeftOut {
+                        id,
+                        why: "a slower stream of the same instrument",
+                    }));
                 }
             }
         }

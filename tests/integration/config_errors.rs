@@ -398,3 +398,17 @@ fn seedlink_sensors_need_a_server_an_id_and_seed_channels() {
     ));
     assert_eq!(e.key.as_deref(), Some("daemon.datalink"));
 }
+
+/// Issue #23, item 3: pressure sensors (infrasound, barometers,
+/// hydrophones) take `unit = "Pa"`; it was refused.
+#[test]
+fn pressure_sensors_take_pascal() {
+    let pa = |name: &str| {
+        format!(
+            "name = \"{name}\"\nchannels = [\"HDF\"]\nformat = \"mseed\"\nunit = \"Pa\"\nid = \".{name}.\"\npaths = [\"data\"]"
+        )
+    };
+    let (a, b, c) = (pa("GEM1"), pa("GEM2"), pa("GEM3"));
+    let config = parse(&minimal("", &[&a, &b, &c])).unwrap();
+    assert!(config.sensor.iter().all(|s| s.unit == "Pa"));
+}

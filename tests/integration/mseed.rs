@@ -1177,3 +1177,96 @@ noise_psd = 1.0e-15
         }
     }
 }
+
+/// The fixture's vertical channels as the pressure channels (`HDF`) of
+/// loggers with blank network and location codes, one station each
+/// (`GEM0`, `GEM1`, `GEM2` for locations 00, 10, 20), written to `dir`.
+fn pressure_huddle(dir: &Path) {
+    std::fs::create_dir_all(dir).unwrap();
+    for f in ["XX.HUD.00", "XX.HUD.10", "XX.HUD.20.a", "XX.HUD.20.b"] {
+        let bytes = std::fs::read(data(&format!("huddle/{f}.mseed"))).unwrap();
+        let mut out = Vec::new();
+        for s in scan(&bytes) {
+            let h = s.result.unwrap();
+            if !h.id.channel.ends_with('Z') {
+                continue;
+            }
+            let mut r = bytes[s.offset..s.offset + h.length].to_vec();
+            r[8..13].copy_from_slice(format!("GEM{} ", &h.id.location[..1]).as_bytes());
+            r[13..15].copy_from_slice(b"  ");
+            r[15..18].copy_from_slice(b"HDF");
+            r[18..20].copy_from_slice(b"  ");
+            out.extend_from_slice(&r);
+        }
+        std::fs::write(dir.join(format!("{f}.mseed")), out).unwrap();
+    }
+}
+
+/// Issue #23, item 3: a huddle of pressure sensors (one `HDF` channel
+/// each, blank network and location codes, no config) groups into its
+/// loggers, and each one's three-channel floor is the one the same data
+/// give as the vertical channels of seismic sensors, bin for bin. No
+/// multi-axis message is said of a single channel. A directory with too
+/// few sensors says what channels it holds and why each was left out
+/// (it said "0 sensor(s) in 24 file(s) ()").
+#[test]
+fn a_huddle_of_pressure_sensors_replays_without_a_config() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (seismic, pressure) = (tmp.path().join("seismic"), tmp.path().join("pressure"));
+    std::fs::create_dir_all(&seismic).unwrap();
+    copy_huddle(&seismic, false);
+    pressure_huddle(&pressure);
+    let o = replay_ok(&pressure, &tmp.path().join("p-out"), &[]);
+    let text = stdout(&o);
+    assert!(text.contains("3 sensors"), "{text}");
+    assert!(
+        text.contains("sensor .GEM1. ") && text.contains("channels HDF"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("multi-axis") && !text.contains("relative to"),
+        "{text}"
+    );
+    replay_ok(&seismic, &tmp.path().join("s-out"), &[]);
+    let (p, s) = (
+        read_csv(&tmp.path().join("p-out/spectra.csv")),
+        read_csv(&tmp.path().join("s-out/spectra.csv")),
+    );
+    for (gem, hud) in [
+        (".GEM0..HDF", "XX.HUD.00.HNZ"),
+        (".GEM1..HDF", "XX.HUD.10.HNZ"),
+        (".GEM2..HDF", "XX.HUD.20.HHZ"),
+    ] {
+        for what in ["psd", "noise_three_channel"] {
+            let (a, b) = (
+                column(&p, &format!("{gem}.{what}")),
+                column(&s, &format!("{hud}.{what}")),
+            );
+            assert_eq!(a.len(), b.len());
+            for (x, y) in a.iter().zip(b).skip(1) {
+                assert!((x - y).abs() <= 1e-9 * y.abs(), "{gem} {what}: {x} vs {y}");
+            }
+        }
+    }
+    // Two loggers are not a huddle (yet): the message names what is there.
+    std::fs::remove_file(pressure.join("XX.HUD.00.mseed")).unwrap();
+    let o = huddle(&["replay", pressure.to_str().unwrap()]);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(
+        e.contains("The files hold 2 channel(s): .GEM1..HDF .GEM2..HDF"),
+        "{e}"
+    );
+    // Beside seismic channels, pressure channels are left out, and said so.
+    std::fs::copy(
+        data("huddle/XX.HUD.00.mseed"),
+        pressure.join("XX.HUD.00.mseed"),
+    )
+    .unwrap();
+    let o = huddle(&["replay", pressure.to_str().unwrap()]);
+    let e = format!("{}{}", stdout(&o), stderr(&o));
+    assert!(
+        e.contains(".GEM1..HDF (a pressure channel: used where no seismic channel is given)"),
+        "{e}"
+    );
+}
