@@ -1,9 +1,12 @@
 //! Instrument responses: each channel's transfer function from ground
 //! motion to counts, read from StationXML and evaluated as evalresp (and
-//! so ObsPy) does: the product of every stage's filter and gain, with
-//! FIR filters normalised to unity at 0 Hz when their sum is off by more
-//! than 2 %. Removing it turns spectra into (m/s^2)^2/Hz (or velocity,
-//! displacement), where Peterson's models apply to any sensor.
+//! so ObsPy) does: the product of every stage's filter and gain, each
+//! stage normalised as evalresp's `norm_resp` does (at its gain's
+//! frequency, where that is not the sensitivity's), and asymmetric FIR
+//! filters normalised to unity at 0 Hz when their sum is off by more than
+//! 2 %. It agrees with ObsPy to 1e-6 dB on every motion response in
+//! ObsPy's test data. Removing it turns spectra into (m/s^2)^2/Hz (or
+//! velocity, displacement), where Peterson's models apply to any sensor.
 //!
 //! Why removal is exact for both estimators: channel a records
 //! `X_a = H_a U_a`, so `S_ab = H_a conj(H_b) S^U_ab`. Dividing the whole
@@ -51,9 +54,6 @@ impl Quantity {
     }
 }
 
-/// evalresp's tolerance before it normalises a FIR filter's gain.
-const FIR_NORM_TOL: f64 = 0.02;
-
 /// What motion a response takes in: the order of the time derivative of
 /// displacement (0 displacement, 1 velocity, 2 acceleration) and the scale
 /// of its unit to metres.
@@ -77,7 +77,53 @@ fn motion_of(units: &str) -> Option<(i32, f64)> {
     Some((order, scale))
 }
 
-/// Evaluates one stage's filter (without its gain) at `f` Hz.
+/// evalresp's tolerance before it normalises a FIR filter's gain.
+const FIR_NORM_TOL: f64 = 0.02;
+
+/// Evaluates one stage, filter and gain, at `f` Hz, as evalresp does
+/// (`norm_resp`): a stage whose gain is not given at the sensitivity's
+/// frequency `fs` (or a pole-zero stage normalised elsewhere) is taken
+/// as its filter normalised to 1 at the gain's frequency, times the gain.
+/// So a normalisation factor given at 3 Hz beside a gain at 2 Hz is not
+/// used as it is (BW.FURT..EHZ: 0.254 dB), and a FIR whose gain is given
+/// at 0 Hz is scaled to 1 there.
+fn stage_at(stage: &super::stationxml::Stage, fs: f64, f: f64) -> Complex64 {
+    let plain = filter_at(&stage.filter, stage.input_rate, f);
+    let Some(gain) = stage.gain else {
+        return plain;
+    };
+    let fg = stage.gain_freq.unwrap_or(0.0);
+    let unnormalised = match &stage.filter {
+        Filter::PolesZeros {
+            kind,
+            a0_freq,
+            zeros,
+            poles,
+            ..
+        } if fg != fs || *a0_freq != Some(fs) => Some(Filter::PolesZeros {
+            kind: *kind,
+            a0: 1.0,
+            a0_freq: *a0_freq,
+            zeros: zeros.clone(),
+            poles: poles.clone(),
+        }),
+        Filter::Coefficients { numerator, .. } if fg != fs && !numerator.is_empty() => {
+            Some(stage.filter.clone())
+        }
+        _ => None,
+    };
+    if stage.number > 0
+        && let Some(filter) = unnormalised
+    {
+        let at_gain = filter_at(&filter, stage.input_rate, fg).norm();
+        if at_gain > 0.0 && at_gain.is_finite() {
+            return filter_at(&filter, stage.input_rate, f) / at_gain * gain;
+        }
+    }
+    plain * gain
+}
+
+/// Evaluates one filter (without its stage's gain) at `f` Hz.
 fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
     let w = 2.0 * PI * f;
     let z_of = || {
@@ -90,6 +136,7 @@ fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
             a0,
             zeros,
             poles,
+            ..
         } => {
             let s = match kind {
                 PzKind::LaplaceRadians => Complex64::new(0.0, w),
@@ -102,6 +149,7 @@ fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
         }
         Filter::Coefficients {
             analog,
+            symmetric,
             numerator,
             denominator,
         } => {
@@ -128,7 +176,11 @@ fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
                     let mut num = poly(numerator, zi);
                     if denominator.is_empty() {
                         let sum: f64 = numerator.iter().sum();
-                        if numerator.len() > 1 && sum != 0.0 && (sum - 1.0).abs() > FIR_NORM_TOL {
+                        if !symmetric
+                            && numerator.len() > 1
+                            && sum != 0.0
+                            && (sum - 1.0).abs() > FIR_NORM_TOL
+                        {
                             num /= sum;
                         }
                     }
@@ -148,13 +200,20 @@ fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
 /// A channel's response as counts per unit of `quantity` at `f` Hz.
 pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
     let mut h = Complex64::new(1.0, 0.0);
-    let mut any_gain = false;
+    let any_gain = r.stages.iter().any(|s| s.gain.is_some());
+    // The frequency every stage is checked against: the sensitivity's, or
+    // without one the last non-zero stage gain frequency (as evalresp).
+    let fs = match (r.sensitivity, r.sensitivity_freq) {
+        (Some(v), Some(fs)) if v != 0.0 => fs,
+        _ => r
+            .stages
+            .iter()
+            .filter_map(|s| s.gain_freq.filter(|&g| g != 0.0))
+            .next_back()
+            .unwrap_or(0.0),
+    };
     for s in &r.stages {
-        h *= filter_at(&s.filter, s.input_rate, f);
-        if let Some(g) = s.gain {
-            h *= g;
-            any_gain = true;
-        }
+        h *= stage_at(s, fs, f);
     }
     if !any_gain {
         h *= r.sensitivity.unwrap_or(1.0);

@@ -27,6 +27,8 @@ pub struct Response {
     /// Units the first stage (else the overall sensitivity) takes in.
     pub input_units: String,
     pub sensitivity: Option<f64>,
+    /// The frequency the overall sensitivity is given at.
+    pub sensitivity_freq: Option<f64>,
     pub stages: Vec<Stage>,
 }
 
@@ -35,6 +37,8 @@ pub struct Stage {
     pub number: u32,
     pub filter: Filter,
     pub gain: Option<f64>,
+    /// The frequency the stage gain is given at (`StageGain/Frequency`).
+    pub gain_freq: Option<f64>,
     /// The rate into this stage (its decimation's input), for digital filters.
     pub input_rate: Option<f64>,
 }
@@ -46,6 +50,8 @@ pub enum Filter {
     PolesZeros {
         kind: PzKind,
         a0: f64,
+        /// The frequency `a0` normalises the poles and zeros at.
+        a0_freq: Option<f64>,
         zeros: Vec<Complex64>,
         poles: Vec<Complex64>,
     },
@@ -53,6 +59,9 @@ pub enum Filter {
     /// denominator); `analog` ones are polynomials in s = i*2*pi*f.
     Coefficients {
         analog: Option<PzKind>,
+        /// A FIR given by half its coefficients (`Symmetry` EVEN or ODD),
+        /// expanded here: evalresp checks only asymmetric FIRs' sums.
+        symmetric: bool,
         numerator: Vec<f64>,
         denominator: Vec<f64>,
     },
@@ -192,6 +201,7 @@ fn response(r: roxmltree::Node) -> Response {
             .or_else(|| sens.and_then(units))
             .unwrap_or_default(),
         sensitivity: number(sens.and_then(|s| child(s, "Value"))),
+        sensitivity_freq: number(sens.and_then(|s| child(s, "Frequency"))),
         stages,
     }
 }
@@ -233,6 +243,7 @@ fn stage(s: roxmltree::Node) -> Stage {
                     .unwrap_or(""),
             ),
             a0: number(child(pz, "NormalizationFactor")).unwrap_or(1.0),
+            a0_freq: number(child(pz, "NormalizationFrequency")),
             zeros: complex_list(pz, "Zero"),
             poles: complex_list(pz, "Pole"),
         }
@@ -243,6 +254,7 @@ fn stage(s: roxmltree::Node) -> Stage {
         let values = |name| children(c, name).filter_map(|n| number(Some(n))).collect();
         Filter::Coefficients {
             analog: (!kind.to_ascii_uppercase().contains("DIGITAL")).then(|| pz_kind(kind)),
+            symmetric: false,
             numerator: values("Numerator"),
             denominator: values("Denominator"),
         }
@@ -266,6 +278,7 @@ fn stage(s: roxmltree::Node) -> Stage {
         };
         Filter::Coefficients {
             analog: None,
+            symmetric: matches!(symmetry.as_str(), "EVEN" | "ODD"),
             numerator: full,
             denominator: Vec::new(),
         }
@@ -280,6 +293,7 @@ fn stage(s: roxmltree::Node) -> Stage {
         number: stage_number,
         filter,
         gain,
+        gain_freq: child(s, "StageGain").and_then(|g| number(child(g, "Frequency"))),
         input_rate,
     }
 }

@@ -1270,3 +1270,62 @@ fn a_huddle_of_pressure_sensors_replays_without_a_config() {
         "{e}"
     );
 }
+
+/// Issue #23, item 1: every motion response in ObsPy's test data (RESP
+/// and StationXML, written as StationXML by ObsPy: `tests/data/responses/
+/// make_responses.py`) evaluates to ObsPy's (evalresp's) amplitude within
+/// 0.001 dB at 25 frequencies, BW.FURT..EHZ included (it was 0.254 dB off:
+/// its normalisation is given at 3 Hz, its stage gain at 2 Hz). A stage
+/// huddle does not evaluate (a response list, a polynomial) is refused
+/// with the SEED id.
+#[test]
+fn real_responses_equal_obspy_evalresp_within_0_001_db() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/responses");
+    let expected: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).unwrap()).unwrap();
+    let (mut checked, mut refused, mut worst) = (0, Vec::new(), Vec::new());
+    let mut overall: f64 = 0.0;
+    for (file, entries) in expected["files"].as_object().unwrap() {
+        let path = dir.join(file);
+        let epochs = huddle::format::stationxml::read(&path).unwrap();
+        for (key, want) in entries.as_object().unwrap() {
+            let (sid, time) = key.split_once('@').unwrap();
+            let t = huddle::time::parse_time_ns(time.trim_end_matches('Z')).unwrap();
+            let r = match huddle::format::response::select(&epochs, sid, Some(t), &path) {
+                Ok(r) => r,
+                Err(e) => {
+                    assert!(e.to_string().contains(sid), "{file} {sid}: {e}");
+                    refused.push(format!("{file} {sid}: {e}"));
+                    continue;
+                }
+            };
+            let freqs = want["freqs"].as_array().unwrap();
+            let amps = want["amp"].as_array().unwrap();
+            let mut max_db: f64 = 0.0;
+            for (f, a) in freqs.iter().zip(amps) {
+                let (f, a) = (f.as_f64().unwrap(), a.as_f64().unwrap());
+                let ours = huddle::format::response::evaluate(r, Quantity::Acceleration, f).norm();
+                let err = 20.0 * (ours / a).log10();
+                if err.abs() > max_db.abs() {
+                    max_db = err;
+                }
+            }
+            checked += 1;
+            overall = overall.max(max_db.abs());
+            if max_db.abs() >= 0.001 {
+                worst.push(format!("{file} {sid}: {max_db:+.5} dB"));
+            }
+        }
+    }
+    eprintln!(
+        "{checked} responses within {overall:.6} dB of ObsPy; {} refused",
+        refused.len()
+    );
+    assert!(checked >= 30, "{checked} responses checked");
+    assert!(refused.len() <= 4, "refused: {refused:#?}");
+    assert!(
+        worst.is_empty(),
+        "{} of {checked} off by 0.001 dB or more: {worst:#?}\nrefused: {refused:#?}",
+        worst.len()
+    );
+}
