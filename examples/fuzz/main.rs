@@ -11,7 +11,7 @@
 //!   cargo run --example fuzz -- [--seconds N] [--seed S] [--target NAME]
 //!
 //! Targets: binary, ascii, mseed, mseed3, stationxml, config, datalink,
-//! seedlink, spool, pipeline (default: all, in turn). `.ci/run` runs it
+//! seedlink, spool, resp, pipeline (default: all, in turn). `.ci/run` runs it
 //! for two minutes.
 
 mod peers;
@@ -522,6 +522,7 @@ fn main() {
         "datalink",
         "seedlink",
         "spool",
+        "resp",
         "pipeline",
     ];
     let targets: Vec<&str> = match arg("--target") {

@@ -1,8 +1,8 @@
 //! Fuzz targets for what comes from peers and disks rather than boards:
 //! a DataLink server's replies, a SeedLink server's lines and packets,
 //! miniSEED 3 headers (with their CRCs made good, so the checks behind the
-//! CRC are reached), and the DataLink spool's files. The clients are the
-//! real ones, over a loopback socket to a server that says the fuzzed
+//! CRC are reached), the DataLink spool's files, and RESP inventories. The
+//! clients are the real ones, over a loopback socket to a server that says the fuzzed
 //! bytes and hangs up.
 
 use std::io::{Read, Write};
@@ -90,6 +90,13 @@ pub fn corpus(target: &str, root: &Path) -> Vec<Vec<u8>> {
             drop(spool);
             vec![std::fs::read(dir.path().join("000000000000.spool")).unwrap_or_default()]
         }
+        "resp" => std::fs::read_dir(root.join("tests/data/responses/resp"))
+            .into_iter()
+            .flatten()
+            .filter_map(|e| e.ok())
+            .map(|e| std::fs::read(e.path()).unwrap_or_default())
+            .filter(|b| b.len() < 20_000)
+            .collect(),
         _ => Vec::new(),
     }
 }
@@ -196,6 +203,20 @@ pub fn run(target: &str, data: &[u8]) {
                 .expect("read")
                 .expect("the new record");
             assert_eq!(r, record(99));
+        }
+        "resp" => {
+            let text = String::from_utf8_lossy(data);
+            if let Ok(epochs) = huddle::format::resp::parse(&text, Path::new("fuzz.resp")) {
+                for e in epochs.iter().filter_map(|e| e.response.as_ref()) {
+                    for f in [0.01, 1.0, 20.0] {
+                        std::hint::black_box(huddle::format::response::evaluate(
+                            e,
+                            huddle::config::Quantity::Acceleration,
+                            f,
+                        ));
+                    }
+                }
+            }
         }
         _ => unreachable!(),
     }

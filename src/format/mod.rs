@@ -3,7 +3,9 @@
 //! ([`mseed`]), StationXML ([`stationxml`]) and the evaluation of the
 //! responses it describes ([`response`]).
 
+pub mod inventory;
 pub mod mseed;
+pub mod resp;
 pub mod response;
 pub mod stationxml;
 pub mod wire;

@@ -7,7 +7,6 @@ use rustfft::num_complex::Complex64;
 use crate::config::{Config, ResponseConfig};
 use crate::error::Result;
 use crate::format::response::{ChannelResponses, evaluate, select};
-use crate::format::stationxml;
 
 /// Every channel of `config` (in layout order): 1/H at each FFT bin of
 /// the segment, for the epoch valid at `time_ns` (the latest one when the
@@ -17,7 +16,7 @@ pub fn responses_for(
     rc: &ResponseConfig,
     time_ns: Option<i64>,
 ) -> Result<ChannelResponses> {
-    let epochs = stationxml::read(&rc.inventory)?;
+    let epochs = crate::format::inventory::read(&rc.inventory)?;
     let len = config.spectra.segment_len;
     let bins = len / 2 + 1;
     let mut inverse = Vec::new();

@@ -1271,13 +1271,14 @@ fn a_huddle_of_pressure_sensors_replays_without_a_config() {
     );
 }
 
-/// Issue #23, item 1: every motion response in ObsPy's test data (RESP
-/// and StationXML, written as StationXML by ObsPy: `tests/data/responses/
-/// make_responses.py`) evaluates to ObsPy's (evalresp's) amplitude within
-/// 0.001 dB at 25 frequencies, BW.FURT..EHZ included (it was 0.254 dB off:
-/// its normalisation is given at 3 Hz, its stage gain at 2 Hz). A stage
-/// huddle does not evaluate (a response list, a polynomial) is refused
-/// with the SEED id.
+/// Issue #23, items 1 and 2: every motion response in ObsPy's test data
+/// (RESP and StationXML, written as StationXML by ObsPy, and the RESP
+/// files as they are: `tests/data/responses/make_responses.py`) evaluates
+/// to ObsPy's (evalresp's) amplitude within 0.001 dB at 25 frequencies,
+/// BW.FURT..EHZ included (it was 0.254 dB off: its normalisation is given
+/// at 3 Hz, its stage gain at 2 Hz; and RESP was refused as "not valid
+/// XML"). A stage huddle does not evaluate (a response list, a
+/// polynomial) is refused with the SEED id.
 #[test]
 fn real_responses_equal_obspy_evalresp_within_0_001_db() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/responses");
@@ -1285,9 +1286,18 @@ fn real_responses_equal_obspy_evalresp_within_0_001_db() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("expected.json")).unwrap()).unwrap();
     let (mut checked, mut refused, mut worst) = (0, Vec::new(), Vec::new());
     let mut overall: f64 = 0.0;
+    // Each StationXML file, and each RESP file as it is (huddle's RESP
+    // reader), against the same values.
+    let mut sources = Vec::new();
     for (file, entries) in expected["files"].as_object().unwrap() {
-        let path = dir.join(file);
-        let epochs = huddle::format::stationxml::read(&path).unwrap();
+        sources.push((dir.join(file), entries));
+        if let Some(resp) = expected["resp"][file].as_str() {
+            sources.push((dir.join("resp").join(resp), entries));
+        }
+    }
+    for (path, entries) in sources {
+        let file = path.file_name().unwrap().to_string_lossy().into_owned();
+        let epochs = huddle::format::inventory::read(&path).unwrap();
         for (key, want) in entries.as_object().unwrap() {
             let (sid, time) = key.split_once('@').unwrap();
             let t = huddle::time::parse_time_ns(time.trim_end_matches('Z')).unwrap();
@@ -1318,14 +1328,59 @@ fn real_responses_equal_obspy_evalresp_within_0_001_db() {
         }
     }
     eprintln!(
-        "{checked} responses within {overall:.6} dB of ObsPy; {} refused",
+        "{checked} responses within {overall:.6} dB of ObsPy; {} refused: {refused:#?}",
         refused.len()
     );
-    assert!(checked >= 30, "{checked} responses checked");
+    assert!(checked >= 80, "{checked} responses checked");
     assert!(refused.len() <= 4, "refused: {refused:#?}");
     assert!(
         worst.is_empty(),
         "{} of {checked} off by 0.001 dB or more: {worst:#?}\nrefused: {refused:#?}",
         worst.len()
+    );
+}
+
+/// Issue #23, item 2, through the binary: `--inventory` takes a directory
+/// of StationXML and RESP files alike (the fixture's StationXML beside
+/// ObsPy's RESP files gives the same spectra as the StationXML alone),
+/// and a dataless SEED volume is refused with the ObsPy command that
+/// converts it.
+#[test]
+fn an_inventory_directory_of_resp_and_stationxml_files_and_dataless_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("data");
+    std::fs::create_dir_all(&dir).unwrap();
+    copy_huddle(&dir, false);
+    let inv = tmp.path().join("inventory");
+    std::fs::create_dir_all(&inv).unwrap();
+    std::fs::copy(data("huddle/station.xml"), inv.join("station.xml")).unwrap();
+    let resp = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/responses/resp");
+    for f in ["RESP.BW.FURT..EHZ", "RESP.NZ.CRLZ.10.HHZ.mac"] {
+        std::fs::copy(resp.join(f), inv.join(f)).unwrap();
+    }
+    let out = |name: &str| tmp.path().join(name);
+    let (a, b) = (out("one"), out("dir"));
+    let one = data("huddle/station.xml");
+    replay_ok(&dir, &a, &["--inventory", one.to_str().unwrap()]);
+    replay_ok(&dir, &b, &["--inventory", inv.to_str().unwrap()]);
+    assert_eq!(
+        std::fs::read_to_string(a.join("spectra.csv")).unwrap(),
+        std::fs::read_to_string(b.join("spectra.csv")).unwrap()
+    );
+    let dataless = tmp.path().join("BW.dataless");
+    let mut volume = b"000001V 010009402.3121992,001,00:00:00.0000~".to_vec();
+    volume.resize(4096, b' ');
+    std::fs::write(&dataless, volume).unwrap();
+    let o = huddle(&[
+        "replay",
+        dir.to_str().unwrap(),
+        "--inventory",
+        dataless.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("a dataless SEED volume") && stderr(&o).contains("read_inventory("),
+        "{}",
+        stderr(&o)
     );
 }

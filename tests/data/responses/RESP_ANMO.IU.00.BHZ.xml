@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:49.665488Z</Created>
+  <Created>2026-12-17T14:37:14.770223Z</Created>
   <Network code="IU">
     <Station code="ANMO">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:49.663092Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:14.768458Z</CreationDate>
       <Channel code="BHZ" startDate="2002-11-19T21:07:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

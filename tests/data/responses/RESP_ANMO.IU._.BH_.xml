@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:52.834041Z</Created>
+  <Created>2026-12-17T14:37:16.735995Z</Created>
   <Network code="IU">
     <Station code="ANMO">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BH1" startDate="2002-11-19T21:07:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -473,7 +473,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BH2" startDate="2002-11-19T21:07:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -934,7 +934,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BHZ" startDate="2002-11-19T21:07:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -1395,7 +1395,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BH1" startDate="2004-08-06T16:00:00.000000Z" endDate="2007-05-30T19:50:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -1768,7 +1768,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BH1" startDate="2007-05-30T19:50:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -2141,7 +2141,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BH2" startDate="2004-08-06T16:00:00.000000Z" endDate="2007-05-30T19:50:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -2514,7 +2514,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BH2" startDate="2007-05-30T19:50:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -2887,7 +2887,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BHZ" startDate="2002-11-19T21:07:00.000000Z" endDate="2007-05-30T19:50:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -3260,7 +3260,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.818141Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.726459Z</CreationDate>
       <Channel code="BHZ" startDate="2007-05-30T19:50:00.000000Z" endDate="2008-06-30T00:00:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:52.967211Z</Created>
+  <Created>2026-12-17T14:37:16.816178Z</Created>
   <Network code="BK">
     <Station code="DANT">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.966662Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.815785Z</CreationDate>
       <Channel code="LCL" startDate="2016-11-18T12:00:00.000000Z" endDate="2599-12-31T23:59:59.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

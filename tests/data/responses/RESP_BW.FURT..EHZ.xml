@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:52.993856Z</Created>
+  <Created>2026-12-17T14:37:16.834244Z</Created>
   <Network code="BW">
     <Station code="FURT">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:52.991623Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.832916Z</CreationDate>
       <Channel code="EHZ" startDate="2001-01-01T00:00:00.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

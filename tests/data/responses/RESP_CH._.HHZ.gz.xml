@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.323630Z</Created>
+  <Created>2026-12-17T14:37:17.044826Z</Created>
   <Network code="CH">
     <Station code="LLS">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.319478Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.042263Z</CreationDate>
       <Channel code="HHZ" startDate="1999-01-19T00:00:00.000000Z" endDate="2004-03-25T00:00:00.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -491,7 +491,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.319478Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.042263Z</CreationDate>
       <Channel code="HHZ" startDate="2004-03-25T00:00:00.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.006801Z</Created>
+  <Created>2026-12-17T14:37:16.843734Z</Created>
   <Network code="IU">
     <Station code="HRV">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.005989Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.843247Z</CreationDate>
       <Channel code="BHZ" startDate="2010-02-17T03:08:00.000000Z" endDate="2010-04-29T15:13:00.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

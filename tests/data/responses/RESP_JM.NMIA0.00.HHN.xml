@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.033585Z</Created>
+  <Created>2026-12-17T14:37:16.860292Z</Created>
   <Network code="JM">
     <Station code="NMIA0">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.031019Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.858811Z</CreationDate>
       <Channel code="HNN" startDate="2013-10-08T00:00:00.000000Z" endDate="2599-12-31T23:59:59.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.394020Z</Created>
+  <Created>2026-12-17T14:37:17.089638Z</Created>
   <Network code="NZ">
     <Station code="CRLZ">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.390628Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.087457Z</CreationDate>
       <Channel code="HHZ" startDate="2003-03-12T00:00:00.000000Z" locationCode="10">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

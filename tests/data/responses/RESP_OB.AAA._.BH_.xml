@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.471873Z</Created>
+  <Created>2026-12-17T14:37:17.140129Z</Created>
   <Network code="OP">
     <Station code="AAA">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.467775Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.137560Z</CreationDate>
       <Channel code="BHE" startDate="1996-05-10T00:00:00.000000Z" endDate="2599-12-31T23:59:59.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>
@@ -469,7 +469,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.467775Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.137560Z</CreationDate>
       <Channel code="BHN" startDate="1996-05-10T00:00:00.000000Z" endDate="2599-12-31T23:59:59.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.144308Z</Created>
+  <Created>2026-12-17T14:37:16.928230Z</Created>
   <Network code="XF">
     <Station code="H1100">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.142352Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.927149Z</CreationDate>
       <Channel code="LHZ" startDate="2004-06-21T05:46:26.000000Z" endDate="2005-12-31T23:59:59.000000Z" locationCode="02">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

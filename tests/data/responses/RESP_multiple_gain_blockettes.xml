@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.157655Z</Created>
+  <Created>2026-12-17T14:37:16.937562Z</Created>
   <Network code="US">
     <Station code="BMN">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.156890Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.937077Z</CreationDate>
       <Channel code="LLZ" startDate="1995-01-01T00:00:00.000000Z" endDate="1997-01-14T00:08:00.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.167309Z</Created>
+  <Created>2026-12-17T14:37:16.944498Z</Created>
   <Network code="PS">
     <Station code="GTC1">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.166722Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.944047Z</CreationDate>
       <Channel code="EGE" startDate="1993-04-01T00:00:00.000000Z" endDate="2599-12-31T23:59:59.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

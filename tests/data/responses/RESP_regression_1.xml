@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.206915Z</Created>
+  <Created>2026-12-17T14:37:16.968195Z</Created>
   <Network code="CR">
     <Station code="BRJN">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.200467Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.964577Z</CreationDate>
       <Channel code="BHE" startDate="2009-01-01T00:00:00.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

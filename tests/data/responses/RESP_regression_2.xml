@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.238166Z</Created>
+  <Created>2026-12-17T14:37:16.989484Z</Created>
   <Network code="US">
     <Station code="AAM">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.235681Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:16.987885Z</CreationDate>
       <Channel code="VH1" startDate="2011-05-02T19:07:00.000000Z" endDate="2599-12-31T23:59:59.000000Z" locationCode="00">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

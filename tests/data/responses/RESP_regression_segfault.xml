@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.253845Z</Created>
+  <Created>2026-12-17T14:37:17.000844Z</Created>
   <Network code="IB">
     <Station code="E034">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.252731Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.000115Z</CreationDate>
       <Channel code="HHE" startDate="2008-06-03T00:00:00.000000Z" endDate="2009-09-14T23:59:59.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

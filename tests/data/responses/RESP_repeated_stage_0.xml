@@ -3,7 +3,7 @@
   <Source>ObsPy's obspy.io.xseed version 1.5.2</Source>
   <Module>ObsPy 1.5.2</Module>
   <ModuleURI>https://www.obspy.org</ModuleURI>
-  <Created>2026-12-17T14:26:53.274295Z</Created>
+  <Created>2026-12-17T14:37:17.015666Z</Created>
   <Network code="BN">
     <Station code="WR0">
       <Latitude unit="DEGREES">0.0</Latitude>
@@ -12,7 +12,7 @@
       <Site>
         <Name/>
       </Site>
-      <CreationDate>2026-12-17T14:26:53.273435Z</CreationDate>
+      <CreationDate>2026-12-17T14:37:17.015114Z</CreationDate>
       <Channel code="SHZ" startDate="1996-03-01T00:00:00.000000Z" endDate="1999-01-03T00:00:00.000000Z" locationCode="">
         <Latitude unit="DEGREES">0.0</Latitude>
         <Longitude unit="DEGREES">0.0</Longitude>

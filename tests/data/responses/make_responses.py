@@ -1,10 +1,11 @@
 """Real instrument responses and ObsPy's evaluation of them, for huddle's
-tests (issue #23, item 1).
+tests (issue #23, items 1 and 2).
 
 Every motion response in ObsPy's own test data, RESP files and
 StationXML files alike, is written here as StationXML (RESP files by
-ObsPy's RESP reader, StationXML files as ObsPy reads and writes them),
-and evaluated by ObsPy (`get_evalresp_response_for_frequencies`, which
+ObsPy's RESP reader, StationXML files as ObsPy reads and writes them);
+the RESP files are also copied as they are, into resp/, so huddle's own
+RESP reader is checked on them. All are evaluated by ObsPy (`get_evalresp_response_for_frequencies`, which
 is evalresp) at log-spaced frequencies, in acceleration. huddle must
 agree to 0.001 dB. Run with ObsPy installed:
 
@@ -13,6 +14,7 @@ agree to 0.001 dB. Run with ObsPy installed:
 import glob
 import json
 import os
+import shutil
 
 import numpy as np
 import obspy
@@ -36,7 +38,7 @@ def candidates():
 
 
 def main():
-    expected = {}
+    expected, resp_files = {}, {}
     for path, fmt in candidates():
         try:
             inv = read_inventory(path, format=fmt)
@@ -76,9 +78,13 @@ def main():
         out = os.path.join(HERE, name)
         inv.write(out, format="STATIONXML")
         expected[name] = entries
+        if fmt == "RESP" and not path.endswith(".gz"):
+            os.makedirs(os.path.join(HERE, "resp"), exist_ok=True)
+            shutil.copy(path, os.path.join(HERE, "resp", os.path.basename(path)))
+            resp_files[name] = os.path.basename(path)
         print(f"{os.path.relpath(path, ROOT)} -> {name}: {len(entries)} channel(s)")
     with open(os.path.join(HERE, "expected.json"), "w") as f:
-        json.dump({"obspy": obspy.__version__, "files": expected}, f, indent=0)
+        json.dump({"obspy": obspy.__version__, "files": expected, "resp": resp_files}, f, indent=0)
 
 
 if __name__ == "__main__":
