@@ -55,12 +55,12 @@ impl RawConfig {
             }
         }
         let sensors = self.sensor.get_ref();
-        if sensors.len() < 3 {
+        if sensors.len() < 2 {
             return Err(at.error(
                 Some(self.sensor.span()),
                 "sensor",
                 format!(
-                    "{} sensor table(s); a huddle test needs at least three [[sensor]] tables",
+                    "{} sensor table(s); a huddle test needs at least two [[sensor]] tables (two give Holcomb's upper bound, three or more the three-channel and multi-axis estimates)",
                     sensors.len()
                 ),
             ));

@@ -273,11 +273,11 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     let catalog = Catalog::scan(paths)?;
     let grouping = catalog.sensors()?;
     let groups = grouping.sensors;
-    if groups.len() < 3 {
+    if groups.len() < 2 {
         let found: Vec<String> = catalog.channel_ids().map(|id| id.to_string()).collect();
         let left: Vec<String> = grouping.ignored.iter().map(|l| l.to_string()).collect();
         return Err(Error::Invalid(format!(
-            "{} sensor(s) in {} file(s) ({}); a huddle test needs at least three NET.STA.LOC; give the files of every sensor. The files hold {} channel(s): {}{}",
+            "{} sensor(s) in {} file(s) ({}); a huddle test needs at least two NET.STA.LOC (three for more than an upper bound); give the files of every sensor. The files hold {} channel(s): {}{}",
             groups.len(),
             catalog.files().len(),
             groups

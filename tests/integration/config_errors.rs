@@ -115,10 +115,12 @@ fn unknown_enum_value_lists_the_choices() {
 }
 
 #[test]
-fn fewer_than_three_sensors() {
-    let e = error_of(&minimal("", &[S1, S2]));
+fn fewer_than_two_sensors() {
+    let e = error_of(&minimal("", &[S1]));
     assert_eq!(e.key.as_deref(), Some("sensor"));
-    assert!(e.message.contains("at least three"), "{e}");
+    assert!(e.message.contains("at least two"), "{e}");
+    // Two are a huddle (Holcomb's bound), issue #23, item 4.
+    assert_eq!(parse(&minimal("", &[S1, S2])).unwrap().sensor.len(), 2);
 }
 
 #[test]

@@ -796,3 +796,69 @@ fn band_intervals_cover_the_truth_on_misaligned_sensors() {
         "multi-axis coverage {multi:.3}"
     );
 }
+
+/// Issue #23, item 4: two sensors are a huddle too. Holcomb's estimate
+/// (`S_aa - |S_ab|`) is the result, in records as
+/// `two_sensor_upper_bound` and in the table marked `<=`, with no
+/// three-channel or multi-axis figures; on two equal-gain sensors under
+/// motion 20 dB above their noise it is within 1 dB of the simulated noise.
+#[test]
+fn a_two_sensor_huddle_gives_holcombs_bound() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut scenario = String::from(
+        r#"
+seed = 9
+duration_s = 1800.0
+sample_rate_hz = 100.0
+[motion]
+background_psd = [1.0e-12, 1.0e-12, 1.0e-12]
+background_corr = 0.3
+background_band_hz = [0.5, 25.0]
+[spectra]
+segment_len = 512
+update_every_s = 600.0
+[output]
+bands_hz = [[1.0, 10.0]]
+"#,
+    );
+    for (i, noise) in [1.0e-14, 2.0e-14].iter().enumerate() {
+        scenario += &format!(
+            "\n[[sensor]]\nname = \"s{}\"\nchannels = [\"x\", \"y\", \"z\"]\ncounts_per_unit = 1.0e9\nunit = \"m/s^2\"\nformat = \"binary\"\nnoise_psd = {noise:e}\n",
+            i + 1
+        );
+    }
+    let fixture = simulate(&tmp.path().join("sim"), &scenario);
+    let out = tmp.path().join("out");
+    let o = huddle_cmd(&[
+        "replay",
+        fixture.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(table.contains("<= "), "{table}");
+    let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let last: serde_json::Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    let channels = last["channels"].as_array().unwrap();
+    assert_eq!(channels.len(), 6);
+    for ch in channels {
+        let band = &ch["bands"][0];
+        assert!(
+            band["three_channel"].is_null() && band["multi_axis"].is_null(),
+            "{band}"
+        );
+        let got = band["two_sensor_upper_bound"]["noise_db"].as_f64().unwrap();
+        let truth = if ch["sensor"] == "s1" {
+            1.0e-14f64
+        } else {
+            2.0e-14
+        };
+        let want = 10.0 * truth.log10(); // (m/s^2)^2/Hz
+        assert!(
+            (got - want).abs() < 1.0,
+            "{}: {got:.2} dB, truth {want:.2}",
+            ch["channel"]
+        );
+    }
+}

@@ -351,14 +351,10 @@ fn bad_inputs_name_the_file_and_the_fix() {
         "{}",
         stderr(&o)
     );
-    // Two sensors are not a huddle.
-    let o = huddle(&[
-        "replay",
-        data("huddle/XX.HUD.00.mseed").to_str().unwrap(),
-        data("huddle/XX.HUD.10.mseed").to_str().unwrap(),
-    ]);
+    // One sensor is not a huddle.
+    let o = huddle(&["replay", data("huddle/XX.HUD.00.mseed").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(65));
-    assert!(stderr(&o).contains("at least three"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("at least two"), "{}", stderr(&o));
     // An inventory without a motion input is refused, naming the channel.
     let xml = std::fs::read_to_string(data("huddle/station.xml"))
         .unwrap()
@@ -1248,15 +1244,13 @@ fn a_huddle_of_pressure_sensors_replays_without_a_config() {
             }
         }
     }
-    // Two loggers are not a huddle (yet): the message names what is there.
+    // One logger is not a huddle: the message names what is there.
     std::fs::remove_file(pressure.join("XX.HUD.00.mseed")).unwrap();
+    std::fs::remove_file(pressure.join("XX.HUD.10.mseed")).unwrap();
     let o = huddle(&["replay", pressure.to_str().unwrap()]);
     assert!(!o.status.success());
     let e = stderr(&o);
-    assert!(
-        e.contains("The files hold 2 channel(s): .GEM1..HDF .GEM2..HDF"),
-        "{e}"
-    );
+    assert!(e.contains("The files hold 1 channel(s): .GEM2..HDF"), "{e}");
     // Beside seismic channels, pressure channels are left out, and said so.
     std::fs::copy(
         data("huddle/XX.HUD.00.mseed"),
@@ -1266,7 +1260,7 @@ fn a_huddle_of_pressure_sensors_replays_without_a_config() {
     let o = huddle(&["replay", pressure.to_str().unwrap()]);
     let e = format!("{}{}", stdout(&o), stderr(&o));
     assert!(
-        e.contains(".GEM1..HDF (a pressure channel: used where no seismic channel is given)"),
+        e.contains(".GEM2..HDF (a pressure channel: used where no seismic channel is given)"),
         "{e}"
     );
 }
