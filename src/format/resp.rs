@@ -49,24 +49,15 @@ impl Parts {
                 numerator: self.numerator,
                 denominator: self.denominator,
             },
-            Some((61, _)) => {
-                let c = self.numerator;
-                let full = match self.symmetry {
-                    'C' => c.iter().chain(c.iter().rev()).copied().collect(),
-                    'B' if !c.is_empty() => c
-                        .iter()
-                        .chain(c[..c.len() - 1].iter().rev())
-                        .copied()
-                        .collect(),
-                    _ => c,
-                };
-                Filter::Coefficients {
-                    analog: None,
-                    symmetric: matches!(self.symmetry, 'B' | 'C'),
-                    numerator: full,
-                    denominator: Vec::new(),
-                }
-            }
+            // Symmetry A: all coefficients; B: odd, C: even (halves).
+            Some((61, _)) => super::stationxml::fir(
+                self.numerator,
+                match self.symmetry {
+                    'C' => Some(true),
+                    'B' => Some(false),
+                    _ => None,
+                },
+            ),
             Some((55, _)) => Filter::Unsupported("a response list stage (blockette 55)".into()),
             Some((62, _)) => {
                 Filter::Unsupported("a Polynomial stage (blockette 62, a non-linear sensor)".into())

@@ -267,21 +267,14 @@ fn stage(s: roxmltree::Node) -> Stage {
             .unwrap_or("NONE")
             .trim()
             .to_ascii_uppercase();
-        let full = match symmetry.as_str() {
-            "EVEN" => c.iter().chain(c.iter().rev()).copied().collect(),
-            "ODD" if !c.is_empty() => c
-                .iter()
-                .chain(c[..c.len() - 1].iter().rev())
-                .copied()
-                .collect(),
-            _ => c,
-        };
-        Filter::Coefficients {
-            analog: None,
-            symmetric: matches!(symmetry.as_str(), "EVEN" | "ODD"),
-            numerator: full,
-            denominator: Vec::new(),
-        }
+        fir(
+            c,
+            match symmetry.as_str() {
+                "EVEN" => Some(true),
+                "ODD" => Some(false),
+                _ => None,
+            },
+        )
     } else if child(s, "ResponseList").is_some() {
         Filter::Unsupported("a ResponseList stage".into())
     } else if child(s, "Polynomial").is_some() {
@@ -295,6 +288,27 @@ fn stage(s: roxmltree::Node) -> Stage {
         gain,
         gain_freq: child(s, "StageGain").and_then(|g| number(child(g, "Frequency"))),
         input_rate,
+    }
+}
+
+/// A FIR filter from its coefficients as given: all of them (`even`
+/// None), or the first half of a symmetric one, with (`Some(false)`, odd
+/// length) or without (`Some(true)`) a centre to mirror about.
+pub(crate) fn fir(c: Vec<f64>, even: Option<bool>) -> Filter {
+    let numerator = match even {
+        Some(true) => c.iter().chain(c.iter().rev()).copied().collect(),
+        Some(false) if !c.is_empty() => c
+            .iter()
+            .chain(c[..c.len() - 1].iter().rev())
+            .copied()
+            .collect(),
+        _ => c,
+    };
+    Filter::Coefficients {
+        analog: None,
+        symmetric: even.is_some(),
+        numerator,
+        denominator: Vec::new(),
     }
 }
 
