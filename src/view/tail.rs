@@ -305,6 +305,10 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 num(&b["band_hz"][1]).unwrap_or(0.0)
             );
             let three = num(&b["three_channel"]["noise_db"]);
+            // Where only two sensors have the channel: Holcomb's estimate,
+            // shown in the 3-chan column as the upper bound it is.
+            let bound = num(&b["two_sensor_upper_bound"]["noise_db"])
+                .filter(|_| b["three_channel"].is_null());
             let multi = num(&b["multi_axis"]["noise_db"]);
             let snr = num(&b["multi_axis"]["snr_db"]).or(num(&b["three_channel"]["snr_db"]));
             let disagree = match (three, multi) {
@@ -355,8 +359,11 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 db(multi),
                 crate::report::ci_text(ci),
                 snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
-                db(three),
+                bound.map_or_else(|| db(three), |x| format!("<={x:.1}")),
             );
+            if bound.is_some() {
+                note("<= only two sensors have the channel: Holcomb's two-sensor estimate, an upper bound of the noise (where the motion dominates)".into());
+            }
             if wide {
                 row += &format!(
                     " {:>8} {:>8}",

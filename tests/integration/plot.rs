@@ -149,3 +149,34 @@ fn period_axis_and_truth_overlay() {
     assert!(!o.status.success());
     assert!(stderr(&o).contains("truth.csv"), "{}", stderr(&o));
 }
+
+/// Issue #23, item 4: a two-sensor huddle's plot draws Holcomb's estimate
+/// and labels it the upper bound it is.
+#[test]
+fn a_two_sensor_huddle_plots_its_upper_bound() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mseed = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        mseed.join("XX.HUD.00.mseed").to_str().unwrap(),
+        mseed.join("XX.HUD.10.mseed").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = tmp.path().join("noise.svg");
+    let o = huddle(&[
+        "plot",
+        out.join("spectra.csv").to_str().unwrap(),
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("XX.HUD.00.HNZ &lt;= 2-sensor bound")
+            || text.contains("XX.HUD.00.HNZ <= 2-sensor bound"),
+        "the bound is in the legend"
+    );
+}

@@ -208,3 +208,34 @@ fn follows_a_growing_file_across_rotation_and_truncation() {
     }
     let _ = Instant::now();
 }
+
+/// Issue #23, item 4: a two-sensor huddle's floors show in `tail` as the
+/// upper bound they are (`<=`, with a note), not as `-`.
+#[test]
+fn a_two_sensor_huddle_shows_its_upper_bound() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mseed = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        mseed.join("XX.HUD.00.mseed").to_str().unwrap(),
+        mseed.join("XX.HUD.10.mseed").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = Command::new(env!("CARGO_BIN_EXE_huddle"))
+        .args(["tail", "--once", out.to_str().unwrap()])
+        .env("COLUMNS", "200")
+        .output()
+        .unwrap();
+    let text = stdout(&o);
+    assert!(
+        text.contains("XX.HUD.00.HNZ") && text.contains("<=-4.8"),
+        "{text}"
+    );
+    assert!(
+        text.contains("Holcomb's two-sensor estimate, an upper bound"),
+        "{text}"
+    );
+}

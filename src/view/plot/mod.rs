@@ -40,6 +40,9 @@ pub struct Curves {
     /// Three-channel with the others rotated onto this sensor.
     pub three_channel_rotated: Option<Vec<f64>>,
     pub multi_axis: Option<Vec<f64>>,
+    /// Holcomb's two-sensor estimate, where only two sensors have the
+    /// channel: an upper bound, drawn and labelled as one.
+    pub two_sensor: Option<Vec<f64>>,
     /// The multi-axis estimate's 90 % interval, per bin: (low, high).
     pub multi_axis_ci: Option<(Vec<f64>, Vec<f64>)>,
     /// The simulator's true noise, where a truth.csv was given or found.
@@ -148,6 +151,7 @@ impl PlotData {
                 three_channel: col(&format!("{id}.noise_three_channel")),
                 three_channel_rotated: col(&format!("{id}.noise_three_channel_rotated")),
                 multi_axis: col(&format!("{id}.noise_multi_axis")),
+                two_sensor: col(&format!("{id}.noise_two_sensor_upper_bound")),
                 multi_axis_ci: col(&format!("{id}.noise_multi_axis_lo90"))
                     .zip(col(&format!("{id}.noise_multi_axis_hi90"))),
                 truth: None,
@@ -532,7 +536,7 @@ fn draw<DB: DrawingBackend>(
     };
 
     for (g, (name, members)) in groups.iter().enumerate() {
-        // (member, kind, pieces): kinds psd, three, rotated, multi, truth.
+        // (member, kind, pieces): kinds psd, three, rotated, multi, bound, truth.
         let series: Vec<(usize, &str, Vec<Line>)> = members
             .iter()
             .enumerate()
@@ -547,6 +551,9 @@ fn draw<DB: DrawingBackend>(
                 }
                 if let Some(m) = c.multi_axis.as_ref().map(|v| prepare(v)) {
                     s.push((i, "multi", to_x(runs(freqs, |k| to_db(m[k])))));
+                }
+                if let Some(b) = c.two_sensor.as_ref().map(|v| prepare(v)) {
+                    s.push((i, "bound", to_x(runs(freqs, |k| to_db(b[k])))));
                 }
                 if let Some(t) = c.truth.as_ref().map(|v| prepare(v)) {
                     s.push((i, "truth", to_x(runs(freqs, |k| to_db(t[k])))));
@@ -596,6 +603,7 @@ fn draw<DB: DrawingBackend>(
                 "psd" => (color, 1, Dash::Dotted, format!("{id} PSD")),
                 "three" => (color, 1, Dash::Dashed, format!("{id} 3-channel")),
                 "rotated" => (color, 2, Dash::Long, format!("{id} 3-ch. rotated")),
+                "bound" => (color, 1, Dash::Long, format!("{id} <= 2-sensor bound")),
                 "truth" => (BLACK, 1, Dash::Solid, format!("{id} truth")),
                 _ => (color, 2, Dash::Solid, format!("{id} multi-axis")),
             };
