@@ -155,16 +155,8 @@ fn period_axis_and_truth_overlay() {
 #[test]
 fn a_two_sensor_huddle_plots_its_upper_bound() {
     let tmp = tempfile::tempdir().unwrap();
-    let mseed = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        mseed.join("XX.HUD.00.mseed").to_str().unwrap(),
-        mseed.join("XX.HUD.10.mseed").to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_two_sensors(&out);
     let svg = tmp.path().join("noise.svg");
     let o = huddle(&[
         "plot",

@@ -214,16 +214,8 @@ fn follows_a_growing_file_across_rotation_and_truncation() {
 #[test]
 fn a_two_sensor_huddle_shows_its_upper_bound() {
     let tmp = tempfile::tempdir().unwrap();
-    let mseed = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        mseed.join("XX.HUD.00.mseed").to_str().unwrap(),
-        mseed.join("XX.HUD.10.mseed").to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_two_sensors(&out);
     let o = Command::new(env!("CARGO_BIN_EXE_huddle"))
         .args(["tail", "--once", out.to_str().unwrap()])
         .env("COLUMNS", "200")

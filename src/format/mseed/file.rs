@@ -100,7 +100,9 @@ pub fn scan_file(file: &File, window: usize, mut each: impl FnMut(Scanned)) -> i
     Ok(len)
 }
 
-fn read_at_most(file: &File, buf: &mut [u8], at: u64) -> io::Result<usize> {
+/// Reads `buf.len()` bytes at `at`, or as many as the file has there:
+/// how many were read.
+pub fn read_at_most(file: &File, buf: &mut [u8], at: u64) -> io::Result<usize> {
     let mut got = 0;
     while got < buf.len() {
         match file.read_at(&mut buf[got..], at + got as u64) {

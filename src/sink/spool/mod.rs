@@ -184,12 +184,9 @@ impl Spool {
         while s.segments.len() > 1
             && s.segments.iter().map(|g| g.len).sum::<u64>() + entry.len() as u64 > self.max_bytes
         {
-            let old = s.segments.pop_front().expect("more than one");
-            dropped += old.entries - s.head_entries;
-            s.head_offset = 0;
-            s.head_entries = 0;
-            s.reader = None;
-            let _ = std::fs::remove_file(segment_path(&self.dir, old.number));
+            let unsent = s.segments[0].entries - s.head_entries;
+            self.remove_oldest(s);
+            dropped += unsent;
         }
         s.lost.full += dropped;
         if dropped > 0 {
@@ -243,11 +240,7 @@ impl Spool {
         loop {
             // A finished segment that is not the last is all sent: it goes.
             while s.segments.len() > 1 && s.head_offset >= s.segments[0].len {
-                let old = s.segments.pop_front().expect("more than one");
-                s.head_offset = 0;
-                s.head_entries = 0;
-                s.reader = None;
-                let _ = std::fs::remove_file(segment_path(&self.dir, old.number));
+                self.remove_oldest(&mut s);
                 self.save_head(&mut s);
             }
             if s.segments.front().is_some_and(|g| s.head_offset < g.len) {
@@ -316,13 +309,7 @@ impl Spool {
         let (offset, len) = (s.head_offset, s.segments[0].len);
         let file = &s.reader.as_ref().expect("opened by the caller").1;
         let mut rest = vec![0u8; (len - offset) as usize];
-        let mut got = 0;
-        while got < rest.len() {
-            match file.read_at(&mut rest[got..], offset + got as u64)? {
-                0 => break,
-                n => got += n,
-            }
-        }
+        let got = crate::format::mseed::file::read_at_most(file, &mut rest, offset)?;
         rest.truncate(got);
         // Damage to the end of the segment costs every entry thought to be
         // left in it.
@@ -345,6 +332,15 @@ impl Spool {
         s.head_offset += skip;
         self.save_head(s);
         Ok(())
+    }
+
+    /// Deletes the oldest segment; the head moves to the start of the next.
+    fn remove_oldest(&self, s: &mut State) {
+        let old = s.segments.pop_front().expect("a segment to remove");
+        s.head_offset = 0;
+        s.head_entries = 0;
+        s.reader = None;
+        let _ = std::fs::remove_file(segment_path(&self.dir, old.number));
     }
 
     /// Moves the head past a record the server acknowledged.

@@ -204,3 +204,17 @@ pub fn replay(dir: &Path, out: &Path) -> (Vec<(String, Vec<f64>)>, Vec<serde_jso
 pub fn read_truth_toml(dir: &Path) -> toml::Value {
     toml::from_str(&std::fs::read_to_string(dir.join("truth.toml")).unwrap()).unwrap()
 }
+
+/// Replays two of the miniSEED fixture's sensors (XX.HUD.00 and .10) into
+/// `out`: a two-sensor huddle.
+pub fn replay_two_sensors(out: &Path) {
+    let mseed = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mseed/huddle");
+    let o = huddle(&[
+        "replay",
+        mseed.join("XX.HUD.00.mseed").to_str().unwrap(),
+        mseed.join("XX.HUD.10.mseed").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
