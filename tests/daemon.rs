@@ -1644,9 +1644,10 @@ fn a_server_that_hangs_up_after_every_handshake_does_not_flood_the_log() {
     let log = t.log();
     let lost = log_lines(&log, &["SeedLink lost"]);
     let connected = log_lines(&log, &["INFO", "SeedLink connected"]);
-    // Backing off 0.5, 1, 2, 4 s: about 5 handshakes in 8 s, not 16.
+    // Backing off 0.5, 1, 2, 4 s: about 5 opens in 8 s, not 16; each
+    // opens one link per channel, three handshakes.
     assert!(
-        (2..=7).contains(&handshakes),
+        (6..=21).contains(&handshakes),
         "{handshakes} handshakes\n{log}"
     );
     assert!(

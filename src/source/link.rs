@@ -35,6 +35,10 @@ pub struct LinkHealth {
     /// [`FUTURE_LIMIT_NS`] ahead of the host's clock): they neither move
     /// the station's clock nor its saved state.
     pub records_quarantined: u64,
+    /// SeedLink samples given up because another channel of the sensor
+    /// sent nothing for longer than `daemon.max_stall_s` while they waited
+    /// (a gap of the sensor, counted in `gap_samples` too).
+    pub unmerged_samples: u64,
 }
 
 /// How far ahead of the host's clock a live record's time may be: a

@@ -129,8 +129,9 @@ impl ChannelMerger {
 
     /// Bounds what waits for a silent channel: a channel holding more than
     /// `max` samples drops its oldest (counted as `gap_samples`; the
-    /// sensor has nothing to put beside them).
-    pub fn bound(&mut self, max: usize) {
+    /// sensor has nothing to put beside them). Returns how many.
+    pub fn bound(&mut self, max: usize) -> u64 {
+        let mut dropped = 0;
         for lane in &mut self.lanes {
             let held = lane.buffered();
             if held > max {
@@ -146,10 +147,13 @@ impl ChannelMerger {
                         break;
                     }
                 }
-                self.counters.gap_samples += lane.drop_before(cut);
+                let n = lane.drop_before(cut);
+                self.counters.gap_samples += n;
                 self.counters.index_gaps += 1;
+                dropped += n;
             }
         }
+        dropped
     }
 
     /// The next stretch that every channel has, as one block.

@@ -415,6 +415,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             n("overflow_frames")
         );
         let stalls = h["alignment"]["stalls"].as_u64().unwrap_or(0);
+        let unmerged = h["link"]["unmerged_samples"].as_u64().unwrap_or(0);
         let mut line = format!("  {:<6} {:<4} {}", text(&h["sensor"]), state, figures);
         if stalls > 0 {
             line += &format!(", STALLED {stalls}x");
@@ -424,6 +425,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         let line = clip(line);
         let bad = matches!(state, "down" | "connecting")
             || stalls > 0
+            || unmerged > 0
             || n("clipped_frames") > 0
             || n("overflow_frames") > 0
             || n("index_gaps") > 0
@@ -431,6 +433,11 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             || n("frames_lost") > 0;
         out += &if bad { style.red(&line) } else { line };
         out.push('\n');
+        if unmerged > 0 {
+            let note = format!("         {unmerged} samples given up waiting for a silent channel");
+            out += &style.red(&clip(note));
+            out.push('\n');
+        }
     }
     let d = &record["datalink"];
     if d.is_object() {

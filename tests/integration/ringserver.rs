@@ -879,16 +879,20 @@ fn ringserver_a_record_dated_2100_is_quarantined_and_silences_nothing() {
 }
 
 /// A SeedLink server of its own (no ringserver): each connection names a
-/// station, and gets that station's records of `hidden` in packets, with
-/// `extra` after the station's first `at` records when it is `station`.
+/// station and its channels (`SELECT LLCCC.D`), and gets their records of
+/// `hidden` in packets, with `extra` after the first `at` records of
+/// `station`'s HN1.
 fn fake_seedlink(hidden: &Hidden, station: &str, at: usize, extra: Vec<u8>) -> String {
     use std::io::{BufRead, BufReader, Write};
     let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
     let addr = listener.local_addr().unwrap().to_string();
-    let records: Vec<(String, Vec<u8>)> = hidden
+    let records: Vec<(String, String, Vec<u8>)> = hidden
         .records
         .iter()
-        .map(|(id, _, _, bytes)| (id.station.clone(), bytes.clone()))
+        .map(|(id, _, _, bytes)| {
+            let channel = format!("{}{}.D", id.location, id.channel);
+            (id.station.clone(), channel, bytes.clone())
+        })
         .collect();
     let station = station.to_owned();
     std::thread::spawn(move || {
@@ -897,7 +901,7 @@ fn fake_seedlink(hidden: &Hidden, station: &str, at: usize, extra: Vec<u8>) -> S
             std::thread::spawn(move || {
                 let mut lines = BufReader::new(s.try_clone().unwrap()).lines();
                 let mut s = s;
-                let mut asked = String::new();
+                let (mut asked, mut selected) = (String::new(), Vec::new());
                 while let Some(Ok(line)) = lines.next() {
                     let words: Vec<&str> = line.split_whitespace().collect();
                     match words.first().copied() {
@@ -908,13 +912,19 @@ fn fake_seedlink(hidden: &Hidden, station: &str, at: usize, extra: Vec<u8>) -> S
                             asked = words.get(1).unwrap_or(&"").to_string();
                             let _ = s.write_all(b"OK\r\n");
                         }
+                        Some("SELECT") => {
+                            selected.push(words.get(1).unwrap_or(&"").to_string());
+                            let _ = s.write_all(b"OK\r\n");
+                        }
                         Some("END") => break,
                         _ => {
                             let _ = s.write_all(b"OK\r\n");
                         }
                     }
                 }
-                let mine = records.iter().filter(|(sta, _)| *sta == asked);
+                let mine = (records.iter())
+                    .filter(|(sta, cha, _)| *sta == asked && selected.contains(cha));
+                let with_extra = asked == station && selected.iter().any(|c| c.contains("HN1"));
                 let mut seq = 0u32;
                 let mut send = |bytes: &[u8]| {
                     seq += 1;
@@ -923,8 +933,8 @@ fn fake_seedlink(hidden: &Hidden, station: &str, at: usize, extra: Vec<u8>) -> S
                     packet.resize(520, 0);
                     s.write_all(&packet).is_ok()
                 };
-                for (k, (_, bytes)) in mine.enumerate() {
-                    if k == at && asked == station && !send(&extra) {
+                for (k, (_, _, bytes)) in mine.enumerate() {
+                    if k == at && with_extra && !send(&extra) {
                         return;
                     }
                     if !send(bytes) {
@@ -974,5 +984,135 @@ fn a_seedlink_record_claiming_four_billion_samples_costs_only_itself() {
         1,
         "{}",
         live.log()
+    );
+}
+
+/// The hidden huddle's records as one file per channel gives them: each
+/// channel's whole stretch, one channel after another.
+fn one_channel_after_another(hidden: &Hidden) -> Vec<(SeedId, i64, i64, Vec<u8>)> {
+    let mut in_turn = hidden.records.clone();
+    in_turn.sort_by_key(|r| (r.0.to_string(), r.1));
+    in_turn
+}
+
+/// `huddle run` on `server` with the default `daemon.max_stall_s` (the
+/// patience a silent channel gets), till it has every record; then stopped.
+fn follow_to_the_end(hidden: &Hidden, server: &Ringserver, before: impl FnOnce()) -> LiveRun {
+    let mut live = LiveRun::new(hidden, &server.addr());
+    let path = hidden.dir.join("live.toml");
+    let mut c = huddle::config::Config::from_file(&path).unwrap();
+    c.daemon.max_stall_s = huddle::config::DaemonConfig::default().max_stall_s;
+    std::fs::write(&path, c.to_toml()).unwrap();
+    live.start();
+    before();
+    live.wait_for(&hidden.ends, "everything");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    live
+}
+
+/// Issue #23, item 6: a station whose channels come one after another (a
+/// logger back-filling one channel at a time), followed live: every
+/// segment the file gives, nothing dropped, nothing doubled. (One station
+/// link lost 51 of the 57 segments so.)
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_a_station_whose_channels_come_one_after_another_costs_no_segment() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    let live = follow_to_the_end(&hidden, &server, || {
+        let t = Instant::now();
+        while !std::fs::read_to_string(hidden.dir.join("daemon-0.log"))
+            .unwrap_or_default()
+            .contains("SeedLink connected")
+        {
+            assert!(t.elapsed() < Duration::from_secs(20));
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        feed(&server.addr(), &one_channel_after_another(&hidden));
+    });
+    assert_same_as_the_file(&live.final_record(), &hidden);
+}
+
+/// Issue #23, item 6: a ring filled from one file per channel before
+/// huddle starts (`start = "ring"`): the same.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_a_ring_filled_from_one_file_per_channel_costs_no_segment() {
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    // Its first packet, which SeedLink 3 cannot read back from
+    // ringserver, is another station's.
+    let other = SeedId::parse("XX.OTHER.00.HNZ").unwrap();
+    let spec = ChannelSpec {
+        id: other.clone(),
+        sample_rate_hz: 100.0,
+        record_len: 512,
+    };
+    let (first, _) = pack_record(&spec, 1, 0, SampleSlice::Int(&[1, 2, 3]), None).unwrap();
+    feed(&server.addr(), &[(other, 0, 20_000_000, first)]);
+    feed(&server.addr(), &one_channel_after_another(&hidden));
+    let live = follow_to_the_end(&hidden, &server, || ());
+    assert_same_as_the_file(&live.final_record(), &hidden);
+}
+
+/// Issue #23, item 6: a channel that falls silent (HS1's HN2 after the
+/// first tenth) while the others go on. Its link sends nothing for
+/// longer than `max_stall_s`, so the others are read without it; what
+/// waits too long for it is given up, counted as `unmerged_samples`, logged
+/// once and shown in `tail`. The other sensors lose nothing.
+#[test]
+#[ignore = "needs ringserver: HUDDLE_RINGSERVER"]
+fn ringserver_a_silent_channel_costs_the_others_only_their_oldest_samples_counted() {
+    use crate::common::{huddle, stdout};
+    let tmp = tempfile::tempdir().unwrap();
+    let hidden = hidden_huddle(tmp.path());
+    let server = Ringserver::start(&tmp.path().join("rs"));
+    let mut live = LiveRun::new(&hidden, &server.addr());
+    let path = hidden.dir.join("live.toml");
+    let mut c = huddle::config::Config::from_file(&path).unwrap();
+    c.daemon.max_stall_s = 2.0;
+    std::fs::write(&path, c.to_toml()).unwrap();
+    live.start();
+    live.wait_connected(1);
+    let first = hidden.records.iter().map(|r| r.1).min().unwrap();
+    let last = hidden.records.iter().map(|r| r.1).max().unwrap();
+    let silent_from = first + (last - first) / 10;
+    let silent =
+        |r: &(SeedId, i64, i64, Vec<u8>)| r.0.to_string() == "XX.HS1.00.HN2" && r.1 >= silent_from;
+    let sent: Vec<_> = hidden
+        .records
+        .iter()
+        .filter(|r| !silent(r))
+        .cloned()
+        .collect();
+    feed(&server.addr(), &sent);
+    live.wait_for(&ends_of(&sent, 200.0), "all that was sent");
+    live.signal(nix::sys::signal::Signal::SIGTERM);
+    let last = live.final_record();
+    let health = last["health"].as_array().unwrap();
+    let (link, stream) = (&health[0]["link"], &health[0]["stream"]);
+    let unmerged = link["unmerged_samples"].as_u64().unwrap();
+    assert!(unmerged > 0, "{}", health[0]);
+    assert_eq!(stream["gap_samples"], unmerged, "{}", health[0]);
+    for h in &health[1..] {
+        assert_eq!(h["link"]["unmerged_samples"], 0, "{h}");
+        assert_eq!(h["stream"]["gap_samples"], 0, "{h}");
+    }
+    let log = live.log();
+    assert_eq!(
+        log.matches("sent nothing for more than max_stall_s")
+            .count(),
+        1,
+        "{log}"
+    );
+    let out = hidden.dir.join("live-out");
+    let tail = stdout(&huddle(&["tail", "--once", out.to_str().unwrap()]));
+    assert!(
+        tail.contains(&format!(
+            "{unmerged} samples given up waiting for a silent channel"
+        )),
+        "{tail}"
     );
 }

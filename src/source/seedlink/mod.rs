@@ -9,7 +9,9 @@
 //! continues it. `INFO ID` is the keepalive; its answers (SLINFO packets)
 //! show the server is there and are otherwise skipped.
 
+mod channels;
 pub mod link;
+mod position;
 
 use std::io::{self, BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
@@ -178,6 +180,12 @@ impl Client {
     /// Time since the server last sent anything.
     pub fn silent_for(&self) -> Duration {
         self.heard.elapsed()
+    }
+
+    /// The link is being held back on purpose (not read, so TCP stops the
+    /// server): the silence so far is ours, not the server's.
+    pub fn hold(&mut self) {
+        self.heard = Instant::now();
     }
 
     /// Asks the server to say something (`INFO ID`): the keepalive of a
