@@ -68,6 +68,11 @@ enum Command {
         /// Overlap of successive segments, 0 <= x < 1 (default 0.5).
         #[arg(long, value_name = "X")]
         overlap: Option<f64>,
+        /// Process as ObsPy's PPSD does (one-hour pieces): segments of the
+        /// largest power of two <= 900 s of samples, 75 % overlap, linear
+        /// detrend, cosine taper (p = 0.2), and every bin in spectra.csv.
+        #[arg(long, conflicts_with_all = ["segment_len", "overlap"])]
+        ppsd: bool,
         /// Use this config instead of the fixture's huddle.toml.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
@@ -245,6 +250,7 @@ fn main() -> ExitCode {
             quantity,
             segment_len,
             overlap,
+            ppsd,
             config,
             out,
             speed,
@@ -259,6 +265,7 @@ fn main() -> ExitCode {
                 },
                 segment_len,
                 overlap,
+                ppsd,
             },
             config.as_deref(),
             out.as_deref(),

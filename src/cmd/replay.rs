@@ -22,10 +22,16 @@ pub struct Overrides {
     pub quantity: Quantity,
     pub segment_len: Option<usize>,
     pub overlap: Option<f64>,
+    /// ObsPy PPSD's processing (`SpectraConfig::set_ppsd`).
+    pub ppsd: bool,
 }
 
 impl Overrides {
     fn apply(&self, config: &mut Config) -> Result<()> {
+        if self.ppsd {
+            config.spectra.set_ppsd(config.sample_rate_hz);
+            config.output.spectra_step = Some(1);
+        }
         if let Some(n) = self.segment_len {
             config.spectra.segment_len = n;
         }
@@ -119,6 +125,7 @@ pub fn run(
             quantity: overrides.quantity,
             segment_len: overrides.segment_len,
             overlap: overrides.overlap,
+            ppsd: overrides.ppsd,
         },
     )?;
     let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);

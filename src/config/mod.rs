@@ -208,6 +208,7 @@ pub enum Align {
     Index,
 }
 
+/// The taper of each Welch segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Window {
@@ -215,7 +216,32 @@ pub enum Window {
     Hann,
     Hamming,
     Rectangular,
+    /// ObsPy's `cosine_taper(n, p=0.2)`, the taper of its PPSD: flat over
+    /// the middle 80 %, a half cosine over the 10 % at each end.
+    #[serde(rename = "cosine_taper")]
+    CosineTaper,
 }
+
+impl SpectraConfig {
+    /// ObsPy's PPSD processing of one-hour pieces (`ppsd_length = 3600`)
+    /// at `rate` Hz: segments of the largest power of two not above a
+    /// quarter of the piece, 75 % overlap, a linear detrend and PPSD's
+    /// cosine taper (`obspy.signal.spectral_estimation.PPSD.__process`).
+    pub fn set_ppsd(&mut self, rate: f64) {
+        let quarter = (PPSD_LENGTH_S * rate / 4.0).max(MIN_SEGMENT_LEN as f64);
+        let mut len = MIN_SEGMENT_LEN;
+        while len * 2 <= MAX_SEGMENT_LEN && (len * 2) as f64 <= quarter {
+            len *= 2;
+        }
+        self.segment_len = len;
+        self.overlap = 0.75;
+        self.window = Window::CosineTaper;
+        self.detrend = Detrend::Linear;
+    }
+}
+
+/// The piece ObsPy's PPSD takes by default, seconds.
+pub const PPSD_LENGTH_S: f64 = 3600.0;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

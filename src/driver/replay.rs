@@ -218,6 +218,9 @@ pub struct MseedOptions {
     pub quantity: crate::config::Quantity,
     pub segment_len: Option<usize>,
     pub overlap: Option<f64>,
+    /// Process as ObsPy's PPSD does (`SpectraConfig::set_ppsd`), with
+    /// every bin in spectra.csv.
+    pub ppsd: bool,
 }
 
 /// A miniSEED replay's plan: the config it chose and the sensors it found.
@@ -328,7 +331,14 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     })?;
     let common_s = (end - start) as f64 / 1e9;
     let (auto_len, bands) = default_spectra(rate, common_s);
-    let segment_len = opts.segment_len.unwrap_or(auto_len);
+    let ppsd = opts.ppsd.then(|| {
+        let mut s = crate::config::SpectraConfig::default();
+        s.set_ppsd(rate);
+        s
+    });
+    let segment_len = (opts.segment_len)
+        .or(ppsd.as_ref().map(|s| s.segment_len))
+        .unwrap_or(auto_len);
     let bins = (segment_len / 2 + 1) as f64;
     let channels = all.len() as f64;
     // The rolling window holds a transform per segment: keep it near 64 MB
@@ -381,7 +391,12 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
                 .join(", ")
         );
     }
-    let config = Config::parse(&toml, Path::new("(settings chosen for the miniSEED)"))?;
+    let mut config = Config::parse(&toml, Path::new("(settings chosen for the miniSEED)"))?;
+    if let Some(s) = ppsd {
+        config.spectra.set_ppsd(rate);
+        debug_assert_eq!(config.spectra.segment_len, s.segment_len);
+        config.output.spectra_step = Some(1);
+    }
     Ok(MseedPlan {
         config,
         catalog,

@@ -18,8 +18,11 @@ use crate::config::{Detrend, SpectraConfig, Window};
 use crate::pipeline::segment::Segment;
 
 /// The window's samples (periodic, as scipy's `get_window` makes them for
-/// spectral analysis).
+/// spectral analysis; the cosine taper as ObsPy makes it).
 pub fn window(kind: Window, len: usize) -> Vec<f64> {
+    if kind == Window::CosineTaper {
+        return cosine_taper(len, 0.2);
+    }
     let tau = 2.0 * std::f64::consts::PI;
     (0..len)
         .map(|i| {
@@ -28,9 +31,45 @@ pub fn window(kind: Window, len: usize) -> Vec<f64> {
                 Window::Hann => 0.5 - 0.5 * x.cos(),
                 Window::Hamming => 0.54 - 0.46 * x.cos(),
                 Window::Rectangular => 1.0,
+                Window::CosineTaper => unreachable!("made above"),
             }
         })
         .collect()
+}
+
+/// ObsPy's `cosine_taper(n, p)` with its defaults (a half cosine, not
+/// SAC's taper), index for index as `obspy.signal.invsim` makes it: zero
+/// at both ends, rising over the first `round(n p / 2)` samples, falling
+/// over the last as many, one between.
+pub fn cosine_taper(n: usize, p: f64) -> Vec<f64> {
+    let frac = if p == 0.0 || p == 1.0 {
+        (n as f64 * p / 2.0) as i64
+    } else {
+        (n as f64 * p / 2.0 + 0.5) as i64
+    };
+    let n_i = n as i64;
+    let (i1, mut i2, mut i3, i4) = (0i64, frac - 1, n_i - frac, n_i - 1);
+    if i1 == i2 {
+        i2 += 1;
+    }
+    if i3 == i4 {
+        i3 -= 1;
+    }
+    let pi = std::f64::consts::PI;
+    let mut w = vec![0.0; n];
+    let mut set = |from: i64, to: i64, f: &dyn Fn(i64) -> f64| {
+        for i in from.max(0)..to.min(n_i) {
+            w[i as usize] = f(i);
+        }
+    };
+    set(i1, i2 + 1, &|i| {
+        0.5 * (1.0 - (pi * (i - i1) as f64 / (i2 - i1) as f64).cos())
+    });
+    set(i2 + 1, i3, &|_| 1.0);
+    set(i3, i4 + 1, &|i| {
+        0.5 * (1.0 + (pi * (i3 - i) as f64 / (i4 - i3) as f64).cos())
+    });
+    w
 }
 
 /// Removes the segment's mean or least-squares line, in place.
@@ -871,6 +910,39 @@ impl Rolling {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `obspy.signal.invsim.cosine_taper(n, 0.2)`, ObsPy 1.5.2.
+    #[test]
+    fn the_cosine_taper_is_obspys() {
+        let rising = [
+            0.0,
+            0.030153689607045786,
+            0.116977778440511,
+            0.24999999999999994,
+            0.4131759111665348,
+            0.5868240888334652,
+            0.7499999999999999,
+            0.883022221559489,
+            0.9698463103929542,
+        ];
+        let w = cosine_taper(100, 0.2);
+        for (i, want) in rising.iter().enumerate() {
+            assert!((w[i] - want).abs() < 1e-15, "{i}: {} {want}", w[i]);
+            assert!(
+                (w[99 - i] - want).abs() < 1e-15,
+                "{}: {}",
+                99 - i,
+                w[99 - i]
+            );
+        }
+        assert!(w[9..91].iter().all(|&x| x == 1.0));
+        let short = cosine_taper(16, 0.2);
+        assert_eq!(
+            (short[0], short[1], short[14], short[15]),
+            (0.0, 1.0, 1.0, 0.0)
+        );
+        assert_eq!(window(Window::CosineTaper, 100), w);
+    }
 
     #[test]
     fn pair_index_packs_the_upper_triangle() {

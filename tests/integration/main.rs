@@ -16,6 +16,7 @@ mod inspect;
 mod layers;
 mod mseed;
 mod plot;
+mod ppsd;
 mod replay;
 mod ringserver;
 mod simulate;

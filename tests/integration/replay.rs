@@ -160,15 +160,15 @@ fn flat(data: Vec<Vec<Vec<f64>>>) -> Vec<Vec<f64>> {
 
 #[test]
 fn spectra_equal_a_direct_dft_for_every_window_and_detrend() {
-    for (window, detrend, overlap) in [
-        (Window::Hann, Detrend::Mean, 0.5),
-        (Window::Hamming, Detrend::Linear, 0.25),
-        (Window::Rectangular, Detrend::None, 0.0),
+    for (window, name, detrend, overlap) in [
+        (Window::Hann, "hann", Detrend::Mean, 0.5),
+        (Window::Hamming, "hamming", Detrend::Linear, 0.25),
+        (Window::Rectangular, "rectangular", Detrend::None, 0.0),
+        (Window::CosineTaper, "cosine_taper", Detrend::Linear, 0.75),
     ] {
         let tmp = tempfile::tempdir().unwrap();
         let spectra = format!(
-            "segment_len = 64\noverlap = {overlap}\nwindow = \"{}\"\ndetrend = \"{}\"",
-            format!("{window:?}").to_lowercase(),
+            "segment_len = 64\noverlap = {overlap}\nwindow = \"{name}\"\ndetrend = \"{}\"",
             format!("{detrend:?}").to_lowercase()
         );
         let dir = simulate(tmp.path(), &scenario(20.0, "", &spectra));
