@@ -432,9 +432,20 @@ struct ResponsePlan {
     n: usize,
     oi: usize,
     oj: usize,
+    /// The sensors k whose `S_ik S_jk^-1` are averaged: every third
+    /// sensor of i's channel count; with none, j and i themselves (see
+    /// [`response_plan`]).
     thirds: Vec<usize>,
+    /// Two sensors only: `thirds` are j and i.
+    pair_only: bool,
 }
 
+/// The plan of sensor i's response relative to the first sensor's. With
+/// a third sensor k, `S_ik S_jk^-1 = A_i A_j^-1` exactly (k's noise is in
+/// neither). With two sensors only, it is the mean of `S_ij S_jj^-1` (low
+/// by j's noise-to-motion ratio) and `S_ii S_ji^-1` (high by i's): fit only
+/// where the motion dominates both, it errs by half the difference of
+/// those ratios (at most 1/(2 RESPONSE_MIN_SNR)).
 fn response_plan(layout: &Layout, i: usize) -> Option<ResponsePlan> {
     let j = 0;
     let (si, sj) = (&layout.sensors[i], &layout.sensors[j]);
@@ -442,11 +453,16 @@ fn response_plan(layout: &Layout, i: usize) -> Option<ResponsePlan> {
     if i == j || n != sj.channels.len() || !(2..=3).contains(&n) {
         return None;
     }
-    let thirds: Vec<usize> = (0..layout.sensors.len())
+    let mut thirds: Vec<usize> = (0..layout.sensors.len())
         .filter(|&k| k != i && k != j && layout.sensors[k].channels.len() == n)
         .map(|k| layout.sensors[k].offset)
         .collect();
+    let pair_only = thirds.is_empty() && layout.sensors.len() == 2;
+    if pair_only {
+        thirds = vec![sj.offset, si.offset];
+    }
     (!thirds.is_empty()).then_some(ResponsePlan {
+        pair_only,
         n,
         oi: si.offset,
         oj: sj.offset,
@@ -897,12 +913,31 @@ fn response_terms(
     psd: &[Vec<f64>],
     noise: &[Option<Vec<f64>>],
 ) -> Option<Matrix3<Complex64>> {
-    let chans = (p.oi..p.oi + p.n).chain(p.oj..p.oj + p.n);
+    let low = |a: usize, nz: f64| nz > 0.0 && (psd[a][k] - nz) >= RESPONSE_MIN_SNR * nz;
     let dominated = k > 0
-        && chans.into_iter().all(|a| match &noise[a] {
-            Some(nz) => nz[k] > 0.0 && (psd[a][k] - nz[k]) >= RESPONSE_MIN_SNR * nz[k],
-            None => false,
-        });
+        && if p.pair_only {
+            // Two sensors: what of each the other's channels do not
+            // explain, `S_ii - S_ij S_jj^-1 S_ji`, is its own noise plus the
+            // other's seen through the relative response: an upper bound
+            // on both noises, whatever the turn or the gains.
+            let residual = |a: usize, b: usize| -> [f64; 3] {
+                match p.n {
+                    2 => {
+                        let [x, y] = multi_axis_bin::<2>(bin, a, b, b).0;
+                        [x, y, 0.0]
+                    }
+                    _ => multi_axis_bin::<3>(bin, a, b, b).0,
+                }
+            };
+            let (ri, rj) = (residual(p.oi, p.oj), residual(p.oj, p.oi));
+            (0..p.n).all(|c| low(p.oi + c, ri[c]) && low(p.oj + c, rj[c]))
+        } else {
+            let chans = (p.oi..p.oi + p.n).chain(p.oj..p.oj + p.n);
+            chans.into_iter().all(|a| match &noise[a] {
+                Some(nz) => low(a, nz[k]),
+                None => false,
+            })
+        };
     if !dominated {
         return None;
     }

@@ -26,6 +26,8 @@ struct Huddle {
     spectra_keys: String,
     output_keys: String,
     tables: String,
+    /// The first this many sensors are simulated (2 or 3).
+    sensors: usize,
 }
 
 impl Default for Huddle {
@@ -42,6 +44,7 @@ impl Default for Huddle {
             spectra_keys: String::new(),
             output_keys: String::new(),
             tables: String::new(),
+            sensors: 3,
         }
     }
 }
@@ -85,7 +88,7 @@ bands_hz = [[1.0, 10.0]]
             self.output_keys,
             self.tables,
         );
-        for i in 0..3 {
+        for i in 0..self.sensors {
             let [y, p, r] = self.orientations[i];
             let [g0, g1, g2] = self.gains[i];
             s += &format!(
@@ -565,10 +568,35 @@ fn relative_rotation_gain_and_time_offset() {
         noise: [1.0e-15, 1.0e-15, 1.0e-15],
         ..Default::default()
     };
+    assert_relative_responses(&h, &h.run(tmp.path()), 0.001);
+}
+
+/// Issue #23, item 4: two sensors get their relative rotation, gains and
+/// timing too, from the mean of `S_ij S_jj^-1` and `S_ii S_ji^-1` where the
+/// motion dominates (its bias is half the difference of the two noise
+/// ratios: at 40 dB SNR and noise 1 and 3 units, 1e-4).
+#[test]
+fn two_sensors_give_their_relative_rotation_gain_and_time_offset() {
+    let tmp = tempfile::tempdir().unwrap();
+    let h = Huddle {
+        orientations: [[0.0; 3], [3.0, -1.0, 2.0], [0.0; 3]],
+        gains: [[1.0; 3], [1.002, 0.997, 1.01], [1.0; 3]],
+        delays: [0.0, 0.0123, 0.0],
+        noise: [1.0e-15, 3.0e-15, 0.0],
+        sensors: 2,
+        ..Default::default()
+    };
     let run = h.run(tmp.path());
+    assert_relative_responses(&h, &run, 0.001);
+}
+
+/// Every sensor's relative response against the first is `h`'s: angles
+/// within 0.05 degrees, gains within `gain_tol` (relative), time offsets
+/// within a tenth of a sample.
+fn assert_relative_responses(h: &Huddle, run: &Run, gain_tol: f64) {
     let last = run.records.last().unwrap();
     let responses = last["relative_response"].as_array().unwrap();
-    assert_eq!(responses.len(), 2);
+    assert_eq!(responses.len(), h.sensors - 1, "{last}");
     for (s, r) in responses.iter().enumerate() {
         let i = s + 1;
         assert_eq!(r["sensor"], format!("s{}", i + 1));
@@ -594,7 +622,7 @@ fn relative_rotation_gain_and_time_offset() {
             let got = r["gain"][c].as_f64().unwrap();
             let want = h.gains[i][c];
             assert!(
-                (got / want - 1.0).abs() < 0.001,
+                (got / want - 1.0).abs() < gain_tol,
                 "s{}: gain {got:.5} vs {want}",
                 i + 1
             );
