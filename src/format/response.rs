@@ -54,6 +54,29 @@ impl Quantity {
     }
 }
 
+/// The pressure unit a response takes in, as its scale to pascals:
+/// infrasound sensors, barometers and hydrophones.
+fn pressure_of(units: &str) -> Option<f64> {
+    match units.trim().to_ascii_uppercase().replace(' ', "").as_str() {
+        "PA" | "PASCAL" | "PASCALS" => Some(1.0),
+        "HPA" | "MBAR" => Some(100.0),
+        "KPA" => Some(1e3),
+        "BAR" => Some(1e5),
+        "UPA" => Some(1e-6),
+        _ => None,
+    }
+}
+
+/// The unit of the spectra of a channel with response `r`: pascals for a
+/// pressure sensor whatever `quantity` asks, else `quantity`'s.
+pub fn unit_of(r: &Response, quantity: Quantity) -> &'static str {
+    if pressure_of(&r.input_units).is_some() {
+        "Pa"
+    } else {
+        quantity.unit()
+    }
+}
+
 /// What motion a response takes in: the order of the time derivative of
 /// displacement (0 displacement, 1 velocity, 2 acceleration) and the scale
 /// of its unit to metres.
@@ -218,6 +241,10 @@ pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
     if !any_gain {
         h *= r.sensitivity.unwrap_or(1.0);
     }
+    // A pressure sensor's spectra stay in pascals.
+    if let Some(scale) = pressure_of(&r.input_units) {
+        return h / scale;
+    }
     // From the input's motion to the wanted one: each derivative is i*omega.
     let (order, scale) = motion_of(&r.input_units).unwrap_or((2, 1.0));
     let want = 2 - quantity.derivatives_to_acceleration();
@@ -227,9 +254,9 @@ pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
 
 /// Checks that `r` can be evaluated: a motion input and known stages.
 fn check(r: &Response, what: &str) -> Result<()> {
-    if motion_of(&r.input_units).is_none() {
+    if motion_of(&r.input_units).is_none() && pressure_of(&r.input_units).is_none() {
         return Err(Error::Invalid(format!(
-            "{what}: the response's input units are {:?}, not a motion (m, m/s or m/s**2); huddle needs the response of a seismometer or accelerometer",
+            "{what}: the response's input units are {:?}, neither a motion (m, m/s or m/s**2) nor a pressure (Pa, hPa, kPa, mbar, bar, uPa); huddle needs the response of a seismometer, accelerometer or pressure sensor",
             r.input_units
         )));
     }
@@ -365,6 +392,8 @@ pub fn select<'a>(
 pub struct ChannelResponses {
     pub inverse: Vec<Vec<Complex64>>,
     pub quantity: Quantity,
+    /// The unit the spectra are in ([`unit_of`]), one for every channel.
+    pub unit: &'static str,
 }
 
 #[cfg(test)]
@@ -380,5 +409,8 @@ mod tests {
         assert_eq!(motion_of("V"), None);
         assert_eq!(motion_of("COUNTS"), None);
         assert_eq!(motion_of("PA"), None);
+        assert_eq!(pressure_of("Pa"), Some(1.0));
+        assert_eq!(pressure_of("hPa"), Some(100.0));
+        assert_eq!(pressure_of("M/S"), None);
     }
 }

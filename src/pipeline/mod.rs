@@ -403,7 +403,7 @@ impl Pipeline {
         let mut layout = Layout::new(config);
         if let Some(r) = &responses {
             for s in &mut layout.sensors {
-                s.unit = r.quantity.unit().to_string();
+                s.unit = r.unit.to_string();
             }
         }
         let channels = layout.channels();
@@ -419,6 +419,7 @@ impl Pipeline {
         let responses = responses.map(|r| ChannelResponses {
             inverse: r.inverse.iter().map(|h| grid.sample(h)).collect(),
             quantity: r.quantity,
+            unit: r.unit,
         });
         let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
         let worker = Worker {
@@ -520,6 +521,7 @@ impl Pipeline {
             ChannelResponses {
                 inverse: keep,
                 quantity: r.quantity,
+                unit: r.unit,
             }
         });
         let mut fresh = Self::build(&reduced, responses, self.spectra);

@@ -704,9 +704,15 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
             ));
         }
     }
-    out.push_str(
-        "\n(noise floors in dB re 1 unit^2/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
-    );
+    let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
+    let squared = if unit.contains('/') {
+        format!("({unit})^2")
+    } else {
+        format!("{unit}^2")
+    };
+    out.push_str(&format!(
+        "\n(noise floors in dB re 1 {squared}/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
+    ));
     if !record.relative_response.is_empty() {
         out.push_str("\nrelative to the first sensor:\n");
     }

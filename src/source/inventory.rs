@@ -5,8 +5,8 @@
 use rustfft::num_complex::Complex64;
 
 use crate::config::{Config, ResponseConfig};
-use crate::error::Result;
-use crate::format::response::{ChannelResponses, evaluate, select};
+use crate::error::{Error, Result};
+use crate::format::response::{ChannelResponses, evaluate, select, unit_of};
 
 /// Every channel of `config` (in layout order): 1/H at each FFT bin of
 /// the segment, for the epoch valid at `time_ns` (the latest one when the
@@ -20,8 +20,10 @@ pub fn responses_for(
     let len = config.spectra.segment_len;
     let bins = len / 2 + 1;
     let mut inverse = Vec::new();
+    let mut units: Vec<(String, &'static str)> = Vec::new();
     for id in config.channel_ids() {
         let r = select(&epochs, &id, time_ns, &rc.inventory)?;
+        units.push((id.clone(), unit_of(r, rc.quantity)));
         inverse.push(
             (0..bins)
                 .map(|k| {
@@ -39,8 +41,18 @@ pub fn responses_for(
                 .collect(),
         );
     }
+    // The methods compare channels with each other: like with like.
+    let unit = units.first().map_or(rc.quantity.unit(), |u| u.1);
+    if let Some((other, u)) = units.iter().find(|u| u.1 != unit) {
+        return Err(Error::Invalid(format!(
+            "{}: channel {} responds to {unit} but {other} to {u}; a huddle compares sensors of one kind: give the pressure sensors and the seismic ones in separate replays or configs",
+            rc.inventory.display(),
+            units[0].0
+        )));
+    }
     Ok(ChannelResponses {
         inverse,
         quantity: rc.quantity,
+        unit,
     })
 }

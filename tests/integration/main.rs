@@ -12,6 +12,7 @@ mod demo_and_layouts;
 mod estimators;
 mod faults;
 mod golden;
+mod infrasound;
 mod inspect;
 mod layers;
 mod mseed;

@@ -355,11 +355,12 @@ fn bad_inputs_name_the_file_and_the_fix() {
     let o = huddle(&["replay", data("huddle/XX.HUD.00.mseed").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(65));
     assert!(stderr(&o).contains("at least two"), "{}", stderr(&o));
-    // An inventory without a motion input is refused, naming the channel.
+    // An inventory neither of a motion nor of a pressure input is refused,
+    // naming the channel.
     let xml = std::fs::read_to_string(data("huddle/station.xml"))
         .unwrap()
-        .replace("<Name>M/S**2</Name>", "<Name>PA</Name>");
-    let bad_inv = dir.path().join("pressure.xml");
+        .replace("<Name>M/S**2</Name>", "<Name>V</Name>");
+    let bad_inv = dir.path().join("volts.xml");
     std::fs::write(&bad_inv, xml).unwrap();
     let o = huddle(&[
         "replay",
@@ -372,7 +373,7 @@ fn bad_inputs_name_the_file_and_the_fix() {
     assert_eq!(o.status.code(), Some(65));
     let e = stderr(&o);
     assert!(
-        e.contains("XX.HUD.00.HNZ") && e.contains("not a motion"),
+        e.contains("XX.HUD.00.HNZ") && e.contains("neither a motion"),
         "{e}"
     );
     // A corrupt record costs only itself: the replay goes on and says so.

@@ -1,0 +1,126 @@
+//! Issue #23, item 3: a huddle of four infrasound loggers (one pressure
+//! channel each, blank network and location codes, Steim-1, no config),
+//! made by `tests/data/infrasound/make_infrasound.py`, against an
+//! independent three-channel computation with scipy.
+
+use std::path::Path;
+
+use crate::common::{column, read_csv, replay_ok};
+
+/// Each logger's noise floor in third-octave bands equals scipy's
+/// three-channel estimate within 0.05 dB; and the noise put in, within
+/// 1.5 dB in each band (its few bins scatter: up to 1 dB) and 0.3 dB on
+/// average over the bands.
+#[test]
+fn four_infrasound_loggers_give_scipys_three_channel_floors_within_0_05_db() {
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/infrasound");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let o = replay_ok(&data.join("mseed"), &out, &[]);
+    let printed = String::from_utf8_lossy(&o.stdout);
+    assert!(printed.contains("4 sensors"), "{printed}");
+    assert!(
+        !printed.contains("multi-axis"),
+        "no multi-axis words for one channel: {printed}"
+    );
+    let expected: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(data.join("expected.json")).unwrap())
+            .unwrap();
+    let csv = read_csv(&out.join("spectra.csv"));
+    let freq = column(&csv, "freq_hz");
+    let len = expected["segment_len"].as_u64().unwrap() as usize;
+    assert!(
+        (freq[1] - 100.0 / len as f64).abs() < 1e-12,
+        "the segments scipy was given"
+    );
+    let loggers = expected["loggers"].as_object().unwrap();
+    assert_eq!(loggers.len(), 4);
+    let mut worst: f64 = 0.0;
+    for (logger, bands) in loggers {
+        let mut off_truth: Vec<f64> = Vec::new();
+        let noise = column(&csv, &format!("{logger}.HDF.noise_three_channel"));
+        for band in bands.as_array().unwrap() {
+            let (lo, hi) = (
+                band["k"][0].as_u64().unwrap() as usize,
+                band["k"][1].as_u64().unwrap() as usize,
+            );
+            assert!((freq[hi] - freq[lo]) > 0.0 && hi < freq.len());
+            let mean = noise[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64;
+            let mine = 10.0 * mean.log10();
+            let scipy = band["noise_db"].as_f64().unwrap();
+            let truth = band["truth_db"].as_f64().unwrap();
+            let centre = band["centre_hz"].as_f64().unwrap();
+            assert!(
+                (mine - scipy).abs() < 0.05,
+                "{logger} at {centre:.2} Hz: huddle {mine:.4} dB, scipy {scipy:.4} dB"
+            );
+            assert!(
+                (mine - truth).abs() < 1.5,
+                "{logger} at {centre:.2} Hz: {mine} dB, truth {truth} dB"
+            );
+            off_truth.push(mine - truth);
+            worst = worst.max((mine - scipy).abs());
+        }
+        let mean = off_truth.iter().sum::<f64>() / off_truth.len() as f64;
+        assert!(
+            mean.abs() < 0.3,
+            "{logger}: {mean} dB from the truth on average"
+        );
+    }
+    println!("worst difference from scipy: {worst:.2e} dB");
+}
+
+/// With the loggers' pressure responses (input Pa), the floors are in
+/// Pa^2/Hz: scipy's estimate divided by ObsPy's |H|^2, within 0.05 dB; the
+/// records and the table say Pa, and the plot has no Peterson models.
+#[test]
+fn pressure_responses_give_the_floors_in_pascals() {
+    use crate::common::huddle;
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/infrasound");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let inventory = data.join("inventory.xml");
+    let o = replay_ok(
+        &data.join("mseed"),
+        &out,
+        &["--inventory", inventory.to_str().unwrap()],
+    );
+    let printed = String::from_utf8_lossy(&o.stdout);
+    assert!(printed.contains("Pa"), "{printed}");
+    let expected: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(data.join("expected.json")).unwrap())
+            .unwrap();
+    let csv = read_csv(&out.join("spectra.csv"));
+    let mut worst: f64 = 0.0;
+    for (logger, bands) in expected["loggers"].as_object().unwrap() {
+        let noise = column(&csv, &format!("{logger}.HDF.noise_three_channel"));
+        for band in bands.as_array().unwrap() {
+            let (lo, hi) = (
+                band["k"][0].as_u64().unwrap() as usize,
+                band["k"][1].as_u64().unwrap() as usize,
+            );
+            let mine = 10.0 * (noise[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64).log10();
+            let want = band["noise_pa_db"].as_f64().unwrap();
+            assert!(
+                (mine - want).abs() < 0.05,
+                "{logger}: {mine} dB re 1 Pa^2/Hz, ObsPy and scipy {want}"
+            );
+            worst = worst.max((mine - want).abs());
+        }
+    }
+    println!("worst difference in Pa: {worst:.2e} dB");
+    let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let last: serde_json::Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    assert_eq!(last["channels"][0]["unit"], "Pa");
+    let svg = tmp.path().join("noise.svg");
+    let o = huddle(&[
+        "plot",
+        out.to_str().unwrap(),
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg.contains("Pa"), "the axis names the unit");
+    assert!(!svg.contains("NLNM"), "no Peterson models for pressure");
+}
