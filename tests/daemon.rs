@@ -311,6 +311,52 @@ fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
     drop(boards);
 }
 
+/// Issue #24, item 1: a board that is missing from the start (a wrong
+/// port name) shows as down, with why and when it is tried again, in
+/// latest.json and `huddle tail --once` within 2 s of start, before any
+/// estimate; the boards that are there show as up.
+#[test]
+fn a_missing_board_shows_as_down_with_its_reason_from_the_first_seconds() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 2.0);
+    let _boards: Vec<Board> = (0..2).map(|i| Board::plug(&t.link(i))).collect();
+    let started = Instant::now();
+    let daemon = t.start();
+    wait_until("s3 down in latest.json", Duration::from_secs(2), || {
+        t.latest().is_some_and(|l| {
+            l["health"][2]["link"]["state"] == "down"
+                && l["health"][0]["link"]["state"] == "up"
+                && l["health"][1]["link"]["state"] == "up"
+        })
+    });
+    let shown = started.elapsed();
+    let l = t.latest().unwrap();
+    assert!(l["waiting"].is_object(), "before any estimate: {l}");
+    let link = &l["health"][2]["link"];
+    let why = link["last_error"].as_str().unwrap();
+    assert!(why.contains("no such device"), "{why}");
+    assert!(link["next_retry"].as_str().is_some(), "{link}");
+    let o = Command::new(env!("CARGO_BIN_EXE_huddle"))
+        .args(["tail", "--once", t.dir.join("out").to_str().unwrap()])
+        .env("COLUMNS", "80")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(text.contains("waiting for the first estimate"), "{text}");
+    assert!(
+        text.contains("s3") && text.contains("down") && text.contains("no such device"),
+        "{text}"
+    );
+    assert!(text.lines().all(|l| l.chars().count() <= 80), "{text}");
+    println!("shown down after {shown:?}:\n{text}");
+    t.stop(daemon);
+}
+
 #[test]
 fn a_board_unplugged_and_plugged_back() {
     let tmp = tempfile::tempdir().unwrap();
@@ -322,7 +368,7 @@ fn a_board_unplugged_and_plugged_back() {
     for k in 0..PIECES {
         if k == out_at {
             wait_until("a first record", Duration::from_secs(10), || {
-                t.latest().is_some()
+                t.latest().is_some_and(|l| l["waiting"].is_null())
             });
             unplug(boards[1].take().unwrap(), &t.link(1));
             // latest.json says so within a second, not at the next update.

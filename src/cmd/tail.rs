@@ -85,11 +85,27 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
             let live = std::fs::read_to_string(&latest_path)
                 .ok()
                 .and_then(|t| parse_record(t.trim_end()));
+            // Before the first estimate, latest.json is all there is.
+            let waiting = latest
+                .as_ref()
+                .is_none_or(|(r, _)| r["waiting"].is_object());
+            if let (Some(live), true) = (&live, waiting) {
+                if live["waiting"].is_object() {
+                    if !style.color {
+                        println!("{}", render(live, None, f64::INFINITY, style));
+                    }
+                    latest = Some((live.clone(), Instant::now()));
+                    fresh = true;
+                }
+            }
             if let (Some(live), Some((record, _))) = (live, &mut latest) {
                 if live["window_end_s"] == record["window_end_s"]
-                    && live["health"] != record["health"]
+                    && (live["health"] != record["health"]
+                        || live["datalink"] != record["datalink"])
+                    && !live["waiting"].is_object()
                 {
                     record["health"] = live["health"].clone();
+                    record["datalink"] = live["datalink"].clone();
                     if !style.color {
                         let stale = 2.0 * update_s.unwrap_or(DEFAULT_UPDATE_S);
                         println!("{}", render(record, None, stale, style));
@@ -112,13 +128,28 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
     }
 }
 
+/// A daemon's latest.json beside `estimates`, while it waits for its first
+/// estimate (it shows the links from the first second).
+fn waiting_latest(estimates: &Path) -> Option<(String, serde_json::Value)> {
+    let latest = estimates.with_file_name(huddle::sink::outputs::LATEST_FILE);
+    let text = std::fs::read_to_string(latest).ok()?;
+    let line = text.trim_end().to_string();
+    let record = parse_record(&line)?;
+    record["waiting"].is_object().then_some((line, record))
+}
+
 fn print_once(path: &Path, json: bool, update_s: f64, style: Style) -> Result<()> {
-    let text = std::fs::read_to_string(path).at(path)?;
-    let Some((line, record)) = text
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(_) if waiting_latest(path).is_some() => String::new(),
+        Err(e) => return Err(e).at(path),
+    };
+    let found = text
         .lines()
         .rev()
-        .find_map(|l| parse_record(l).map(|r| (l, r)))
-    else {
+        .find_map(|l| parse_record(l).map(|r| (l.to_string(), r)))
+        .or_else(|| waiting_latest(path));
+    let Some((line, record)) = found else {
         return Err(Error::Invalid(format!(
             "{}: no complete record yet; is huddle run (or replay) writing here?",
             path.display()

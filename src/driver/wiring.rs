@@ -185,11 +185,22 @@ impl Wiring {
         }
     }
 
+    /// latest.json before the first estimate: every sensor's link and
+    /// stream as they are now (see [`Record::waiting`]).
+    pub fn waiting_record(&self) -> Record {
+        let noted = self.noted_now();
+        let mut record = Record::waiting(&self.pipeline, &noted.counters);
+        for (h, &s) in record.health.iter_mut().zip(self.pipeline.active()) {
+            h.link = noted.links[s].clone();
+        }
+        record
+    }
+
     /// The record of `snap` with what was noted when it was asked for.
     fn record(&self, snap: &Snapshot, noted: &Noted, is_final: bool) -> Record {
         let mut record = Record::new(&self.pipeline, snap, &noted.counters, is_final);
         for (h, &s) in record.health.iter_mut().zip(self.pipeline.active()) {
-            h.link = noted.links[s];
+            h.link = noted.links[s].clone();
         }
         record
     }

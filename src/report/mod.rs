@@ -54,6 +54,19 @@ pub struct Record {
     /// The DataLink sink of a live run, when there is one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub datalink: Option<DatalinkHealth>,
+    /// Before the first estimate (a daemon's latest.json from its first
+    /// second): how far the data have come.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub waiting: Option<Waiting>,
+}
+
+/// How far a daemon is from its first estimate.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Waiting {
+    /// Seconds of data every sensor has delivered, aligned.
+    pub aligned_s: f64,
+    /// The first estimate comes after this many (`update_every_s`).
+    pub first_estimate_after_s: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -426,6 +439,37 @@ pub fn missing_note(labels: [(&str, Option<&MethodBand>); 2], bins: usize) -> St
 }
 
 impl Record {
+    /// latest.json before the first estimate: no channels yet, each
+    /// sensor's health (its link added by the caller), and how far the
+    /// data have come, so that a board that never came up shows at once.
+    pub fn waiting(pipeline: &Pipeline, streams: &[StreamCounters]) -> Record {
+        let config = pipeline.config();
+        Record {
+            config: config.name.clone(),
+            is_final: false,
+            cumulative: false,
+            window_start: None,
+            window_end: None,
+            window_start_s: 0.0,
+            window_end_s: 0.0,
+            segments: 0,
+            k_eff: 0.0,
+            bias_corrected: false,
+            provisional: true,
+            segments_dropped: 0,
+            segments_transient: 0,
+            channels: Vec::new(),
+            relative_response: Vec::new(),
+            health: sensor_health(pipeline, streams, None),
+            excluded: pipeline.excluded().to_vec(),
+            datalink: None,
+            waiting: Some(Waiting {
+                aligned_s: pipeline.aligned_seconds(),
+                first_estimate_after_s: config.spectra.update_every_s,
+            }),
+        }
+    }
+
     pub fn new(
         pipeline: &Pipeline,
         snap: &Snapshot,
@@ -470,25 +514,33 @@ impl Record {
                     }
                 })
                 .collect(),
-            health: layout
-                .sensors
-                .iter()
-                .enumerate()
-                .map(|(i, s)| SensorHealth {
-                    sensor: s.name.clone(),
-                    link: None,
-                    stream: streams
-                        .get(pipeline.active()[i])
-                        .copied()
-                        .unwrap_or_default(),
-                    alignment: pipeline.lane_health(pipeline.active()[i]),
-                    ill_conditioned_bins: e.ill_conditioned[i].iter().filter(|&&b| b).count(),
-                })
-                .collect(),
+            health: sensor_health(pipeline, streams, Some(&e.ill_conditioned)),
             excluded: pipeline.excluded().to_vec(),
             datalink: None,
+            waiting: None,
         }
     }
+}
+
+/// Each active sensor's health (links are added by the driver).
+fn sensor_health(
+    pipeline: &Pipeline,
+    streams: &[StreamCounters],
+    ill_conditioned: Option<&[Vec<bool>]>,
+) -> Vec<SensorHealth> {
+    (pipeline.layout().sensors.iter().enumerate())
+        .map(|(i, s)| SensorHealth {
+            sensor: s.name.clone(),
+            link: None,
+            stream: streams
+                .get(pipeline.active()[i])
+                .copied()
+                .unwrap_or_default(),
+            alignment: pipeline.lane_health(pipeline.active()[i]),
+            ill_conditioned_bins: ill_conditioned
+                .map_or(0, |ill| ill[i].iter().filter(|&&b| b).count()),
+        })
+        .collect()
 }
 
 pub(crate) fn channel_records(

@@ -53,8 +53,9 @@ impl<S: ByteSource> Reader<S> {
             let mut stream = match opened {
                 Ok(s) => s,
                 Err(e) => {
-                    if life.open_failed() {
-                        tracing::warn!(sensor = %self.name, port = %self.source.describe(), "cannot open the board: {e}; retrying, every {:?} at most", BACKOFF_MAX);
+                    let why = open_error(&e);
+                    if life.open_failed(&why, backoff) {
+                        tracing::warn!(sensor = %self.name, port = %self.source.describe(), "cannot open the board: {why}; retrying, every {:?} at most", BACKOFF_MAX);
                     }
                     tokio::select! {
                         _ = stop.changed() => return,
@@ -85,11 +86,12 @@ impl<S: ByteSource> Reader<S> {
                     }
                 }
             };
-            let dropped = life.dropped();
+            let dropped = life.dropped(&why);
             if dropped.log {
                 tracing::warn!(sensor = %self.name, port = %self.source.describe(), "board lost ({why}); reopening{}", dropped.note());
             }
             let pause = dropped.pause(&mut backoff);
+            life.retry_in(pause);
             tokio::select! {
                 _ = stop.changed() => return,
                 _ = tokio::time::sleep(pause) => {}
@@ -132,5 +134,19 @@ impl<S: ByteSource> Reader<S> {
             s.link.bytes_not_recorded += lost_bytes;
             s.link.blocks_not_processed += lost_blocks;
         }
+    }
+}
+
+/// Why a port did not open, with the usual fix of the first day in the
+/// field: a wrong device name, or a user not yet in the port's group.
+fn open_error(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => format!(
+            "{e}: no such device (check the port's name, e.g. under /dev/serial/by-id/, and that the board is plugged in)"
+        ),
+        std::io::ErrorKind::PermissionDenied => format!(
+            "{e}: permission denied (add the user to the port's group, e.g. `usermod -aG dialout huddle`, or check the udev rule)"
+        ),
+        _ => e.to_string(),
     }
 }

@@ -17,7 +17,7 @@ use crate::error::Result;
 use crate::format::wire::{Block, StreamCounters};
 
 /// A live board's link: its state and what could not keep up.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct LinkHealth {
     pub state: LinkState,
     /// Times the port was opened again after being lost.
@@ -39,6 +39,12 @@ pub struct LinkHealth {
     /// sent nothing for longer than `daemon.max_stall_s` while they waited
     /// (a gap of the sensor, counted in `gap_samples` too).
     pub unmerged_samples: u64,
+    /// While the link is not up: why its last open failed or it dropped,
+    /// and when (UTC) it is tried again.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub last_error: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub next_retry: Option<String>,
 }
 
 /// How far ahead of the host's clock a live record's time may be: a
@@ -132,10 +138,22 @@ impl LinkLife {
         changed
     }
 
-    /// An open that failed; true if the link just went down (log it once).
-    pub fn open_failed(&self) -> bool {
-        self.status.lock().unwrap().link.open_failures += 1;
+    /// An open that failed (`why`), tried again in `retry_in`; true if the
+    /// link just went down (log it once).
+    pub fn open_failed(&self, why: &str, retry_in: Duration) -> bool {
+        {
+            let mut s = self.status.lock().unwrap();
+            s.link.open_failures += 1;
+            s.link.last_error = Some(why.to_string());
+        }
+        self.retry_in(retry_in);
         self.set(LinkState::Down)
+    }
+
+    /// The next open is in `pause`: shown as `next_retry`.
+    pub fn retry_in(&self, pause: Duration) {
+        let at = now_ns().saturating_add(pause.as_nanos().min(i64::MAX as u128) as i64);
+        self.status.lock().unwrap().link.next_retry = Some(crate::time::utc(at));
     }
 
     /// An open that worked (a reconnect, after the first); true if it is
@@ -146,6 +164,11 @@ impl LinkLife {
         }
         self.connected_at = Some(std::time::Instant::now());
         self.delivered = false;
+        {
+            let mut s = self.status.lock().unwrap();
+            s.link.last_error = None;
+            s.link.next_retry = None;
+        }
         self.set(LinkState::Up);
         self.flaps == 0
     }
@@ -155,8 +178,9 @@ impl LinkLife {
         self.delivered = true;
     }
 
-    /// The link dropped after an open.
-    pub fn dropped(&mut self) -> Dropped {
+    /// The link dropped after an open, for `why`.
+    pub fn dropped(&mut self, why: &str) -> Dropped {
+        self.status.lock().unwrap().link.last_error = Some(why.to_string());
         self.set(LinkState::Down);
         let steady = self.delivered
             || self
@@ -285,7 +309,7 @@ impl Source for LiveFeed {
     }
 
     fn link(&self) -> Option<LinkHealth> {
-        Some(self.status.lock().unwrap().link)
+        Some(self.status.lock().unwrap().link.clone())
     }
 
     fn describe(&self) -> String {

@@ -189,7 +189,54 @@ fn rms(v: Option<f64>) -> String {
 /// Rows fit `style.width` columns (80 at least): a compact row per channel
 /// and band, the RMS columns where there is room, and the reasons for the
 /// marks below the table, once per sensor.
+/// Words of `text` in lines of at most `width` characters (a longer word
+/// on a line of its own): wrapped, never cut.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line += word;
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// A daemon's latest.json before its first estimate: how far the data
+/// have come, and every board's link, with why it is not up.
+fn render_waiting(record: &Value, waiting: &Value, style: Style) -> String {
+    let width = style.width.max(80);
+    let clip = |line: String| -> String {
+        if line.chars().count() <= width {
+            line
+        } else {
+            let mut cut: String = line.chars().take(width - 1).collect();
+            cut.push('~');
+            cut
+        }
+    };
+    let mut out = style.bold(&clip(format!(
+        "huddle {} | waiting for the first estimate: {:.0} of {:.0} s of data",
+        record["config"].as_str().unwrap_or(""),
+        waiting["aligned_s"].as_f64().unwrap_or(0.0),
+        waiting["first_estimate_after_s"].as_f64().unwrap_or(0.0),
+    )));
+    out.push('\n');
+    out += &health_lines(record, style, &clip);
+    out
+}
+
 pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Style) -> String {
+    if record["waiting"].is_object() {
+        return render_waiting(record, &record["waiting"], style);
+    }
     let width = style.width.max(80);
     let clip = |line: String| -> String {
         if line.chars().count() <= width {
@@ -234,7 +281,8 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
     }
     if let Some(age) = age_s {
         let line = format!("last record {age:.0} s ago");
-        out += &if age > stale_after_s {
+        // A final record is the end of a run: old, never stale.
+        out += &if age > stale_after_s && record["final"] != true {
             style.red(&format!(
                 "{line}: STALE (no update for more than {stale_after_s:.0} s)"
             ))
@@ -396,6 +444,15 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         "unit: {} (dB re 1 unit^2/Hz)\n",
         record["channels"][0]["unit"].as_str().unwrap_or("-")
     );
+    out += &health_lines(record, style, &clip);
+    out
+}
+
+/// The boards' (and stations') health and the DataLink sink: the lines
+/// every view of a record ends with, each clipped to `width`.
+fn health_lines(record: &Value, style: Style, clip: &dyn Fn(String) -> String) -> String {
+    let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
+    let mut out = String::new();
     out += "boards:\n";
     for h in record["health"].as_array().into_iter().flatten() {
         let s = &h["stream"];
@@ -437,6 +494,17 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             let note = format!("         {unmerged} samples given up waiting for a silent channel");
             out += &style.red(&clip(note));
             out.push('\n');
+        }
+        // Why a link is not up, and when it is tried again, wrapped.
+        if let (Some(why), false) = (h["link"]["last_error"].as_str(), state == "up") {
+            let retry = h["link"]["next_retry"]
+                .as_str()
+                .and_then(|t| t.get(11..19))
+                .map_or(String::new(), |t| format!("; next try {t}Z"));
+            for line in wrap(&format!("{why}{retry}"), style.width.max(80) - 9) {
+                out += &style.red(&format!("         {line}"));
+                out.push('\n');
+            }
         }
     }
     let d = &record["datalink"];

@@ -60,6 +60,8 @@ struct Processor {
     datalink_shown: Instant,
     /// Per config sensor: when its last block came.
     last_block: Vec<Instant>,
+    /// When latest.json last showed the wait for the first estimate.
+    waiting_shown: Option<Instant>,
 }
 
 impl Processor {
@@ -78,7 +80,7 @@ impl Processor {
         self.shown_links = record
             .health
             .iter()
-            .filter_map(|h| h.link.map(|l| l.state))
+            .filter_map(|h| h.link.as_ref().map(|l| l.state))
             .collect();
         notify::status(&status_line(&record));
         self.check_offsets(&record);
@@ -184,6 +186,7 @@ impl Processor {
     /// next update.
     fn show_link_changes(&mut self) {
         let Some(record) = &mut self.last_record else {
+            self.show_waiting();
             return;
         };
         let all = self.wiring.links();
@@ -192,7 +195,7 @@ impl Processor {
             .pipeline
             .active()
             .iter()
-            .map(|&s| all[s].unwrap_or_default())
+            .map(|&s| all[s].clone().unwrap_or_default())
             .collect();
         let now: Vec<LinkState> = links.iter().map(|l| l.state).collect();
         // The DataLink sink: a new state at once, its spool's figures at
@@ -214,6 +217,27 @@ impl Processor {
         self.wiring.outputs.write_latest(record);
         notify::status(&status_line(record));
         self.shown_links = now;
+    }
+
+    /// Before the first estimate, latest.json shows every link and how
+    /// far the data have come: at the first tick, at once when a link
+    /// changes, and once a second besides.
+    fn show_waiting(&mut self) {
+        let mut record = self.wiring.waiting_record();
+        record.datalink = self.datalink.as_ref().map(|d| *d.lock().unwrap());
+        let now: Vec<LinkState> = (record.health.iter())
+            .filter_map(|h| h.link.as_ref().map(|l| l.state))
+            .collect();
+        let due = self
+            .waiting_shown
+            .is_none_or(|t| t.elapsed() >= Duration::from_secs(1));
+        if now == self.shown_links && !due {
+            return;
+        }
+        self.wiring.outputs.write_latest(&record);
+        notify::status(&status_line(&record));
+        self.shown_links = now;
+        self.waiting_shown = Some(Instant::now());
     }
 
     /// Takes what the links have handed on, furthest behind first, and
@@ -281,7 +305,9 @@ pub fn status_line(record: &Record) -> String {
             format!(
                 "{} {}",
                 h.sensor,
-                h.link.map_or("-".to_string(), |l| l.state.to_string())
+                h.link
+                    .as_ref()
+                    .map_or("-".to_string(), |l| l.state.to_string())
             )
         })
         .collect();
@@ -306,6 +332,14 @@ pub fn status_line(record: &Record) -> String {
     let datalink = record.datalink.map_or(String::new(), |d| {
         format!(" | datalink {} spooled {}", d.state, d.spooled)
     });
+    if let Some(w) = record.waiting {
+        return format!(
+            "{}{datalink} | waiting for the first estimate: {:.0} of {:.0} s of data",
+            boards.join(", "),
+            w.aligned_s,
+            w.first_estimate_after_s
+        );
+    }
     format!(
         "{}{datalink} | noise dB {}: {}",
         boards.join(", "),
@@ -356,6 +390,7 @@ pub fn spawn(
                 datalink,
                 datalink_shown: Instant::now(),
                 last_block: vec![Instant::now(); n],
+                waiting_shown: None,
                 offset_warned: vec![false; n],
             }
             .run(bell)

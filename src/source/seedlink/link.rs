@@ -170,7 +170,7 @@ impl StationLink {
             let mut links = match ChannelLinks::open(&self.server, self.timeout, &subscriptions) {
                 Ok(links) => links,
                 Err(e) => {
-                    if life.open_failed() {
+                    if life.open_failed(&e.to_string(), backoff) {
                         tracing::warn!(sensor = %self.name, server = %self.server, "cannot reach the SeedLink server: {e}; retrying, every {BACKOFF_MAX:?} at most");
                     }
                     sleep_unless_stopped(&stop, backoff);
@@ -208,11 +208,13 @@ impl StationLink {
                     by_time[lane] = true;
                 }
                 Ended::Lost(why) => {
-                    let dropped = life.dropped();
+                    let dropped = life.dropped(&why);
                     if dropped.log {
                         tracing::warn!(sensor = %self.name, server = %self.server, "SeedLink lost ({why}); reconnecting{}", dropped.note());
                     }
-                    sleep_unless_stopped(&stop, dropped.pause(&mut backoff));
+                    let pause = dropped.pause(&mut backoff);
+                    life.retry_in(pause);
+                    sleep_unless_stopped(&stop, pause);
                 }
             }
         }
