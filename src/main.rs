@@ -44,9 +44,13 @@ enum Command {
     /// (see config/scenario.toml): captures, huddle.toml, truth.csv, truth.toml.
     Simulate {
         scenario: PathBuf,
-        /// The fixture directory to write (created if missing).
+        /// The fixture directory to write (created if missing; refused if
+        /// not empty).
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
+        /// Write into a directory that is not empty.
+        #[arg(long)]
+        force: bool,
     },
     /// Run recorded data through the pipeline: a fixture (board captures
     /// and huddle.toml), a config file (whose sensors name their data), or
@@ -76,13 +80,19 @@ enum Command {
         /// Use this config instead of the fixture's huddle.toml.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
-        /// Output directory (default: ./huddle-out/<name of the first PATH>;
-        /// never the config's output.dir, which may be a live daemon's).
+        /// Output directory. Default: ./huddle-out/<name>, the name of the
+        /// first PATH if it is a directory, its stem if it is a config
+        /// file, else the name of the directory its files are in; never
+        /// the config's output.dir, which may be a live daemon's. Refused
+        /// if it holds anything but a replay's outputs.
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// "max", or a factor of real time (1 paces like live hardware).
         #[arg(long, default_value = "max")]
         speed: String,
+        /// Write into an output directory that holds other files.
+        #[arg(long)]
+        force: bool,
     },
     /// Run the live daemon: read the boards' serial ports, record every
     /// byte, keep the estimates up to date; until SIGTERM or SIGINT.
@@ -243,7 +253,11 @@ fn main() -> ExitCode {
             channels,
             sample_rate,
         ),
-        Command::Simulate { scenario, out } => cmd::simulate::run(&scenario, &out),
+        Command::Simulate {
+            scenario,
+            out,
+            force,
+        } => cmd::simulate::run(&scenario, &out, force),
         Command::Replay {
             paths,
             inventory,
@@ -254,6 +268,7 @@ fn main() -> ExitCode {
             config,
             out,
             speed,
+            force,
         } => cmd::replay::run(
             &paths,
             cmd::replay::Overrides {
@@ -270,6 +285,7 @@ fn main() -> ExitCode {
             config.as_deref(),
             out.as_deref(),
             &speed,
+            force,
         ),
         Command::Run { config, config_dir } => match config_dir {
             Some(dir) => huddle::driver::daemon::configs_in(&dir)

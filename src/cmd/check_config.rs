@@ -32,12 +32,15 @@ pub fn run(path: &Path) -> Result<()> {
                 sensor.baud
             ),
         };
+        let unit = match &c.response {
+            Some(_) => "the inventory's units (below)".to_string(),
+            None => sensor.unit.clone(),
+        };
         println!(
-            "  {:<10} {} [{}] in {} ({source})",
+            "  {:<10} {} [{}] in {unit} ({source})",
             sensor.name,
             sensor.format,
             sensor.channels.join(", "),
-            sensor.unit,
         );
     }
     println!(
@@ -49,11 +52,18 @@ pub fn run(path: &Path) -> Result<()> {
         s.detrend
     );
     println!(
-        "  rolling window {} segments, an update every {} s, outputs in {}",
-        s.average_segments,
-        s.update_every_s,
-        c.output.dir.display()
+        "  rolling window {} segments, an update every {} s",
+        s.average_segments, s.update_every_s,
     );
+    println!(
+        "  outputs: `huddle run` writes to output.dir = {}; `huddle replay {}` to {} (or --out DIR)",
+        c.output.dir.display(),
+        path.display(),
+        super::replay::default_out(&[path.to_owned()]).display()
+    );
+    if let Some(r) = &c.response {
+        responses(&c, r);
+    }
     let (window, total) = huddle::pipeline::plan::window_bytes(&c);
     let grid = huddle::pipeline::plan::spectra_grid(&c);
     let df = c.sample_rate_hz / s.segment_len as f64;
@@ -84,4 +94,50 @@ pub fn run(path: &Path) -> Result<()> {
         println!("  warning: {w}");
     }
     Ok(())
+}
+
+/// What `[response]` covers: the inventory, each channel's epochs in it
+/// and the unit its spectra will be in; a channel it lacks is a warning
+/// here, and an error when the data are read.
+fn responses(c: &Config, r: &huddle::config::ResponseConfig) {
+    use huddle::format::response::unit_of;
+    let epochs = match huddle::format::inventory::read(&r.inventory) {
+        Ok(e) => e,
+        Err(e) => {
+            println!("  warning: [response] inventory: {e}");
+            return;
+        }
+    };
+    println!(
+        "  responses from {} ({} channel epochs), spectra as {:?}:",
+        r.inventory.display(),
+        epochs.len(),
+        r.quantity
+    );
+    for id in c.channel_ids() {
+        let of_id: Vec<_> = epochs
+            .iter()
+            .filter(|e| format!("{}.{}.{}.{}", e.network, e.station, e.location, e.channel) == id)
+            .collect();
+        if of_id.is_empty() {
+            println!("  warning: {id} is not in the inventory: replay and run will refuse it");
+            continue;
+        }
+        let spans: Vec<String> = of_id
+            .iter()
+            .map(|e| {
+                let unit = e
+                    .response
+                    .as_ref()
+                    .map_or("no response", |resp| unit_of(resp, r.quantity));
+                let at = |t: i64| huddle::time::utc(t).chars().take(19).collect::<String>();
+                format!(
+                    "{} to {} ({unit})",
+                    e.start_ns.map_or("-".into(), at),
+                    e.end_ns.map_or("open".into(), at),
+                )
+            })
+            .collect();
+        println!("    {id}: {}", spans.join(", "));
+    }
 }

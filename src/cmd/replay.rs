@@ -68,6 +68,7 @@ pub fn run(
     config: Option<&Path>,
     out: Option<&Path>,
     speed: &str,
+    force: bool,
 ) -> Result<()> {
     let speed = parse_speed(speed)?;
     if let Some(x) = overrides.overlap {
@@ -103,6 +104,7 @@ pub fn run(
         overrides.apply(&mut cfg)?;
         // Never the config's output.dir: that may be a live daemon's.
         let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);
+        super::refuse_a_full_directory(&out_dir, &REPLAY_OUTPUTS, force, "--out")?;
         println!("output: {}", out_dir.display());
         let sources = replay::open_sources(fixture, &cfg)?;
         let r = replay::run(&cfg, sources, &out_dir, speed, fixture)?;
@@ -129,6 +131,7 @@ pub fn run(
         },
     )?;
     let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);
+    super::refuse_a_full_directory(&out_dir, &REPLAY_OUTPUTS, force, "--out")?;
     let c = &plan.config;
     println!(
         "miniSEED: {} file(s), {} sensors, {} Hz, {:.0} s in common",
@@ -189,13 +192,34 @@ pub fn run(
 }
 
 /// `./huddle-out/<name of the first path>`: never beside the inputs.
-fn default_out(paths: &[PathBuf]) -> PathBuf {
-    let stem = paths[0]
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "mseed".into());
-    PathBuf::from("huddle-out").join(stem)
+/// Where a replay writes without `--out`, the one rule that `--help`,
+/// `check-config` and the README state: `./huddle-out/<name>`, the name of
+/// the first path if it is a directory (a fixture, or a directory of
+/// miniSEED), its stem if it is a config file, and for miniSEED files the
+/// name of the directory they are in.
+pub fn default_out(paths: &[PathBuf]) -> PathBuf {
+    let first = &paths[0];
+    let named = if first.is_dir() {
+        std::fs::canonicalize(first)
+            .ok()
+            .and_then(|p| p.file_name().map(|n| n.to_owned()))
+    } else if first.extension().is_some_and(|e| e == "toml") {
+        first.file_stem().map(|n| n.to_owned())
+    } else {
+        std::fs::canonicalize(first)
+            .ok()
+            .and_then(|p| p.parent().and_then(|d| d.file_name()).map(|n| n.to_owned()))
+    };
+    let name = named.map_or_else(|| "replay".into(), |n| n.to_string_lossy().into_owned());
+    PathBuf::from("huddle-out").join(name)
 }
+
+/// What a replay writes in its output directory: a rerun replaces them.
+const REPLAY_OUTPUTS: [&str; 3] = [
+    huddle::sink::outputs::ESTIMATES_FILE,
+    huddle::sink::outputs::SPECTRA_FILE,
+    huddle::report::history::HISTORY_FILE,
+];
 
 fn finish(r: &replay::ReplayResult) -> Result<()> {
     println!(

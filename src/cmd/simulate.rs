@@ -2,7 +2,9 @@ use std::path::Path;
 
 use huddle::error::Result;
 
-pub fn run(scenario: &Path, out: &Path) -> Result<()> {
+pub fn run(scenario: &Path, out: &Path, force: bool) -> Result<()> {
+    // A fixture is a recording: never written over another one.
+    super::refuse_a_full_directory(out, &[], force, "--out")?;
     let summary = huddle::sim::simulate(scenario, out)?;
     println!(
         "wrote {} ({} sensors, {} channels)",

@@ -11,6 +11,7 @@ mod config_errors;
 mod demo_and_layouts;
 mod estimators;
 mod faults;
+mod first_day;
 mod golden;
 mod infrasound;
 mod inspect;
