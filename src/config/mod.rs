@@ -62,7 +62,8 @@ pub struct DaemonConfig {
     /// If set, every channel is also archived as miniSEED here (SDS layout).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mseed_dir: Option<PathBuf>,
-    /// Recordings older than this many days are deleted (0: kept).
+    /// Recordings older than this many days are deleted (0: kept for
+    /// good). 14 by default: an SD card fills in weeks at 1 kHz.
     pub record_keep_days: f64,
     /// The oldest recordings are deleted while all of them take more than
     /// this many bytes (0: no limit).
@@ -91,7 +92,7 @@ impl Default for DaemonConfig {
             max_stall_s: 10.0,
             log_level: "info".into(),
             mseed_dir: None,
-            record_keep_days: 0.0,
+            record_keep_days: 14.0,
             record_max_bytes: 0,
             state_dir: PathBuf::from("/var/lib/huddle/state"),
             link_timeout_s: 30.0,
@@ -408,7 +409,9 @@ impl Config {
                     s.name, s.baud, s.channels.len(), self.sample_rate_hz
                 ));
             }
-            if !matches!(s.unit.as_str(), "m/s^2" | "m/s") {
+            // With an inventory the unit is the response's; a pressure
+            // sensor has no Peterson model to miss.
+            if self.response.is_none() && !matches!(s.unit.as_str(), "m/s^2" | "m/s" | "Pa") {
                 out.push(format!(
                     "sensor {:?}: unit {:?} has no Peterson noise model; plots show none (give counts_per_unit for m/s^2, or a [response] inventory)",
                     s.name, s.unit
