@@ -93,6 +93,10 @@ enum Command {
         /// Write into an output directory that holds other files.
         #[arg(long)]
         force: bool,
+        /// Print the full summary table (about 150 columns) on a narrower
+        /// terminal too (piped, it is always full).
+        #[arg(long)]
+        wide: bool,
     },
     /// Run the live daemon: read the boards' serial ports, record every
     /// byte, keep the estimates up to date; until SIGTERM or SIGINT.
@@ -269,6 +273,7 @@ fn main() -> ExitCode {
             out,
             speed,
             force,
+            wide,
         } => cmd::replay::run(
             &paths,
             cmd::replay::Overrides {
@@ -286,6 +291,7 @@ fn main() -> ExitCode {
             out.as_deref(),
             &speed,
             force,
+            wide,
         ),
         Command::Run { config, config_dir } => match config_dir {
             Some(dir) => huddle::driver::daemon::configs_in(&dir)

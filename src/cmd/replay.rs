@@ -69,6 +69,7 @@ pub fn run(
     out: Option<&Path>,
     speed: &str,
     force: bool,
+    wide: bool,
 ) -> Result<()> {
     let speed = parse_speed(speed)?;
     if let Some(x) = overrides.overlap {
@@ -110,7 +111,10 @@ pub fn run(
         let r = replay::run(&cfg, sources, &out_dir, speed, fixture)?;
         let truth =
             huddle::report::Truth::read(&fixture.join(huddle::source::fixture::TRUTH_CSV), r.bins);
-        print!("{}", huddle::report::table(&r.final_record, truth.as_ref()));
+        print!(
+            "{}",
+            huddle::report::table_for(&r.final_record, truth.as_ref(), table_width(wide))
+        );
         return finish(&r);
     }
     if let Some(c) = config {
@@ -187,7 +191,10 @@ pub fn run(
     }
     println!("  output: {}", out_dir.display());
     let r = replay::replay_mseed(plan, &out_dir, speed)?;
-    print!("{}", huddle::report::table(&r.final_record, None));
+    print!(
+        "{}",
+        huddle::report::table_for(&r.final_record, None, table_width(wide))
+    );
     finish(&r)
 }
 
@@ -212,6 +219,13 @@ pub fn default_out(paths: &[PathBuf]) -> PathBuf {
     };
     let name = named.map_or_else(|| "replay".into(), |n| n.to_string_lossy().into_owned());
     PathBuf::from("huddle-out").join(name)
+}
+
+/// The width the summary table fits: a terminal's, unless `--wide`; piped,
+/// the full table.
+fn table_width(wide: bool) -> Option<usize> {
+    let style = huddle::view::tail::Style::for_stdout();
+    (style.color && !wide).then_some(style.width)
 }
 
 /// What a replay writes in its output directory: a rerun replaces them.

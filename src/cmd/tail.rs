@@ -22,6 +22,11 @@ pub fn run(dir: Option<&Path>, config: Option<&Path>, once: bool, json: bool) ->
     let style = Style::for_stdout();
     let mut update_s = config.as_ref().map(|c| c.spectra.update_every_s);
     if once {
+        // Printed whole: it may go to a pager.
+        let style = huddle::view::tail::Style {
+            rows: None,
+            ..style
+        };
         return print_once(&path, json, update_s.unwrap_or(DEFAULT_UPDATE_S), style);
     }
     let mut follower = Follower::new(&path);

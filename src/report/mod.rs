@@ -702,6 +702,121 @@ impl Truth {
     }
 }
 
+/// The table `replay` prints at the end, narrowed to `width` columns when
+/// the full one (about 150) would not fit: the PSD, both noise floors, the
+/// multi-axis interval and SNR, and the truth, without the three-channel
+/// interval and SNR or the de-rotated floor.
+pub fn table_for(record: &Record, truth: Option<&Truth>, width: Option<usize>) -> String {
+    let full = table(record, truth);
+    let widest = full.lines().map(|l| l.chars().count()).max().unwrap_or(0);
+    match width {
+        Some(w) if widest > w => narrow_table(record, truth, &full, w),
+        _ => full,
+    }
+}
+
+/// Words of `text` in lines of at most `width` characters (a longer word
+/// on a line of its own): wrapped, never cut.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line += word;
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// [`table_for`]'s narrow form, within `width` (80 at least) columns for
+/// SEED ids: the table, then the full table's relative responses and
+/// coherence notes, each wrapped.
+fn narrow_table(record: &Record, truth: Option<&Truth>, full: &str, width: usize) -> String {
+    let mut out = narrow_rows(record, truth);
+    let sections = ["\nrelative to the first sensor:", "\ncoherence-limited"];
+    if let Some(at) = sections.iter().filter_map(|s| full.find(s)).min() {
+        for line in full[at..].lines() {
+            for (i, part) in wrap(line, width.max(80) - 4).iter().enumerate() {
+                out += &if i == 0 {
+                    part.clone()
+                } else {
+                    format!("    {part}")
+                };
+                out.push('\n');
+            }
+            if line.is_empty() {
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// The narrow table's rows and footnote.
+fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
+    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
+    let id_w = (record.channels.iter())
+        .map(|c| c.id.chars().count())
+        .max()
+        .unwrap_or(7)
+        .max(7);
+    let mut out = format!(
+        "{} segments ({} dropped), {:.0} s of data\n\n",
+        record.segments,
+        record.segments_dropped,
+        record.window_end_s - record.window_start_s,
+    );
+    out += &format!(
+        "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
+        "channel",
+        "band Hz",
+        "PSD",
+        "3-chan",
+        "multi",
+        "90 % CI",
+        "SNR",
+        if truth.is_some() { "   true" } else { "" }
+    );
+    for c in &record.channels {
+        for b in &c.bands {
+            let three = b.three_channel.as_ref();
+            let multi = b.multi_axis.as_ref();
+            let snr = multi
+                .and_then(|m| m.snr_db)
+                .or(three.and_then(|m| m.snr_db));
+            out += &format!(
+                "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
+                c.id,
+                format!("{}-{}", b.band_hz[0], b.band_hz[1]),
+                f(b.psd_db),
+                match (three, &b.two_sensor_upper_bound) {
+                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<={v:.1}")),
+                    _ => f(three.and_then(|m| m.noise_db)),
+                },
+                f(multi.and_then(|m| m.noise_db)),
+                ci_text(multi.and_then(|m| m.ci90_db)),
+                snr.map_or("-".into(), |x| format!("{x:.0}")),
+                truth.map_or(String::new(), |t| format!(
+                    " {:>6}",
+                    f(t.band_db(&c.id, b.band_hz))
+                )),
+            );
+        }
+    }
+    let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
+    out += &format!(
+        "\n(dB re 1 ({unit})^2/Hz, band means; the 90 % CI and SNR are the multi-axis\nfloor's, or the three-channel one's without it; '-' where a mean is <= 0;\nnarrowed to the terminal: --wide for every column)\n"
+    );
+    out
+}
+
 /// The short table `replay` prints at the end (with the true noise where
 /// the fixture is simulated).
 pub fn table(record: &Record, truth: Option<&Truth>) -> String {

@@ -121,6 +121,9 @@ pub struct Style {
     pub color: bool,
     /// Columns to fit (80 at least).
     pub width: usize,
+    /// Rows to fit, on a terminal that is redrawn in place (None: as many
+    /// as it takes).
+    pub rows: Option<usize>,
 }
 
 impl Style {
@@ -145,7 +148,8 @@ impl Style {
                 .and_then(|c| c.parse().ok())
                 .unwrap_or(80)
         };
-        Style { color, width }
+        let rows = (terminal && size.ws_row > 0).then_some(size.ws_row as usize);
+        Style { color, width, rows }
     }
 }
 
@@ -189,25 +193,10 @@ fn rms(v: Option<f64>) -> String {
 /// Rows fit `style.width` columns (80 at least): a compact row per channel
 /// and band, the RMS columns where there is room, and the reasons for the
 /// marks below the table, once per sensor.
-/// Words of `text` in lines of at most `width` characters (a longer word
-/// on a line of its own): wrapped, never cut.
-pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line += word;
-    }
-    if !line.is_empty() {
-        lines.push(line);
-    }
-    lines
-}
+pub use crate::report::wrap;
+
+/// A note's sensor, method and channel id.
+type NoteKey = (String, &'static str, String);
 
 /// A daemon's latest.json before its first estimate: how far the data
 /// have come, and every board's link, with why it is not up.
@@ -337,14 +326,21 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
     };
     out += &clip(header);
     out.push('\n');
+    // The table's rows are kept apart: on a terminal of few rows they are
+    // what gives way, so that the header and the notes stay in view.
+    let head = std::mem::take(&mut out);
+    let mut table: Vec<String> = Vec::new();
     let mut reasons: Vec<String> = Vec::new();
     let mut note = |r: String| {
         if !reasons.contains(&r) {
             reasons.push(r);
         }
     };
-    // Bands whose mean is <= 0, per method and channel: "n/N" bins each.
-    let mut nonpositive: Vec<(String, Vec<String>)> = Vec::new();
+    // Bands whose mean is <= 0, per sensor, method and channel: "n/N"
+    // bins each; coherence-limited bands per sensor and method.
+    let mut nonpositive: Vec<(NoteKey, Vec<String>)> = Vec::new();
+    let mut coherence: Vec<((String, &str), Vec<String>)> = Vec::new();
+    let mut differ: Vec<(String, String)> = Vec::new();
     for c in record["channels"].as_array().into_iter().flatten() {
         for b in c["bands"].as_array().into_iter().flatten() {
             let band = format!(
@@ -372,7 +368,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 let bad = m["nonpositive_bins"].as_u64().unwrap_or(0);
                 if m.is_object() && m["noise_db"].is_null() && bad > 0 {
                     marks.push('-');
-                    let key = format!("{label} of {}", text(&c["id"]));
+                    let key = (text(&c["sensor"]), label, text(&c["id"]));
                     let n = format!("{bad}/{}", b["bins"].as_u64().unwrap_or(0));
                     match nonpositive.iter_mut().find(|(k, _)| *k == key) {
                         Some((_, v)) => v.push(n),
@@ -381,11 +377,16 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 }
                 if m["coherence_limited"] == true {
                     marks.push('c');
-                    note(format!(
-                        "c {label} of {} {band} Hz: coherence-limited, the floor follows the motion ({:.1} dB below it): an upper bound",
+                    let key = (text(&c["sensor"]), label);
+                    let item = format!(
+                        "{} {band} Hz {:.1}",
                         text(&c["id"]),
                         -num(&m["motion_incoherence_db"]).unwrap_or(0.0)
-                    ));
+                    );
+                    match coherence.iter_mut().find(|(k, _)| *k == key) {
+                        Some((_, v)) => v.push(item),
+                        None => coherence.push((key, vec![item])),
+                    }
                 }
             }
             if disagree {
@@ -395,9 +396,9 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                     .get(&sensor)
                     .cloned()
                     .unwrap_or_else(|| format!("{sensor} is the reference; {}", others.join(", ")));
-                note(format!(
-                    "! {sensor}: methods differ > {DISAGREE_DB} dB: {why}"
-                ));
+                if !differ.iter().any(|(k, _)| *k == sensor) {
+                    differ.push((sensor, why));
+                }
             }
             let mut row = format!(
                 "{:<12} {:>7} {:>7} {:>7} {:>14} {:>5} {:>7}",
@@ -421,31 +422,111 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
             }
             row += &format!(" {marks}");
             let row = clip(row.trim_end().to_string());
-            out += &if marks.contains('!') {
+            table.push(if marks.contains('!') {
                 style.yellow(&row)
             } else {
                 row
+            });
+        }
+    }
+    // The notes: one per sensor, its marks' reasons with their figures,
+    // wrapped (never cut) to the width.
+    let mut sensors: Vec<String> = Vec::new();
+    let mut parts: Vec<Vec<String>> = Vec::new();
+    let mut add = |sensor: &str, part: String| {
+        let i = match sensors.iter().position(|s| s == sensor) {
+            Some(i) => i,
+            None => {
+                sensors.push(sensor.to_string());
+                parts.push(Vec::new());
+                sensors.len() - 1
+            }
+        };
+        parts[i].push(part);
+    };
+    for (sensor, why) in &differ {
+        add(
+            sensor,
+            format!("! methods differ > {DISAGREE_DB} dB: {why}"),
+        );
+    }
+    let mut labels: Vec<(&str, &str)> = Vec::new();
+    for ((sensor, label, _), _) in &nonpositive {
+        if !labels.contains(&(sensor.as_str(), *label)) {
+            labels.push((sensor.as_str(), *label));
+        }
+    }
+    for (sensor, label) in labels {
+        let of: Vec<String> = (nonpositive.iter())
+            .filter(|((s, l, _), _)| s == sensor && *l == label)
+            .map(|((_, _, id), n)| format!("{id} ({})", n.join(", ")))
+            .collect();
+        add(
+            sensor,
+            format!(
+                "- {label} band mean <= 0 (bins <= 0 per band): {}",
+                of.join(", ")
+            ),
+        );
+    }
+    for ((sensor, label), items) in &coherence {
+        add(
+            sensor,
+            format!(
+                "c {label} coherence-limited, an upper bound (dB below the motion): {}",
+                items.join(", ")
+            ),
+        );
+    }
+    for (sensor, p) in sensors.iter().zip(&parts) {
+        for (i, line) in wrap(&format!("{sensor}: {}", p.join("; ")), width - 2)
+            .iter()
+            .enumerate()
+        {
+            out += &if i == 0 {
+                line.clone()
+            } else {
+                format!("  {line}")
             };
             out.push('\n');
         }
     }
-    for (key, counts) in &nonpositive {
-        out += &clip(format!(
-            "- {key}: band mean <= 0 ({} bins <= 0)",
-            counts.join(", ")
-        ));
-        out.push('\n');
-    }
     for r in &reasons {
-        out += &clip(r.clone());
-        out.push('\n');
+        for (i, line) in wrap(r, width - 2).iter().enumerate() {
+            out += &if i == 0 {
+                line.clone()
+            } else {
+                format!("  {line}")
+            };
+            out.push('\n');
+        }
     }
-    out += &format!(
-        "unit: {} (dB re 1 unit^2/Hz)\n",
-        record["channels"][0]["unit"].as_str().unwrap_or("-")
-    );
+    let unit = record["channels"][0]["unit"].as_str().unwrap_or("-");
+    let squared = if unit.contains('/') {
+        format!("({unit})^2")
+    } else {
+        format!("{unit}^2")
+    };
+    out += &format!("unit: {unit} (dB re 1 {squared}/Hz)\n");
     out += &health_lines(record, style, &clip);
-    out
+    // Fit the terminal's rows: drop table rows from the end, and say so.
+    let fixed = head.lines().count() + out.lines().count();
+    if let Some(rows) = style.rows {
+        if fixed + table.len() > rows && table.len() > 1 {
+            let keep = rows.saturating_sub(fixed + 1).min(table.len() - 1);
+            let left = table.len() - keep;
+            table.truncate(keep);
+            table.push(style.yellow(&clip(format!(
+                "... {left} more rows: a taller terminal, or `huddle tail --once DIR | less`"
+            ))));
+        }
+    }
+    let mut all = head;
+    for row in table {
+        all += &row;
+        all.push('\n');
+    }
+    all + &out
 }
 
 /// The boards' (and stations') health and the DataLink sink: the lines

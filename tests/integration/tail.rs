@@ -81,6 +81,7 @@ fn marks_colours_and_staleness() {
         Style {
             color: true,
             width: 80,
+            rows: None,
         },
     );
     assert_eq!(record["final"], true);
@@ -93,6 +94,7 @@ fn marks_colours_and_staleness() {
         Style {
             color: true,
             width: 80,
+            rows: None,
         },
     );
     let line = |text: &str, key: &str| text.lines().find(|l| l.contains(key)).unwrap().to_string();
@@ -112,6 +114,7 @@ fn marks_colours_and_staleness() {
         Style {
             color: false,
             width: 80,
+            rows: None,
         },
     );
     assert!(!plain.contains("STALE") && !plain.contains('\x1b'));
@@ -124,7 +127,7 @@ fn marks_colours_and_staleness() {
     assert!(
         plain
             .lines()
-            .any(|l| l.starts_with("! s2: methods differ > 3 dB: s2 rotated 3.01 deg")),
+            .any(|l| l.starts_with("s2: ! methods differ > 3 dB: s2 rotated 3.01 deg")),
         "{plain}"
     );
     // Wider terminals get the RMS columns.
@@ -135,6 +138,7 @@ fn marks_colours_and_staleness() {
         Style {
             color: false,
             width: 140,
+            rows: None,
         },
     );
     assert!(wide.contains("rms mul") && !plain.contains("rms mul"));
@@ -242,5 +246,97 @@ fn a_two_sensor_huddle_shows_its_upper_bound() {
     assert!(
         text.contains("Holcomb's two-sensor estimate, an upper bound"),
         "{text}"
+    );
+}
+
+/// Issue #24, item 6: at 80 x 24 the header stays in view, every line fits,
+/// no note is cut (mid-number or anywhere: they wrap), and the table's rows
+/// give way with a line that says how many.
+#[test]
+fn a_record_fits_80_by_24_with_its_notes_whole() {
+    let record = parse_record(data("tail-record.jsonl").trim()).unwrap();
+    let style = Style {
+        color: false,
+        width: 80,
+        rows: Some(24),
+    };
+    let text = render(&record, Some(5.0), 120.0, style);
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines.len() <= 24, "{} lines\n{text}", lines.len());
+    assert!(lines[0].starts_with("huddle "), "the header first: {text}");
+    assert!(lines.iter().all(|l| l.chars().count() <= 80), "{text}");
+    assert!(
+        !lines.iter().any(|l| l.ends_with('~')),
+        "nothing cut: {text}"
+    );
+    assert!(text.contains("more rows"), "{text}");
+    assert!(text.contains("boards:"), "{text}");
+    // Every figure of every note is there whole, as in an unlimited view.
+    let full = render(
+        &record,
+        Some(5.0),
+        120.0,
+        Style {
+            rows: None,
+            ..style
+        },
+    );
+    let notes = |t: &str| -> Vec<String> {
+        t.lines()
+            .skip_while(|l| {
+                !l.contains(": ") || l.starts_with("huddle") || l.starts_with("channel")
+            })
+            .take_while(|l| !l.starts_with("unit:"))
+            .filter(|l| !l.contains("more rows"))
+            .map(String::from)
+            .collect()
+    };
+    assert_eq!(notes(&text), notes(&full), "the notes are kept whole");
+    for l in full.lines() {
+        assert!(!l.ends_with('~'), "no line cut at 80 columns: {l}");
+    }
+}
+
+/// Issue #24, item 6: the replay table narrows to an 80-column terminal
+/// (piped, or with --wide, it is the full one of about 150 columns).
+#[test]
+fn the_replay_table_narrows_to_80_columns() {
+    use huddle::driver::replay::{Speed, replay};
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let r = replay(&demo, None, &tmp.path().join("out"), Speed::Max).unwrap();
+    let full = huddle::report::table_for(&r.final_record, None, None);
+    assert!(full.lines().any(|l| l.chars().count() > 120), "{full}");
+    let narrow = huddle::report::table_for(&r.final_record, None, Some(80));
+    for l in narrow.lines() {
+        assert!(
+            l.chars().count() <= 80,
+            "{} columns: {l}",
+            l.chars().count()
+        );
+    }
+    let s2x = narrow
+        .lines()
+        .find(|l| l.starts_with("s2.x") && l.contains("1-10"))
+        .unwrap();
+    // The multi-axis floor and its interval are the full table's.
+    let full_s2x = full
+        .lines()
+        .find(|l| l.starts_with("s2.x") && l.contains("1-10"))
+        .unwrap();
+    for figure in ["-137.0", "-137.2..-136.9", "-126.1"] {
+        assert!(
+            s2x.contains(figure) && full_s2x.contains(figure),
+            "{s2x}\n{full_s2x}"
+        );
+    }
+    assert!(
+        narrow.contains("relative to the first sensor:") && narrow.contains("rotation 3.014 deg"),
+        "{narrow}"
+    );
+    let widest = full.lines().map(|l| l.chars().count()).max().unwrap();
+    assert_eq!(
+        huddle::report::table_for(&r.final_record, None, Some(widest)),
+        full
     );
 }
