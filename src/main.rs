@@ -23,6 +23,8 @@ enum Command {
     /// Summarise a capture (one board's raw serial bytes): format, board,
     /// rate, first and last sample, and the stream's health counters.
     Inspect {
+        /// A capture of one board's serial bytes (a `.bin` of a fixture,
+        /// or a recording file of `huddle run`).
         capture: PathBuf,
         /// Print the summary as one JSON object.
         #[arg(long)]
@@ -43,6 +45,7 @@ enum Command {
     /// Write the fixture of a synthetic huddle test described by SCENARIO
     /// (see config/scenario.toml): captures, huddle.toml, truth.csv, truth.toml.
     Simulate {
+        /// The scenario to simulate (TOML; see config/scenario.toml).
         scenario: PathBuf,
         /// The fixture directory to write (created if missing; refused if
         /// not empty).
@@ -58,6 +61,8 @@ enum Command {
     /// with no config. Writes estimates.jsonl and
     /// spectra.csv, then prints a summary table.
     Replay {
+        /// A fixture directory, a config file, or miniSEED files and
+        /// directories.
         #[arg(required = true, value_name = "PATH")]
         paths: Vec<PathBuf>,
         /// StationXML with the channels' responses: spectra in physical units.
@@ -104,8 +109,10 @@ enum Command {
     /// With --config-dir, every *.toml in DIR is a huddle group of its
     /// own (its own sensors and output directory), all on one runtime.
     Run {
+        /// The group's config.
         #[arg(long, value_name = "FILE", default_value = "/etc/huddle/huddle.toml")]
         config: PathBuf,
+        /// Every *.toml in DIR is a group of its own, all on one runtime.
         #[arg(long, value_name = "DIR", conflicts_with = "config")]
         config_dir: Option<PathBuf>,
     },
@@ -114,6 +121,8 @@ enum Command {
     Tail {
         /// The output directory (default: the config's output.dir, else /var/lib/huddle).
         dir: Option<PathBuf>,
+        /// Take the output directory and the update interval from this
+        /// config.
         #[arg(long, value_name = "FILE")]
         config: Option<PathBuf>,
         /// Print the latest record and exit.
@@ -128,6 +137,7 @@ enum Command {
     Plot {
         /// An output directory (spectra.csv, estimates.jsonl) or a spectra.csv.
         input: PathBuf,
+        /// The picture to write: .png, or .svg.
         #[arg(
             short = 'o',
             long = "out",
@@ -155,16 +165,22 @@ enum Command {
         /// PPSD-style densities per channel and each band against time.
         #[arg(long)]
         history: bool,
+        /// Width in pixels (200 to 10000).
         #[arg(long, default_value_t = 1400)]
         width: u32,
+        /// Height in pixels (200 to 10000).
         #[arg(long, default_value_t = 900)]
         height: u32,
     },
     /// Validate a huddle config and print what it describes.
-    CheckConfig { config: PathBuf },
+    CheckConfig {
+        /// The config file to check.
+        config: PathBuf,
+    },
     /// Write a recording's samples as a miniSEED archive (SDS layout),
     /// Steim-2 for integer boards, float32 otherwise, at the boards' times.
     Export {
+        /// The fixture directory (board captures and their huddle.toml).
         fixture: PathBuf,
         /// The archive directory to create (must be empty or new).
         #[arg(long, value_name = "DIR")]
@@ -346,6 +362,27 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("huddle: error: {e}");
             ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// Every argument of every command says what it is (issue #24).
+    #[test]
+    fn every_argument_has_help() {
+        let cli = super::Cli::command();
+        for sub in cli.get_subcommands() {
+            for arg in sub.get_arguments() {
+                assert!(
+                    arg.get_help().is_some() || arg.get_id() == "help",
+                    "huddle {} {}: no help text",
+                    sub.get_name(),
+                    arg.get_id()
+                );
+            }
         }
     }
 }

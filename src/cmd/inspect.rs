@@ -29,6 +29,14 @@ pub fn run(
         ascii_channels: channels,
         sample_rate_hz,
     };
+    // A miniSEED file is not a board capture: say what reads it.
+    if !ascii && huddle::source::mseed::starts_with_record(path) {
+        return Err(Error::Usage(format!(
+            "{}: this is miniSEED, not a capture of a board's serial stream; `huddle replay {}` (with the files of the other sensors, and --inventory for physical units) reads it",
+            path.display(),
+            path.display()
+        )));
+    }
     let summary = inspect::inspect(path, &opts, samples)?;
     if json {
         println!(

@@ -32,6 +32,22 @@ pub struct Args<'a> {
     pub truth: Option<&'a Path>,
 }
 
+/// Whether `out` asks for SVG (`--svg`, or a `.svg` name); a name that
+/// asks for another format (`.jpg`) is refused rather than given PNG bytes.
+fn wants_svg(out: &Path, svg: bool) -> Result<bool> {
+    let ext = out
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("svg") => Ok(true),
+        Some("png") | None => Ok(svg),
+        Some(other) => Err(huddle::error::Error::Usage(format!(
+            "-o {}: huddle writes PNG or SVG, not .{other}; name it .png or .svg",
+            out.display()
+        ))),
+    }
+}
+
 pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
     let Args {
         by_axis,
@@ -43,6 +59,7 @@ pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
         truth,
     } = args;
     check_size(width, height)?;
+    let svg = wants_svg(out, svg)?;
     let smooth = smooth.map(parse_fraction).transpose()?;
     let csv = input.join(huddle::sink::outputs::SPECTRA_FILE);
     let jsonl = input.join(huddle::sink::outputs::ESTIMATES_FILE);
@@ -51,7 +68,6 @@ pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
     if let Some(t) = truth {
         data = data.with_truth(t)?;
     }
-    let svg = svg || out.extension().is_some_and(|e| e == "svg");
     let opts = PlotOptions {
         by: if by_axis {
             GroupBy::Axis
@@ -76,10 +92,10 @@ pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
 /// `huddle plot --history`.
 pub fn run_history(input: &Path, out: &Path, svg: bool, width: u32, height: u32) -> Result<()> {
     check_size(width, height)?;
+    let svg = wants_svg(out, svg)?;
     let history = input.join(huddle::report::history::HISTORY_FILE);
     super::refuse_overwriting(out, &[input, &history])?;
     let lines = huddle::report::history::load(input)?;
-    let svg = svg || out.extension().is_some_and(|e| e == "svg");
     let title = lines[0]
         .config
         .clone()

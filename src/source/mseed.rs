@@ -166,7 +166,9 @@ fn expand(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
     Ok(out)
 }
 
-fn starts_with_record(path: &Path) -> bool {
+/// Whether the file at `path` starts with a miniSEED record (also what
+/// `inspect` checks before it calls a file no board capture).
+pub fn starts_with_record(path: &Path) -> bool {
     let mut head = [0u8; 64];
     File::open(path)
         .and_then(|f| f.read_at(&mut head, 0))

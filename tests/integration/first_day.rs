@@ -192,3 +192,43 @@ fn check_config_knows_the_inventory() {
     );
     assert!(!said.contains("Peterson"), "{said}");
 }
+
+/// Issue #24, the smaller items: `inspect` of a miniSEED file says what it
+/// is and what reads it; `plot -o x.jpg` is refused, not given PNG bytes; a
+/// missing config exits 78, as the README says.
+#[test]
+fn the_smaller_first_day_mistakes_get_clear_answers() {
+    let mseed = root().join("tests/data/infrasound/mseed/GEM01.mseed");
+    let o = huddle(&["inspect", mseed.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(64));
+    assert!(
+        stderr(&o).contains("this is miniSEED") && stderr(&o).contains("huddle replay"),
+        "{}",
+        stderr(&o)
+    );
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        root().join("fixtures/demo").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let jpg = tmp.path().join("noise.jpg");
+    let o = huddle(&["plot", out.to_str().unwrap(), "-o", jpg.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(64));
+    assert!(
+        stderr(&o).contains("PNG or SVG, not .jpg"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!jpg.exists());
+    let o = huddle(&[
+        "check-config",
+        tmp.path().join("none.toml").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(78), "{}", stderr(&o));
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    assert!(readme.contains("78 for a config error (a missing or unreadable config too"));
+}
