@@ -148,7 +148,8 @@ enum Command {
         /// Panels per sensor (default) or per axis.
         #[arg(long, value_enum, default_value_t = ByArg::Sensor)]
         by: ByArg,
-        /// Fractional-octave smoothing, e.g. 1/3.
+        /// Fractional-octave smoothing: 1/3 by default, e.g. 1/6, or 0 for
+        /// the raw bins.
         #[arg(long, value_name = "FRACTION")]
         smooth: Option<String>,
         /// Write SVG instead of PNG (also chosen by a .svg file name).

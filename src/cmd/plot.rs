@@ -60,7 +60,11 @@ pub fn run(input: &Path, out: &Path, args: Args) -> Result<()> {
     } = args;
     check_size(width, height)?;
     let svg = wants_svg(out, svg)?;
-    let smooth = smooth.map(parse_fraction).transpose()?;
+    // 1/3 octave unless asked otherwise; "0" for the raw bins.
+    let smooth = match smooth.unwrap_or("1/3") {
+        "0" => None,
+        s => Some(parse_fraction(s)?),
+    };
     let csv = input.join(huddle::sink::outputs::SPECTRA_FILE);
     let jsonl = input.join(huddle::sink::outputs::ESTIMATES_FILE);
     super::refuse_overwriting(out, &[input, &csv, &jsonl])?;

@@ -54,11 +54,18 @@ fn the_demo_plot_shows_its_curves() {
         ([214, 39, 40], "x"),
         ([31, 119, 180], "y"),
         ([44, 160, 44], "z"),
-        ([110, 110, 110], "NLNM/NHNM"),
     ] {
         let n = count(rgb);
         assert!(n > 2000, "{what}: only {n} pixels of its colour");
     }
+    // Peterson's models: thin and grey, as ObsPy draws them (issue #24).
+    let models = count([150, 150, 150]);
+    assert!(
+        models > 300,
+        "NLNM/NHNM: only {models} pixels of their grey"
+    );
+    // One legend for the figure, in its strip under the title: the
+    // colours (channels) and the line styles (methods) once each.
     // The title: dark text in the top band.
     let dark = px[..(w * 40) as usize]
         .iter()
@@ -167,8 +174,18 @@ fn a_two_sensor_huddle_plots_its_upper_bound() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(
-        text.contains("XX.HUD.00.HNZ &lt;= 2-sensor bound")
-            || text.contains("XX.HUD.00.HNZ <= 2-sensor bound"),
+        text.contains("&lt;= 2-sensor bound") || text.contains("<= 2-sensor bound"),
         "the bound is in the legend"
+    );
+    // The legend names each method once, and no multi-axis for a huddle
+    // that has none; the SNR panel says which estimator it shows.
+    assert_eq!(text.matches("2-sensor bound").count(), 1, "one legend");
+    assert!(
+        !text.contains("multi-axis"),
+        "no multi-axis words without it"
+    );
+    assert!(
+        text.contains("SNR dB (three-channel)"),
+        "the estimator is named"
     );
 }

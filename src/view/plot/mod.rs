@@ -131,11 +131,14 @@ impl PlotData {
                 cols[c].push(x);
             }
         }
+        // A column with no estimate anywhere (a method that does not
+        // apply: multi-axis for two sensors) is no curve, and no label.
         let col = |name: &str| {
             header
                 .iter()
                 .position(|h| *h == name)
                 .map(|i| cols[i].clone())
+                .filter(|v| v.iter().any(|x| x.is_finite()))
         };
         let mut channels = Vec::new();
         for h in &header {
@@ -147,7 +150,11 @@ impl PlotData {
                 id: id.to_string(),
                 sensor: sensor.to_string(),
                 channel: channel.to_string(),
-                psd: col(h).unwrap_or_default(),
+                psd: header
+                    .iter()
+                    .position(|x| x == h)
+                    .map(|i| cols[i].clone())
+                    .unwrap_or_default(),
                 three_channel: col(&format!("{id}.noise_three_channel")),
                 three_channel_rotated: col(&format!("{id}.noise_three_channel_rotated")),
                 multi_axis: col(&format!("{id}.noise_multi_axis")),
@@ -322,7 +329,8 @@ const COLORS: [RGBColor; 9] = [
     RGBColor(227, 119, 194),
     RGBColor(188, 189, 34),
 ];
-pub const MODEL_COLOR: RGBColor = RGBColor(110, 110, 110);
+/// Peterson's models: thin and grey, as ObsPy draws them, behind the data.
+pub const MODEL_COLOR: RGBColor = RGBColor(150, 150, 150);
 
 fn channel_color(i: usize) -> RGBColor {
     COLORS[i % COLORS.len()]
@@ -421,16 +429,54 @@ fn draw_line<DB: DrawingBackend>(
     }
 }
 
-/// The legend in its own strip beside the axes: it never covers data.
+/// The legend in a strip of its own under the title, entries side by side
+/// and wrapped into rows: it never covers data, and it says once what
+/// every panel shares (colours: channels; line styles: methods).
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[LegendEntry],
 ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let font = ("sans-serif", 12).into_font();
-    for (i, (label, color, width, dash)) in entries.iter().enumerate() {
-        let y = 40 + i as i32 * 17;
-        let style = color.stroke_width(*width);
-        let pts = [(6, y), (34, y)];
+    let width = area.dim_in_pixel().0 as i32;
+    let (mut x0, mut y) = (8, 10);
+    for (label, color, w, dash) in entries {
+        let item = 40 + 7 * label.chars().count() as i32 + 18;
+        if x0 + item > width && x0 > 8 {
+            (x0, y) = (8, y + 17);
+        }
+        draw_legend_entry(area, (x0, y), label, *color, *w, *dash, &font)?;
+        x0 += item;
+    }
+    Ok(())
+}
+
+/// How many pixels the legend strip needs for `entries` at `width`.
+fn legend_height(entries: &[LegendEntry], width: u32) -> u32 {
+    let (mut x0, mut rows) = (8i32, 1u32);
+    for (label, ..) in entries {
+        let item = 40 + 7 * label.chars().count() as i32 + 18;
+        if x0 + item > width as i32 && x0 > 8 {
+            (x0, rows) = (8, rows + 1);
+        }
+        x0 += item;
+    }
+    12 + rows * 17
+}
+
+/// One legend entry: a short stretch of the line, and its label.
+fn draw_legend_entry<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (x0, y): (i32, i32),
+    label: &str,
+    color: RGBColor,
+    width: u32,
+    dash: Dash,
+    font: &FontDesc<'_>,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    {
+        let style = color.stroke_width(width);
+        let (from, to) = (x0, x0 + 28);
+        let pts = [(from, y), (to, y)];
         match dash {
             Dash::Solid => area.draw(&PathElement::new(pts.to_vec(), style))?,
             _ => {
@@ -439,19 +485,94 @@ fn draw_legend<DB: DrawingBackend>(
                     Dash::Long => (12, 4),
                     _ => (2, 3),
                 };
-                let mut x = 6;
-                while x < 34 {
+                let mut x = from;
+                while x < to {
                     area.draw(&PathElement::new(
-                        vec![(x, y), ((x + on).min(34), y)],
+                        vec![(x, y), ((x + on).min(to), y)],
                         style,
                     ))?;
                     x += on + off;
                 }
             }
         }
-        area.draw(&Text::new(label.clone(), (40, y - 6), font.clone()))?;
+        area.draw(&Text::new(
+            label.to_string(),
+            (x0 + 34, y - 6),
+            font.clone(),
+        ))?;
     }
     Ok(())
+}
+
+/// How each kind of curve is drawn: a colour of its own (else the
+/// channel's), a width and a dash.
+fn style_of(kind: &str) -> (Option<RGBColor>, u32, Dash) {
+    match kind {
+        "psd" => (None, 1, Dash::Dotted),
+        "three" => (None, 1, Dash::Dashed),
+        "rotated" => (None, 2, Dash::Long),
+        "bound" => (None, 1, Dash::Long),
+        "truth" => (Some(BLACK), 1, Dash::Solid),
+        _ => (None, 2, Dash::Solid),
+    }
+}
+
+/// The one legend of the figure: the colours (channels per sensor panel,
+/// sensors per axis panel), then each method present, in black, by its
+/// line style; Peterson's models and the shading when drawn.
+fn shared_legend(data: &PlotData, opts: &PlotOptions) -> Vec<LegendEntry> {
+    let mut names: Vec<String> = Vec::new();
+    for c in &data.channels {
+        let n = match opts.by {
+            GroupBy::Sensor => c.channel.clone(),
+            GroupBy::Axis => c.sensor.clone(),
+        };
+        if !names.contains(&n) {
+            names.push(n);
+        }
+    }
+    let mut out: Vec<LegendEntry> = (names.into_iter().enumerate())
+        .map(|(i, n)| (n, channel_color(i), 3, Dash::Solid))
+        .collect();
+    let any = |f: &dyn Fn(&Curves) -> bool| data.channels.iter().any(f);
+    let methods: [(&str, &str, bool); 6] = [
+        ("psd", "PSD", true),
+        ("three", "3-channel", any(&|c| c.three_channel.is_some())),
+        (
+            "rotated",
+            "3-ch. rotated",
+            any(&|c| c.three_channel_rotated.is_some()),
+        ),
+        ("multi", "multi-axis", any(&|c| c.multi_axis.is_some())),
+        (
+            "bound",
+            "<= 2-sensor bound",
+            any(&|c| c.two_sensor.is_some()),
+        ),
+        ("truth", "truth", any(&|c| c.truth.is_some())),
+    ];
+    for (kind, label, present) in methods {
+        if present {
+            let (color, w, dash) = style_of(kind);
+            out.push((label.into(), color.unwrap_or(BLACK), w, dash));
+        }
+    }
+    let models = data
+        .unit
+        .as_deref()
+        .is_some_and(|u| noise_models::in_unit_db(-150.0, 1.0, u).is_some());
+    if models {
+        out.push(("NLNM, NHNM".into(), MODEL_COLOR, 1, Dash::Solid));
+    }
+    if any(&|c| c.multi_axis_ci.is_some()) {
+        out.push((
+            "multi-axis 90 %".into(),
+            RGBColor(200, 200, 200),
+            8,
+            Dash::Solid,
+        ));
+    }
+    out
 }
 
 fn draw<DB: DrawingBackend>(
@@ -460,8 +581,14 @@ fn draw<DB: DrawingBackend>(
     opts: &PlotOptions,
 ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
-    let (top, body) = root.split_vertically(44);
-    top.titled(&data.title, ("sans-serif", 18).into_font())?;
+    let (top, rest) = root.split_vertically(40);
+    // The title fits the width: smaller type on a small picture.
+    let chars = data.title.chars().count().max(1) as f64;
+    let size = (top.dim_in_pixel().0 as f64 / (chars * 0.56)).clamp(10.0, 18.0);
+    top.titled(&data.title, ("sans-serif", size).into_font())?;
+    let legend = shared_legend(data, opts);
+    let (legend_area, body) = rest.split_vertically(legend_height(&legend, rest.dim_in_pixel().0));
+    draw_legend(&legend_area, &legend)?;
     let groups: Vec<(String, Vec<&Curves>)> = {
         let mut keys: Vec<String> = Vec::new();
         for c in &data.channels {
@@ -572,40 +699,33 @@ fn draw<DB: DrawingBackend>(
         if !y_lo.is_finite() {
             (y_lo, y_hi) = (-200.0, -100.0);
         }
-        let panel_width = noise_panels[g].dim_in_pixel().0;
-        let (plot_area, legend_area) = noise_panels[g]
-            .split_horizontally(panel_width.saturating_sub(190).max(panel_width / 2));
-        let mut chart = ChartBuilder::on(&plot_area)
+        let mut chart = ChartBuilder::on(&noise_panels[g])
             .caption(
                 format!("{name}  (dB re 1 ({unit})^2/Hz)"),
                 ("sans-serif", 16),
             )
             .margin(8)
+            .margin_right(16)
             .x_label_area_size(30)
             .y_label_area_size(48)
             .build_cartesian_2d((x_lo..x_hi).log_scale(), (y_lo - 5.0)..(y_hi + 5.0))?;
         chart
             .configure_mesh()
             .x_desc(x_desc)
+            .x_label_formatter(&|v| format!("{v}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
             .label_style(("sans-serif", 12))
             .draw()?;
-        let mut legend: Vec<LegendEntry> = Vec::new();
         if let Some([nlnm, nhnm]) = &models {
             for pts in [nlnm, nhnm] {
-                draw_line(&mut chart, pts.clone(), MODEL_COLOR, 2, Dash::Solid)?;
+                draw_line(&mut chart, pts.clone(), MODEL_COLOR, 1, Dash::Solid)?;
             }
-            legend.push(("NLNM, NHNM".into(), MODEL_COLOR, 2, Dash::Solid));
         }
         for (i, kind, pieces) in &series {
             let color = channel_color(*i);
-            let id = &members[*i].id;
-            let (color, width, dash, label) = match *kind {
-                "psd" => (color, 1, Dash::Dotted, format!("{id} PSD")),
-                "three" => (color, 1, Dash::Dashed, format!("{id} 3-channel")),
-                "rotated" => (color, 2, Dash::Long, format!("{id} 3-ch. rotated")),
-                "bound" => (color, 1, Dash::Long, format!("{id} <= 2-sensor bound")),
-                "truth" => (BLACK, 1, Dash::Solid, format!("{id} truth")),
-                _ => (color, 2, Dash::Solid, format!("{id} multi-axis")),
+            let (color, width, dash) = match style_of(kind) {
+                (None, w, d) => (color, w, d),
+                (Some(c), w, d) => (c, w, d),
             };
             if *kind == "multi" {
                 // The 90 % interval, shaded where both bounds are > 0.
@@ -624,28 +744,27 @@ fn draw<DB: DrawingBackend>(
             for piece in pieces {
                 draw_line(&mut chart, piece.clone(), color, width, dash)?;
             }
-            if !pieces.is_empty() {
-                legend.push((label, color, width, dash));
-            }
         }
-        legend.push((
-            "shaded: multi-axis 90 %".into(),
-            RGBColor(200, 200, 200),
-            6,
-            Dash::Solid,
-        ));
-        draw_legend(&legend_area, &legend)?;
 
         // SNR by the multi-axis method where it applies, else three-channel.
+        let estimator = if members.iter().any(|c| c.multi_axis.is_some()) {
+            "multi-axis"
+        } else {
+            "three-channel"
+        };
         let mut snr_chart = ChartBuilder::on(&snr_panels[g])
-            .caption(format!("{name}  SNR dB"), ("sans-serif", 14))
+            .caption(format!("{name}  SNR dB ({estimator})"), ("sans-serif", 14))
             .margin(8)
+            .margin_right(16)
             .x_label_area_size(30)
             .y_label_area_size(48)
             .build_cartesian_2d((x_lo..x_hi).log_scale(), -10.0..90.0)?;
         snr_chart
             .configure_mesh()
             .x_desc(x_desc)
+            .x_label_formatter(&|v| format!("{v}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .y_labels(6)
             .label_style(("sans-serif", 12))
             .draw()?;
         for (i, c) in members.iter().enumerate() {
