@@ -189,3 +189,49 @@ fn a_two_sensor_huddle_plots_its_upper_bound() {
         "the estimator is named"
     );
 }
+
+/// Issue #24, item 5: the history plot has one key for its lines and one
+/// for its colours (never a legend over the data), a colour bar with its
+/// unit, and 5 % and 95 % drawn differently.
+#[test]
+fn the_history_plot_has_one_key_and_a_colour_bar() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let config = std::fs::read_to_string(demo.join("huddle.toml"))
+        .unwrap()
+        .replace("[output]", "[output]\nhistory_every_s = 60.0");
+    let path = tmp.path().join("hourly.toml");
+    std::fs::write(&path, config).unwrap();
+    let out = tmp.path().join("out");
+    let o = huddle(&[
+        "replay",
+        demo.to_str().unwrap(),
+        "--config",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = tmp.path().join("history.svg");
+    let o = huddle(&[
+        "plot",
+        out.to_str().unwrap(),
+        "--history",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    // SVG text elements hold their words on a line of their own.
+    let texts = |t: &str| text.lines().filter(|l| l.trim() == t).count();
+    for once in [
+        "median",
+        "95 %",
+        "5 %",
+        "NLNM, NHNM",
+        "of intervals",
+        "s2.y",
+    ] {
+        assert_eq!(texts(once), 1, "{once:?} once: one key");
+    }
+}

@@ -73,6 +73,35 @@ pub fn plot_history(
     }
 }
 
+/// The density's colour bar, at the top right: the share of intervals
+/// whose floor falls in a cell, 0 to 100 %.
+fn draw_colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = area.dim_in_pixel();
+    let (x0, y0, len, thick) = (w as i32 - 230, 4, 150, 9);
+    for i in 0..len {
+        let c = density_color(i as f64 / (len - 1) as f64);
+        area.draw(&Rectangle::new(
+            [(x0 + i, y0), (x0 + i + 1, y0 + thick)],
+            c.filled(),
+        ))?;
+    }
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + len, y0 + thick)],
+        BLACK.stroke_width(1),
+    ))?;
+    let font = ("sans-serif", 10).into_font();
+    area.draw(&Text::new("0", (x0 - 2, y0 + thick + 2), font.clone()))?;
+    area.draw(&Text::new(
+        "100 %",
+        (x0 + len - 14, y0 + thick + 2),
+        font.clone(),
+    ))?;
+    area.draw(&Text::new("of intervals", (x0 + len + 6, y0), font))?;
+    Ok(())
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     lines: &[HistoryLine],
@@ -96,12 +125,34 @@ fn draw<DB: DrawingBackend>(
         })
         .collect();
     let (top, body) = root.split_vertically(44);
-    top.titled(
-        &format!("{title}: noise over {} intervals", lines.len()),
-        ("sans-serif", 22).into_font(),
-    )?;
+    let heading = format!("{title}: noise over {} intervals", lines.len());
+    let size = (top.dim_in_pixel().0 as f64 * 0.75
+        / (heading.chars().count().max(1) as f64 * 0.56))
+        .clamp(10.0, 22.0);
+    top.titled(&heading, ("sans-serif", size).into_font())?;
+    // One key for the density panels' lines, one for the bands' colours:
+    // strips of their own, so that no legend covers data.
+    let (line_key, body) = body.split_vertically(26);
+    let models_drawn = channels
+        .iter()
+        .any(|c| noise_models::in_unit_db(-150.0, 1.0, c.unit).is_some());
+    let mut keys: Vec<super::LegendEntry> = vec![
+        ("median".into(), BLACK, 2, super::Dash::Solid),
+        ("5 %".into(), BLACK, 1, super::Dash::Dotted),
+        ("95 %".into(), BLACK, 1, super::Dash::Dashed),
+    ];
+    if models_drawn {
+        keys.push(("NLNM, NHNM".into(), MODEL_COLOR, 1, super::Dash::Solid));
+    }
+    super::draw_legend(&line_key, &keys)?;
+    draw_colour_bar(&line_key)?;
     let height = body.dim_in_pixel().1;
-    let (upper, lower) = body.split_vertically((height as f64 * 0.7) as u32);
+    let (upper, lower) = body.split_vertically((height as f64 * 0.68) as u32);
+    let (colour_key, lower) = lower.split_vertically(26);
+    let colours: Vec<super::LegendEntry> = (channels.iter().enumerate())
+        .map(|(c, ch)| (ch.id.to_string(), channel_color(c), 3, super::Dash::Solid))
+        .collect();
+    super::draw_legend(&colour_key, &colours)?;
     let columns = 3.min(channels.len()).max(1);
     let rows = channels.len().div_ceil(columns).max(1);
     let panels = upper.split_evenly((rows, columns));
@@ -135,7 +186,10 @@ fn draw<DB: DrawingBackend>(
         chart
             .configure_mesh()
             .x_desc("Hz")
-            .label_style(("sans-serif", 11))
+            .x_label_formatter(&|v| format!("{v}"))
+            .y_labels(6)
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(("sans-serif", 12))
             .draw()?;
         let half = 2f64.powf(1.0 / 16.0);
         let mut p05 = Vec::new();
@@ -175,41 +229,28 @@ fn draw<DB: DrawingBackend>(
             ("NLNM", noise_models::nlnm_db as fn(f64) -> Option<f64>),
             ("NHNM", noise_models::nhnm_db),
         ];
-        for (label, model) in models {
-            let pts: Vec<(f64, f64)> = freqs
-                .iter()
-                .filter_map(|&f| {
-                    noise_models::in_unit_db(model(1.0 / f)?, f, ch.unit).map(|y| (f, y))
-                })
-                .filter(|p| p.1 >= y_lo && p.1 <= y_hi)
-                .collect();
-            if pts.len() > 1 {
-                chart
-                    .draw_series(LineSeries::new(pts, MODEL_COLOR.stroke_width(2)))?
-                    .label(label)
-                    .legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 16, y)], MODEL_COLOR.stroke_width(2))
-                    });
+        for (_, model) in models {
+            // Clipped, not clamped: where a model leaves the axes it is cut,
+            // never drawn along the edge (a reader would take the edge for
+            // its value).
+            let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+            for &f in freqs {
+                let y = model(1.0 / f).and_then(|m| noise_models::in_unit_db(m, f, ch.unit));
+                match y.filter(|y| (y_lo..=y_hi).contains(y)) {
+                    Some(y) => runs.last_mut().expect("one run").push((f, y)),
+                    None => runs.push(Vec::new()),
+                }
+            }
+            for run in runs.into_iter().filter(|r| r.len() > 1) {
+                chart.draw_series(LineSeries::new(run, MODEL_COLOR.stroke_width(1)))?;
             }
         }
-        let dashed = BLACK.stroke_width(1);
-        chart
-            .draw_series(LineSeries::new(p50, BLACK.stroke_width(2)))?
-            .label("median")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLACK.stroke_width(2)));
-        for (pts, label) in [(p05, "5 %"), (p95, "95 %")] {
-            chart
-                .draw_series(DashedLineSeries::new(pts, 4, 3, dashed))?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], dashed));
+        chart.draw_series(LineSeries::new(p50, BLACK.stroke_width(2)))?;
+        // 5 % dotted, 95 % dashed (the key's patterns): told apart in
+        // print too.
+        for (pts, on, off) in [(p05, 2, 3), (p95, 8, 5)] {
+            chart.draw_series(DashedLineSeries::new(pts, on, off, BLACK.stroke_width(1)))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font(("sans-serif", 10))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
     }
 
     // Each band's floor against time (hours since the first interval).
@@ -238,16 +279,8 @@ fn draw<DB: DrawingBackend>(
         }
         let mut chart = ChartBuilder::on(panel)
             .caption(
-                format!(
-                    "{}-{} Hz floor, dB, against hours since {}",
-                    band[0],
-                    band[1],
-                    first
-                        .start
-                        .as_deref()
-                        .map_or("the start", |s| &s[..16.min(s.len())])
-                ),
-                ("sans-serif", 13),
+                format!("{}-{} Hz floor, dB", band[0], band[1]),
+                ("sans-serif", 14),
             )
             .margin(6)
             .x_label_area_size(28)
@@ -255,26 +288,22 @@ fn draw<DB: DrawingBackend>(
             .build_cartesian_2d(0.0..t_hi * 1.02, (lo - 2.0)..(hi + 2.0))?;
         chart
             .configure_mesh()
-            .x_desc("hours")
-            .label_style(("sans-serif", 11))
+            .x_desc(format!(
+                "hours since {}",
+                first
+                    .start
+                    .as_deref()
+                    .map_or("the start", |s| &s[..16.min(s.len())])
+            ))
+            .y_labels(6)
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(("sans-serif", 12))
             .draw()?;
         for (c, pts) in series.into_iter().enumerate() {
             let color = channel_color(c);
             chart.draw_series(pts.iter().map(|&p| Circle::new(p, 2, color.filled())))?;
-            chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(1)))?
-                .label(channels[c].id)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 12, y)], color.stroke_width(2))
-                });
+            chart.draw_series(LineSeries::new(pts, color.stroke_width(1)))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(("sans-serif", 9))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()?;
     }
     root.present()
 }

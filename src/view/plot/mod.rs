@@ -396,7 +396,7 @@ pub(crate) fn write_png(
 /// How a curve is drawn: publications tell methods apart by dash, not only
 /// by width or colour (which print and colour-blind readers may lose).
 #[derive(Clone, Copy, PartialEq)]
-enum Dash {
+pub(crate) enum Dash {
     Solid,
     Dashed,
     Long,
@@ -404,7 +404,7 @@ enum Dash {
 }
 
 /// One legend entry: label, colour, width, dash.
-type LegendEntry = (String, RGBColor, u32, Dash);
+pub(crate) type LegendEntry = (String, RGBColor, u32, Dash);
 
 /// Draws `line` in `dash` style on `chart`.
 fn draw_line<DB: DrawingBackend>(
@@ -432,7 +432,7 @@ fn draw_line<DB: DrawingBackend>(
 /// The legend in a strip of its own under the title, entries side by side
 /// and wrapped into rows: it never covers data, and it says once what
 /// every panel shares (colours: channels; line styles: methods).
-fn draw_legend<DB: DrawingBackend>(
+pub(crate) fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[LegendEntry],
 ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
