@@ -21,7 +21,7 @@ fn usage_mistakes_exit_64() {
     let dir = tmp.path().to_str().unwrap();
     for args in [
         vec!["plot", dir, "--smooth", "x"],
-        vec!["plot", dir, "--smooth", "0"],
+        vec!["plot", dir, "--smooth", "-1/3"],
         vec!["plot", dir, "--height", "30"],
         vec!["plot", dir, "--width", "60000", "--height", "60000"],
         vec!["replay"],
