@@ -198,19 +198,23 @@ pub use crate::report::wrap;
 /// A note's sensor, method and channel id.
 type NoteKey = (String, &'static str, String);
 
+/// `line` cut to `width` characters, marked `~` where it was cut (for
+/// table rows; notes are wrapped instead).
+fn clip_to(line: String, width: usize) -> String {
+    if line.chars().count() <= width {
+        line
+    } else {
+        let mut cut: String = line.chars().take(width - 1).collect();
+        cut.push('~');
+        cut
+    }
+}
+
 /// A daemon's latest.json before its first estimate: how far the data
 /// have come, and every board's link, with why it is not up.
 fn render_waiting(record: &Value, waiting: &Value, style: Style) -> String {
     let width = style.width.max(80);
-    let clip = |line: String| -> String {
-        if line.chars().count() <= width {
-            line
-        } else {
-            let mut cut: String = line.chars().take(width - 1).collect();
-            cut.push('~');
-            cut
-        }
-    };
+    let clip = |line: String| clip_to(line, width);
     let mut out = style.bold(&clip(format!(
         "huddle {} | waiting for the first estimate: {:.0} of {:.0} s of data",
         record["config"].as_str().unwrap_or(""),
@@ -227,15 +231,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         return render_waiting(record, &record["waiting"], style);
     }
     let width = style.width.max(80);
-    let clip = |line: String| -> String {
-        if line.chars().count() <= width {
-            line
-        } else {
-            let mut cut: String = line.chars().take(width - 1).collect();
-            cut.push('~');
-            cut
-        }
-    };
+    let clip = |line: String| clip_to(line, width);
     let mut out = String::new();
     let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
     // "2026-06-01 00:00:00..00:09:53" (the date once when it is one day).

@@ -11,6 +11,30 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// `huddle <command> <input> --out <out> <extra>...`.
+fn into(command: &str, input: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        command,
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    huddle(&args)
+}
+
+/// Three of the infrasound loggers' files, copied into `dir`.
+fn three_loggers(dir: &Path) {
+    std::fs::create_dir_all(dir).unwrap();
+    for f in ["GEM01.mseed", "GEM02.mseed", "GEM03.mseed"] {
+        std::fs::copy(
+            root().join("tests/data/infrasound/mseed").join(f),
+            dir.join(f),
+        )
+        .unwrap();
+    }
+}
+
 /// `simulate` into a directory that is not empty is refused, naming what
 /// it holds, and nothing in it is touched; `--force` writes anyway.
 #[test]
@@ -20,12 +44,7 @@ fn simulate_refuses_a_directory_that_is_not_empty_without_force() {
     let out = tmp.path().join("recording");
     std::fs::create_dir(&out).unwrap();
     std::fs::write(out.join("s1.bin"), b"a day of field data").unwrap();
-    let o = huddle(&[
-        "simulate",
-        scenario.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = into("simulate", &scenario, &out, &[]);
     assert_eq!(o.status.code(), Some(64), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("not empty (it holds s1.bin)") && stderr(&o).contains("--force"),
@@ -36,13 +55,7 @@ fn simulate_refuses_a_directory_that_is_not_empty_without_force() {
         std::fs::read(out.join("s1.bin")).unwrap(),
         b"a day of field data"
     );
-    let o = huddle(&[
-        "simulate",
-        scenario.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--force",
-    ]);
+    let o = into("simulate", &scenario, &out, &["--force"]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
@@ -52,20 +65,8 @@ fn simulate_refuses_a_directory_that_is_not_empty_without_force() {
 fn replay_refuses_a_directory_of_other_files_and_reruns_into_its_own() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("data");
-    std::fs::create_dir(&data).unwrap();
-    for f in ["GEM01.mseed", "GEM02.mseed", "GEM03.mseed"] {
-        std::fs::copy(
-            root().join("tests/data/infrasound/mseed").join(f),
-            data.join(f),
-        )
-        .unwrap();
-    }
-    let o = huddle(&[
-        "replay",
-        data.to_str().unwrap(),
-        "--out",
-        data.to_str().unwrap(),
-    ]);
+    three_loggers(&data);
+    let o = into("replay", &data, &data, &[]);
     assert_eq!(o.status.code(), Some(64), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("not empty (it holds GEM01.mseed, GEM02.mseed, GEM03.mseed)"),
@@ -79,29 +80,13 @@ fn replay_refuses_a_directory_of_other_files_and_reruns_into_its_own() {
     );
     let out = tmp.path().join("out");
     for _ in 0..2 {
-        let o = huddle(&[
-            "replay",
-            data.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = into("replay", &data, &out, &[]);
         assert!(o.status.success(), "{}", stderr(&o));
     }
     std::fs::write(out.join("notes.txt"), b"mine").unwrap();
-    let o = huddle(&[
-        "replay",
-        data.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = into("replay", &data, &out, &[]);
     assert_eq!(o.status.code(), Some(64), "{}", stderr(&o));
-    let o = huddle(&[
-        "replay",
-        data.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--force",
-    ]);
+    let o = into("replay", &data, &out, &["--force"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(std::fs::read(out.join("notes.txt")).unwrap(), b"mine");
 }
@@ -119,15 +104,7 @@ fn readme_help_and_check_config_agree_on_where_replay_writes() {
     assert!(flat(&help).contains("./huddle-out/<name>, the name of the first PATH if it is a directory, its stem if it is a config file, else the name of the directory its files are in"), "{help}");
     let tmp = tempfile::tempdir().unwrap();
     let cwd = tmp.path();
-    let data = cwd.join("gems");
-    std::fs::create_dir(&data).unwrap();
-    for f in ["GEM01.mseed", "GEM02.mseed", "GEM03.mseed"] {
-        std::fs::copy(
-            root().join("tests/data/infrasound/mseed").join(f),
-            data.join(f),
-        )
-        .unwrap();
-    }
+    three_loggers(&cwd.join("gems"));
     let run = |args: &[&str]| {
         let o = Command::new(env!("CARGO_BIN_EXE_huddle"))
             .args(args)

@@ -73,30 +73,17 @@ fn marks_colours_and_staleness() {
     let mut record = parse_record(data("tail-record.jsonl").trim()).unwrap();
     record["health"][1]["link"] = serde_json::json!({"state": "down", "reconnects": 2});
     record["health"][2]["stream"]["crc_failures"] = serde_json::json!(4);
+    let terminal = Style {
+        color: true,
+        width: 80,
+        rows: None,
+    };
     // A final record is the end of a run: never stale (issue #24).
-    let ended = render(
-        &record,
-        Some(500.0),
-        120.0,
-        Style {
-            color: true,
-            width: 80,
-            rows: None,
-        },
-    );
+    let ended = render(&record, Some(500.0), 120.0, terminal);
     assert_eq!(record["final"], true);
     assert!(!ended.contains("STALE"), "{ended}");
     record["final"] = serde_json::json!(false);
-    let colour = render(
-        &record,
-        Some(500.0),
-        120.0,
-        Style {
-            color: true,
-            width: 80,
-            rows: None,
-        },
-    );
+    let colour = render(&record, Some(500.0), 120.0, terminal);
     let line = |text: &str, key: &str| text.lines().find(|l| l.contains(key)).unwrap().to_string();
     assert!(
         line(&colour, "  s2 ").starts_with("\x1b[31;1m") && line(&colour, "  s2 ").contains("down")
