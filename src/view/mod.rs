@@ -2,5 +2,6 @@
 //! estimates.jsonl in a terminal, `plot` draws spectra.csv and the noise
 //! history.
 
+mod health;
 pub mod plot;
 pub mod tail;

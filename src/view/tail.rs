@@ -161,13 +161,13 @@ impl Style {
             text.to_string()
         }
     }
-    fn red(&self, t: &str) -> String {
+    pub(super) fn red(&self, t: &str) -> String {
         self.paint("31;1", t)
     }
-    fn yellow(&self, t: &str) -> String {
+    pub(super) fn yellow(&self, t: &str) -> String {
         self.paint("33", t)
     }
-    fn bold(&self, t: &str) -> String {
+    pub(super) fn bold(&self, t: &str) -> String {
         self.paint("1", t)
     }
 }
@@ -188,6 +188,7 @@ fn rms(v: Option<f64>) -> String {
     v.map_or_else(|| "-".into(), |x| format!("{x:.2e}"))
 }
 
+use super::health::{health_lines, render_waiting};
 /// Renders one record. `age_s` is the time since it was written and
 /// `stale_after_s` when that counts as stale (twice `update_every_s`).
 /// Rows fit `style.width` columns (80 at least): a compact row per channel
@@ -200,7 +201,7 @@ type NoteKey = (String, &'static str, String);
 
 /// `line` cut to `width` characters, marked `~` where it was cut (for
 /// table rows; notes are wrapped instead).
-fn clip_to(line: String, width: usize) -> String {
+pub(super) fn clip_to(line: String, width: usize) -> String {
     if line.chars().count() <= width {
         line
     } else {
@@ -208,22 +209,6 @@ fn clip_to(line: String, width: usize) -> String {
         cut.push('~');
         cut
     }
-}
-
-/// A daemon's latest.json before its first estimate: how far the data
-/// have come, and every board's link, with why it is not up.
-fn render_waiting(record: &Value, waiting: &Value, style: Style) -> String {
-    let width = style.width.max(80);
-    let clip = |line: String| clip_to(line, width);
-    let mut out = style.bold(&clip(format!(
-        "huddle {} | waiting for the first estimate: {:.0} of {:.0} s of data",
-        record["config"].as_str().unwrap_or(""),
-        waiting["aligned_s"].as_f64().unwrap_or(0.0),
-        waiting["first_estimate_after_s"].as_f64().unwrap_or(0.0),
-    )));
-    out.push('\n');
-    out += &health_lines(record, style, &clip);
-    out
 }
 
 pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Style) -> String {
@@ -523,80 +508,4 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         all.push('\n');
     }
     all + &out
-}
-
-/// The boards' (and stations') health and the DataLink sink: the lines
-/// every view of a record ends with, each clipped to `width`.
-fn health_lines(record: &Value, style: Style, clip: &dyn Fn(String) -> String) -> String {
-    let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
-    let mut out = String::new();
-    out += "boards:\n";
-    for h in record["health"].as_array().into_iter().flatten() {
-        let s = &h["stream"];
-        let n = |k: &str| s[k].as_u64().unwrap_or(0);
-        let state = h["link"]["state"].as_str().unwrap_or("replay");
-        let stalled = h["alignment"]["stall_dropped_samples"]
-            .as_u64()
-            .unwrap_or(0);
-        let figures = format!(
-            "frames {} gaps {} crc {} lost {} restarts {} clipped {} overflow {}",
-            n("frames"),
-            n("index_gaps"),
-            n("crc_failures"),
-            n("frames_lost"),
-            n("restarts"),
-            n("clipped_frames"),
-            n("overflow_frames")
-        );
-        let stalls = h["alignment"]["stalls"].as_u64().unwrap_or(0);
-        let unmerged = h["link"]["unmerged_samples"].as_u64().unwrap_or(0);
-        let mut line = format!("  {:<6} {:<4} {}", text(&h["sensor"]), state, figures);
-        if stalls > 0 {
-            line += &format!(", STALLED {stalls}x");
-        } else if stalled > 0 {
-            line += &format!(", {stalled} samples given up waiting for a stalled board");
-        }
-        let line = clip(line);
-        let bad = matches!(state, "down" | "connecting")
-            || stalls > 0
-            || unmerged > 0
-            || n("clipped_frames") > 0
-            || n("overflow_frames") > 0
-            || n("index_gaps") > 0
-            || n("crc_failures") > 0
-            || n("frames_lost") > 0;
-        out += &if bad { style.red(&line) } else { line };
-        out.push('\n');
-        if unmerged > 0 {
-            let note = format!("         {unmerged} samples given up waiting for a silent channel");
-            out += &style.red(&clip(note));
-            out.push('\n');
-        }
-        // Why a link is not up, and when it is tried again, wrapped.
-        if let (Some(why), false) = (h["link"]["last_error"].as_str(), state == "up") {
-            let retry = h["link"]["next_retry"]
-                .as_str()
-                .and_then(|t| t.get(11..19))
-                .map_or(String::new(), |t| format!("; next try {t}Z"));
-            for line in wrap(&format!("{why}{retry}"), style.width.max(80) - 9) {
-                out += &style.red(&format!("         {line}"));
-                out.push('\n');
-            }
-        }
-    }
-    let d = &record["datalink"];
-    if d.is_object() {
-        let n = |k: &str| d[k].as_u64().unwrap_or(0);
-        let state = d["state"].as_str().unwrap_or("-");
-        let line = clip(format!(
-            "datalink: {state}, sent {} spooled {} dropped {}",
-            n("sent"),
-            n("spooled"),
-            n("dropped")
-        ));
-        let bad = state != "up" || n("dropped") > 0;
-        out += &if bad { style.red(&line) } else { line };
-        out.push('\n');
-    }
-    out
 }

@@ -1,0 +1,104 @@
+//! What every view of a record ends with: each board's and station's
+//! health (link, stream counters, why a link is down and when it is tried
+//! again) and the DataLink sink; and the view of a daemon's latest.json
+//! before its first estimate, which is those lines alone.
+
+use serde_json::Value;
+
+use super::tail::{Style, clip_to, wrap};
+
+/// A daemon's latest.json before its first estimate: how far the data
+/// have come, and every board's link, with why it is not up.
+pub(super) fn render_waiting(record: &Value, waiting: &Value, style: Style) -> String {
+    let width = style.width.max(80);
+    let clip = |line: String| clip_to(line, width);
+    let mut out = style.bold(&clip(format!(
+        "huddle {} | waiting for the first estimate: {:.0} of {:.0} s of data",
+        record["config"].as_str().unwrap_or(""),
+        waiting["aligned_s"].as_f64().unwrap_or(0.0),
+        waiting["first_estimate_after_s"].as_f64().unwrap_or(0.0),
+    )));
+    out.push('\n');
+    out += &health_lines(record, style, &clip);
+    out
+}
+
+/// The boards' (and stations') health and the DataLink sink: the lines
+/// every view of a record ends with, each clipped to `width`.
+pub(super) fn health_lines(
+    record: &Value,
+    style: Style,
+    clip: &dyn Fn(String) -> String,
+) -> String {
+    let text = |v: &Value| v.as_str().unwrap_or("-").to_string();
+    let mut out = String::new();
+    out += "boards:\n";
+    for h in record["health"].as_array().into_iter().flatten() {
+        let s = &h["stream"];
+        let n = |k: &str| s[k].as_u64().unwrap_or(0);
+        let state = h["link"]["state"].as_str().unwrap_or("replay");
+        let stalled = h["alignment"]["stall_dropped_samples"]
+            .as_u64()
+            .unwrap_or(0);
+        let figures = format!(
+            "frames {} gaps {} crc {} lost {} restarts {} clipped {} overflow {}",
+            n("frames"),
+            n("index_gaps"),
+            n("crc_failures"),
+            n("frames_lost"),
+            n("restarts"),
+            n("clipped_frames"),
+            n("overflow_frames")
+        );
+        let stalls = h["alignment"]["stalls"].as_u64().unwrap_or(0);
+        let unmerged = h["link"]["unmerged_samples"].as_u64().unwrap_or(0);
+        let mut line = format!("  {:<6} {:<4} {}", text(&h["sensor"]), state, figures);
+        if stalls > 0 {
+            line += &format!(", STALLED {stalls}x");
+        } else if stalled > 0 {
+            line += &format!(", {stalled} samples given up waiting for a stalled board");
+        }
+        let line = clip(line);
+        let bad = matches!(state, "down" | "connecting")
+            || stalls > 0
+            || unmerged > 0
+            || n("clipped_frames") > 0
+            || n("overflow_frames") > 0
+            || n("index_gaps") > 0
+            || n("crc_failures") > 0
+            || n("frames_lost") > 0;
+        out += &if bad { style.red(&line) } else { line };
+        out.push('\n');
+        if unmerged > 0 {
+            let note = format!("         {unmerged} samples given up waiting for a silent channel");
+            out += &style.red(&clip(note));
+            out.push('\n');
+        }
+        // Why a link is not up, and when it is tried again, wrapped.
+        if let (Some(why), false) = (h["link"]["last_error"].as_str(), state == "up") {
+            let retry = h["link"]["next_retry"]
+                .as_str()
+                .and_then(|t| t.get(11..19))
+                .map_or(String::new(), |t| format!("; next try {t}Z"));
+            for line in wrap(&format!("{why}{retry}"), style.width.max(80) - 9) {
+                out += &style.red(&format!("         {line}"));
+                out.push('\n');
+            }
+        }
+    }
+    let d = &record["datalink"];
+    if d.is_object() {
+        let n = |k: &str| d[k].as_u64().unwrap_or(0);
+        let state = d["state"].as_str().unwrap_or("-");
+        let line = clip(format!(
+            "datalink: {state}, sent {} spooled {} dropped {}",
+            n("sent"),
+            n("spooled"),
+            n("dropped")
+        ));
+        let bad = state != "up" || n("dropped") > 0;
+        out += &if bad { style.red(&line) } else { line };
+        out.push('\n');
+    }
+    out
+}
