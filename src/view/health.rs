@@ -5,7 +5,8 @@
 
 use serde_json::Value;
 
-use super::tail::{Style, clip_to, wrap};
+use super::style::{Style, clip_to};
+use crate::report::wrap;
 
 /// A daemon's latest.json before its first estimate: how far the data
 /// have come, and every board's link, with why it is not up.

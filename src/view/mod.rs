@@ -4,4 +4,5 @@
 
 mod health;
 pub mod plot;
+mod style;
 pub mod tail;

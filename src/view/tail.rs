@@ -115,63 +115,6 @@ pub fn parse_record(line: &str) -> Option<Value> {
     Some(v)
 }
 
-/// How to draw.
-#[derive(Debug, Clone, Copy)]
-pub struct Style {
-    pub color: bool,
-    /// Columns to fit (80 at least).
-    pub width: usize,
-    /// Rows to fit, on a terminal that is redrawn in place (None: as many
-    /// as it takes).
-    pub rows: Option<usize>,
-}
-
-impl Style {
-    /// For stdout: colour on a terminal, its width (else `COLUMNS`, else 80).
-    pub fn for_stdout() -> Style {
-        use std::io::IsTerminal;
-        let color = std::io::stdout().is_terminal();
-        let mut size = libc::winsize {
-            ws_row: 0,
-            ws_col: 0,
-            ws_xpixel: 0,
-            ws_ypixel: 0,
-        };
-        // SAFETY: TIOCGWINSZ writes a winsize into the struct we pass.
-        let terminal =
-            color && unsafe { libc::ioctl(libc::STDOUT_FILENO, libc::TIOCGWINSZ, &mut size) } == 0;
-        let width = if terminal && size.ws_col > 0 {
-            size.ws_col as usize
-        } else {
-            std::env::var("COLUMNS")
-                .ok()
-                .and_then(|c| c.parse().ok())
-                .unwrap_or(80)
-        };
-        let rows = (terminal && size.ws_row > 0).then_some(size.ws_row as usize);
-        Style { color, width, rows }
-    }
-}
-
-impl Style {
-    fn paint(&self, code: &str, text: &str) -> String {
-        if self.color {
-            format!("\x1b[{code}m{text}\x1b[0m")
-        } else {
-            text.to_string()
-        }
-    }
-    pub(super) fn red(&self, t: &str) -> String {
-        self.paint("31;1", t)
-    }
-    pub(super) fn yellow(&self, t: &str) -> String {
-        self.paint("33", t)
-    }
-    pub(super) fn bold(&self, t: &str) -> String {
-        self.paint("1", t)
-    }
-}
-
 /// The methods disagree by more than this, dB: a mark, and the sensor's
 /// relative rotation and timing beside it (misalignment or incoherence).
 pub const DISAGREE_DB: f64 = 3.0;
@@ -189,28 +132,18 @@ fn rms(v: Option<f64>) -> String {
 }
 
 use super::health::{health_lines, render_waiting};
-/// Renders one record. `age_s` is the time since it was written and
-/// `stale_after_s` when that counts as stale (twice `update_every_s`).
-/// Rows fit `style.width` columns (80 at least): a compact row per channel
-/// and band, the RMS columns where there is room, and the reasons for the
-/// marks below the table, once per sensor.
+pub use super::style::Style;
+use super::style::clip_to;
 pub use crate::report::wrap;
 
 /// A note's sensor, method and channel id.
 type NoteKey = (String, &'static str, String);
 
-/// `line` cut to `width` characters, marked `~` where it was cut (for
-/// table rows; notes are wrapped instead).
-pub(super) fn clip_to(line: String, width: usize) -> String {
-    if line.chars().count() <= width {
-        line
-    } else {
-        let mut cut: String = line.chars().take(width - 1).collect();
-        cut.push('~');
-        cut
-    }
-}
-
+/// Renders one record. `age_s` is the time since it was written and
+/// `stale_after_s` when that counts as stale (twice `update_every_s`).
+/// Rows fit `style.width` columns (80 at least): a compact row per channel
+/// and band, the RMS columns where there is room, and the reasons for the
+/// marks below the table, once per sensor.
 pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Style) -> String {
     if record["waiting"].is_object() {
         return render_waiting(record, &record["waiting"], style);
