@@ -24,5 +24,14 @@ pub fn run(fixture: &Path, config: Option<&Path>, mseed: &Path) -> Result<()> {
         );
     }
     println!("archive in {} (SDS layout)", mseed.display());
+    let inventory = mseed.join(huddle::driver::export::INVENTORY_FILE);
+    if inventory.is_file() {
+        println!(
+            "responses in {} (flat, counts_per_unit): `huddle replay {} --inventory {}` gives the boards' units",
+            inventory.display(),
+            mseed.display(),
+            inventory.display()
+        );
+    }
     Ok(())
 }

@@ -5,13 +5,43 @@
 use std::path::Path;
 
 use crate::config::Config;
-use crate::error::Result;
+use crate::error::{IoContext, Result};
+use crate::format::stationxml::{FlatChannel, flat_inventory, unit_name};
 use crate::format::wire::Record;
 use crate::sink::sds::{Exported, SdsArchive, sensor_ids};
 
+/// The inventory `export` writes beside the archive.
+pub const INVENTORY_FILE: &str = "station.xml";
+
 /// Writes every sensor of `config` (read from the fixture at `dir`) into
-/// an SDS archive under `root`, at the boards' own times.
+/// an SDS archive under `root`, at the boards' own times, and, for the
+/// sensors in a physical unit, `root/station.xml` with their flat
+/// responses (`counts_per_unit`), so that the archive's replay is in
+/// that unit too.
 pub fn export_fixture(dir: &Path, config: &Config, root: &Path) -> Result<Exported> {
+    let out = export_archive(dir, config, root)?;
+    let flat: Vec<FlatChannel> = (config.sensor.iter())
+        .filter_map(|s| Some((s, unit_name(&s.unit)?)))
+        .flat_map(|(s, unit)| {
+            sensor_ids(s)
+                .into_iter()
+                .zip(&s.counts_per_unit)
+                .map(move |(id, &k)| FlatChannel {
+                    id,
+                    sample_rate_hz: config.sample_rate_hz,
+                    counts_per_unit: k,
+                    unit,
+                })
+        })
+        .collect();
+    if !flat.is_empty() {
+        let path = root.join(INVENTORY_FILE);
+        std::fs::write(&path, flat_inventory(&flat)).at(&path)?;
+    }
+    Ok(out)
+}
+
+fn export_archive(dir: &Path, config: &Config, root: &Path) -> Result<Exported> {
     let mut sources = super::replay::open_sources(dir, config)?;
     let mut out = Exported {
         records: Vec::new(),

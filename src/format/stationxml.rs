@@ -315,3 +315,81 @@ pub(crate) fn fir(c: Vec<f64>, even: Option<bool>) -> Filter {
 fn number_of(s: roxmltree::Node, name: &str) -> Option<f64> {
     child(s, name).and_then(|g| number(child(g, "Value")))
 }
+
+/// One channel of a flat response: counts per unit at every frequency.
+pub struct FlatChannel {
+    pub id: crate::format::mseed::SeedId,
+    pub sample_rate_hz: f64,
+    pub counts_per_unit: f64,
+    /// StationXML's name of the unit (`M/S**2`, `M/S`, `M`, `PA`).
+    pub unit: &'static str,
+}
+
+/// The StationXML name of a config unit with a physical meaning, if any
+/// (counts and volts have none to remove).
+pub fn unit_name(unit: &str) -> Option<&'static str> {
+    match unit {
+        "m/s^2" => Some("M/S**2"),
+        "m/s" => Some("M/S"),
+        "m" => Some("M"),
+        "Pa" => Some("PA"),
+        _ => None,
+    }
+}
+
+/// An FDSN StationXML 1.2 inventory of `channels`, each with a flat
+/// response (an overall sensitivity alone, at 1 Hz), open from 1970: what
+/// `huddle export` writes beside the archive, so that its replay (or
+/// ObsPy) has the boards' physical units.
+pub fn flat_inventory(channels: &[FlatChannel]) -> String {
+    use std::fmt::Write;
+    let esc = |t: &str| {
+        t.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&quot;")
+    };
+    let mut out = String::from(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<FDSNStationXML xmlns=\"http://www.fdsn.org/xml/station/1\" schemaVersion=\"1.2\">\n  <Source>huddle export</Source>\n  <Created>1970-01-01T00:00:00Z</Created>\n",
+    );
+    let mut networks: Vec<&str> = Vec::new();
+    for c in channels {
+        if !networks.contains(&c.id.network.as_str()) {
+            networks.push(&c.id.network);
+        }
+    }
+    for net in networks {
+        let _ = writeln!(out, "  <Network code=\"{}\">", esc(net));
+        let mut stations: Vec<&str> = Vec::new();
+        for c in channels.iter().filter(|c| c.id.network == net) {
+            if !stations.contains(&c.id.station.as_str()) {
+                stations.push(&c.id.station);
+            }
+        }
+        for sta in stations {
+            let _ = writeln!(
+                out,
+                "    <Station code=\"{}\" startDate=\"1970-01-01T00:00:00Z\">\n      <Latitude>0</Latitude>\n      <Longitude>0</Longitude>\n      <Elevation>0</Elevation>\n      <Site><Name>huddle</Name></Site>",
+                esc(sta)
+            );
+            for c in channels
+                .iter()
+                .filter(|c| c.id.network == net && c.id.station == sta)
+            {
+                let _ = writeln!(
+                    out,
+                    "      <Channel code=\"{}\" locationCode=\"{}\" startDate=\"1970-01-01T00:00:00Z\">\n        <Latitude>0</Latitude>\n        <Longitude>0</Longitude>\n        <Elevation>0</Elevation>\n        <Depth>0</Depth>\n        <SampleRate>{}</SampleRate>\n        <Response>\n          <InstrumentSensitivity>\n            <Value>{:e}</Value>\n            <Frequency>1.0</Frequency>\n            <InputUnits><Name>{}</Name></InputUnits>\n            <OutputUnits><Name>COUNTS</Name></OutputUnits>\n          </InstrumentSensitivity>\n        </Response>\n      </Channel>",
+                    esc(&c.id.channel),
+                    esc(&c.id.location),
+                    c.sample_rate_hz,
+                    c.counts_per_unit,
+                    c.unit
+                );
+            }
+            out += "    </Station>\n";
+        }
+        out += "  </Network>\n";
+    }
+    out += "</FDSNStationXML>\n";
+    out
+}

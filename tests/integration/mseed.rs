@@ -455,6 +455,47 @@ fn export_archive_reads_back_exactly_and_replays() {
     let out = tmp.path().join("out");
     let o = replay_ok(&sds, &out, &["--segment-len", "4096"]);
     assert!(stdout(&o).contains("sensor XX.s3."), "{}", stdout(&o));
+    // Issue #24: beside the archive, the boards' flat responses, so that
+    // its replay is in the boards' unit, as the fixture's is: the same
+    // PSDs in (m/s^2)^2/Hz, bin by bin.
+    let inventory = sds.join("station.xml");
+    assert!(inventory.is_file());
+    let physical = tmp.path().join("physical");
+    replay_ok(
+        &sds,
+        &physical,
+        &[
+            "--segment-len",
+            "4096",
+            "--inventory",
+            inventory.to_str().unwrap(),
+        ],
+    );
+    let (fixture_csv, _) = crate::common::replay(&demo, &tmp.path().join("fixture-out"));
+    let archive_csv = crate::common::read_csv(&physical.join("spectra.csv"));
+    let (f1, f2) = (
+        crate::common::column(&fixture_csv, "freq_hz"),
+        crate::common::column(&archive_csv, "freq_hz"),
+    );
+    let mut compared = 0;
+    for s in &config.sensor {
+        for c in &s.channels {
+            let a = crate::common::column(&fixture_csv, &format!("{}.{c}.psd", s.name));
+            let b = crate::common::column(&archive_csv, &format!("XX.{}..{c}.psd", s.name));
+            for (k, f) in f1.iter().enumerate().skip(1).filter(|(_, f)| **f <= 50.0) {
+                let j = f2.iter().position(|g| (g - f).abs() < 1e-9).unwrap();
+                assert!(
+                    (b[j] / a[k] - 1.0).abs() < 1e-6,
+                    "{}.{c} at {f} Hz: {} vs {}",
+                    s.name,
+                    b[j],
+                    a[k]
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 9000, "{compared}");
 }
 
 /// A virtual huddle on real ground motion: the IU.ANMO.10 records rotated
