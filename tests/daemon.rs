@@ -1031,8 +1031,8 @@ fn ringserver_datalink_carries_every_count_the_boards_sent_through_an_outage() {
 }
 
 /// Issue #27 with boards: three boards send a whole hour as fast as the
-/// ptys take it, with an update every second of data (3,600 of them in a
-/// burst). Records come while the data flow, SIGTERM ends the run within
+/// ptys take it (in step, a minute at a time), with an update every second
+/// of data (3,600 of them in a burst). Records come while the data flow, SIGTERM ends the run within
 /// 10 s with exit 0, and the final record has every segment a replay of
 /// the recording has.
 #[test]
@@ -1044,12 +1044,23 @@ fn an_hour_sent_as_fast_as_the_ports_take_it_at_an_update_a_second() {
     let t = Test::with_scenario(tmp.path(), &head, &three_binary_sensors(), 10.0);
     let boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
     let daemon = t.start();
+    // As fast as the ports take it, but in step, a minute of data at a
+    // time, as boards on one clock send: unpaced, one pty could run 900 s
+    // of data ahead of another on a loaded host, and the daemon then gives
+    // the lagging board up by design (its CATCH_UP_LIMIT_S bounds memory),
+    // which is not what this test is about.
+    const MINUTES: usize = 60;
+    let step = std::sync::Arc::new(std::sync::Barrier::new(3));
     let writers: Vec<_> = boards
         .into_iter()
         .zip(t.captures.clone())
         .map(|(mut b, bytes)| {
+            let step = std::sync::Arc::clone(&step);
             std::thread::spawn(move || {
-                b.send(&bytes);
+                for k in 0..MINUTES {
+                    b.send(&bytes[bytes.len() * k / MINUTES..bytes.len() * (k + 1) / MINUTES]);
+                    step.wait();
+                }
                 b
             })
         })
