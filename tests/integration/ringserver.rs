@@ -223,6 +223,10 @@ fn hidden_huddle(dir: &std::path::Path) -> Hidden {
             stack.extend(std::fs::read_dir(&p).unwrap().map(|e| e.unwrap().path()));
             continue;
         }
+        // The export's station.xml lies beside the records.
+        if p.file_name() == Some(std::ffi::OsStr::new("station.xml")) {
+            continue;
+        }
         let bytes = std::fs::read(&p).unwrap();
         for chunk in bytes.chunks(512) {
             let r = huddle::format::mseed::parse::parse_record(chunk).unwrap();
