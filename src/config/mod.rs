@@ -229,16 +229,22 @@ impl SpectraConfig {
     /// quarter of the piece, 75 % overlap, a linear detrend and PPSD's
     /// cosine taper (`obspy.signal.spectral_estimation.PPSD.__process`).
     pub fn set_ppsd(&mut self, rate: f64) {
-        let quarter = (PPSD_LENGTH_S * rate / 4.0).max(MIN_SEGMENT_LEN as f64);
-        let mut len = MIN_SEGMENT_LEN;
-        while len * 2 <= MAX_SEGMENT_LEN && (len * 2) as f64 <= quarter {
-            len *= 2;
-        }
-        self.segment_len = len;
+        self.segment_len = ppsd_segment_len(rate);
         self.overlap = 0.75;
         self.window = Window::CosineTaper;
         self.detrend = Detrend::Linear;
     }
+}
+
+/// PPSD's segment at `rate` Hz: the largest power of two not above a
+/// quarter of its piece (`prev_pow_2(ppsd_length * fs / 4)`).
+pub fn ppsd_segment_len(rate: f64) -> usize {
+    let quarter = PPSD_LENGTH_S * rate / 4.0;
+    let mut len = MIN_SEGMENT_LEN;
+    while len * 2 <= MAX_SEGMENT_LEN && (len * 2) as f64 <= quarter {
+        len *= 2;
+    }
+    len
 }
 
 /// The piece ObsPy's PPSD takes by default, seconds.

@@ -331,13 +331,8 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
     })?;
     let common_s = (end - start) as f64 / 1e9;
     let (auto_len, bands) = default_spectra(rate, common_s);
-    let ppsd = opts.ppsd.then(|| {
-        let mut s = crate::config::SpectraConfig::default();
-        s.set_ppsd(rate);
-        s
-    });
     let segment_len = (opts.segment_len)
-        .or(ppsd.as_ref().map(|s| s.segment_len))
+        .or(opts.ppsd.then(|| crate::config::ppsd_segment_len(rate)))
         .unwrap_or(auto_len);
     let bins = (segment_len / 2 + 1) as f64;
     let channels = all.len() as f64;
@@ -392,9 +387,8 @@ pub fn plan_mseed(paths: &[PathBuf], opts: &MseedOptions) -> Result<MseedPlan> {
         );
     }
     let mut config = Config::parse(&toml, Path::new("(settings chosen for the miniSEED)"))?;
-    if let Some(s) = ppsd {
+    if opts.ppsd {
         config.spectra.set_ppsd(rate);
-        debug_assert_eq!(config.spectra.segment_len, s.segment_len);
         config.output.spectra_step = Some(1);
     }
     Ok(MseedPlan {

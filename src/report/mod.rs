@@ -715,6 +715,16 @@ pub fn table_for(record: &Record, truth: Option<&Truth>, width: Option<usize>) -
     }
 }
 
+/// A unit squared as the PSDs' "dB re 1 ...^2/Hz" says it: `(m/s^2)^2`,
+/// but `Pa^2`.
+pub fn unit_squared(unit: &str) -> String {
+    if unit.contains('/') {
+        format!("({unit})^2")
+    } else {
+        format!("{unit}^2")
+    }
+}
+
 /// Words of `text` in lines of at most `width` characters (a longer word
 /// on a line of its own): wrapped, never cut.
 pub fn wrap(text: &str, width: usize) -> Vec<String> {
@@ -872,11 +882,7 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
         }
     }
     let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
-    let squared = if unit.contains('/') {
-        format!("({unit})^2")
-    } else {
-        format!("{unit}^2")
-    };
+    let squared = unit_squared(unit);
     out.push_str(&format!(
         "\n(noise floors in dB re 1 {squared}/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
     ));

@@ -416,12 +416,10 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         }
     }
     let unit = record["channels"][0]["unit"].as_str().unwrap_or("-");
-    let squared = if unit.contains('/') {
-        format!("({unit})^2")
-    } else {
-        format!("{unit}^2")
-    };
-    out += &format!("unit: {unit} (dB re 1 {squared}/Hz)\n");
+    out += &format!(
+        "unit: {unit} (dB re 1 {}/Hz)\n",
+        crate::report::unit_squared(unit)
+    );
     out += &health_lines(record, style, &clip);
     // Fit the terminal's rows: drop table rows from the end, and say so.
     let fixed = head.lines().count() + out.lines().count();

@@ -133,9 +133,7 @@ fn draw<DB: DrawingBackend>(
     // One key for the density panels' lines, one for the bands' colours:
     // strips of their own, so that no legend covers data.
     let (line_key, body) = body.split_vertically(26);
-    let models_drawn = channels
-        .iter()
-        .any(|c| noise_models::in_unit_db(-150.0, 1.0, c.unit).is_some());
+    let models_drawn = channels.iter().any(|c| noise_models::apply_to(c.unit));
     let mut keys: Vec<super::LegendEntry> = vec![
         ("median".into(), BLACK, 2, super::Dash::Solid),
         ("5 %".into(), BLACK, 1, super::Dash::Dotted),

@@ -172,10 +172,7 @@ pub(super) fn shared_legend(data: &PlotData, opts: &PlotOptions) -> Vec<LegendEn
             out.push((label.into(), color.unwrap_or(BLACK), w, dash));
         }
     }
-    let models = data
-        .unit
-        .as_deref()
-        .is_some_and(|u| noise_models::in_unit_db(-150.0, 1.0, u).is_some());
+    let models = data.unit.as_deref().is_some_and(noise_models::apply_to);
     if models {
         out.push(("NLNM, NHNM".into(), MODEL_COLOR, 1, Dash::Solid));
     }

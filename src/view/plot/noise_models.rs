@@ -72,3 +72,9 @@ pub fn in_unit_db(accel_db: f64, freq_hz: f64, unit: &str) -> Option<f64> {
         _ => None,
     }
 }
+
+/// Whether Peterson's models apply to spectra in `unit` (acceleration or
+/// velocity): pressure, counts and volts have none.
+pub fn apply_to(unit: &str) -> bool {
+    in_unit_db(0.0, 1.0, unit).is_some()
+}
