@@ -634,7 +634,7 @@ fn the_miniseed_archive_holds_every_count_sent() {
     for (i, s) in cfg.sensor.iter().enumerate() {
         assert_eq!(last["health"][i]["link"]["blocks_not_archived"], 0);
         let (want, t0) = t.sent(i);
-        let ids = huddle::sink::sds::sensor_ids(s);
+        let ids = huddle::sink::sds::sensor_ids(s, cfg.sample_rate_hz);
         let mut archived = catalog.open(&s.name, &ids, cfg.sample_rate_hz);
         let (mut got, mut g0) = (Vec::new(), None);
         while let Some(b) = archived.next_block().unwrap() {

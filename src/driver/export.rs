@@ -23,7 +23,7 @@ pub fn export_fixture(dir: &Path, config: &Config, root: &Path) -> Result<Export
     let flat: Vec<FlatChannel> = (config.sensor.iter())
         .filter_map(|s| Some((s, unit_name(&s.unit)?)))
         .flat_map(|(s, unit)| {
-            sensor_ids(s)
+            sensor_ids(s, config.sample_rate_hz)
                 .into_iter()
                 .zip(&s.counts_per_unit)
                 .map(move |(id, &k)| FlatChannel {
@@ -48,7 +48,7 @@ fn export_archive(dir: &Path, config: &Config, root: &Path) -> Result<Exported> 
         untimed: 0,
     };
     for (s, src) in config.sensor.iter().zip(&mut sources) {
-        let ids = sensor_ids(s);
+        let ids = sensor_ids(s, config.sample_rate_hz);
         let mut archive: Option<SdsArchive> = None;
         while let Some(block) = src.next_block()? {
             let Some(t) = block.time_ns() else {

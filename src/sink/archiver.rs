@@ -149,7 +149,11 @@ pub fn spawn(
     datalink: SharedDatalink,
     blocks: Receiver<SensorBlock>,
 ) -> JoinHandle<()> {
-    let ids: Vec<Vec<SeedId>> = config.sensor.iter().map(sensor_ids).collect();
+    let ids: Vec<Vec<SeedId>> = config
+        .sensor
+        .iter()
+        .map(|s| sensor_ids(s, config.sample_rate_hz))
+        .collect();
     let root = config.daemon.mseed_dir.clone();
     let d = &config.daemon;
     let spool_dir = d.state_dir.join(group).join("datalink-spool");

@@ -65,10 +65,14 @@ pub struct PackedRecord {
     pub bytes: Vec<u8>,
 }
 
-/// The SEED ids a sensor's channels are archived under: its `id` and
-/// channel codes, or `XX.<name>..<channel>` for a sensor without an id.
-pub fn sensor_ids(s: &crate::config::SensorConfig) -> Vec<SeedId> {
-    s.channels
+/// The SEED ids a sensor's channels are archived under: its `id`, or
+/// `XX.<name>.` for a sensor without one, and its channel codes, or, for
+/// a board whose channels are not SEED codes (`x`, `y`, `z`), the codes
+/// `board_channel_codes` gives them at `rate_hz`.
+pub fn sensor_ids(s: &crate::config::SensorConfig, rate_hz: f64) -> Vec<SeedId> {
+    let codes =
+        board_channel_codes(&s.channels, &s.unit, rate_hz).unwrap_or_else(|| s.channels.clone());
+    codes
         .iter()
         .map(|c| match &s.id {
             Some(id) => SeedId::parse(&format!("{id}.{c}")).expect("ids are checked"),
@@ -80,6 +84,60 @@ pub fn sensor_ids(s: &crate::config::SensorConfig) -> Vec<SeedId> {
             },
         })
         .collect()
+}
+
+/// SEED channel codes for a board's channels, which are named in frame
+/// order (x, y, z) rather than by SEED's rules, so that ObsPy, SeisComP
+/// and a data centre know what the archive holds. None when the channels
+/// are SEED codes already, or more than three, and are kept as named.
+///
+/// - Band, from the rate, as for a broadband (corner period >= 10 s)
+///   sensor: F, C, H, B, M, L, V, U. An accelerometer or a MEMS board has
+///   no long-period corner, and SEED files accelerometers so (`HN?`).
+/// - Instrument, from the unit: N for m/s^2 (and counts: the boards are
+///   accelerometer boards), H for m/s and m, D for Pa.
+/// - Orientation: x, y, z become 2, 1, Z; SEED's 1 and 2 are orthogonal
+///   horizontals of no stated azimuth, 2 a quarter turn clockwise of 1
+///   seen from above, as x is of y with z up. Huddle reads 1, 2, Z back
+///   as north, east, up and tells a rotation in east-north-up order, that
+///   is x, y, z again: the board frame stays the frame of the results. A
+///   single pressure channel is F (infrasound), as Gem loggers write it.
+pub fn board_channel_codes(channels: &[String], unit: &str, rate_hz: f64) -> Option<Vec<String>> {
+    let seed = |c: &String| {
+        c.len() == 3
+            && c.chars()
+                .all(|x| x.is_ascii_uppercase() || x.is_ascii_digit())
+    };
+    if channels.is_empty() || channels.len() > 3 || channels.iter().all(seed) {
+        return None;
+    }
+    let band = match rate_hz {
+        r if r >= 1000.0 => 'F',
+        r if r >= 250.0 => 'C',
+        r if r >= 80.0 => 'H',
+        r if r >= 10.0 => 'B',
+        r if r > 1.0 => 'M',
+        r if r >= 0.5 => 'L',
+        r if r >= 0.05 => 'V',
+        _ => 'U',
+    };
+    let instrument = match unit {
+        "m/s" | "m" => 'H',
+        "Pa" => 'D',
+        _ => 'N',
+    };
+    let orientation: &[char] = match (instrument, channels.len()) {
+        ('D', 1) => &['F'],
+        (_, 1) => &['Z'],
+        (_, 2) => &['2', '1'],
+        _ => &['2', '1', 'Z'],
+    };
+    Some(
+        orientation
+            .iter()
+            .map(|o| format!("{band}{instrument}{o}"))
+            .collect(),
+    )
 }
 
 /// Checks that `id` fits miniSEED 2.4's fixed fields.
@@ -330,6 +388,45 @@ pub struct Exported {
 mod tests {
     use super::*;
     use crate::format::mseed::{Samples, parse_record, scan};
+
+    fn codes(c: &[&str]) -> Vec<String> {
+        c.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn board_channels_get_seed_codes_that_keep_the_board_frame() {
+        let xyz = codes(&["x", "y", "z"]);
+        assert_eq!(
+            board_channel_codes(&xyz, "m/s^2", 200.0),
+            Some(codes(&["HN2", "HN1", "HNZ"]))
+        );
+        assert_eq!(
+            board_channel_codes(&xyz, "counts", 1000.0),
+            Some(codes(&["FN2", "FN1", "FNZ"]))
+        );
+        assert_eq!(
+            board_channel_codes(&xyz, "m/s", 40.0),
+            Some(codes(&["BH2", "BH1", "BHZ"]))
+        );
+        assert_eq!(
+            board_channel_codes(&codes(&["p"]), "Pa", 100.0),
+            Some(codes(&["HDF"]))
+        );
+        assert_eq!(
+            board_channel_codes(&codes(&["HHZ", "HHN", "HHE"]), "m/s", 100.0),
+            None
+        );
+        assert_eq!(
+            board_channel_codes(&codes(&["a", "b", "c", "d"]), "m/s", 100.0),
+            None
+        );
+        // Read back, the codes give east-north-up in x, y, z order.
+        let seed = board_channel_codes(&xyz, "m/s^2", 200.0).unwrap();
+        assert_eq!(
+            crate::pipeline::frame::Frame::of_seed(&seed),
+            crate::pipeline::frame::Frame::Enu([0, 1, 2])
+        );
+    }
 
     fn read(path: &Path) -> Vec<(i64, Vec<i32>)> {
         let b = std::fs::read(path).unwrap();

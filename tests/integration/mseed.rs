@@ -414,7 +414,9 @@ fn export_archive_reads_back_exactly_and_replays() {
         sds.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let day = sds.join("2026/XX/s1/x.D/XX.s1..x.D.2026.152");
+    // Board channels x, y, z are archived under SEED codes (200 Hz, m/s^2:
+    // HN2, HN1, HNZ), which ObsPy and data centres know.
+    let day = sds.join("2026/XX/s1/HN2.D/XX.s1..HN2.D.2026.152");
     assert!(day.is_file(), "{}", stdout(&o));
     let config = huddle::config::Config::from_file(&demo.join("huddle.toml")).unwrap();
     let mut catalog = huddle::source::mseed::Catalog::scan(std::slice::from_ref(&sds)).unwrap();
@@ -430,8 +432,7 @@ fn export_archive_reads_back_exactly_and_replays() {
             t0.get_or_insert(b.time_ns().unwrap());
             want.extend_from_slice(b.samples());
         }
-        let ids: Vec<_> = s
-            .channels
+        let ids: Vec<_> = ["HN2", "HN1", "HNZ"]
             .iter()
             .map(|c| huddle::format::mseed::SeedId::parse(&format!("XX.{}..{c}", s.name)).unwrap())
             .collect();
@@ -479,9 +480,9 @@ fn export_archive_reads_back_exactly_and_replays() {
     );
     let mut compared = 0;
     for s in &config.sensor {
-        for c in &s.channels {
+        for (c, code) in s.channels.iter().zip(["HN2", "HN1", "HNZ"]) {
             let a = crate::common::column(&fixture_csv, &format!("{}.{c}.psd", s.name));
-            let b = crate::common::column(&archive_csv, &format!("XX.{}..{c}.psd", s.name));
+            let b = crate::common::column(&archive_csv, &format!("XX.{}..{code}.psd", s.name));
             for (k, f) in f1.iter().enumerate().skip(1).filter(|(_, f)| **f <= 50.0) {
                 let j = f2.iter().position(|g| (g - f).abs() < 1e-9).unwrap();
                 assert!(
@@ -496,6 +497,39 @@ fn export_archive_reads_back_exactly_and_replays() {
         }
     }
     assert!(compared > 9000, "{compared}");
+    // The SEED codes keep the board frame: the archive's replay finds each
+    // board's simulated rotation (yaw, pitch, roll about x, y, z) in
+    // east-north-up order, and its gains in channel order (HNZ, HN1, HN2).
+    let truth = crate::common::read_truth_toml(&demo);
+    let records = std::fs::read_to_string(physical.join("estimates.jsonl")).unwrap();
+    let last: serde_json::Value = serde_json::from_str(records.lines().last().unwrap()).unwrap();
+    let relative = last["relative_response"].as_array().unwrap();
+    assert_eq!(relative.len(), 2);
+    for r in relative {
+        let name = r["sensor"]
+            .as_str()
+            .unwrap()
+            .trim_start_matches("XX.")
+            .trim_end_matches('.');
+        let t = (truth["sensor"].as_array().unwrap().iter())
+            .find(|t| t["name"].as_str() == Some(name))
+            .unwrap();
+        let deg: Vec<f64> = (t["orientation_deg"].as_array().unwrap().iter())
+            .map(|v| v.as_float().unwrap())
+            .collect();
+        let gain: Vec<f64> = (t["gain"].as_array().unwrap().iter())
+            .map(|v| v.as_float().unwrap())
+            .collect();
+        assert_eq!(r["frame"], "ENU", "{r}");
+        for (k, want) in ["yaw_deg", "pitch_deg", "roll_deg"].iter().zip(&deg) {
+            let got = r[k].as_f64().unwrap();
+            assert!((got - want).abs() < 0.05, "{name} {k}: {got} vs {want}");
+        }
+        for (got, want) in (r["gain"].as_array().unwrap().iter()).zip(gain.iter().rev()) {
+            let got = got.as_f64().unwrap();
+            assert!((got - want).abs() < 0.002, "{name} gain: {got} vs {want}");
+        }
+    }
 }
 
 /// A virtual huddle on real ground motion: the IU.ANMO.10 records rotated

@@ -72,7 +72,7 @@ pub fn load_config(path: &Path) -> Result<Config> {
                     ),
                 ));
             }
-            for id in crate::sink::sds::sensor_ids(s) {
+            for id in crate::sink::sds::sensor_ids(s, config.sample_rate_hz) {
                 crate::sink::sds::check_v2_id(&id).map_err(|e| problem(i, e.to_string()))?;
             }
         }
