@@ -1,0 +1,298 @@
+//! The passes over the bins of one estimate: which sensor pairs each bin
+//! combines (worked out once), the tiles the bins are gathered in, the
+//! first pass (both noise estimates and the relative responses' terms at
+//! each bin), and the split of a pass's bins over two threads.
+
+use nalgebra::Matrix3;
+use rustfft::num_complex::Complex64;
+
+use super::kernels::{Bin, PairInverse, noise_with, pair_inverse, sleeman};
+use super::response::{ResponsePlan, response_plan, response_terms};
+use super::{ILL_CONDITIONED, Layout};
+use crate::pipeline::spectra::CsdMatrix;
+
+/// Bins gathered at a time: a tile of 9 channels fits in L2.
+pub(super) const TILE_BINS: usize = 128;
+
+thread_local! {
+    /// The gathered tile of [`estimate_with`], kept for the thread's next.
+    static TILE: std::cell::Cell<Vec<Complex64>> = const { std::cell::Cell::new(Vec::new()) };
+    /// The tile the second thread of [`over_chunks`] gathers into, kept
+    /// by the thread that starts it.
+    static OTHER_TILE: std::cell::Cell<Vec<Complex64>> = const { std::cell::Cell::new(Vec::new()) };
+}
+
+/// Calls `f` for each bin of `wanted` (ascending) with its full matrix,
+/// gathered a tile at a time so that the reads stream through memory.
+pub(super) fn for_each_bin(
+    m: &CsdMatrix,
+    wanted: &[usize],
+    tile: &mut Vec<Complex64>,
+    mut f: impl FnMut(Bin, usize),
+) {
+    let channels = m.channels();
+    let cc = channels * channels;
+    let mut at = 0;
+    while at < wanted.len() {
+        let k0 = wanted[at];
+        let mut end = at;
+        while end < wanted.len() && wanted[end] < k0 + TILE_BINS {
+            end += 1;
+        }
+        m.gather(k0, wanted[end - 1] - k0 + 1, tile);
+        for &k in &wanted[at..end] {
+            let bin = Bin {
+                c: channels,
+                s: &tile[(k - k0) * cc..(k - k0 + 1) * cc],
+            };
+            f(bin, k);
+        }
+        at = end;
+    }
+}
+
+/// A bin's row in pass one holds, per channel, these.
+pub(super) const ROW: usize = 5;
+pub(super) const THREE: usize = 0;
+pub(super) const TWO: usize = 1;
+pub(super) const THREE_PROD: usize = 2;
+pub(super) const MULTI: usize = 3;
+pub(super) const MULTI_PROD: usize = 4;
+
+/// Which sensors every bin of an estimate combines, worked out once.
+pub(super) struct BinPlan {
+    /// Per sensor and channel, the pairs of other sensors for Sleeman's.
+    pub(super) three_pairs: Vec<Vec<Vec<(usize, usize)>>>,
+    /// Per sensor, the pairs of other sensors for the multi-axis noise.
+    pub(super) multi_pairs: Vec<Vec<(usize, usize)>>,
+    /// The distinct pairs (offset j, offset k, channels) whose `S_kj^-1`
+    /// the multi-axis noises use, and per sensor and pair its index here.
+    pub(super) inverses: Vec<(usize, usize, usize)>,
+    pub(super) inverse_of: Vec<Vec<usize>>,
+    /// Per channel, whether its sensor has a multi-axis noise.
+    pub(super) has_multi: Vec<bool>,
+    pub(super) responses: Vec<Option<ResponsePlan>>,
+}
+
+impl BinPlan {
+    pub(super) fn new(layout: &Layout) -> Self {
+        let three_pairs = (layout.sensors.iter().enumerate())
+            .map(|(i, s)| {
+                (0..s.channels.len())
+                    .map(|c| layout.other_pairs(i, |o| o.channels.len() > c))
+                    .collect()
+            })
+            .collect();
+        let multi_pairs: Vec<Vec<(usize, usize)>> = (0..layout.sensors.len())
+            .map(|i| layout.multi_axis_pairs(i))
+            .collect();
+        let mut inverses: Vec<(usize, usize, usize)> = Vec::new();
+        let inverse_of = (multi_pairs.iter().enumerate())
+            .map(|(i, pairs)| {
+                let n = layout.sensors[i].channels.len();
+                (pairs.iter())
+                    .map(|&(j, l)| {
+                        let key = (layout.sensors[j].offset, layout.sensors[l].offset, n);
+                        match inverses.iter().position(|&x| x == key) {
+                            Some(x) => x,
+                            None => {
+                                inverses.push(key);
+                                inverses.len() - 1
+                            }
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let has_multi = (layout.sensors.iter().zip(&multi_pairs))
+            .flat_map(|(s, p)| std::iter::repeat_n(!p.is_empty(), s.channels.len()))
+            .collect();
+        BinPlan {
+            three_pairs,
+            multi_pairs,
+            inverses,
+            inverse_of,
+            has_multi,
+            responses: (0..layout.sensors.len())
+                .map(|i| response_plan(layout, i))
+                .collect(),
+        }
+    }
+
+    /// A measure of an estimate's work over `bins` bins: the sensor-pair
+    /// terms of each.
+    pub(super) fn work(&self, bins: usize) -> usize {
+        let per_bin: usize = (self.three_pairs.iter().flatten())
+            .chain(&self.multi_pairs)
+            .map(|p| p.len())
+            .sum();
+        bins * per_bin
+    }
+}
+
+/// What pass one finds over a chunk of the bins: a row per bin (`ROW`
+/// per channel), per bin and sensor whether `S_kj` was ill-conditioned,
+/// and per response plan its motion-dominated bins' terms.
+pub(super) struct PassOne {
+    pub(super) rows: Vec<f64>,
+    pub(super) ill: Vec<bool>,
+    pub(super) good: Vec<Vec<(usize, Matrix3<Complex64>)>>,
+}
+
+pub(super) fn pass_one(
+    m: &CsdMatrix,
+    layout: &Layout,
+    plan: &BinPlan,
+    psd: &[Vec<f64>],
+    fit_bins: &[usize],
+    chunk: &[usize],
+    tile: &mut Vec<Complex64>,
+) -> PassOne {
+    let (channels, sensors) = (layout.channels(), layout.sensors.len());
+    let mut out = PassOne {
+        rows: vec![f64::NAN; chunk.len() * channels * ROW],
+        ill: vec![false; chunk.len() * sensors],
+        good: plan.responses.iter().map(|_| Vec::new()).collect(),
+    };
+    let unset = PairInverse {
+        inv: None,
+        cond: f64::INFINITY,
+    };
+    let mut inverses = vec![unset; plan.inverses.len()];
+    let mut at = 0;
+    for_each_bin(m, chunk, tile, |bin, k| {
+        for (x, &(oj, ok, n)) in inverses.iter_mut().zip(&plan.inverses) {
+            *x = match n {
+                2 => pair_inverse::<2>(bin, oj, ok),
+                _ => pair_inverse::<3>(bin, oj, ok),
+            };
+        }
+        let row = &mut out.rows[at * channels * ROW..(at + 1) * channels * ROW];
+        let ill = &mut out.ill[at * sensors..(at + 1) * sensors];
+        estimate_bin(bin, layout, plan, &inverses, row, ill);
+        at += 1;
+        for (response, good) in plan.responses.iter().zip(&mut out.good) {
+            let Some(p) = response else { continue };
+            if fit_bins.binary_search(&k).is_err() {
+                continue;
+            }
+            let noise = |a: usize| plan.has_multi[a].then(|| row[a * ROW + MULTI]);
+            if let Some(x) = response_terms(bin, k, p, psd, noise) {
+                good.push((k, x));
+            }
+        }
+    });
+    out
+}
+
+/// Estimates above this much work (see [`BinPlan::work`]) are shared
+/// between the calling thread and one more: below it a thread's start
+/// costs more than it saves.
+pub(super) const WORTH_A_THREAD: usize = 4096;
+
+/// Runs `f` over `wanted`, in two halves on two threads where `work` is
+/// worth it, and returns each chunk with what `f` made of it, in order.
+/// Every bin is computed by the same code whichever thread takes it, so
+/// the results are the same bits either way.
+pub(super) fn over_chunks<R: Send>(
+    wanted: &[usize],
+    work: usize,
+    f: impl Fn(&[usize], &mut Vec<Complex64>) -> R + Sync,
+) -> Vec<(&[usize], R)> {
+    // The calling thread's tile is kept for its next estimate: it is a few
+    // hundred kB, and each fresh one was mapped and page-faulted in (the
+    // worker estimates at every update).
+    let mut tile = TILE.take();
+    let out = if work < WORTH_A_THREAD || wanted.len() < 16 {
+        vec![(wanted, f(wanted, &mut tile))]
+    } else {
+        let (a, b) = wanted.split_at(wanted.len() / 2);
+        let mut other_tile = OTHER_TILE.take();
+        let f = &f;
+        let out = std::thread::scope(|scope| {
+            let other = std::thread::Builder::new()
+                .name("huddle-estimate".into())
+                .spawn_scoped(scope, || f(b, &mut other_tile));
+            match other {
+                Ok(handle) => {
+                    let first = f(a, &mut tile);
+                    let second = handle
+                        .join()
+                        .unwrap_or_else(|e| std::panic::resume_unwind(e));
+                    vec![(a, first), (b, second)]
+                }
+                // No thread to be had: all on this one.
+                Err(_) => vec![(wanted, f(wanted, &mut tile))],
+            }
+        });
+        OTHER_TILE.set(other_tile);
+        out
+    };
+    TILE.set(tile);
+    out
+}
+
+/// Both noise estimates of every channel at one bin (uncorrected), with
+/// what their variances need, into `row` (`ROW` per channel); and per
+/// sensor whether a pair's `S_kj` was ill-conditioned, into `ill`.
+pub(super) fn estimate_bin(
+    bin: Bin,
+    layout: &Layout,
+    plan: &BinPlan,
+    inverses: &[PairInverse],
+    row: &mut [f64],
+    ill: &mut [bool],
+) {
+    for (i, s) in layout.sensors.iter().enumerate() {
+        for (c, pairs) in plan.three_pairs[i].iter().enumerate() {
+            let a = s.offset + c;
+            if pairs.is_empty() {
+                // One other sensor with this channel: Holcomb's two-sensor
+                // estimate, an upper bound.
+                let partners: Vec<usize> = (0..layout.sensors.len())
+                    .filter(|&o| o != i && layout.sensors[o].channels.len() > c)
+                    .collect();
+                if let [o] = partners[..] {
+                    let b = layout.sensors[o].offset + c;
+                    row[a * ROW + TWO] = bin.get(a, a).re - bin.get(a, b).norm();
+                }
+                continue;
+            }
+            let (mut sum, mut prod) = (0.0, 0.0);
+            for &(j, l) in pairs {
+                let b = layout.sensors[j].offset + c;
+                let d = layout.sensors[l].offset + c;
+                let (n, p) = sleeman(|x, y| bin.get(x, y), a, b, d);
+                sum += n;
+                prod += p;
+            }
+            row[a * ROW + THREE] = sum / pairs.len() as f64;
+            row[a * ROW + THREE_PROD] = prod / pairs.len() as f64;
+        }
+        let pairs = &plan.multi_pairs[i];
+        if pairs.is_empty() {
+            continue;
+        }
+        let n = s.channels.len();
+        let (mut est, mut prod) = ([0.0f64; 3], [0.0f64; 3]);
+        for (&(j, l), &x) in pairs.iter().zip(&plan.inverse_of[i]) {
+            let (oj, ol) = (layout.sensors[j].offset, layout.sensors[l].offset);
+            let (noise, uv, cond): ([f64; 3], [f64; 3], f64) = match n {
+                2 => {
+                    let (x, p, c) = noise_with::<2>(bin, inverses[x], s.offset, oj, ol);
+                    ([x[0], x[1], 0.0], [p[0], p[1], 0.0], c)
+                }
+                _ => noise_with::<3>(bin, inverses[x], s.offset, oj, ol),
+            };
+            ill[i] |= cond.is_nan() || cond > ILL_CONDITIONED;
+            for c in 0..n {
+                est[c] += noise[c] / pairs.len() as f64;
+                prod[c] += uv[c] / pairs.len() as f64;
+            }
+        }
+        for c in 0..n {
+            row[(s.offset + c) * ROW + MULTI] = est[c];
+            row[(s.offset + c) * ROW + MULTI_PROD] = prod[c];
+        }
+    }
+}

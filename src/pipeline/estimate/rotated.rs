@@ -1,0 +1,183 @@
+//! The de-rotated three-channel estimate: Sleeman's estimate of each
+//! sensor's channels with the other sensors first turned onto it by their
+//! fitted relative responses, so that it holds for sensors that are not
+//! aligned.
+
+use nalgebra::Matrix3;
+use rustfft::num_complex::Complex64;
+
+use super::bins::{for_each_bin, over_chunks};
+use super::kernels::{Bin, sleeman};
+use super::{Layout, RelativeResponse};
+use crate::pipeline::spectra::CsdMatrix;
+
+/// The three-channel estimate of every channel of sensor i with the
+/// others rotated onto it (`T_j = M_i M_j^-1`), averaged over pairs, and
+/// what its variance needs; at one bin.
+pub(super) fn rotated_bin(
+    bin: Bin,
+    layout: &Layout,
+    i: usize,
+    pairs: &[(usize, usize)],
+    turn: &[Matrix3<f64>],
+) -> ([f64; 3], [f64; 3]) {
+    let n = layout.sensors[i].channels.len();
+    let offset = |x: usize| layout.sensors[x].offset;
+    let oi = offset(i);
+    let (mut est, mut prod) = ([0.0; 3], [0.0; 3]);
+    for &(j, k) in pairs {
+        let (oj, ok) = (offset(j), offset(k));
+        for c in 0..n {
+            // Row c of T_j and T_k (real): channel c of the rotated sensors.
+            // Multi-axis partners have the same channel count, and a
+            // biaxial sensor's T is block-diagonal, so n axes suffice.
+            let (tj, tk) = (turn[j].row(c), turn[k].row(c));
+            let zero = Complex64::default();
+            let (mut a_b, mut d_a, mut d_b, mut d_d, mut b_b) = (zero, zero, zero, zero, zero);
+            for q in 0..n {
+                a_b += bin.get(oi + c, oj + q) * tj[q]; // [S_ij T_j^T]_cc
+                d_a += bin.get(ok + q, oi + c) * tk[q]; // [T_k S_ki]_cc
+                for r in 0..n {
+                    d_b += bin.get(ok + q, oj + r) * (tk[q] * tj[r]);
+                    d_d += bin.get(ok + q, ok + r) * (tk[q] * tk[r]);
+                    b_b += bin.get(oj + q, oj + r) * (tj[q] * tj[r]);
+                }
+            }
+            let a_a = bin.get(oi + c, oi + c);
+            // Channels 0 = a (sensor i), 1 = b (j rotated), 2 = d (k rotated).
+            let get = |x: usize, y: usize| match (x, y) {
+                (0, 0) => a_a,
+                (0, 1) => a_b,
+                (1, 0) => a_b.conj(),
+                (2, 0) => d_a,
+                (0, 2) => d_a.conj(),
+                (2, 1) => d_b,
+                (1, 2) => d_b.conj(),
+                (2, 2) => d_d,
+                _ => b_b,
+            };
+            let (v, p) = sleeman(get, 0, 1, 2);
+            est[c] += v / pairs.len() as f64;
+            prod[c] += p / pairs.len() as f64;
+        }
+    }
+    (est, prod)
+}
+
+/// The de-rotated three-channel estimate at the bins `wanted`, for every
+/// sensor whose multi-axis partners all have a relative response (the
+/// first sensor's is the identity), bias-corrected by `factor` like the
+/// three-channel one; and its variance.
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
+pub(super) fn rotated_three_channel(
+    m: &CsdMatrix,
+    layout: &Layout,
+    wanted: &[usize],
+    multi_pairs: &[Vec<(usize, usize)>],
+    relative: &[Option<RelativeResponse>],
+    k_eff: f64,
+    factor: f64,
+) -> (Vec<Option<Vec<f64>>>, Vec<Option<Vec<f64>>>) {
+    let channels = layout.channels();
+    let bins = m.bins().min(wanted.iter().max().map_or(0, |k| k + 1));
+    let (mut est, mut var) = (vec![None; channels], vec![None; channels]);
+    let turn: Vec<Option<Matrix3<f64>>> = relative
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            if i == 0 {
+                Some(Matrix3::identity())
+            } else {
+                r.as_ref().map(|r| r.matrix)
+            }
+        })
+        .collect();
+    // T_j = M_i M_j^-1 for each sensor i, from M = A A_0^-1.
+    let inverse: Vec<Option<Matrix3<f64>>> = turn
+        .iter()
+        .map(|t| t.and_then(|t| t.try_inverse()))
+        .collect();
+    /// A sensor to estimate: its index, rotations, and estimate and
+    /// variance per channel and bin.
+    struct Rotated {
+        i: usize,
+        t: Vec<Matrix3<f64>>,
+        e: Vec<Vec<f64>>,
+        p: Vec<Vec<f64>>,
+    }
+    let mut sensors: Vec<Rotated> = Vec::new();
+    for (i, s) in layout.sensors.iter().enumerate() {
+        let pairs = &multi_pairs[i];
+        let needed = std::iter::once(i).chain(pairs.iter().flat_map(|&(j, k)| [j, k]));
+        if pairs.is_empty()
+            || needed
+                .clone()
+                .any(|x| turn[x].is_none() || inverse[x].is_none())
+        {
+            continue;
+        }
+        let mi = turn[i].expect("checked");
+        let t: Vec<Matrix3<f64>> = (0..layout.sensors.len())
+            .map(|x| inverse[x].map_or(Matrix3::zeros(), |inv| mi * inv))
+            .collect();
+        let n = s.channels.len();
+        sensors.push(Rotated {
+            i,
+            t,
+            e: vec![vec![f64::NAN; bins]; n],
+            p: vec![vec![f64::NAN; bins]; n],
+        });
+    }
+    if sensors.is_empty() {
+        return (est, var);
+    }
+    // Every sensor in one pass over the bins: gathering them is a third of
+    // the cost of a pass. A chunk's row per bin: each sensor's channels'
+    // estimates, then their variances' products.
+    let width: usize = sensors.iter().map(|r| r.e.len()).sum();
+    let work = wanted.len()
+        * sensors
+            .iter()
+            .map(|r| multi_pairs[r.i].len())
+            .sum::<usize>();
+    let parts = over_chunks(wanted, work, |chunk, tile| {
+        let mut rows = vec![f64::NAN; chunk.len() * 2 * width];
+        let mut at = 0;
+        for_each_bin(m, chunk, tile, |bin, _| {
+            let row = &mut rows[at * 2 * width..(at + 1) * 2 * width];
+            let mut x = 0;
+            for r in &sensors {
+                let (v, q) = rotated_bin(bin, layout, r.i, &multi_pairs[r.i], &r.t);
+                for c in 0..r.e.len() {
+                    row[x] = v[c];
+                    row[width + x] = q[c];
+                    x += 1;
+                }
+            }
+            at += 1;
+        });
+        rows
+    });
+    for (chunk, rows) in parts {
+        for (at, &k) in chunk.iter().enumerate() {
+            let row = &rows[at * 2 * width..(at + 1) * 2 * width];
+            let mut x = 0;
+            for r in &mut sensors {
+                for c in 0..r.e.len() {
+                    let (v, q) = (row[x], row[width + x]);
+                    r.e[c][k] = v * factor;
+                    r.p[c][k] = (q + v * v) * factor * factor / (2.0 * (k_eff - 1.0).max(1.0));
+                    x += 1;
+                }
+            }
+        }
+    }
+    for r in sensors {
+        let offset = layout.sensors[r.i].offset;
+        for (c, (ec, pc)) in r.e.into_iter().zip(r.p).enumerate() {
+            est[offset + c] = Some(ec);
+            var[offset + c] = Some(pc);
+        }
+    }
+    (est, var)
+}
