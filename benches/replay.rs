@@ -91,7 +91,64 @@ fn main() {
             numpy_beside(&fixture, median);
         }
     }
+    sensors_at_scale(&scenario_path, &tmp);
     let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// 3 and 8 triaxial sensors, 1 h each, replayed in turn (paired: one
+/// 3-sensor run, then one 8-sensor run, five times), so that a drifting
+/// host moves both alike: the medians and their ratio. Sensors 4 to 8 are
+/// copies of the third, each turned and with noise of its own.
+fn sensors_at_scale(scenario_path: &Path, tmp: &Path) {
+    let mut fixtures = Vec::new();
+    for sensors in [3usize, 8] {
+        let mut scenario = Scenario::from_file(scenario_path).expect("the bundled scenario");
+        scenario.duration_s = 3600.0;
+        scenario.output = None;
+        let third = scenario.sensor[2].clone();
+        for n in 4..=sensors {
+            let mut s = third.clone();
+            s.name = format!("s{n}");
+            s.port = Some(format!("/dev/ttyUSB{}", n - 1));
+            s.board_id = Some(n as u8);
+            s.orientation_deg = [n as f64 * 0.7 - 3.0, 0.3, -0.2];
+            s.noise_psd = huddle::config::OneOrMany(vec![n as f64 * 1e-15]);
+            scenario.sensor.push(s);
+        }
+        let fixture = tmp.join(format!("sensors-{sensors}"));
+        huddle::sim::simulate_scenario(&scenario, scenario_path, &fixture).expect("simulate");
+        fixtures.push((sensors, fixture));
+    }
+    let mut times: Vec<Vec<f64>> = vec![Vec::new(); fixtures.len()];
+    for _ in 0..RUNS {
+        for ((_, fixture), t) in fixtures.iter().zip(&mut times) {
+            let out = Command::new(std::env::current_exe().unwrap())
+                .args([
+                    "child",
+                    fixture.to_str().unwrap(),
+                    tmp.join("out").to_str().unwrap(),
+                ])
+                .output()
+                .expect("child runs");
+            let text = String::from_utf8_lossy(&out.stdout);
+            t.push(
+                text.split_whitespace()
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .expect("child time"),
+            );
+        }
+    }
+    let median = |t: &mut Vec<f64>| {
+        t.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        t[t.len() / 2]
+    };
+    let (m3, m8) = (median(&mut times[0]), median(&mut times[1]));
+    println!(
+        "sensors at scale, 1 h at 200 Hz, {RUNS} paired runs: 3 sensors {m3:.3} s, 8 sensors {m8:.3} s (median), 8 / 3 = {:.1}x (channels^2 alone: {:.1}x)",
+        m8 / m3,
+        (24.0f64 / 9.0).powi(2)
+    );
 }
 
 /// The batched numpy baseline (benches/numpy_baseline.py) on the same
