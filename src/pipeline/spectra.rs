@@ -518,10 +518,10 @@ pub const SPECTRA_ROWS_PER_OCTAVE: usize = 512;
 
 impl SpectraGrid {
     /// The grid for records up to bin `records` (exclusive) of `kept`
-    /// bins: a window that covers every bin (see [`Rolling`]) makes it
-    /// dense throughout.
+    /// bins: dense throughout where the records take more than half of
+    /// them, as a stepped tail would then save less than it costs in rows.
     pub fn new(records: usize, kept: usize, step: usize) -> Self {
-        let dense = Rolling::window_bins(records, kept);
+        let dense = if 2 * records > kept { kept } else { records };
         let step = if dense >= kept { 1 } else { step.max(1) };
         Self { dense, step, kept }
     }
@@ -796,12 +796,14 @@ impl Rolling {
         }
     }
 
-    /// The bins a window asked for `wanted` of `kept` covers: more than
-    /// half the bins, and a window at every bin holds the transforms
-    /// themselves and sums the total in its own pass, which is faster than
-    /// copies and a pass of the total's own.
+    /// The bins a window asked for `wanted` of `kept` covers: those asked,
+    /// in copies of the transforms' first bins, unless that is every bin
+    /// (then the transforms themselves are held). Covering every bin once
+    /// more than half were asked saved a pass over the total's bins, but
+    /// cost the window a third more memory at 1 kHz with bands to 100 Hz
+    /// (issue #25): memory stays flat in the highest band.
     fn window_bins(wanted: usize, kept: usize) -> usize {
-        if 2 * wanted > kept { kept } else { wanted }
+        wanted.min(kept)
     }
 
     /// Bytes a window of these dimensions takes: its transforms (or
