@@ -11,6 +11,7 @@ pub mod estimate;
 mod fastsum;
 pub mod frame;
 pub mod plan;
+pub mod rolling;
 pub mod segment;
 pub mod spectra;
 pub mod transient;
@@ -27,8 +28,9 @@ use crate::format::response::ChannelResponses;
 use crate::format::wire::Block;
 use crate::pipeline::align::{AlignedChunk, Aligner, LaneHealth, Mismatch};
 use crate::pipeline::estimate::{Estimates, Layout, estimate};
+use crate::pipeline::rolling::Rolling;
 use crate::pipeline::segment::Segmenter;
-use crate::pipeline::spectra::{CsdMatrix, CsdSum, Rolling, Spectrum, Transformer};
+use crate::pipeline::spectra::{CsdMatrix, CsdSum, Spectrum, Transformer};
 use crate::pipeline::transient::TransientGate;
 
 /// An estimate and the stretch of data it covers.

@@ -4,7 +4,8 @@
 //! asks these, as the pipeline itself does.
 
 use crate::config::Config;
-use crate::pipeline::spectra::{Rolling, SpectraGrid};
+use crate::pipeline::rolling::Rolling;
+use crate::pipeline::spectra::SpectraGrid;
 
 /// FFT bins inside any configured band (DC excluded): what records report.
 pub fn band_bins(config: &Config) -> Vec<usize> {

@@ -1,0 +1,282 @@
+//! The sums a pipeline keeps as segments come and go: the rolling window,
+//! the history interval and the whole record. Apart from the transforms
+//! (`spectra`) because what the window holds, and in what precision, is
+//! where memory goes at long segments.
+
+use std::collections::VecDeque;
+
+use super::spectra::{CsdSum, Spectrum, add_products, channel_bins, fold_products, pair_index};
+
+/// The sums a pipeline keeps over its segments:
+/// - the rolling window over the newest `capacity` segments, at the
+///   records' bins (what its snapshots estimate);
+/// - the current history interval, at the same bins;
+/// - the total since the start, at every kept bin (the whole record's
+///   spectra, and spectra.csv).
+///
+/// It keeps the window's transforms at the window's bins only (10x
+/// smaller than their outer products for nine channels, and a tenth of
+/// the bins at the default bands and long segments); a leaving segment's
+/// products are taken out of the window. One pass over the window's bins
+/// rolls the window and adds to the interval and the total; the total's
+/// further bins are added in a pass of their own, by the same arithmetic.
+///
+/// Taking a segment out cancels what adding it put in, exactly only in
+/// exact arithmetic: a segment a million times louder than the window
+/// (a spike) leaves rounding errors of 1e-16 of itself, which are 1e-10 of
+/// what stays. So when a segment leaves whose power in some bin exceeds
+/// the window's by [`RESUM_RATIO`], the window is summed afresh from the
+/// transforms it holds.
+pub struct Rolling {
+    capacity: usize,
+    /// The transforms themselves when the window has every kept bin, else
+    /// copies of its bins.
+    held: VecDeque<Spectrum>,
+    window: CsdSum,
+    interval: CsdSum,
+    total: CsdSum,
+    /// A copy that left the window, for the next one.
+    spare_copy: Option<Spectrum>,
+    /// Times the window was summed afresh.
+    pub resums: u64,
+}
+
+/// A leaving segment this much louder than the window, in any bin, makes
+/// the window be summed afresh.
+pub const RESUM_RATIO: f64 = 1e5;
+
+impl Rolling {
+    /// A window (and interval) over `window_bins` (at most `kept`) of
+    /// transforms of `kept` bins.
+    pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
+        let window_bins = Self::window_bins(window_bins, kept);
+        Self {
+            capacity,
+            held: VecDeque::with_capacity(capacity + 1),
+            window: CsdSum::new(window_bins, channels),
+            interval: CsdSum::new(window_bins, channels),
+            total: CsdSum::new(kept, channels),
+            spare_copy: None,
+            resums: 0,
+        }
+    }
+
+    /// The bins a window asked for `wanted` of `kept` covers: those asked,
+    /// in copies of the transforms' first bins, unless that is every bin
+    /// (then the transforms themselves are held). Covering every bin once
+    /// more than half were asked saved a pass over the total's bins, but
+    /// cost the window a third more memory at 1 kHz with bands to 100 Hz
+    /// (issue #25): memory stays flat in the highest band.
+    fn window_bins(wanted: usize, kept: usize) -> usize {
+        wanted.min(kept)
+    }
+
+    /// Bytes a window of these dimensions takes: its transforms (or
+    /// copies), and the total.
+    pub fn footprint(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+    ) -> (usize, usize) {
+        let window = capacity * channels * Self::window_bins(window_bins, kept) * 16;
+        let total = channels * (channels + 1) / 2 * kept * 16;
+        (window, total)
+    }
+
+    /// Adds a segment; returns the transforms done with, for reuse.
+    pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let every_bin = bins == self.total.bins;
+        let full = self.held.len() == self.capacity;
+        let old = full.then(|| self.held.pop_front().unwrap());
+        let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+        let given_back = if every_bin {
+            fold_products(&spectrum, old.as_ref(), w, i, t);
+            self.held.push_back(spectrum);
+            None
+        } else {
+            let mut copy = self.spare_copy.take().unwrap_or_default();
+            spectrum.narrow_into(c, bins, &mut copy);
+            fold_products(&copy, old.as_ref(), w, i, t);
+            add_products(t, &spectrum, bins);
+            self.held.push_back(copy);
+            Some(spectrum)
+        };
+        if old.is_none() {
+            self.window.count += 1;
+        }
+        self.interval.count += 1;
+        self.total.count += 1;
+        let Some(old) = old else {
+            return given_back;
+        };
+        if self.outweighs_window(&old) {
+            self.resum();
+        }
+        match given_back {
+            // A copy left: kept for the next.
+            Some(spectrum) => {
+                self.spare_copy = Some(old);
+                Some(spectrum)
+            }
+            None => Some(old),
+        }
+    }
+
+    /// Whether `x`'s power in some bin of some channel exceeds the
+    /// window's by [`RESUM_RATIO`].
+    fn outweighs_window(&self, x: &Spectrum) -> bool {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let stride = x.re.len() / c;
+        (0..c).any(|a| {
+            let p = pair_index(c, a, a) * bins;
+            let w = &self.window.re[p..p + bins];
+            let (re, im) = channel_bins(x, a, stride, 0, bins);
+            (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
+        })
+    }
+
+    /// Sums the window afresh from the transforms it holds.
+    fn resum(&mut self) {
+        let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
+        for x in &self.held {
+            fresh.add(x);
+        }
+        self.window = fresh;
+        self.resums += 1;
+    }
+
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    /// The sum over the window.
+    pub fn window(&self) -> &CsdSum {
+        &self.window
+    }
+
+    /// The sum over every segment so far, at every kept bin.
+    pub fn total(&self) -> &CsdSum {
+        &self.total
+    }
+
+    /// The total, for the end of the record: the window's transforms are
+    /// let go first, so that the final spectra have their memory.
+    pub fn into_total(self) -> CsdSum {
+        self.total
+    }
+
+    /// Ends the current history interval: its sum (the window's bins).
+    pub fn take_interval(&mut self) -> CsdSum {
+        let fresh = CsdSum::new(self.interval.bins, self.interval.channels);
+        std::mem::replace(&mut self.interval, fresh)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rolling sums equal plain sums over the window and over everything.
+    #[test]
+    fn a_spike_that_leaves_the_window_leaves_no_error_behind() {
+        let (bins, channels, capacity) = (64, 3, 10);
+        let spectrum = |seed: usize, scale: f64| {
+            let v = |i: usize| (((seed * 7919 + i * 104_729) % 1000) as f64 / 500.0 - 1.0) * scale;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 7)).collect(),
+            }
+        };
+        for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
+            let mut rolling = Rolling::new(capacity, bins, bins, channels);
+            for n in 0..40 {
+                rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
+            }
+            let mut direct = CsdSum::new(bins, channels);
+            for n in 30..40 {
+                direct.add(&spectrum(n, 1.0));
+            }
+            let w = rolling.window();
+            for (x, y) in
+                w.re.iter()
+                    .zip(&direct.re)
+                    .chain(w.im.iter().zip(&direct.im))
+            {
+                assert!((x - y).abs() <= 1e-9 * y.abs().max(1e-3), "{x} vs {y}");
+            }
+            assert_eq!(rolling.resums, 1);
+        }
+    }
+
+    #[test]
+    fn history_intervals_partition_the_cumulative_sum() {
+        let (bins, channels) = (4, 2);
+        let spectrum = |seed: usize| Spectrum {
+            re: (0..bins * channels).map(|i| (seed + i) as f64).collect(),
+            im: (0..bins * channels)
+                .map(|i| (seed * i) as f64 * 0.5)
+                .collect(),
+        };
+        let mut rolling = Rolling::new(3, bins, bins, channels);
+        let mut intervals = Vec::new();
+        for n in 0..20 {
+            rolling.push(spectrum(n));
+            if n % 7 == 6 {
+                intervals.push(rolling.take_interval());
+            }
+        }
+        assert_eq!(
+            intervals.iter().map(|i| i.count).collect::<Vec<_>>(),
+            [7, 7]
+        );
+        let mut second = CsdSum::new(bins, channels);
+        (7..14).for_each(|n| second.add(&spectrum(n)));
+        assert_eq!(intervals[1].re, second.re);
+        assert_eq!(rolling.total().count, 20);
+    }
+
+    #[test]
+    fn rolling_window_and_cumulative_match_direct_sums() {
+        let (bins, channels) = (5, 3);
+        let spectrum = |seed: usize| {
+            let v = |i: usize| ((seed * 31 + i * 17) % 23) as f64 - 11.0;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 100)).collect(),
+            }
+        };
+        // Pair p's first `n` bins of a sum.
+        let head = |s: &CsdSum, n: usize| -> Vec<(f64, f64)> {
+            let pairs = channels * (channels + 1) / 2;
+            (0..pairs)
+                .flat_map(|p| (0..n).map(move |k| (p, k)))
+                .map(|(p, k)| (s.re[p * s.bins + k], s.im[p * s.bins + k]))
+                .collect()
+        };
+        for window_bins in [bins, 2] {
+            for capacity in [1, 3, 8, 20] {
+                let mut rolling = Rolling::new(capacity, window_bins, bins, channels);
+                for n in 1..=30 {
+                    rolling.push(spectrum(n));
+                    let mut window = CsdSum::new(bins, channels);
+                    let mut all = CsdSum::new(bins, channels);
+                    for m in 1..=n {
+                        all.add(&spectrum(m));
+                        if m + capacity > n {
+                            window.add(&spectrum(m));
+                        }
+                    }
+                    let w = rolling.window();
+                    assert_eq!((w.count, w.bins), (window.count, window_bins));
+                    assert_eq!(head(w, window_bins), head(&window, window_bins));
+                    // Bit for bit: a window over fewer bins must not change
+                    // the whole-record sums.
+                    let c = rolling.total();
+                    assert_eq!((c.count, &c.re, &c.im), (all.count, &all.re, &all.im));
+                }
+            }
+        }
+    }
+}
