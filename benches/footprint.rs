@@ -12,7 +12,7 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-use huddle::config::Config;
+use huddle::config::{Config, WindowPrecision};
 use huddle::sim::scenario::Scenario;
 
 /// Peak RSS (kB) and wall time of `huddle replay` on `fixture`. The child
@@ -113,6 +113,25 @@ fn main() {
                 rss_kb as f64 / 1024.0
             );
         }
+    }
+    // Issue #25: bands to 100 Hz at 65536, the window's copies in f64 and
+    // in f32.
+    println!("segment 65536, bands to 100 Hz, default grid:");
+    for precision in [WindowPrecision::F64, WindowPrecision::F32] {
+        let mut config = base.clone();
+        config.spectra.segment_len = 65536;
+        config.spectra.average_segments = (3600.0 / 32.768f64).round() as usize;
+        if let Some(top) = config.output.bands_hz.last_mut() {
+            top[1] = 100.0;
+        }
+        config.spectra.window_precision = precision;
+        std::fs::write(fixture.join("huddle.toml"), config.to_toml()).unwrap();
+        let (rss_kb, secs) = replay(&fixture, &tmp.join("out"));
+        println!(
+            "  window in {precision:?}: {secs:.2} s, peak RSS {:.1} MB (the window {:.1} MB)",
+            rss_kb as f64 / 1024.0,
+            huddle::pipeline::plan::window_bytes(&config).0 / 1e6
+        );
     }
     let _ = std::fs::remove_dir_all(&tmp);
 }

@@ -179,6 +179,28 @@ pub struct SpectraConfig {
     /// A segment is a transient when some channel's energy exceeds its
     /// running median by this many dB.
     pub transient_threshold_db: f64,
+    /// The precision of the rolling window's copies of its transforms.
+    #[serde(skip_serializing_if = "WindowPrecision::is_default")]
+    pub window_precision: WindowPrecision,
+}
+
+/// The precision the rolling window holds its transforms in: f64, or f32
+/// (half the memory; see `pipeline::rolling::Copy32` and
+/// `docs/performance.md` for how much the rolling records then move: 1e-5
+/// of themselves at SNRs up to 60 dB, 4e-4 at 90 dB). The whole record's
+/// sums, and so spectra.csv, stay f64 either way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WindowPrecision {
+    #[default]
+    F64,
+    F32,
+}
+
+impl WindowPrecision {
+    fn is_default(&self) -> bool {
+        *self == WindowPrecision::F64
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -285,6 +307,7 @@ impl Default for SpectraConfig {
             overlap: 0.5,
             window: Window::Hann,
             detrend: Detrend::Mean,
+            window_precision: WindowPrecision::F64,
             average_segments: 180,
             update_every_s: 60.0,
             bias_correction: true,

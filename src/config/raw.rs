@@ -88,6 +88,7 @@ pub(super) struct RawSpectra {
     pub(super) overlap: Option<Spanned<f64>>,
     pub(super) window: Option<Window>,
     pub(super) detrend: Option<Detrend>,
+    pub(super) window_precision: Option<WindowPrecision>,
     pub(super) average_segments: Option<Spanned<usize>>,
     pub(super) update_every_s: Option<Spanned<f64>>,
     pub(super) bias_correction: Option<bool>,

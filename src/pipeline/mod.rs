@@ -425,7 +425,15 @@ impl Pipeline {
         });
         let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
         let worker = Worker {
-            rolling: Rolling::new(s.average_segments, grid.dense, bins, channels),
+            // The window at the bins records and history lines read: a
+            // grid dense throughout need not make it so.
+            rolling: Rolling::with_precision(
+                s.average_segments,
+                plan::record_bins(config),
+                bins,
+                channels,
+                plan::window_in_f32(config),
+            ),
             layout: layout.clone(),
             wanted: plan::band_bins(config),
             history_wanted: plan::history_bins(config),

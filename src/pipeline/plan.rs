@@ -82,11 +82,17 @@ pub fn window_bytes(config: &Config) -> (f64, f64) {
     let grid = spectra_grid(config);
     let (window, total) = Rolling::footprint(
         config.spectra.average_segments,
-        grid.dense,
+        record_bins(config),
         grid.len(),
         channels,
+        window_in_f32(config),
     );
     (window as f64, total as f64)
+}
+
+/// Whether the rolling window holds its copies in f32.
+pub fn window_in_f32(config: &Config) -> bool {
+    config.spectra.window_precision == crate::config::WindowPrecision::F32
 }
 
 /// Bytes the spectra take at once: the window and the whole record's
@@ -127,6 +133,16 @@ pub fn memory_warnings(config: &Config) -> Vec<String> {
             "the spectra take about {:.0} MB (the rolling window, the whole record's sums and the transforms in flight; the process takes some 10 to 20 MB more); output.spectra_max_hz = {top} (the bands' top) keeps {:.0} MB, with the same records{default_step}",
             spectra_bytes(config) / 1e6,
             spectra_bytes(&cut) / 1e6
+        ));
+    }
+    let (window, _) = window_bytes(config);
+    if spectra_bytes(config) > 80e6 && window > 40e6 && !window_in_f32(config) {
+        let mut f32 = config.clone();
+        f32.spectra.window_precision = crate::config::WindowPrecision::F32;
+        out.push(format!(
+            "the rolling window holds {:.0} MB; spectra.window_precision = \"f32\" halves it, to {:.0} MB, and moves the rolling records by about 1e-5 of themselves at SNRs up to 60 dB, 4e-4 at 90 dB (spectra.csv is unchanged)",
+            window / 1e6,
+            window_bytes(&f32).0 / 1e6
         ));
     }
     out

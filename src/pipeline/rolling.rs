@@ -5,7 +5,9 @@
 
 use std::collections::VecDeque;
 
-use super::spectra::{CsdSum, Spectrum, add_products, channel_bins, fold_products, pair_index};
+use super::spectra::{
+    CsdSum, Spectrum, add_products, channel_bins, fold_products, pair_bins, pair_index,
+};
 
 /// The sums a pipeline keeps over its segments:
 /// - the rolling window over the newest `capacity` segments, at the
@@ -37,8 +39,91 @@ pub struct Rolling {
     total: CsdSum,
     /// A copy that left the window, for the next one.
     spare_copy: Option<Spectrum>,
+    /// With `f32_copies`, the window's copies in f32 (and `held` empty).
+    held32: VecDeque<Copy32>,
+    spare32: Option<Copy32>,
+    f32_copies: bool,
     /// Times the window was summed afresh.
     pub resums: u64,
+}
+
+/// A copy of a segment's transforms at the window's bins in f32: half the
+/// memory of f64. Its products are summed in f64, and the window takes
+/// out the very products it put in, so the window is the exact sum over
+/// its segments of slightly rounded transforms: rounding each to f32
+/// (2^-24 of its amplitude) adds a noise 2^-48 (-144 dB) of each bin's
+/// power, which moves an estimate of a noise 100 dB below the motion by
+/// 4e-5 of itself (`tests/integration/precision.rs` measures it).
+#[derive(Debug, Clone, Default)]
+pub struct Copy32 {
+    re: Vec<f32>,
+    im: Vec<f32>,
+}
+
+impl Copy32 {
+    fn narrow_from(&mut self, x: &Spectrum, channels: usize, bins: usize) {
+        let stride = x.re.len() / channels;
+        self.re.clear();
+        self.im.clear();
+        self.re.reserve_exact(channels * bins);
+        self.im.reserve_exact(channels * bins);
+        for a in 0..channels {
+            let (re, im) = channel_bins(x, a, stride, 0, bins);
+            self.re.extend(re.iter().map(|&v| v as f32));
+            self.im.extend(im.iter().map(|&v| v as f32));
+        }
+    }
+
+    /// Channel `a`'s bins, as f64.
+    fn channel(&self, a: usize, bins: usize) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let r = a * bins..(a + 1) * bins;
+        (self.re[r.clone()].iter().zip(&self.im[r])).map(|(&re, &im)| (re as f64, im as f64))
+    }
+}
+
+/// `window += P(new) - P(old)` (only `+ P(new)` while it fills) and
+/// `interval += P(new)` if given, P the outer products of f32 copies, in
+/// f64.
+fn fold_copies(
+    new: &Copy32,
+    old: Option<&Copy32>,
+    window: &mut CsdSum,
+    mut interval: Option<&mut CsdSum>,
+) {
+    let (c, bins) = (window.channels, window.bins);
+    let f = |x: &[f32], k: usize| x[k] as f64;
+    let mut p = 0;
+    for a in 0..c {
+        let ra = a * bins..(a + 1) * bins;
+        let (nar, nai) = (&new.re[ra.clone()], &new.im[ra.clone()]);
+        for b in a..c {
+            let rb = b * bins..(b + 1) * bins;
+            let (nbr, nbi) = (&new.re[rb.clone()], &new.im[rb.clone()]);
+            let (wr, wi) = pair_bins(window, p, 0, bins);
+            let mut int = interval.as_deref_mut().map(|i| pair_bins(i, p, 0, bins));
+            for k in 0..bins {
+                let nr = f(nar, k) * f(nbr, k) + f(nai, k) * f(nbi, k);
+                let ni = f(nai, k) * f(nbr, k) - f(nar, k) * f(nbi, k);
+                if let Some((ir, ii)) = &mut int {
+                    ir[k] += nr;
+                    ii[k] += ni;
+                }
+                match old {
+                    Some(o) => {
+                        let (oar, oai) = (&o.re[ra.clone()], &o.im[ra.clone()]);
+                        let (obr, obi) = (&o.re[rb.clone()], &o.im[rb.clone()]);
+                        wr[k] += nr - (f(oar, k) * f(obr, k) + f(oai, k) * f(obi, k));
+                        wi[k] += ni - (f(oai, k) * f(obr, k) - f(oar, k) * f(obi, k));
+                    }
+                    None => {
+                        wr[k] += nr;
+                        wi[k] += ni;
+                    }
+                }
+            }
+            p += 1;
+        }
+    }
 }
 
 /// A leaving segment this much louder than the window, in any bin, makes
@@ -49,9 +134,25 @@ impl Rolling {
     /// A window (and interval) over `window_bins` (at most `kept`) of
     /// transforms of `kept` bins.
     pub fn new(capacity: usize, window_bins: usize, kept: usize, channels: usize) -> Self {
+        Self::with_precision(capacity, window_bins, kept, channels, false)
+    }
+
+    /// As [`Rolling::new`], with the window's copies in f32 if asked (see
+    /// [`Copy32`]; a window at every kept bin holds the transforms
+    /// themselves, in f64, whatever is asked).
+    pub fn with_precision(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+        f32_copies: bool,
+    ) -> Self {
         let window_bins = Self::window_bins(window_bins, kept);
         Self {
             capacity,
+            held32: VecDeque::new(),
+            spare32: None,
+            f32_copies: f32_copies && window_bins < kept,
             held: VecDeque::with_capacity(capacity + 1),
             window: CsdSum::new(window_bins, channels),
             interval: CsdSum::new(window_bins, channels),
@@ -72,20 +173,26 @@ impl Rolling {
     }
 
     /// Bytes a window of these dimensions takes: its transforms (or
-    /// copies), and the total.
+    /// copies, in f32 with `f32_copies`), and the total.
     pub fn footprint(
         capacity: usize,
         window_bins: usize,
         kept: usize,
         channels: usize,
+        f32_copies: bool,
     ) -> (usize, usize) {
-        let window = capacity * channels * Self::window_bins(window_bins, kept) * 16;
+        let bins = Self::window_bins(window_bins, kept);
+        let per_value = if f32_copies && bins < kept { 8 } else { 16 };
+        let window = capacity * channels * bins * per_value;
         let total = channels * (channels + 1) / 2 * kept * 16;
         (window, total)
     }
 
     /// Adds a segment; returns the transforms done with, for reuse.
     pub fn push(&mut self, spectrum: Spectrum) -> Option<Spectrum> {
+        if self.f32_copies {
+            return Some(self.push32(spectrum));
+        }
         let (c, bins) = (self.window.channels, self.window.bins);
         let every_bin = bins == self.total.bins;
         let full = self.held.len() == self.capacity;
@@ -135,6 +242,48 @@ impl Rolling {
             let (re, im) = channel_bins(x, a, stride, 0, bins);
             (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
         })
+    }
+
+    /// [`Rolling::push`] with f32 copies: the window and interval from the
+    /// copy, the total from the transform itself at every bin.
+    fn push32(&mut self, spectrum: Spectrum) -> Spectrum {
+        let (c, bins) = (self.window.channels, self.window.bins);
+        let full = self.held32.len() == self.capacity;
+        let old = full.then(|| self.held32.pop_front().unwrap());
+        let mut copy = self.spare32.take().unwrap_or_default();
+        copy.narrow_from(&spectrum, c, bins);
+        fold_copies(
+            &copy,
+            old.as_ref(),
+            &mut self.window,
+            Some(&mut self.interval),
+        );
+        add_products(&mut self.total, &spectrum, 0);
+        self.held32.push_back(copy);
+        if old.is_none() {
+            self.window.count += 1;
+        }
+        self.interval.count += 1;
+        self.total.count += 1;
+        if let Some(old) = old {
+            let outweighs = (0..c).any(|a| {
+                let p = pair_index(c, a, a) * bins;
+                let w = &self.window.re[p..p + bins];
+                (old.channel(a, bins).zip(w))
+                    .any(|((re, im), w)| re * re + im * im > RESUM_RATIO * w.abs())
+            });
+            if outweighs {
+                let mut fresh = CsdSum::new(bins, c);
+                for x in &self.held32 {
+                    fold_copies(x, None, &mut fresh, None);
+                }
+                fresh.count = self.window.count;
+                self.window = fresh;
+                self.resums += 1;
+            }
+            self.spare32 = Some(old);
+        }
+        spectrum
     }
 
     /// Sums the window afresh from the transforms it holds.
@@ -278,5 +427,55 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// With f32 copies the window is the sum over its segments of their
+    /// transforms rounded to f32, the products in f64; the total is the
+    /// f64 one, bit for bit.
+    #[test]
+    fn an_f32_window_sums_its_rounded_copies_and_the_total_stays_f64() {
+        let (bins, window_bins, channels, capacity) = (9, 4, 3, 5);
+        let spectrum = |seed: usize| {
+            let v = |i: usize| ((seed * 7919 + i * 104_729) % 1000) as f64 / 333.0 - 1.5 + 1e-9;
+            Spectrum {
+                re: (0..bins * channels).map(v).collect(),
+                im: (0..bins * channels).map(|i| v(i + 3)).collect(),
+            }
+        };
+        let rounded = |x: &Spectrum| Spectrum {
+            re: x.re.iter().map(|&v| v as f32 as f64).collect(),
+            im: x.im.iter().map(|&v| v as f32 as f64).collect(),
+        };
+        let mut rolling = Rolling::with_precision(capacity, window_bins, bins, channels, true);
+        for n in 0..23 {
+            rolling.push(spectrum(n));
+        }
+        let mut direct = CsdSum::new(bins, channels);
+        let mut all = CsdSum::new(bins, channels);
+        for n in 0..23 {
+            all.add(&spectrum(n));
+            if n >= 23 - capacity {
+                direct.add(&rounded(&spectrum(n)));
+            }
+        }
+        let w = rolling.window();
+        assert_eq!((w.count, w.bins), (capacity as u64, window_bins));
+        let pairs = channels * (channels + 1) / 2;
+        let mut moved = false;
+        for p in 0..pairs {
+            for k in 0..window_bins {
+                let (x, y) = (w.re[p * window_bins + k], direct.re[p * bins + k]);
+                assert!((x - y).abs() <= 1e-12 * y.abs().max(1.0), "{x} vs {y}");
+                let exact = {
+                    let mut e = CsdSum::new(bins, channels);
+                    (23 - capacity..23).for_each(|n| e.add(&spectrum(n)));
+                    e.re[p * bins + k]
+                };
+                moved |= x != exact;
+            }
+        }
+        assert!(moved, "the copies were rounded");
+        let t = rolling.total();
+        assert_eq!((t.count, &t.re, &t.im), (all.count, &all.re, &all.im));
     }
 }

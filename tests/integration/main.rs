@@ -19,6 +19,7 @@ mod layers;
 mod mseed;
 mod plot;
 mod ppsd;
+mod precision;
 mod replay;
 mod ringserver;
 mod simulate;
