@@ -114,12 +114,18 @@ fn fast_noise<const N: usize>(
 ) -> Option<([f64; N], [f64; N])> {
     // |x| < 1e60 for every input: a product of five stays below 1e300, and
     // the sums of such products below f64's 1.8e308.
-    let small = |z: Complex64| z.re.abs() < 1e60 && z.im.abs() < 1e60;
-    let blocks = [(oi, oi), (oi, oj), (ok, oi), (oi, ok), (ok, ok), (oj, oj)];
-    let inputs_small = (0..N).all(|r| {
-        (0..N)
-            .all(|c| small(inv[(r, c)]) && blocks.iter().all(|&(a, b)| small(m.get(a + r, b + c))))
-    });
+    const LIMIT: f64 = 1e60;
+    // Without short cuts: a plain loop of comparisons (NaN fails them).
+    let mut inputs_small = true;
+    let mut check = |z: Complex64| inputs_small &= (z.re.abs() < LIMIT) & (z.im.abs() < LIMIT);
+    for r in 0..N {
+        for c in 0..N {
+            check(inv[(r, c)]);
+            for (a, b) in [(oi, oi), (oi, oj), (ok, oi), (oi, ok), (ok, ok), (oj, oj)] {
+                check(m.get(a + r, b + c));
+            }
+        }
+    }
     if inputs_small {
         noise_kernel::<N, false>(m, inv, oi, oj, ok)
     } else {
@@ -139,13 +145,17 @@ pub(super) fn noise_kernel<const N: usize, const EXACT: bool>(
     ok: usize,
 ) -> Option<([f64; N], [f64; N])> {
     let at = |a: usize, r: usize, b: usize, c: usize| m.get(a + r, b + c);
-    // P = S_kj^-1 S_ki and Q = S_ij S_kj^-1; N = S_ii - S_ij P.
-    let p: [[Complex64; N]; N] = std::array::from_fn(|r| {
-        std::array::from_fn(|c| dot::<N, EXACT>(|x| inv[(r, x)], |x| at(ok, x, oi, c)))
-    });
-    let q: [[Complex64; N]; N] = std::array::from_fn(|r| {
-        std::array::from_fn(|c| dot::<N, EXACT>(|x| at(oi, r, oj, x), |x| inv[(x, c)]))
-    });
+    // P = S_kj^-1 S_ki and Q = S_ij S_kj^-1; N = S_ii - S_ij P. Plain
+    // loops: `array::from_fn`'s closures were not inlined, and cost as much
+    // as the arithmetic.
+    let zero = Complex64::default();
+    let (mut p, mut q) = ([[zero; N]; N], [[zero; N]; N]);
+    for r in 0..N {
+        for c in 0..N {
+            p[r][c] = dot::<N, EXACT>(|x| inv[(r, x)], |x| at(ok, x, oi, c));
+            q[r][c] = dot::<N, EXACT>(|x| at(oi, r, oj, x), |x| inv[(x, c)]);
+        }
+    }
     let mut noise = [0.0; N];
     let mut uv = [0.0; N];
     for d in 0..N {
@@ -155,13 +165,17 @@ pub(super) fn noise_kernel<const N: usize, const EXACT: bool>(
         let n_dd = sii - sij_p;
         // Cov(u) = S_ii - S_ik Q^H - Q S_ki + Q S_kk Q^H, at (d, d).
         let sik_q = dot::<N, EXACT>(|x| at(oi, d, ok, x), |x| q[d][x].conj());
-        let q_skk: [Complex64; N] =
-            std::array::from_fn(|c| dot::<N, EXACT>(|x| q[d][x], |x| at(ok, x, ok, c)));
+        let mut q_skk = [zero; N];
+        for (c, v) in q_skk.iter_mut().enumerate() {
+            *v = dot::<N, EXACT>(|x| q[d][x], |x| at(ok, x, ok, c));
+        }
         let q_skk_q = dot::<N, EXACT>(|x| q_skk[x], |x| q[d][x].conj());
         let cov_u = sii.re - 2.0 * sik_q.re + q_skk_q.re;
         // Cov(v) = S_ii - S_ij P - P^H S_ji + P^H S_jj P, at (d, d).
-        let p_sjj: [Complex64; N] =
-            std::array::from_fn(|c| dot::<N, EXACT>(|x| p[x][d].conj(), |x| at(oj, x, oj, c)));
+        let mut p_sjj = [zero; N];
+        for (c, v) in p_sjj.iter_mut().enumerate() {
+            *v = dot::<N, EXACT>(|x| p[x][d].conj(), |x| at(oj, x, oj, c));
+        }
         let p_sjj_p = dot::<N, EXACT>(|x| p_sjj[x], |x| p[x][d]);
         let cov_v = sii.re - 2.0 * sij_p.re + p_sjj_p.re;
         if !EXACT && (n_dd.re == 0.0 || cov_u == 0.0 || cov_v == 0.0) {
@@ -218,6 +232,7 @@ where
 /// Sleeman's estimate for channel a from channels b and d, `Re(S_aa - S_ab
 /// S_da / S_db)`, and the product `Var(u) Var(v)` its variance needs: the
 /// estimate is `E[u v*]` with u = x_a - q x_d, v = x_a - p x_b.
+#[inline(always)]
 pub(super) fn sleeman(
     s: impl Fn(usize, usize) -> Complex64,
     a: usize,
