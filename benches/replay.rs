@@ -60,22 +60,9 @@ fn main() {
         let mut times = Vec::new();
         let mut rss = 0;
         for _ in 0..runs {
-            let out = Command::new(std::env::current_exe().unwrap())
-                .args([
-                    "child",
-                    fixture.to_str().unwrap(),
-                    tmp.join("out").to_str().unwrap(),
-                ])
-                .output()
-                .expect("child runs");
-            let text = String::from_utf8_lossy(&out.stdout);
-            let mut it = text.split_whitespace();
-            times.push(
-                it.next()
-                    .and_then(|v| v.parse::<f64>().ok())
-                    .expect("child time"),
-            );
-            rss = rss.max(it.next().and_then(|v| v.parse::<u64>().ok()).unwrap_or(0));
+            let (secs, kb) = run_child(&fixture, &tmp.join("out"));
+            times.push(secs);
+            rss = rss.max(kb);
         }
         times.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let (min, median) = (times[0], times[runs / 2]);
@@ -93,6 +80,19 @@ fn main() {
     }
     sensors_at_scale(&scenario_path, &tmp);
     let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// One replay of `fixture` in a fresh process: its seconds and peak RSS
+/// (kB).
+fn run_child(fixture: &Path, out: &Path) -> (f64, u64) {
+    let run = Command::new(std::env::current_exe().unwrap())
+        .args(["child", fixture.to_str().unwrap(), out.to_str().unwrap()])
+        .output()
+        .expect("child runs");
+    let text = String::from_utf8_lossy(&run.stdout);
+    let mut it = text.split_whitespace();
+    let secs = it.next().and_then(|v| v.parse().ok()).expect("child time");
+    (secs, it.next().and_then(|v| v.parse().ok()).unwrap_or(0))
 }
 
 /// 3 and 8 triaxial sensors, 1 h each, replayed in turn (paired: one
@@ -122,21 +122,7 @@ fn sensors_at_scale(scenario_path: &Path, tmp: &Path) {
     let mut times: Vec<Vec<f64>> = vec![Vec::new(); fixtures.len()];
     for _ in 0..RUNS {
         for ((_, fixture), t) in fixtures.iter().zip(&mut times) {
-            let out = Command::new(std::env::current_exe().unwrap())
-                .args([
-                    "child",
-                    fixture.to_str().unwrap(),
-                    tmp.join("out").to_str().unwrap(),
-                ])
-                .output()
-                .expect("child runs");
-            let text = String::from_utf8_lossy(&out.stdout);
-            t.push(
-                text.split_whitespace()
-                    .next()
-                    .and_then(|v| v.parse().ok())
-                    .expect("child time"),
-            );
+            t.push(run_child(fixture, &tmp.join("out")).0);
         }
     }
     let median = |t: &mut Vec<f64>| {

@@ -185,10 +185,11 @@ pub struct SpectraConfig {
 }
 
 /// The precision the rolling window holds its transforms in: f64, or f32
-/// (half the memory; see `pipeline::rolling::Copy32` and
-/// `docs/performance.md` for how much the rolling records then move: 1e-5
-/// of themselves at SNRs up to 60 dB, 4e-4 at 90 dB). The whole record's
-/// sums, and so spectra.csv, stay f64 either way.
+/// (half the memory; see `pipeline::rolling::Copy32`). With f32 the
+/// rolling records move: the multi-axis floors by about 1e-5 of themselves
+/// at SNRs near 60 dB and 6e-4 near 90 dB, their 90 % bounds more
+/// (`docs/performance.md`). The whole record's sums, and so spectra.csv,
+/// stay f64 either way.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum WindowPrecision {

@@ -140,7 +140,7 @@ pub fn memory_warnings(config: &Config) -> Vec<String> {
         let mut f32 = config.clone();
         f32.spectra.window_precision = crate::config::WindowPrecision::F32;
         out.push(format!(
-            "the rolling window holds {:.0} MB; spectra.window_precision = \"f32\" halves it, to {:.0} MB, and moves the rolling records by about 1e-5 of themselves at SNRs up to 60 dB, 4e-4 at 90 dB (spectra.csv is unchanged)",
+            "the rolling window holds {:.0} MB; spectra.window_precision = \"f32\" halves it, to {:.0} MB, and moves the rolling records' multi-axis floors by about 1e-5 of themselves at SNRs near 60 dB and 6e-4 near 90 dB, their 90 % bounds more (see docs/performance.md; spectra.csv is unchanged)",
             window / 1e6,
             window_bytes(&f32).0 / 1e6
         ));

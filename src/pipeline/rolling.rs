@@ -50,10 +50,11 @@ pub struct Rolling {
 /// A copy of a segment's transforms at the window's bins in f32: half the
 /// memory of f64. Its products are summed in f64, and the window takes
 /// out the very products it put in, so the window is the exact sum over
-/// its segments of slightly rounded transforms: rounding each to f32
-/// (2^-24 of its amplitude) adds a noise 2^-48 (-144 dB) of each bin's
-/// power, which moves an estimate of a noise 100 dB below the motion by
-/// 4e-5 of itself (`tests/integration/precision.rs` measures it).
+/// its segments of slightly rounded transforms. Rounding each to f32 moves
+/// it by 2^-24 of itself, and a noise floor far below the motion by more:
+/// at 61 dB SNR the multi-axis floors by 1e-5 of themselves, their 90 %
+/// bounds by 4e-4 (`tests/integration/precision.rs`; more at higher SNRs,
+/// see `docs/performance.md`). So it is asked for, never the default.
 #[derive(Debug, Clone, Default)]
 pub struct Copy32 {
     re: Vec<f32>,

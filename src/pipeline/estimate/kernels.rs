@@ -327,6 +327,20 @@ mod tests {
         s
     }
 
+    /// Checks `noise_with` against the matrix code at one bin; returns
+    /// whether the fast kernel was taken.
+    fn agrees<const N: usize>(m: Bin, (oi, oj, ok): (usize, usize, usize), trial: usize) -> bool
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
+        let pair = pair_inverse::<N>(m, oj, ok);
+        let got = noise_with::<N>(m, pair, oi, oj, ok);
+        let want = noise_with_matrices::<N>(m, oi, oj, ok);
+        assert_eq!(bits(got), bits(want), "trial {trial}, {N} x {N}");
+        pair.inv
+            .is_some_and(|inv| fast_noise::<N>(m, &inv, oi, oj, ok).is_some())
+    }
+
     #[test]
     fn noise_with_gives_the_bits_of_the_matrix_code() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
@@ -335,28 +349,11 @@ mod tests {
             let c = 9;
             let s = matrix(&mut rng, c);
             let m = Bin { c, s: &s };
-            let (oi, oj, ok) = if trial % 2 == 0 { (0, 3, 6) } else { (7, 2, 5) };
-            if trial % 2 == 0 {
-                let got = noise_with::<3>(m, pair_inverse::<3>(m, oj, ok), oi, oj, ok);
-                assert_eq!(
-                    bits(got),
-                    bits(noise_with_matrices::<3>(m, oi, oj, ok)),
-                    "{trial}"
-                );
-                let inv = pair_inverse::<3>(m, oj, ok).inv;
-                fast +=
-                    inv.is_some_and(|inv| fast_noise::<3>(m, &inv, oi, oj, ok).is_some()) as usize;
+            fast += if trial % 2 == 0 {
+                agrees::<3>(m, (0, 3, 6), trial)
             } else {
-                let got = noise_with::<2>(m, pair_inverse::<2>(m, oj, ok), oi, oj, ok);
-                assert_eq!(
-                    bits(got),
-                    bits(noise_with_matrices::<2>(m, oi, oj, ok)),
-                    "{trial}"
-                );
-                let inv = pair_inverse::<2>(m, oj, ok).inv;
-                fast +=
-                    inv.is_some_and(|inv| fast_noise::<2>(m, &inv, oi, oj, ok).is_some()) as usize;
-            }
+                agrees::<2>(m, (7, 2, 5), trial)
+            } as usize;
         }
         // Both kernels were tried: the fast one where it may be taken, the
         // exact one past its bound and where a result was zero.
