@@ -332,21 +332,36 @@ mod tests {
     #[test]
     fn a_spike_that_leaves_the_window_leaves_no_error_behind() {
         let (bins, channels, capacity) = (64, 3, 10);
-        let spectrum = |seed: usize, scale: f64| {
-            let v = |i: usize| (((seed * 7919 + i * 104_729) % 1000) as f64 / 500.0 - 1.0) * scale;
-            Spectrum {
-                re: (0..bins * channels).map(v).collect(),
-                im: (0..bins * channels).map(|i| v(i + 7)).collect(),
-            }
+        // The window at every bin (the transforms held), and at all but the
+        // last 4 in copies, in f64 and in f32 (then against the direct sum
+        // of the rounded transforms).
+        let kept = bins + 4;
+        let rounded = |x: Spectrum| Spectrum {
+            re: x.re.iter().map(|&v| v as f32 as f64).collect(),
+            im: x.im.iter().map(|&v| v as f32 as f64).collect(),
         };
-        for spike in [1e11, 3e38f64.sqrt() * 1e-3] {
-            let mut rolling = Rolling::new(capacity, bins, bins, channels);
+        let cases = [(kept, false), (bins, false), (bins, true)];
+        for ((window_bins, f32_copies), spike) in cases
+            .into_iter()
+            .flat_map(|c| [(c, 1e11), (c, 3e38f64.sqrt() * 1e-3)])
+        {
+            let spectrum = |seed: usize, scale: f64| {
+                let v =
+                    |i: usize| (((seed * 7919 + i * 104_729) % 1000) as f64 / 500.0 - 1.0) * scale;
+                Spectrum {
+                    re: (0..kept * channels).map(v).collect(),
+                    im: (0..kept * channels).map(|i| v(i + 7)).collect(),
+                }
+            };
+            let mut rolling =
+                Rolling::with_precision(capacity, window_bins, kept, channels, f32_copies);
             for n in 0..40 {
                 rolling.push(spectrum(n, if n == 5 { spike } else { 1.0 }));
             }
-            let mut direct = CsdSum::new(bins, channels);
+            let mut direct = CsdSum::new(window_bins, channels);
             for n in 30..40 {
-                direct.add(&spectrum(n, 1.0));
+                let x = spectrum(n, 1.0);
+                direct.add(&if f32_copies { rounded(x) } else { x });
             }
             let w = rolling.window();
             for (x, y) in
