@@ -138,7 +138,8 @@ fn sensors_at_scale(scenario_path: &Path, tmp: &Path) {
 }
 
 /// The batched numpy baseline (benches/numpy_baseline.py) on the same
-/// fixture, in the same run, when python3 has numpy.
+/// fixture, in the same run, when python3 has numpy: the same work as the
+/// replay, its final estimates checked against huddle's spectra.csv.
 fn numpy_beside(fixture: &Path, huddle_s: f64) {
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/numpy_baseline.py");
     let out = Command::new("python3")
@@ -162,6 +163,9 @@ fn numpy_beside(fixture: &Path, huddle_s: f64) {
                     warm / huddle_s
                 );
             }
+        }
+        Ok(o) if String::from_utf8_lossy(&o.stderr).contains("numpy baseline:") => {
+            print!("  {}", String::from_utf8_lossy(&o.stderr))
         }
         _ => println!(
             "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
