@@ -74,12 +74,6 @@ impl Copy32 {
             self.im.extend(im.iter().map(|&v| v as f32));
         }
     }
-
-    /// Channel `a`'s bins, as f64.
-    fn channel(&self, a: usize, bins: usize) -> impl Iterator<Item = (f64, f64)> + '_ {
-        let r = a * bins..(a + 1) * bins;
-        (self.re[r.clone()].iter().zip(&self.im[r])).map(|(&re, &im)| (re as f64, im as f64))
-    }
 }
 
 /// `window += P(new) - P(old)` (only `+ P(new)` while it fills) and
@@ -102,6 +96,10 @@ fn fold_copies(
             let (nbr, nbi) = (&new.re[rb.clone()], &new.im[rb.clone()]);
             let (wr, wi) = pair_bins(window, p, 0, bins);
             let mut int = interval.as_deref_mut().map(|i| pair_bins(i, p, 0, bins));
+            let old = old.map(|o| {
+                let (a, b) = (ra.clone(), rb.clone());
+                (&o.re[a.clone()], &o.im[a], &o.re[b.clone()], &o.im[b])
+            });
             for k in 0..bins {
                 let nr = f(nar, k) * f(nbr, k) + f(nai, k) * f(nbi, k);
                 let ni = f(nai, k) * f(nbr, k) - f(nar, k) * f(nbi, k);
@@ -110,9 +108,7 @@ fn fold_copies(
                     ii[k] += ni;
                 }
                 match old {
-                    Some(o) => {
-                        let (oar, oai) = (&o.re[ra.clone()], &o.im[ra.clone()]);
-                        let (obr, obi) = (&o.re[rb.clone()], &o.im[rb.clone()]);
+                    Some((oar, oai, obr, obi)) => {
                         wr[k] += nr - (f(oar, k) * f(obr, k) + f(oai, k) * f(obi, k));
                         wi[k] += ni - (f(oai, k) * f(obr, k) - f(oar, k) * f(obi, k));
                     }
@@ -219,7 +215,11 @@ impl Rolling {
         let Some(old) = old else {
             return given_back;
         };
-        if self.outweighs_window(&old) {
+        let stride = old.re.len() / self.window.channels;
+        if self.outweighs_window(|a, k| {
+            let (re, im) = (old.re[a * stride + k], old.im[a * stride + k]);
+            re * re + im * im
+        }) {
             self.resum();
         }
         match given_back {
@@ -232,16 +232,15 @@ impl Rolling {
         }
     }
 
-    /// Whether `x`'s power in some bin of some channel exceeds the
+    /// Whether a leaving segment's power in some bin of some channel
+    /// (`power(a, k)`, from its transform or its copy) exceeds the
     /// window's by [`RESUM_RATIO`].
-    fn outweighs_window(&self, x: &Spectrum) -> bool {
+    fn outweighs_window(&self, power: impl Fn(usize, usize) -> f64) -> bool {
         let (c, bins) = (self.window.channels, self.window.bins);
-        let stride = x.re.len() / c;
         (0..c).any(|a| {
             let p = pair_index(c, a, a) * bins;
             let w = &self.window.re[p..p + bins];
-            let (re, im) = channel_bins(x, a, stride, 0, bins);
-            (0..bins).any(|k| re[k] * re[k] + im[k] * im[k] > RESUM_RATIO * w[k].abs())
+            (0..bins).any(|k| power(a, k) > RESUM_RATIO * w[k].abs())
         })
     }
 
@@ -267,32 +266,27 @@ impl Rolling {
         self.interval.count += 1;
         self.total.count += 1;
         if let Some(old) = old {
-            let outweighs = (0..c).any(|a| {
-                let p = pair_index(c, a, a) * bins;
-                let w = &self.window.re[p..p + bins];
-                (old.channel(a, bins).zip(w))
-                    .any(|((re, im), w)| re * re + im * im > RESUM_RATIO * w.abs())
-            });
-            if outweighs {
-                let mut fresh = CsdSum::new(bins, c);
-                for x in &self.held32 {
-                    fold_copies(x, None, &mut fresh, None);
-                }
-                fresh.count = self.window.count;
-                self.window = fresh;
-                self.resums += 1;
+            if self.outweighs_window(|a, k| {
+                let (re, im) = (old.re[a * bins + k] as f64, old.im[a * bins + k] as f64);
+                re * re + im * im
+            }) {
+                self.resum();
             }
             self.spare32 = Some(old);
         }
         spectrum
     }
 
-    /// Sums the window afresh from the transforms it holds.
+    /// Sums the window afresh from the transforms (or copies) it holds.
     fn resum(&mut self) {
         let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
         for x in &self.held {
             fresh.add(x);
         }
+        for x in &self.held32 {
+            fold_copies(x, None, &mut fresh, None);
+        }
+        fresh.count = self.window.count;
         self.window = fresh;
         self.resums += 1;
     }

@@ -69,6 +69,9 @@ pub(super) struct BinPlan {
     /// the multi-axis noises use, and per sensor and pair its index here.
     pub(super) inverses: Vec<(usize, usize, usize)>,
     pub(super) inverse_of: Vec<Vec<usize>>,
+    /// Per sensor and channel, the channel of the one other sensor that
+    /// has it, for Holcomb's two-sensor bound (None with none or several).
+    pub(super) two_sensor: Vec<Vec<Option<usize>>>,
     /// Per channel, whether its sensor has a multi-axis noise.
     pub(super) has_multi: Vec<bool>,
     pub(super) responses: Vec<Option<ResponsePlan>>,
@@ -107,7 +110,22 @@ impl BinPlan {
         let has_multi = (layout.sensors.iter().zip(&multi_pairs))
             .flat_map(|(s, p)| std::iter::repeat_n(!p.is_empty(), s.channels.len()))
             .collect();
+        let two_sensor = (layout.sensors.iter().enumerate())
+            .map(|(i, s)| {
+                (0..s.channels.len())
+                    .map(|c| {
+                        let mut with = (0..layout.sensors.len())
+                            .filter(|&o| o != i && layout.sensors[o].channels.len() > c);
+                        match (with.next(), with.next()) {
+                            (Some(o), None) => Some(layout.sensors[o].offset + c),
+                            _ => None,
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
         BinPlan {
+            two_sensor,
             three_pairs,
             multi_pairs,
             inverses,
@@ -171,11 +189,11 @@ pub(super) fn pass_one(
         let ill = &mut out.ill[at * sensors..(at + 1) * sensors];
         estimate_bin(bin, layout, plan, &inverses, row, ill);
         at += 1;
+        if fit_bins.binary_search(&k).is_err() {
+            return;
+        }
         for (response, good) in plan.responses.iter().zip(&mut out.good) {
             let Some(p) = response else { continue };
-            if fit_bins.binary_search(&k).is_err() {
-                continue;
-            }
             let noise = |a: usize| plan.has_multi[a].then(|| row[a * ROW + MULTI]);
             if let Some(x) = response_terms(bin, k, p, psd, noise) {
                 good.push((k, x));
@@ -249,11 +267,7 @@ pub(super) fn estimate_bin(
             if pairs.is_empty() {
                 // One other sensor with this channel: Holcomb's two-sensor
                 // estimate, an upper bound.
-                let partners: Vec<usize> = (0..layout.sensors.len())
-                    .filter(|&o| o != i && layout.sensors[o].channels.len() > c)
-                    .collect();
-                if let [o] = partners[..] {
-                    let b = layout.sensors[o].offset + c;
+                if let Some(b) = plan.two_sensor[i][c] {
                     row[a * ROW + TWO] = bin.get(a, a).re - bin.get(a, b).norm();
                 }
                 continue;
