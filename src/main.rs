@@ -173,6 +173,22 @@ enum Command {
         #[arg(long, default_value_t = 900)]
         height: u32,
     },
+    /// Serve the live web view and /metrics over output directories (a
+    /// replay's, or a copy of a logger's), following their files.
+    Serve {
+        /// Output directories; with several, an index and a page each.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Where to listen: loopback by default; any other address needs
+        /// a token.
+        #[arg(long, value_name = "ADDR", default_value = "127.0.0.1:8181")]
+        http: std::net::SocketAddr,
+        /// The token a client must give (`Authorization: Bearer` or
+        /// ?token=); also read from $HUDDLE_HTTP_TOKEN, which `ps` does
+        /// not show.
+        #[arg(long, value_name = "TOKEN")]
+        token: Option<String>,
+    },
     /// Validate a huddle config and print what it describes.
     CheckConfig {
         /// The config file to check.
@@ -351,6 +367,7 @@ fn main() -> ExitCode {
                 )
             }
         }
+        Command::Serve { dirs, http, token } => cmd::serve::run(&dirs, http, token),
         Command::CheckConfig { config } => cmd::check_config::run(&config),
         Command::Export {
             fixture,

@@ -5,6 +5,7 @@ pub mod export;
 pub mod inspect;
 pub mod plot;
 pub mod replay;
+pub mod serve;
 pub mod simulate;
 pub mod tail;
 

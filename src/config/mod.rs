@@ -45,6 +45,20 @@ pub struct ResponseConfig {
     pub quantity: Quantity,
 }
 
+/// The shortest web token taken (`daemon.http_token`, `serve --token`):
+/// 16 characters of a random token are beyond guessing over a network.
+pub const MIN_TOKEN_LEN: usize = 16;
+
+/// Whether `token` may guard the web view: long enough, and of the
+/// characters a URL carries as they are (it goes in a header and in
+/// `?token=`).
+pub fn token_allowed(token: &str) -> bool {
+    token.len() >= MIN_TOKEN_LEN
+        && token
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"-._~".contains(&b))
+}
+
 /// What only `huddle run` uses: recording, stalls, logging.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DaemonConfig {
@@ -81,6 +95,14 @@ pub struct DaemonConfig {
     /// Bytes the DataLink spool may hold while the server is away; then
     /// the oldest records are dropped (counted).
     pub datalink_spool_bytes: u64,
+    /// If set, the live web view and `/metrics` are served here
+    /// (`view::web`). Off by default: a logger opens no port unless asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub http: Option<std::net::SocketAddr>,
+    /// The bearer token the web view asks for (a header or `?token=`);
+    /// needed when `http` is not a loopback address.
+    #[serde(skip_serializing)]
+    pub http_token: Option<String>,
 }
 
 impl Default for DaemonConfig {
@@ -98,6 +120,8 @@ impl Default for DaemonConfig {
             link_timeout_s: 30.0,
             datalink: None,
             datalink_spool_bytes: 256 << 20,
+            http: None,
+            http_token: None,
         }
     }
 }

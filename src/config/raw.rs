@@ -121,6 +121,8 @@ pub(super) struct RawDaemon {
     pub(super) link_timeout_s: Option<Spanned<f64>>,
     pub(super) datalink: Option<Spanned<String>>,
     pub(super) datalink_spool_bytes: Option<Spanned<u64>>,
+    pub(super) http: Option<Spanned<String>>,
+    pub(super) http_token: Option<Spanned<String>>,
 }
 
 impl RawDaemon {
@@ -213,6 +215,7 @@ impl RawDaemon {
             }
             out.datalink_spool_bytes = *v.get_ref();
         }
+        (out.http, out.http_token) = http_address(at, self.http, self.http_token)?;
         Ok(out)
     }
 }
@@ -302,6 +305,51 @@ pub(super) fn server_address(
             ),
         ))
     }
+}
+
+/// `daemon.http` and `daemon.http_token`: an address to bind, and a token
+/// wherever it is not loopback (a logger's LAN must not see the page and
+/// the counters unasked).
+fn http_address(
+    at: &Locator,
+    http: Option<Spanned<String>>,
+    token: Option<Spanned<String>>,
+) -> Result<(Option<std::net::SocketAddr>, Option<String>), ConfigError> {
+    if let Some(t) = &token {
+        if !super::token_allowed(t.get_ref()) {
+            return Err(at.error(
+                Some(t.span()),
+                "daemon.http_token",
+                format!(
+                    "is not allowed; give {MIN_TOKEN_LEN} or more letters, digits, '.', '_', '~' or '-', e.g. from `openssl rand -hex 16`"
+                ),
+            ));
+        }
+    }
+    let token = token.map(Spanned::into_inner);
+    let Some(h) = http else {
+        return Ok((None, token));
+    };
+    let Ok(addr) = h.get_ref().parse::<std::net::SocketAddr>() else {
+        return Err(at.error(
+            Some(h.span()),
+            "daemon.http",
+            format!(
+                "{:?} is not an address to serve on; give ip:port, e.g. \"127.0.0.1:8181\" (loopback, for an SSH tunnel) or \"0.0.0.0:8181\" with http_token",
+                h.get_ref()
+            ),
+        ));
+    };
+    if !addr.ip().is_loopback() && token.is_none() {
+        return Err(at.error(
+            Some(h.span()),
+            "daemon.http",
+            format!(
+                "{addr} is not loopback, and daemon.http_token is not set: anyone on the network would see the page and the counters; set http_token (`openssl rand -hex 16`), or serve on 127.0.0.1 and reach it through `ssh -L 8181:localhost:8181 logger`"
+            ),
+        ));
+    }
+    Ok((Some(addr), token))
 }
 
 pub(super) fn directory(

@@ -190,6 +190,12 @@ pub fn load(input: &Path) -> Result<Vec<HistoryLine>> {
         input.to_owned()
     };
     let text = std::fs::read_to_string(&path).at(&path)?;
+    parse(&text, &path, 0)
+}
+
+/// The history lines of `text`, read from `path` from its line
+/// `first_line` + 1 on (a tail of it, for the web view).
+pub fn parse(text: &str, path: &Path, first_line: usize) -> Result<Vec<HistoryLine>> {
     let mut lines = Vec::new();
     for (n, line) in text.lines().enumerate() {
         if line.trim().is_empty() {
@@ -199,7 +205,7 @@ pub fn load(input: &Path) -> Result<Vec<HistoryLine>> {
             Error::Invalid(format!(
                 "{}: line {}: not a huddle history line ({e}); a line cut short by a crash can be deleted",
                 path.display(),
-                n + 1
+                first_line + n + 1
             ))
         })?;
         lines.push(parsed);

@@ -60,15 +60,11 @@ pub(super) fn health_lines(
             line += &format!(", {stalled} samples given up waiting for a stalled board");
         }
         let line = clip(line);
-        let bad = matches!(state, "down" | "connecting")
-            || stalls > 0
-            || unmerged > 0
-            || n("clipped_frames") > 0
-            || n("overflow_frames") > 0
-            || n("index_gaps") > 0
-            || n("crc_failures") > 0
-            || n("frames_lost") > 0;
-        out += &if bad { style.red(&line) } else { line };
+        out += &if board_in_trouble(h) {
+            style.red(&line)
+        } else {
+            line
+        };
         out.push('\n');
         if unmerged > 0 {
             let note = format!("         {unmerged} samples given up waiting for a silent channel");
@@ -97,9 +93,37 @@ pub(super) fn health_lines(
             n("spooled"),
             n("dropped")
         ));
-        let bad = state != "up" || n("dropped") > 0;
-        out += &if bad { style.red(&line) } else { line };
+        out += &if datalink_in_trouble(d) {
+            style.red(&line)
+        } else {
+            line
+        };
         out.push('\n');
     }
     out
+}
+
+/// Whether a board's or station's health (a record's `health[i]`) shows
+/// trouble worth red: a link not up, a stall, or data lost or damaged.
+pub(super) fn board_in_trouble(h: &Value) -> bool {
+    let n = |v: &Value, k: &str| v[k].as_u64().unwrap_or(0);
+    let s = &h["stream"];
+    matches!(h["link"]["state"].as_str(), Some("down" | "connecting"))
+        || n(&h["alignment"], "stalls") > 0
+        || n(&h["link"], "unmerged_samples") > 0
+        || [
+            "clipped_frames",
+            "overflow_frames",
+            "index_gaps",
+            "crc_failures",
+            "frames_lost",
+        ]
+        .iter()
+        .any(|k| n(s, k) > 0)
+}
+
+/// Whether the DataLink sink (a record's `datalink`) is not up or has
+/// dropped records.
+pub(super) fn datalink_in_trouble(d: &Value) -> bool {
+    d["state"].as_str() != Some("up") || d["dropped"].as_u64().unwrap_or(0) > 0
 }

@@ -1,8 +1,9 @@
 //! Views: what reads the outputs back for a person. `tail` follows
 //! estimates.jsonl in a terminal, `plot` draws spectra.csv and the noise
-//! history.
+//! history, `web` serves them live to a browser and to Prometheus.
 
 mod health;
 pub mod plot;
 mod style;
 pub mod tail;
+pub mod web;

@@ -261,11 +261,47 @@ pub fn run_groups(config_paths: &[std::path::PathBuf]) -> Result<()> {
         ));
     }
     tracing::info!(groups = groups.len(), "huddle run starting");
+    let web = start_web(&groups);
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .map_err(|e| Error::Invalid(format!("cannot start the runtime: {e}")))?;
-    runtime.block_on(serve(groups))
+    let result = runtime.block_on(serve(groups));
+    if let Some(w) = web {
+        w.stop();
+    }
+    result
+}
+
+/// The web view over the groups' output directories, with the first
+/// group's `daemon.http` (as the log level is the first's). It runs on
+/// threads of its own: when it cannot start, that is logged and the
+/// daemon runs on without it.
+fn start_web(groups: &[Group]) -> Option<crate::view::web::WebView> {
+    let first = &groups.first()?.config.daemon;
+    let addr = first.http?;
+    for g in &groups[1..] {
+        if g.config.daemon.http != first.http {
+            tracing::warn!(group = %g.name, "daemon.http differs from the first group's; the first group's {addr} serves every group");
+        }
+    }
+    let sites = groups
+        .iter()
+        .map(|g| crate::view::web::Site {
+            name: g.name.clone(),
+            dir: g.config.output.dir.clone(),
+        })
+        .collect();
+    match crate::view::web::start(addr, first.http_token.clone(), sites) {
+        Ok(w) => {
+            tracing::info!(address = %w.addr, "web view at http://{}/", w.addr);
+            Some(w)
+        }
+        Err(e) => {
+            tracing::error!("the web view cannot start: {e}; running without it");
+            None
+        }
+    }
 }
 
 /// The directories a group writes, as the file system names them (through

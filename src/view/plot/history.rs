@@ -73,6 +73,18 @@ pub fn plot_history(
     }
 }
 
+/// The history plot as SVG text, for the web view.
+pub fn history_svg(lines: &[HistoryLine], title: &str, size: (u32, u32)) -> Result<String> {
+    register_font();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw(root, lines, title)
+            .map_err(|e| Error::Invalid(format!("cannot draw the history: {e}")))?;
+    }
+    Ok(svg)
+}
+
 /// The density's colour bar, at the top right: the share of intervals
 /// whose floor falls in a cell, 0 to 100 %.
 fn draw_colour_bar<DB: DrawingBackend>(

@@ -374,6 +374,18 @@ pub fn plot(data: &PlotData, out: &Path, opts: &PlotOptions) -> Result<()> {
     }
 }
 
+/// The plot as SVG text, for the web view: drawn once per change of the
+/// spectra, served to every browser.
+pub fn plot_svg(data: &PlotData, opts: &PlotOptions) -> Result<String> {
+    register_font();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (opts.width, opts.height)).into_drawing_area();
+        draw(root, data, opts).map_err(|e| Error::Invalid(format!("cannot draw the plot: {e}")))?;
+    }
+    Ok(svg)
+}
+
 /// Draws into an RGB buffer and writes it to `out` as PNG with the `png`
 /// crate (plotters' own encoder would bring in the whole `image` crate, a
 /// fifth of a fresh build).

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod daemon;
+pub mod http;
 pub mod ringserver;
 
 use std::path::{Path, PathBuf};

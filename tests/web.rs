@@ -1,0 +1,312 @@
+//! The web view and /metrics (issue #26) through the real binary: `huddle
+//! serve` over a replay's outputs, and `huddle run` with `daemon.http`
+//! fed by pty boards; hostile requests; a real browser where Debian's
+//! chromium and chromedriver are installed (skipped, and saying so,
+//! without them).
+
+#[path = "integration/common/mod.rs"]
+mod common;
+
+use std::io::{Read, Write};
+use std::net::TcpStream;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use common::daemon::*;
+use common::http::*;
+use common::*;
+use serde_json::Value;
+
+/// A replay's outputs of three simulated accelerometer boards, and its
+/// last record.
+fn replayed(tmp: &Path) -> (std::path::PathBuf, Value) {
+    let sensors: Vec<String> = ["s1", "s2", "s3"]
+        .iter()
+        .map(|n| sensor(n, "binary", "unit = \"m/s^2\""))
+        .collect();
+    let scenario = format!("{SCENARIO}{}", sensors.concat());
+    let fixture = simulate(&tmp.join("sim"), &scenario);
+    let out = tmp.join("out");
+    let (_, records) = replay(&fixture, &out);
+    (out, records.last().unwrap().clone())
+}
+
+#[test]
+fn the_page_shows_every_sensor_and_board_and_the_files_are_the_outputs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, _) = replayed(tmp.path());
+    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    let page = get(&s.addr, "/");
+    assert_eq!(page.status, 200);
+    let html = page.text();
+    for sensor in ["s1", "s2", "s3"] {
+        assert!(
+            html.contains(&format!("id=\"sensor-{sensor}\"")),
+            "{sensor}'s card"
+        );
+        assert!(
+            html.contains(&format!("data-sensor=\"{sensor}\"")),
+            "{sensor}'s board"
+        );
+    }
+    // Each sensor's plot, against frequency and against period, drawn
+    // with NLNM and NHNM (the unit is m/s^2), and the relative response.
+    assert_eq!(html.matches("<svg").count(), 6, "two plots a sensor");
+    assert!(html.contains("NLNM"), "the noise models");
+    assert!(html.contains("id=\"relative\""), "the relative response");
+    // Offline: nothing is loaded from elsewhere, and the policy says so.
+    for from_elsewhere in ["src=\"http", "href=\"http", "@import", "url(http"] {
+        assert!(!html.contains(from_elsewhere), "{from_elsewhere}");
+    }
+    assert!(
+        page.header("content-security-policy")
+            .is_some_and(|p| p.starts_with("default-src 'none'"))
+    );
+    // The files, as on disk.
+    for (path, file) in [
+        ("/api/spectra.csv", "spectra.csv"),
+        ("/api/history.jsonl", "noise-history.jsonl"),
+    ] {
+        let a = get(&s.addr, path);
+        assert_eq!(a.status, 200, "{path}");
+        assert_eq!(a.body, std::fs::read(out.join(file)).unwrap(), "{path}");
+    }
+    let last = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let last: Value = serde_json::from_str(last.lines().last().unwrap()).unwrap();
+    let latest: Value = serde_json::from_slice(&get(&s.addr, "/api/latest.json").body).unwrap();
+    assert_eq!(latest, last);
+    assert_eq!(get(&s.addr, "/history").status, 200);
+    assert!(get(&s.addr, "/history/part").text().contains("<svg"));
+}
+
+/// Every band's PSD and every method's floor and SNR in /metrics equal
+/// the record's, read back by a strict parser; counters end in _total and
+/// every family has its TYPE.
+#[test]
+fn metrics_equal_the_latest_record() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, record) = replayed(tmp.path());
+    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    let m = get(&s.addr, "/metrics");
+    assert_eq!(m.status, 200);
+    assert!(
+        m.header("content-type")
+            .unwrap()
+            .starts_with("text/plain; version=0.0.4")
+    );
+    let (samples, types) = parse_metrics(&m.text());
+    let find = |name: &str, want: &[(&str, &str)]| -> Option<f64> {
+        samples
+            .iter()
+            .find(|(n, l, _)| {
+                n == name
+                    && want
+                        .iter()
+                        .all(|(k, v)| l.iter().any(|(a, b)| a == k && b == v))
+            })
+            .map(|s| s.2)
+    };
+    let mut compared = 0;
+    for c in record["channels"].as_array().unwrap() {
+        let id = c["id"].as_str().unwrap();
+        for b in c["bands"].as_array().unwrap() {
+            let band = format!("{}-{}", b["band_hz"][0], b["band_hz"][1]);
+            let at = [("id", id), ("band_hz", band.as_str())];
+            assert_eq!(find("huddle_band_psd_decibels", &at), b["psd_db"].as_f64());
+            for method in ["multi_axis", "three_channel_rotated", "three_channel"] {
+                let with = [at[0], at[1], ("method", method)];
+                for (metric, key) in [
+                    ("huddle_band_noise_decibels", "noise_db"),
+                    ("huddle_band_noise_rms", "noise_rms"),
+                    ("huddle_band_snr_decibels", "snr_db"),
+                ] {
+                    assert_eq!(
+                        find(metric, &with),
+                        b[method][key].as_f64(),
+                        "{metric} {id} {band} {method}"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert!(compared >= 9 * 9, "{compared}");
+    assert_eq!(find("huddle_segments", &[]), record["segments"].as_f64());
+    assert_eq!(find("huddle_provisional", &[]), Some(0.0));
+    assert_eq!(
+        find(
+            "huddle_stream_total",
+            &[("sensor", "s2"), ("counter", "frames")]
+        ),
+        record["health"][1]["stream"]["frames"].as_f64()
+    );
+    assert!(find("huddle_uptime_seconds", &[]).is_some_and(|u| u > 0.0));
+    for (name, _, _) in &samples {
+        let kind = types.iter().find(|(n, _)| n == name).map(|t| t.1.as_str());
+        assert!(kind.is_some(), "{name} has no TYPE");
+        assert_eq!(kind == Some("counter"), name.ends_with("_total"), "{name}");
+    }
+    // And by an independent parser, where Python has prometheus_client.
+    let script = "import sys\nfrom prometheus_client.parser import text_string_to_metric_families as f\nn=sum(len(x.samples) for x in f(sys.stdin.read()))\nprint(n)";
+    match std::process::Command::new("python3")
+        .args(["-c", script])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+    {
+        Ok(mut py) => {
+            py.stdin.take().unwrap().write_all(&m.body).unwrap();
+            let o = py.wait_with_output().unwrap();
+            if o.status.success() {
+                let n: usize = stdout(&o).trim().parse().unwrap();
+                assert_eq!(n, samples.len(), "prometheus_client reads every sample");
+            } else if stderr(&o).contains("No module named") {
+                eprintln!(
+                    "skipped: prometheus_client is not installed (pip install prometheus_client)"
+                );
+            } else {
+                panic!("prometheus_client refused /metrics: {}", stderr(&o));
+            }
+        }
+        Err(_) => eprintln!("skipped: no python3 for prometheus_client"),
+    }
+}
+
+/// Hostile requests are refused, each costing only itself: the server
+/// answers the next request, in bounded memory.
+#[test]
+fn hostile_requests_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, _) = replayed(tmp.path());
+    std::fs::write(tmp.path().join("secret"), "not for the web").unwrap();
+    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    let rss_before = rss_kb(s.child.id());
+    assert_eq!(
+        raw(
+            &s.addr,
+            b"POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 3\r\n\r\nabc"
+        )
+        .status,
+        405
+    );
+    for path in [
+        "/../secret",
+        "/api/../../secret",
+        "/api/..%2f..%2fsecret",
+        "/%2e%2e/secret",
+        "//secret",
+        "/api/",
+        "/api/spectra.csv/../../secret",
+    ] {
+        let a = raw(
+            &s.addr,
+            format!("GET {path} HTTP/1.1\r\nHost: x\r\n\r\n").as_bytes(),
+        );
+        assert_eq!(a.status, 404, "{path}");
+        assert!(!a.text().contains("not for the web"), "{path}");
+    }
+    let long = format!("/{}", "a".repeat(4000));
+    assert_eq!(get(&s.addr, &long).status, 414);
+    let huge = format!("X-Big: {}", "b".repeat(20_000));
+    assert_eq!(get_with(&s.addr, "/", &[&huge]).status, 431);
+    // A slow-loris: a head that never ends is cut off.
+    let mut slow = TcpStream::connect(&s.addr).unwrap();
+    slow.write_all(b"GET / HTTP/1.1\r\nHost: x\r\n").unwrap();
+    slow.set_read_timeout(Some(Duration::from_secs(15)))
+        .unwrap();
+    let t = Instant::now();
+    let mut buf = [0u8; 256];
+    let _ = slow.write_all(b"X-Slow: 1\r\n");
+    let n = slow.read(&mut buf).unwrap_or(0);
+    let took = t.elapsed();
+    assert!(took < Duration::from_secs(8), "cut off after {took:?}");
+    let answer = String::from_utf8_lossy(&buf[..n]);
+    assert!(n == 0 || answer.starts_with("HTTP/1.1 408"), "{answer}");
+    // Hundreds of idle connections: the ones past the limit are closed at
+    // once, the rest when their head is late; then a page is served.
+    let idle: Vec<TcpStream> = (0..400)
+        .filter_map(|_| TcpStream::connect(&s.addr).ok())
+        .collect();
+    assert!(idle.len() > 64, "{}", idle.len());
+    std::thread::sleep(Duration::from_secs(6));
+    let page = get(&s.addr, "/");
+    assert_eq!(page.status, 200);
+    let metrics = get(&s.addr, "/metrics").text();
+    let refused = metrics
+        .lines()
+        .find_map(|l| l.strip_prefix("huddle_web_refused_connections_total "))
+        .and_then(|v| v.parse::<f64>().ok())
+        .unwrap();
+    assert!(refused >= (idle.len() - 64) as f64, "refused {refused}");
+    drop(idle);
+    let grown = rss_kb(s.child.id()).saturating_sub(rss_before);
+    assert!(grown < 20_000, "RSS grew by {grown} kB");
+}
+
+fn rss_kb(pid: u32) -> u64 {
+    std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .unwrap()
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.split_whitespace().next()?.parse().ok())
+        .unwrap()
+}
+
+/// Beyond loopback a token is needed: at start, and then in every
+/// request, as a bearer header or ?token=, which the page's links keep.
+#[test]
+fn a_public_address_needs_a_token() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, _) = replayed(tmp.path());
+    let dir = out.to_str().unwrap();
+    let o = huddle(&["serve", dir, "--http", "0.0.0.0:0"]);
+    assert_eq!(o.status.code(), Some(64), "{}", stderr(&o));
+    assert!(stderr(&o).contains("not loopback"), "{}", stderr(&o));
+    let o = huddle(&["serve", dir, "--http", "0.0.0.0:0", "--token", "short"]);
+    assert_eq!(o.status.code(), Some(64), "{}", stderr(&o));
+    let token = "0123456789abcdef0123";
+    let s = serve(&[dir, "--http", "0.0.0.0:0", "--token", token]);
+    let port = s.addr.rsplit_once(':').unwrap().1;
+    let addr = format!("127.0.0.1:{port}");
+    for path in ["/", "/metrics", "/api/latest.json", "/events"] {
+        let a = get(&addr, path);
+        assert_eq!(a.status, 401, "{path}");
+        assert_eq!(a.header("www-authenticate"), Some("Bearer"));
+    }
+    let wrong = "0123456789abcdef0124";
+    assert_eq!(get(&addr, &format!("/?token={wrong}")).status, 401);
+    assert_eq!(
+        get_with(
+            &addr,
+            "/metrics",
+            &[&format!("Authorization: Bearer {wrong}")]
+        )
+        .status,
+        401
+    );
+    assert_eq!(
+        get_with(
+            &addr,
+            "/metrics",
+            &[&format!("Authorization: Bearer {token}")]
+        )
+        .status,
+        200
+    );
+    let page = get(&addr, &format!("/?token={token}"));
+    assert_eq!(page.status, 200);
+    assert!(page.text().contains(&format!("history?token={token}")));
+    // And in a config: a public daemon.http without a token is an error.
+    let config = tmp.path().join("public.toml");
+    std::fs::write(
+        &config,
+        std::fs::read_to_string(tmp.path().join("sim/fixture/huddle.toml"))
+            .unwrap()
+            .replace("[daemon]\n", "[daemon]\nhttp = \"0.0.0.0:8181\"\n"),
+    )
+    .unwrap();
+    let o = huddle(&["check-config", config.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("http_token"), "{}", stderr(&o));
+}
