@@ -12,6 +12,7 @@ use std::net::TcpStream;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
+use common::browser::Browser;
 use common::daemon::*;
 use common::http::*;
 use common::*;
@@ -309,4 +310,165 @@ fn a_public_address_needs_a_token() {
     let o = huddle(&["check-config", config.to_str().unwrap()]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("http_token"), "{}", stderr(&o));
+}
+
+fn accelerometers() -> Vec<String> {
+    ["s1", "s2", "s3"]
+        .iter()
+        .map(|n| sensor(n, "binary", "unit = \"m/s^2\""))
+        .collect()
+}
+
+/// The daemon's own page, fed by pty boards: every sensor's plot and
+/// board in a real browser (where chromium is installed), each new record
+/// on the page within 2 s, an unplugged board shown down within 2 s; and
+/// all along, hundreds of idle connections and slow-loris heads, which
+/// cost acquisition nothing: every byte recorded, every block processed,
+/// and the daemon's segments those of a replay of its recording.
+#[test]
+fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &accelerometers(), 2.0);
+    let config = t.dir.join("huddle.toml");
+    let text = std::fs::read_to_string(&config)
+        .unwrap()
+        .replace("[daemon]\n", "[daemon]\nhttp = \"127.0.0.1:0\"\n");
+    std::fs::write(&config, text).unwrap();
+    let mut boards: Vec<Option<Board>> = (0..3).map(|i| Some(Board::plug(&t.link(i)))).collect();
+    let daemon = t.start();
+    let mut addr = None;
+    wait_until("the web view's address", Duration::from_secs(10), || {
+        addr = address_in_log(&t.log());
+        addr.is_some()
+    });
+    let addr = addr.unwrap();
+    // The hostile clients, from the start to the end.
+    let idle: Vec<TcpStream> = (0..300)
+        .filter_map(|_| TcpStream::connect(&addr).ok())
+        .collect();
+    let stop = Arc::new(AtomicBool::new(false));
+    let loris = {
+        let (stop, addr) = (Arc::clone(&stop), addr.clone());
+        std::thread::spawn(move || {
+            let mut sent = 0;
+            while !stop.load(Ordering::Relaxed) {
+                let Ok(mut s) = TcpStream::connect(&addr) else {
+                    continue;
+                };
+                let _ = s.write_all(b"GET / HTTP/1.1\r\n");
+                for _ in 0..20 {
+                    std::thread::sleep(Duration::from_millis(250));
+                    if stop.load(Ordering::Relaxed) || s.write_all(b"X-Slow: y\r\n").is_err() {
+                        break;
+                    }
+                    sent += 1;
+                }
+            }
+            sent
+        })
+    };
+    let browser = Browser::open();
+    let feed_all = |ks: std::ops::Range<usize>, boards: &mut [Option<Board>]| {
+        for k in ks {
+            for (i, b) in boards.iter_mut().enumerate() {
+                if let Some(b) = b {
+                    b.send(t.piece(i, k, PIECES));
+                }
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    };
+    feed_all(0..20, &mut boards);
+    wait_until("a first record", Duration::from_secs(10), || {
+        t.latest().is_some_and(|l| l["waiting"].is_null())
+    });
+    wait_until(
+        "the page, past the idle clients",
+        Duration::from_secs(15),
+        || try_get(&addr, "/part").is_some_and(|a| a.text().contains("id=\"sensor-s3\"")),
+    );
+    if let Some(b) = &browser {
+        b.goto(&format!("http://{addr}/"));
+        b.wait_for(
+            "every sensor's plot and every board, live",
+            Duration::from_secs(15),
+            "return document.querySelectorAll('section.sensor svg').length == 6 \
+             && document.querySelectorAll('tr.board[data-state=up]').length == 3 \
+             && document.getElementById('conn').textContent == 'live'",
+        );
+    }
+    // Each new record is on the page (and in the browser) within 2 s.
+    for round in 0..3 {
+        let before = t.latest().unwrap()["window_end"].clone();
+        feed_all(20 + 5 * round..25 + 5 * round, &mut boards);
+        wait_until("a new record", Duration::from_secs(10), || {
+            t.latest()
+                .is_some_and(|l| l["window_end"] != before && l["waiting"].is_null())
+        });
+        let want = t.latest().unwrap()["window_end"]
+            .as_str()
+            .unwrap()
+            .to_string();
+        wait_until("the new record on the page", Duration::from_secs(2), || {
+            try_get(&addr, "/part").is_some_and(|a| a.text().contains(&want))
+        });
+        if let Some(b) = &browser {
+            let took = b.wait_for(
+                "the new record",
+                Duration::from_secs(2),
+                &format!(
+                    "return document.querySelector('#status time.end').getAttribute('datetime') == '{want}'"
+                ),
+            );
+            eprintln!("the browser showed the record to {want} {took:?} after latest.json had it");
+        }
+    }
+    feed_all(35..PIECES, &mut boards);
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(500));
+    // Unplugged: down on the page within 2 s.
+    unplug(boards[1].take().unwrap(), &t.link(1));
+    let down = "data-sensor=\"s2\" data-state=\"down\"";
+    wait_until("s2 down on the page", Duration::from_secs(2), || {
+        try_get(&addr, "/part").is_some_and(|a| a.text().contains(down))
+    });
+    if let Some(b) = &browser {
+        b.wait_for(
+            "s2 down, in red",
+            Duration::from_secs(2),
+            "var r = document.querySelector('tr.board[data-sensor=s2]'); \
+             return r != null && r.dataset.state == 'down' && r.classList.contains('bad')",
+        );
+        let shot = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/web-view.png");
+        std::fs::write(&shot, b.screenshot()).unwrap();
+        eprintln!("screenshot: {}", shot.display());
+    }
+    stop.store(true, Ordering::Relaxed);
+    assert!(loris.join().unwrap() > 10, "the slow-loris ran");
+    drop(idle);
+    t.stop(daemon);
+    // Acquisition did not notice.
+    let last = t.records().last().unwrap().clone();
+    for i in [0, 2] {
+        let link = &last["health"][i]["link"];
+        assert_eq!(link["blocks_not_processed"], 0, "{link}");
+        assert_eq!(link["bytes_not_recorded"], 0, "{link}");
+    }
+    let rec = t.recording();
+    for (i, name) in t.names.iter().enumerate() {
+        let bytes = std::fs::read(rec.join(format!("{name}.bin"))).unwrap();
+        assert_eq!(bytes, t.captures[i], "{name}: every byte recorded");
+    }
+    let (_, replayed) = replay(&rec, &tmp.path().join("replayed"));
+    assert_eq!(
+        replayed.last().unwrap()["segments"],
+        last["segments"],
+        "no segment lost"
+    );
 }

@@ -138,7 +138,16 @@ pub(crate) fn main(v: &View) -> String {
 /// The record's window, its segments and whether it is provisional,
 /// final or stale.
 fn status(v: &View, r: &Value) -> String {
-    let text = |k: &str| esc(r[k].as_str().unwrap_or("–"));
+    // "2026-06-01 00:00:00", the whole stamp in the element's datetime.
+    let time = |k: &str| {
+        let t = r[k].as_str().unwrap_or("–");
+        format!(
+            "<time class=\"{}\" datetime=\"{}\">{}</time>",
+            k.trim_start_matches("window_"),
+            esc(t),
+            esc(&t.get(..19).unwrap_or(t).replace('T', " "))
+        )
+    };
     let mut out = String::from("<section id=\"status\">");
     if let Some(w) = r["waiting"].as_object() {
         let _ = write!(
@@ -152,10 +161,10 @@ fn status(v: &View, r: &Value) -> String {
     } else {
         let _ = write!(
             out,
-            "<p><b>{}</b> &nbsp; {} .. {} &nbsp; <span id=\"segments\">{} segments</span> (K<sub>eff</sub> {:.0}){}{}</p>",
+            "<p><b>{}</b> &nbsp; {} .. {} UTC &nbsp; <span id=\"segments\">{} segments</span> (K<sub>eff</sub> {:.0}){}{}</p>",
             esc(r["config"].as_str().unwrap_or(v.site)),
-            text("window_start"),
-            text("window_end"),
+            time("window_start"),
+            time("window_end"),
             r["segments"].as_u64().unwrap_or(0),
             r["k_eff"].as_f64().unwrap_or(0.0),
             if r["bias_corrected"] == true {
@@ -389,11 +398,12 @@ fn boards(r: &Value) -> String {
 
 /// The live part of `/history`: the noise over time, as `plot --history`
 /// draws it.
-pub(crate) fn history(v: &View, svg: Option<&str>) -> String {
-    match svg {
-        Some(svg) => format!("<section id=\"history\">{svg}</section>"),
-        None => format!(
-            "<section><p>{}: no noise history yet; one line is written every output.history_every_s of data</p></section>",
+pub(crate) fn history(v: &View, svg: Option<&str>, problem: Option<&str>) -> String {
+    match (svg, problem) {
+        (Some(svg), _) => format!("<section id=\"history\">{svg}</section>"),
+        (None, Some(p)) => format!("<section><p class=\"bad\">{}</p></section>", esc(p)),
+        (None, None) => format!(
+            "<section><p>{}: no noise history yet; one line is written every output.history_every_s of data (0 turns it off)</p></section>",
             esc(v.site)
         ),
     }

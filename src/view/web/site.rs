@@ -95,7 +95,8 @@ impl Follower {
         self.stamps = now;
         self.drawn = true;
         let (record, latest_json) = self.read_record();
-        let mut problems: Vec<String> = self.problems.iter().flatten().cloned().collect();
+        // The history's problems are the history page's own.
+        let mut problems: Vec<String> = self.problems[0].iter().cloned().collect();
         if record.is_none() {
             problems.push(format!(
                 "{}: no {LATEST_FILE} or {ESTIMATES_FILE} yet",
@@ -116,7 +117,11 @@ impl Follower {
         };
         Some(Snapshot {
             main: page::main(&view),
-            history: page::history(&view, self.history_svg.as_deref()),
+            history: page::history(
+                &view,
+                self.history_svg.as_deref(),
+                self.problems[1].as_deref(),
+            ),
             metrics: record
                 .as_ref()
                 .map(|r| metrics::samples(&self.site.name, r))
@@ -164,7 +169,11 @@ impl Follower {
         self.history_svg = None;
         self.problems[1] = None;
         let path = self.site.dir.join(HISTORY_FILE);
+        // No history yet (none written, or history off) is no problem.
         let Ok(text) = read_tail(&path) else { return };
+        if text.trim().is_empty() {
+            return;
+        }
         // A tail begins mid-line: its first line is not a whole one.
         let text = match stamp(&path) {
             Some((len, _)) if len > MAX_READ => text.split_once('\n').map_or("", |t| t.1),
@@ -289,8 +298,8 @@ fn sensor_plots(data: &PlotData) -> Vec<page::SensorPlot> {
                     by: GroupBy::Sensor,
                     x,
                     smooth: None,
-                    width: 720,
-                    height: 480,
+                    width: 600,
+                    height: 440,
                     svg: true,
                 };
                 crate::view::plot::plot_svg(&one, &opts)

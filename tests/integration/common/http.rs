@@ -33,12 +33,45 @@ impl Answer {
 /// Sends `request` (a whole head, and a body if any) and reads the answer
 /// to the end.
 pub fn raw(addr: &str, request: &[u8]) -> Answer {
-    let mut s = TcpStream::connect(addr).expect("the web view accepts");
+    try_raw(addr, request).expect("an answer")
+}
+
+/// As [`raw`], or None where the connection is closed unanswered (the
+/// server's slots are all taken).
+pub fn try_raw(addr: &str, request: &[u8]) -> Option<Answer> {
+    let mut s = TcpStream::connect(addr).ok()?;
     s.set_read_timeout(Some(Duration::from_secs(20))).unwrap();
-    s.write_all(request).unwrap();
+    s.write_all(request).ok()?;
+    // To the end, or to Content-Length where it is given (chromedriver
+    // keeps its connections open).
     let mut bytes = Vec::new();
-    let _ = s.read_to_end(&mut bytes);
-    parse(&bytes)
+    let mut buf = [0u8; 65536];
+    loop {
+        match s.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => bytes.extend_from_slice(&buf[..n]),
+        }
+        if let Some(head) = bytes.windows(4).position(|w| w == b"\r\n\r\n") {
+            let length = parse(&bytes[..head + 4])
+                .header("content-length")
+                .and_then(|v| v.parse::<usize>().ok());
+            if length.is_some_and(|n| bytes.len() >= head + 4 + n) {
+                break;
+            }
+        }
+    }
+    bytes
+        .windows(4)
+        .any(|w| w == b"\r\n\r\n")
+        .then(|| parse(&bytes))
+}
+
+/// `GET path`, or None where it is closed unanswered.
+pub fn try_get(addr: &str, path: &str) -> Option<Answer> {
+    try_raw(
+        addr,
+        format!("GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n").as_bytes(),
+    )
 }
 
 /// `GET path` with extra header lines.

@@ -2,6 +2,7 @@
 //! scenarios, reading fixtures back, and an independent Welch estimate.
 #![allow(dead_code)]
 
+pub mod browser;
 pub mod daemon;
 pub mod http;
 pub mod ringserver;
