@@ -448,6 +448,16 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
         let shot = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/web-view.png");
         std::fs::write(&shot, b.screenshot()).unwrap();
         eprintln!("screenshot: {}", shot.display());
+        // On a phone: one column, nothing wider than the screen (the
+        // tables scroll in their own boxes).
+        b.resize(390, 844);
+        b.wait_for(
+            "the page within a phone's width",
+            Duration::from_secs(5),
+            "return window.innerWidth <= 400 \
+             && document.documentElement.scrollWidth <= window.innerWidth \
+             && document.querySelector('section.sensor svg').getBoundingClientRect().width <= window.innerWidth",
+        );
     }
     stop.store(true, Ordering::Relaxed);
     assert!(loris.join().unwrap() > 10, "the slow-loris ran");
@@ -470,5 +480,43 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
         replayed.last().unwrap()["segments"],
         last["segments"],
         "no segment lost"
+    );
+}
+
+/// Several directories (as several groups): an index at /, a page per
+/// group under /g/<name>/, and /metrics for all, labelled by group.
+#[test]
+fn several_groups_get_an_index_and_a_page_each() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, _) = replayed(tmp.path());
+    let other = tmp.path().join("lab");
+    std::fs::create_dir_all(&other).unwrap();
+    for f in ["estimates.jsonl", "spectra.csv"] {
+        std::fs::copy(out.join(f), other.join(f)).unwrap();
+    }
+    let s = serve(&[
+        out.to_str().unwrap(),
+        other.to_str().unwrap(),
+        "--http",
+        "127.0.0.1:0",
+    ]);
+    let index = get(&s.addr, "/").text();
+    for name in ["out", "lab"] {
+        assert!(index.contains(&format!("href=\"g/{name}/\"")), "{index}");
+        let page = get(&s.addr, &format!("/g/{name}/"));
+        assert_eq!(page.status, 200, "{name}");
+        assert!(page.text().contains("id=\"sensor-s3\""), "{name}");
+        assert_eq!(
+            get(&s.addr, &format!("/g/{name}/api/latest.json")).status,
+            200
+        );
+    }
+    assert_eq!(get(&s.addr, "/g/lab").status, 308);
+    assert_eq!(get(&s.addr, "/g/nothere/").status, 404);
+    assert_eq!(get(&s.addr, "/g/lab/api/history.jsonl").status, 404);
+    let m = get(&s.addr, "/metrics").text();
+    assert!(
+        m.contains("huddle_segments{group=\"out\"}")
+            && m.contains("huddle_segments{group=\"lab\"}")
     );
 }

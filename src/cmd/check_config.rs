@@ -61,6 +61,16 @@ pub fn run(path: &Path) -> Result<()> {
         path.display(),
         super::replay::default_out(&[path.to_owned()]).display()
     );
+    if let Some(addr) = c.daemon.http {
+        println!(
+            "  web view: `huddle run` serves http://{addr}/ and /metrics{} (docs/web.md; under systemd with http.conf)",
+            if c.daemon.http_token.is_some() {
+                ", a token asked for"
+            } else {
+                ", loopback only (ssh -L 8181:localhost:8181)"
+            }
+        );
+    }
     if let Some(r) = &c.response {
         responses(&c, r);
     }

@@ -98,10 +98,15 @@ impl PlotData {
                 input.parent().map(Path::to_owned).unwrap_or_default(),
             )
         };
-        let text = std::fs::read_to_string(&csv).at(&csv)?;
-        let mut lines = text.lines();
-        let header: Vec<&str> = lines
-            .next()
+        // Line by line: a long segment's spectra.csv is tens of MB, and the
+        // web view reads it again at each update.
+        use std::io::BufRead;
+        let mut lines = std::io::BufReader::new(std::fs::File::open(&csv).at(&csv)?)
+            .lines()
+            .map_while(std::result::Result::ok);
+        let first = lines.next();
+        let header: Vec<&str> = first
+            .as_deref()
             .ok_or_else(|| {
                 Error::Invalid(format!(
                     "{}: empty; expected huddle's spectra.csv",

@@ -84,8 +84,8 @@ pub(crate) fn frame(title: &str, nav: &str, live: &str) -> String {
 
 /// Plain CSS: readable at 1280 px and at 360 px, plots as wide as fit.
 const STYLE: &str = "body{font:15px/1.4 system-ui,sans-serif;margin:0;color:#111;background:#fafafa}\
-header{position:sticky;top:0;background:#fff;border-bottom:1px solid #ccc;padding:.5em 1em;z-index:1}\
-nav{display:inline}nav a{margin-left:1em}main{padding:0 1em 2em}\
+header{position:sticky;top:0;background:#fff;border-bottom:1px solid #ccc;padding:.5em 1em;z-index:1;display:flex;flex-wrap:wrap;align-items:baseline;gap:.3em 1.5em}\
+nav{display:flex;flex-wrap:wrap;gap:.2em 1em}main{padding:0 1em 2em}\
 section{background:#fff;border:1px solid #ddd;border-radius:6px;margin:1em 0;padding:.5em 1em}\
 .cards{display:grid;grid-template-columns:repeat(auto-fit,minmax(min(100%,560px),1fr));gap:1em}\
 svg{width:100%;height:auto;display:block}table{border-collapse:collapse;font-size:14px}\

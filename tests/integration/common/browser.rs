@@ -109,6 +109,15 @@ impl Browser {
         self.call("POST", "/url", Some(json!({ "url": url })));
     }
 
+    /// Sets the window's size, in CSS pixels.
+    pub fn resize(&self, width: u32, height: u32) {
+        self.call(
+            "POST",
+            "/window/rect",
+            Some(json!({"width": width, "height": height})),
+        );
+    }
+
     /// Runs `script` (a function body that returns something) in the page.
     pub fn eval(&self, script: &str) -> Value {
         self.call(
