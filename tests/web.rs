@@ -21,22 +21,24 @@ use serde_json::Value;
 /// A replay's outputs of three simulated accelerometer boards, and its
 /// last record.
 fn replayed(tmp: &Path) -> (std::path::PathBuf, Value) {
-    let sensors: Vec<String> = ["s1", "s2", "s3"]
-        .iter()
-        .map(|n| sensor(n, "binary", "unit = \"m/s^2\""))
-        .collect();
-    let scenario = format!("{SCENARIO}{}", sensors.concat());
+    let scenario = format!("{SCENARIO}{}", accelerometers().concat());
     let fixture = simulate(&tmp.join("sim"), &scenario);
     let out = tmp.join("out");
     let (_, records) = replay(&fixture, &out);
     (out, records.last().unwrap().clone())
 }
 
+/// `huddle serve` on a port of its choosing over [`replayed`]'s outputs.
+fn replayed_and_served(tmp: &Path) -> (Served, std::path::PathBuf, Value) {
+    let (out, record) = replayed(tmp);
+    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    (s, out, record)
+}
+
 #[test]
 fn the_page_shows_every_sensor_and_board_and_the_files_are_the_outputs() {
     let tmp = tempfile::tempdir().unwrap();
-    let (out, _) = replayed(tmp.path());
-    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    let (s, out, _) = replayed_and_served(tmp.path());
     let page = get(&s.addr, "/");
     assert_eq!(page.status, 200);
     let html = page.text();
@@ -86,8 +88,7 @@ fn the_page_shows_every_sensor_and_board_and_the_files_are_the_outputs() {
 #[test]
 fn metrics_equal_the_latest_record() {
     let tmp = tempfile::tempdir().unwrap();
-    let (out, record) = replayed(tmp.path());
-    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    let (s, _, record) = replayed_and_served(tmp.path());
     let m = get(&s.addr, "/metrics");
     assert_eq!(m.status, 200);
     assert!(
@@ -179,9 +180,8 @@ fn metrics_equal_the_latest_record() {
 #[test]
 fn hostile_requests_are_refused() {
     let tmp = tempfile::tempdir().unwrap();
-    let (out, _) = replayed(tmp.path());
+    let (s, _, _) = replayed_and_served(tmp.path());
     std::fs::write(tmp.path().join("secret"), "not for the web").unwrap();
-    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
     let rss_before = rss_kb(s.child.id());
     assert_eq!(
         raw(
