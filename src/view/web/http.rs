@@ -397,3 +397,21 @@ fn typed(body: Body, kind: &'static str) -> Response<Body> {
     );
     r
 }
+
+#[cfg(test)]
+mod tests {
+    use super::same;
+
+    #[test]
+    fn tokens_are_equal_only_when_the_same() {
+        assert!(same(b"0123456789abcdef", b"0123456789abcdef"));
+        for given in [
+            &b"0123456789abcdeF"[..],
+            b"0123456789abcde",
+            b"0123456789abcdef0",
+            b"",
+        ] {
+            assert!(!same(given, b"0123456789abcdef"), "{given:?}");
+        }
+    }
+}

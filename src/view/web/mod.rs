@@ -101,7 +101,10 @@ pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Resul
     let now = crate::source::link::now_ns();
     for s in sites {
         let mut f = site::Follower::new(s.clone());
-        let first = f.poll(now).unwrap_or_default();
+        let first = match f.poll(now) {
+            Some(site::Found::Changed(s) | site::Found::Older(s)) => s,
+            None => site::Snapshot::default(),
+        };
         let (tx, rx) = watch::channel(Arc::new(first));
         followers.push((f, tx));
         served.push((s, rx));
@@ -114,9 +117,19 @@ pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Resul
                 while !stop.load(Ordering::Relaxed) {
                     let now = crate::source::link::now_ns();
                     for (f, tx) in &mut followers {
-                        if let Some(s) = f.poll(now) {
-                            tx.send_replace(Arc::new(s));
-                            any_tx.send_modify(|n| *n += 1);
+                        match f.poll(now) {
+                            Some(site::Found::Changed(s)) => {
+                                tx.send_replace(Arc::new(s));
+                                any_tx.send_modify(|n| *n += 1);
+                            }
+                            // Served from now on, without a change event.
+                            Some(site::Found::Older(s)) => {
+                                tx.send_if_modified(|old| {
+                                    *old = Arc::new(s);
+                                    false
+                                });
+                            }
+                            None => {}
                         }
                     }
                     std::thread::sleep(POLL);

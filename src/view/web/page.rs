@@ -82,6 +82,12 @@ pub(crate) fn frame(title: &str, nav: &str, live: &str) -> String {
     )
 }
 
+/// A daemon's latest.json is rewritten every few seconds: files a minute
+/// old are a daemon stopped or stuck (a final record is old by right).
+/// The page's script says the same.
+const STALE_S: f64 = 60.0;
+const STALE_TEXT: &str = ": STALE, is the daemon running?";
+
 /// Plain CSS: readable at 1280 px and at 360 px, plots as wide as fit.
 const STYLE: &str = "body{font:15px/1.4 system-ui,sans-serif;margin:0;color:#111;background:#fafafa}\
 header{position:sticky;top:0;background:#fff;border-bottom:1px solid #ccc;padding:.5em 1em;z-index:1;display:flex;flex-wrap:wrap;align-items:baseline;gap:.3em 1.5em}\
@@ -102,7 +108,10 @@ var base=location.pathname.replace(/\\/(history)?$/,'/');var part=location.pathn
 function load(){fetch(base+part+q,{cache:'no-store'}).then(function(r){if(r.ok)return r.text();throw r.status}).then(function(t){document.getElementById('live').innerHTML=t;})\
 .catch(function(){});}\
 var es=new EventSource(base+'events'+q);es.onopen=function(){c.textContent='live';c.className='badge ok'};\
-es.onmessage=function(){load()};es.onerror=function(){c.textContent='disconnected: retrying';c.className='badge bad'};})();";
+es.onmessage=function(){load()};es.onerror=function(){c.textContent='disconnected: retrying';c.className='badge bad'};\
+var at=Date.now(),seen=null;setInterval(function(){var a=document.getElementById('age');if(!a)return;if(a!==seen){seen=a;at=Date.now()}\
+var s=parseFloat(a.dataset.age)+(Date.now()-at)/1000,stale=s>60&&a.dataset.final!=='true';\
+a.textContent='written '+Math.round(s)+' s ago'+(stale?': STALE, is the daemon running?':'');a.className=stale?'bad':'ok'},1000);})();";
 
 /// The live part of the main page.
 pub(crate) fn main(v: &View) -> String {
@@ -184,18 +193,14 @@ fn status(v: &View, r: &Value) -> String {
         }
     }
     if let Some(age) = v.age_s {
-        // A daemon's latest.json is rewritten every few seconds; a minute
-        // without is a stopped daemon (a finished replay is final).
-        let stale = age > 60.0 && r["final"] != true;
+        // The page's script counts the age on from here, each second.
+        let stale = age > STALE_S && r["final"] != true;
         let _ = write!(
             out,
-            "<p class=\"{}\">written {age:.0} s ago{}</p>",
+            "<p id=\"age\" data-age=\"{age:.1}\" data-final=\"{}\" class=\"{}\">written {age:.0} s ago{}</p>",
+            r["final"] == true,
             if stale { "bad" } else { "ok" },
-            if stale {
-                ": STALE, is the daemon running?"
-            } else {
-                ""
-            }
+            if stale { STALE_TEXT } else { "" }
         );
     }
     let _ = write!(
@@ -452,4 +457,49 @@ pub(crate) fn index(groups: &[(String, Option<&Value>)], query: &str) -> String 
         );
     }
     out + "</table></section>"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn status_of(record: Value, age_s: f64) -> String {
+        let v = View {
+            site: "g",
+            record: Some(&record),
+            age_s: Some(age_s),
+            plots: &[],
+            problems: &[],
+            now_ns: 0,
+        };
+        status(&v, &record)
+    }
+
+    /// Files a minute old are a stopped daemon, in red; a final record is
+    /// never stale; the age goes to the page's script to count on.
+    #[test]
+    fn old_files_are_stale_unless_the_record_is_final() {
+        let live = serde_json::json!({"segments": 3, "final": false});
+        let s = status_of(live.clone(), 120.0);
+        assert!(s.contains("STALE") && s.contains("class=\"bad\""), "{s}");
+        assert!(s.contains("data-age=\"120.0\""), "{s}");
+        assert!(!status_of(live, 5.0).contains("STALE"));
+        let fin = serde_json::json!({"segments": 3, "final": true});
+        assert!(!status_of(fin, 1e6).contains("STALE"));
+    }
+
+    #[test]
+    fn text_from_files_is_escaped() {
+        assert_eq!(
+            esc("<a href='x'>&\"</a>"),
+            "&lt;a href=&#39;x&#39;&gt;&amp;&quot;&lt;/a&gt;"
+        );
+        let r = serde_json::json!({"health": [{"sensor": "s1", "link": {"state": "down",
+            "last_error": "<script>alert(1)</script>"}, "stream": {}, "alignment": {}}]});
+        let b = boards(&r);
+        assert!(
+            !b.contains("<script>") && b.contains("&lt;script&gt;"),
+            "{b}"
+        );
+    }
 }

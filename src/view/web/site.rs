@@ -53,12 +53,28 @@ fn stamp(path: &Path) -> Stamp {
     Some((m.len(), m.modified().ok()?))
 }
 
+/// How often a snapshot is drawn again with nothing changed: the age of
+/// the files it states is right to this, and the page counts on from it.
+const REDRAW: std::time::Duration = std::time::Duration::from_secs(1);
+
+/// What a poll found.
+pub(crate) enum Found {
+    /// The files changed: browsers are told.
+    Changed(Snapshot),
+    /// Nothing changed, but the age the page states has moved on: the
+    /// snapshot is replaced without telling anyone.
+    Older(Snapshot),
+}
+
 /// Follows one site's files; `poll` draws a new snapshot when any changed.
 pub(crate) struct Follower {
     pub site: Site,
     stamps: [Stamp; 4],
-    /// Whether a snapshot was drawn yet (the first poll always draws).
-    drawn: bool,
+    /// When a snapshot was last drawn (the first poll always draws).
+    drawn: Option<std::time::Instant>,
+    /// The newest record and its text, read again when the files change.
+    record: Option<Value>,
+    latest_json: String,
     /// The spectra plots, per sensor, against frequency and period: drawn
     /// when spectra.csv changes.
     plots: Vec<page::SensorPlot>,
@@ -71,30 +87,47 @@ impl Follower {
         Self {
             site,
             stamps: [None; 4],
-            drawn: false,
+            drawn: None,
+            record: None,
+            latest_json: String::new(),
             plots: Vec::new(),
             history_svg: None,
             problems: [None, None],
         }
     }
 
-    /// A new snapshot if any file changed since the last poll.
-    pub fn poll(&mut self, now_ns: i64) -> Option<Snapshot> {
+    /// A new snapshot if any file changed since the last poll, or if the
+    /// last is [`REDRAW`] old.
+    pub fn poll(&mut self, now_ns: i64) -> Option<Found> {
         let dir = self.site.dir.clone();
         let now =
             [LATEST_FILE, ESTIMATES_FILE, SPECTRA_FILE, HISTORY_FILE].map(|f| stamp(&dir.join(f)));
-        if now == self.stamps && self.drawn {
+        let changed = now != self.stamps || self.drawn.is_none();
+        if !changed && self.drawn.is_some_and(|t| t.elapsed() < REDRAW) {
             return None;
         }
-        if now[2] != self.stamps[2] {
-            self.draw_spectra(now[2]);
-        }
-        if now[3] != self.stamps[3] {
-            self.draw_history();
+        if changed {
+            if now[2] != self.stamps[2] {
+                self.draw_spectra(now[2]);
+            }
+            if now[3] != self.stamps[3] {
+                self.draw_history();
+            }
+            (self.record, self.latest_json) = self.read_record();
         }
         self.stamps = now;
-        self.drawn = true;
-        let (record, latest_json) = self.read_record();
+        self.drawn = Some(std::time::Instant::now());
+        let snapshot = self.snapshot(now_ns);
+        Some(if changed {
+            Found::Changed(snapshot)
+        } else {
+            Found::Older(snapshot)
+        })
+    }
+
+    fn snapshot(&self, now_ns: i64) -> Snapshot {
+        let dir = &self.site.dir;
+        let record = self.record.clone();
         // The history's problems are the history page's own.
         let mut problems: Vec<String> = self.problems[0].iter().cloned().collect();
         if record.is_none() {
@@ -115,7 +148,7 @@ impl Follower {
             problems: &problems,
             now_ns,
         };
-        Some(Snapshot {
+        Snapshot {
             main: page::main(&view),
             history: page::history(
                 &view,
@@ -126,9 +159,9 @@ impl Follower {
                 .as_ref()
                 .map(|r| metrics::samples(&self.site.name, r))
                 .unwrap_or_default(),
+            latest_json: self.latest_json.clone(),
             record,
-            latest_json,
-        })
+        }
     }
 
     /// latest.json if there is one (a daemon's), else the last complete
