@@ -1201,6 +1201,14 @@ fn sigterm_does_not_wait_for_a_slow_datalink_servers_backlog() {
         t.latest()
             .is_some_and(|l| l["datalink"]["spooled"].as_u64().unwrap_or(0) >= 20)
     });
+    // The spool's size on disk goes with its records: at least a 512-byte
+    // record each.
+    let l = t.latest().unwrap();
+    let (records, bytes) = (&l["datalink"]["spooled"], &l["datalink"]["spool_bytes"]);
+    assert!(
+        bytes.as_u64().unwrap() >= 512 * records.as_u64().unwrap(),
+        "{records} records in {bytes} bytes"
+    );
     let took = Instant::now();
     kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGTERM).unwrap();
     let status = daemon.0.wait().unwrap();

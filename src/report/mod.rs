@@ -152,6 +152,9 @@ pub struct DatalinkHealth {
     pub sent: u64,
     /// Records waiting in the spool.
     pub spooled: u64,
+    /// Bytes the spool takes on disk (its bound is
+    /// `daemon.datalink_spool_bytes`).
+    pub spool_bytes: u64,
     /// Records dropped unsent, all reasons together (`dropped_why`).
     pub dropped: u64,
     pub dropped_why: DatalinkDropped,

@@ -78,6 +78,7 @@ impl Sender {
             {
                 let mut h = self.health.lock().unwrap();
                 h.spooled = stats.records;
+                h.spool_bytes = stats.bytes;
                 h.dropped_why = crate::report::DatalinkDropped {
                     refused: set_aside,
                     ..stats.lost

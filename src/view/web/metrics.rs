@@ -235,6 +235,7 @@ pub(crate) fn samples(group: &str, r: &Value) -> Vec<Sample> {
         put("huddle_datalink_up", g(), &Value::Bool(d["state"] == "up"));
         put("huddle_datalink_sent_records_total", g(), &d["sent"]);
         put("huddle_datalink_spooled_records", g(), &d["spooled"]);
+        put("huddle_datalink_spool_bytes", g(), &d["spool_bytes"]);
         put("huddle_datalink_reconnects_total", g(), &d["reconnects"]);
         for (k, v) in d["dropped_why"].as_object().into_iter().flatten() {
             let mut l = g();

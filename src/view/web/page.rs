@@ -385,11 +385,12 @@ fn boards(r: &Value) -> String {
         let n = |k: &str| d[k].as_u64().unwrap_or(0);
         let _ = write!(
             out,
-            "<p id=\"datalink\" class=\"{}\">DataLink: {}, sent {}, in the spool {}, dropped {} (spool full {}, refused {}, damaged {}, unwritable {}), reconnects {}</p>",
+            "<p id=\"datalink\" class=\"{}\">DataLink: {}, sent {}, in the spool {} ({:.1} MB), dropped {} (spool full {}, refused {}, damaged {}, unwritable {}), reconnects {}</p>",
             if datalink_in_trouble(d) { "bad" } else { "ok" },
             esc(d["state"].as_str().unwrap_or("-")),
             n("sent"),
             n("spooled"),
+            n("spool_bytes") as f64 / 1e6,
             n("dropped"),
             d["dropped_why"]["full"].as_u64().unwrap_or(0),
             d["dropped_why"]["refused"].as_u64().unwrap_or(0),
