@@ -11,39 +11,68 @@ use super::kernels::{Bin, sleeman};
 use super::{Layout, RelativeResponse};
 use crate::pipeline::spectra::CsdMatrix;
 
+/// What `rotated_bin` computes once per partner sensor x and channel c,
+/// not once per pair: `[S_ix T_x^T]_cc`, `[T_x S_xi]_cc` and
+/// `[T_x S_xx T_x^T]_cc`, indexed `x * 3 + c`. Each is the same sum in the
+/// same order as when it was taken per pair, so the bits are the same.
+#[derive(Default)]
+pub(super) struct Partners {
+    i_x: Vec<Complex64>,
+    x_i: Vec<Complex64>,
+    x_x: Vec<Complex64>,
+}
+
 /// The three-channel estimate of every channel of sensor i with the
 /// others rotated onto it (`T_j = M_i M_j^-1`), averaged over pairs, and
-/// what its variance needs; at one bin.
+/// what its variance needs; at one bin. `partners` are the sensors in
+/// `pairs`.
 pub(super) fn rotated_bin(
     bin: Bin,
     layout: &Layout,
-    i: usize,
-    pairs: &[(usize, usize)],
+    (i, pairs, partners): (usize, &[(usize, usize)], &[usize]),
     turn: &[Matrix3<f64>],
+    scratch: &mut Partners,
 ) -> ([f64; 3], [f64; 3]) {
     let n = layout.sensors[i].channels.len();
     let offset = |x: usize| layout.sensors[x].offset;
     let oi = offset(i);
+    let zero = Complex64::default();
+    let size = layout.sensors.len() * 3;
+    for v in [&mut scratch.i_x, &mut scratch.x_i, &mut scratch.x_x] {
+        v.resize(size, zero);
+    }
     let (mut est, mut prod) = ([0.0; 3], [0.0; 3]);
-    for &(j, k) in pairs {
-        let (oj, ok) = (offset(j), offset(k));
-        for c in 0..n {
-            // Row c of T_j and T_k (real): channel c of the rotated sensors.
-            // Multi-axis partners have the same channel count, and a
-            // biaxial sensor's T is block-diagonal, so n axes suffice.
-            let (tj, tk) = (turn[j].row(c), turn[k].row(c));
-            let zero = Complex64::default();
-            let (mut a_b, mut d_a, mut d_b, mut d_d, mut b_b) = (zero, zero, zero, zero, zero);
+    for c in 0..n {
+        // Row c of T_x (real): channel c of the rotated sensor. Multi-axis
+        // partners have the same channel count, and a biaxial sensor's T
+        // is block-diagonal, so n axes suffice.
+        for &x in partners {
+            let (ox, tx) = (offset(x), turn[x].row(c));
+            let (mut i_x, mut x_i, mut x_x) = (zero, zero, zero);
             for q in 0..n {
-                a_b += bin.get(oi + c, oj + q) * tj[q]; // [S_ij T_j^T]_cc
-                d_a += bin.get(ok + q, oi + c) * tk[q]; // [T_k S_ki]_cc
+                i_x += bin.get(oi + c, ox + q) * tx[q];
+                x_i += bin.get(ox + q, oi + c) * tx[q];
                 for r in 0..n {
-                    d_b += bin.get(ok + q, oj + r) * (tk[q] * tj[r]);
-                    d_d += bin.get(ok + q, ok + r) * (tk[q] * tk[r]);
-                    b_b += bin.get(oj + q, oj + r) * (tj[q] * tj[r]);
+                    x_x += bin.get(ox + q, ox + r) * (tx[q] * tx[r]);
                 }
             }
-            let a_a = bin.get(oi + c, oi + c);
+            scratch.i_x[x * 3 + c] = i_x;
+            scratch.x_i[x * 3 + c] = x_i;
+            scratch.x_x[x * 3 + c] = x_x;
+        }
+        let a_a = bin.get(oi + c, oi + c);
+        for &(j, k) in pairs {
+            let (oj, ok) = (offset(j), offset(k));
+            let (tj, tk) = (turn[j].row(c), turn[k].row(c));
+            let mut d_b = zero; // [T_k S_kj T_j^T]_cc
+            for q in 0..n {
+                for r in 0..n {
+                    d_b += bin.get(ok + q, oj + r) * (tk[q] * tj[r]);
+                }
+            }
+            let a_b = scratch.i_x[j * 3 + c]; // [S_ij T_j^T]_cc
+            let d_a = scratch.x_i[k * 3 + c]; // [T_k S_ki]_cc
+            let (b_b, d_d) = (scratch.x_x[j * 3 + c], scratch.x_x[k * 3 + c]);
             // Channels 0 = a (sensor i), 1 = b (j rotated), 2 = d (k rotated).
             let get = |x: usize, y: usize| match (x, y) {
                 (0, 0) => a_a,
@@ -101,6 +130,8 @@ pub(super) fn rotated_three_channel(
     /// variance per channel and bin.
     struct Rotated {
         i: usize,
+        /// The sensors in its pairs.
+        partners: Vec<usize>,
         t: Vec<Matrix3<f64>>,
         e: Vec<Vec<f64>>,
         p: Vec<Vec<f64>>,
@@ -121,8 +152,12 @@ pub(super) fn rotated_three_channel(
             .map(|x| inverse[x].map_or(Matrix3::zeros(), |inv| mi * inv))
             .collect();
         let n = s.channels.len();
+        let mut partners: Vec<usize> = pairs.iter().flat_map(|&(j, k)| [j, k]).collect();
+        partners.sort_unstable();
+        partners.dedup();
         sensors.push(Rotated {
             i,
+            partners,
             t,
             e: vec![vec![f64::NAN; bins]; n],
             p: vec![vec![f64::NAN; bins]; n],
@@ -142,12 +177,19 @@ pub(super) fn rotated_three_channel(
             .sum::<usize>();
     let parts = over_chunks(wanted, work, |chunk, tile| {
         let mut rows = vec![f64::NAN; chunk.len() * 2 * width];
+        let mut scratch = Partners::default();
         let mut at = 0;
         for_each_bin(m, chunk, tile, |bin, _| {
             let row = &mut rows[at * 2 * width..(at + 1) * 2 * width];
             let mut x = 0;
             for r in &sensors {
-                let (v, q) = rotated_bin(bin, layout, r.i, &multi_pairs[r.i], &r.t);
+                let (v, q) = rotated_bin(
+                    bin,
+                    layout,
+                    (r.i, &multi_pairs[r.i], &r.partners),
+                    &r.t,
+                    &mut scratch,
+                );
                 for c in 0..r.e.len() {
                     row[x] = v[c];
                     row[width + x] = q[c];
