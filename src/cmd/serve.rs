@@ -19,17 +19,8 @@ pub fn run(dirs: &[PathBuf], addr: SocketAddr, token: Option<String>) -> Result<
                 dir.display()
             )));
         }
-        let mut name = huddle::view::web::site_name(dir);
-        let taken = |n: &str| sites.iter().any(|s| s.name == n);
-        if taken(&name) {
-            let base = name.clone();
-            name = (2..)
-                .map(|i| format!("{base}-{i}"))
-                .find(|n| !taken(n))
-                .unwrap_or(base);
-        }
         sites.push(Site {
-            name,
+            name: huddle::view::web::site_name(dir),
             dir: dir.clone(),
         });
     }

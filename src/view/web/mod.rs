@@ -44,14 +44,21 @@ pub fn needs_token(addr: &SocketAddr) -> bool {
     !addr.ip().is_loopback()
 }
 
-/// A site's name in URLs, from its directory's: the letters, digits, '_'
-/// and '-' of it, as group names are.
+/// A site's name in URLs, from its directory's.
 pub fn site_name(dir: &std::path::Path) -> String {
-    let name: String = std::fs::canonicalize(dir)
-        .unwrap_or_else(|_| dir.to_path_buf())
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default()
+    url_name(
+        &std::fs::canonicalize(dir)
+            .unwrap_or_else(|_| dir.to_path_buf())
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+    )
+}
+
+/// A name as a URL's path carries it as it is: letters, digits, '_' and
+/// '-', anything else '_'.
+fn url_name(name: &str) -> String {
+    let name: String = name
         .chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
@@ -99,7 +106,18 @@ pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Resul
     // The first snapshots are drawn before anything is served: no request
     // finds a page not drawn yet.
     let now = crate::source::link::now_ns();
-    for s in sites {
+    let mut names: Vec<String> = Vec::new();
+    for mut s in sites {
+        // Names in URLs are unique: a second "lab" is "lab-2".
+        s.name = url_name(&s.name);
+        if names.contains(&s.name) {
+            let base = s.name.clone();
+            s.name = (2..)
+                .map(|i| format!("{base}-{i}"))
+                .find(|n| !names.contains(n))
+                .unwrap_or(base);
+        }
+        names.push(s.name.clone());
         let mut f = site::Follower::new(s.clone());
         let first = match f.poll(now) {
             Some(site::Found::Changed(s) | site::Found::Older(s)) => s,
