@@ -264,10 +264,11 @@ fn main() -> ExitCode {
             };
         }
     };
-    if !matches!(cli.command, Command::Run { .. }) {
+    if !matches!(cli.command, Command::Run { .. } | Command::Serve { .. }) {
         // `huddle tail --once | head`: a closed pipe ends the command
         // quietly, as for any Unix tool, rather than panicking in println!.
-        // The daemon keeps ignoring SIGPIPE: it has sockets to look after.
+        // The daemon and the web view keep ignoring SIGPIPE: they have
+        // sockets to look after.
         // SAFETY: setting a signal's disposition to the default, before
         // any thread is started.
         unsafe {

@@ -29,6 +29,9 @@ use crate::error::{Error, Result};
 /// this, plus the drawing, of a new record.
 const POLL: Duration = Duration::from_millis(250);
 
+/// How long a site whose drawing failed rests before it is tried again.
+const REST: Duration = Duration::from_secs(60);
+
 /// A running web view; [`WebView::stop`] ends it.
 pub struct WebView {
     /// Where it listens (the port given, or the one the system chose for
@@ -124,7 +127,7 @@ pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Resul
             None => site::Snapshot::default(),
         };
         let (tx, rx) = watch::channel(Arc::new(first));
-        followers.push((f, tx));
+        followers.push((f, tx, None));
         served.push((s, rx));
     }
     let follow = {
@@ -134,8 +137,24 @@ pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Resul
             .spawn(move || {
                 while !stop.load(Ordering::Relaxed) {
                     let now = crate::source::link::now_ns();
-                    for (f, tx) in &mut followers {
-                        match f.poll(now) {
+                    for (f, tx, resting) in &mut followers {
+                        // A file that trips the drawing costs only its
+                        // snapshot: the last one is served on (its age
+                        // counting on to STALE), and it is tried again in
+                        // a minute.
+                        if resting.is_some_and(|t: Instant| t.elapsed() < REST) {
+                            continue;
+                        }
+                        let polled = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                            f.poll(now)
+                        }));
+                        *resting = None;
+                        let polled = polled.unwrap_or_else(|_| {
+                            tracing::error!(site = %f.site.name, "web view: drawing the page failed; the last one is served, and it is tried again in a minute");
+                            *resting = Some(Instant::now());
+                            None
+                        });
+                        match polled {
                             Some(site::Found::Changed(s)) => {
                                 tx.send_replace(Arc::new(s));
                                 any_tx.send_modify(|n| *n += 1);
