@@ -207,6 +207,10 @@ fn hostile_requests_are_refused() {
         assert_eq!(a.status, 404, "{path}");
         assert!(!a.text().contains("not for the web"), "{path}");
     }
+    // What a URL says is never put into the page.
+    let reflected = get(&s.addr, "/?token=%22%3E%3Cscript%3Ealert(1)%3C/script%3E");
+    assert_eq!(reflected.status, 200);
+    assert!(!reflected.text().contains("alert(1)") && !reflected.text().contains("%3Cscript"));
     let long = format!("/{}", "a".repeat(4000));
     assert_eq!(get(&s.addr, &long).status, 414);
     let huge = format!("X-Big: {}", "b".repeat(20_000));

@@ -146,11 +146,15 @@ fn answer(shared: &Shared, req: &Request<hyper::body::Incoming>) -> Response<Bod
             return r;
         }
     }
-    // The token goes on with every link of the page.
-    let q = query
-        .split('&')
-        .find(|p| p.starts_with("token="))
-        .map_or(String::new(), |t| format!("?{t}"));
+    // A token given in the URL goes on with every link of the page: the
+    // configured one, never the request's own text (which would put what
+    // a link says into the page).
+    let q = match &shared.token {
+        Some(want) if query.split('&').any(|p| p == format!("token={want}")) => {
+            format!("?token={want}")
+        }
+        _ => String::new(),
+    };
     let path = uri.path();
     if path == "/metrics" {
         let snaps: Vec<Arc<Snapshot>> = shared
