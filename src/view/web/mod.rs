@@ -43,7 +43,7 @@ pub struct WebView {
 }
 
 /// Whether an address may be served without a token: loopback only.
-pub fn needs_token(addr: &SocketAddr) -> bool {
+fn needs_token(addr: &SocketAddr) -> bool {
     !addr.ip().is_loopback()
 }
 

@@ -27,7 +27,9 @@ const MAX_SPECTRA: u64 = 64 << 20;
 /// (`/g/<name>/` with several) and where its files are.
 #[derive(Debug, Clone)]
 pub struct Site {
+    /// Its name in URLs and in the metrics' `group` label.
     pub name: String,
+    /// The output directory whose files it shows.
     pub dir: PathBuf,
 }
 
