@@ -176,10 +176,15 @@ impl Test {
         &c[c.len() * k / n..c.len() * (k + 1) / n]
     }
 
+    /// The records written so far: every line that has its newline (the
+    /// daemon may be writing the next one as this reads), each of them
+    /// whole JSON.
     pub fn records(&self) -> Vec<Value> {
         let text =
             std::fs::read_to_string(self.dir.join("out/estimates.jsonl")).unwrap_or_default();
-        text.lines()
+        let whole = text.rfind('\n').map_or("", |end| &text[..end]);
+        whole
+            .lines()
             .map(|l| serde_json::from_str(l).expect("complete JSON lines"))
             .collect()
     }
