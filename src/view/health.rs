@@ -72,12 +72,8 @@ pub(super) fn health_lines(
             out.push('\n');
         }
         // Why a link is not up, and when it is tried again, wrapped.
-        if let (Some(why), false) = (h["link"]["last_error"].as_str(), state == "up") {
-            let retry = h["link"]["next_retry"]
-                .as_str()
-                .and_then(|t| t.get(11..19))
-                .map_or(String::new(), |t| format!("; next try {t}Z"));
-            for line in wrap(&format!("{why}{retry}"), style.width.max(80) - 9) {
+        if let Some(why) = link_down_why(h) {
+            for line in wrap(&why, style.width.max(80) - 9) {
                 out += &style.red(&format!("         {line}"));
                 out.push('\n');
             }
@@ -120,6 +116,20 @@ pub(super) fn board_in_trouble(h: &Value) -> bool {
         ]
         .iter()
         .any(|k| n(s, k) > 0)
+}
+
+/// Why a board's or station's link is not up, and when it is tried
+/// again ("...; next try 12:00:05Z"); None while it is up.
+pub(super) fn link_down_why(h: &Value) -> Option<String> {
+    let link = &h["link"];
+    let why = link["last_error"]
+        .as_str()
+        .filter(|_| link["state"] != "up")?;
+    let retry = link["next_retry"]
+        .as_str()
+        .and_then(|t| t.get(11..19))
+        .map_or(String::new(), |t| format!("; next try {t}Z"));
+    Some(format!("{why}{retry}"))
 }
 
 /// Whether the DataLink sink (a record's `datalink`) is not up or has

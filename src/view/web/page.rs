@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 use serde_json::Value;
 
-use crate::view::health::{board_in_trouble, datalink_in_trouble};
+use crate::view::health::{board_in_trouble, datalink_in_trouble, link_down_why};
 
 /// One sensor's spectra plot, drawn against frequency and against period.
 #[derive(Debug, Clone)]
@@ -352,16 +352,7 @@ fn boards(r: &Value) -> String {
         let s = &h["stream"];
         let state = h["link"]["state"].as_str().unwrap_or("replay");
         let bad = board_in_trouble(h);
-        let why = match (h["link"]["last_error"].as_str(), state) {
-            (Some(why), s) if s != "up" => {
-                let retry = h["link"]["next_retry"]
-                    .as_str()
-                    .and_then(|t| t.get(11..19))
-                    .map_or(String::new(), |t| format!("; next try {t}Z"));
-                esc(&format!("{why}{retry}"))
-            }
-            _ => String::new(),
-        };
+        let why = link_down_why(h).map_or(String::new(), |w| esc(&w));
         let _ = write!(
             out,
             "<tr class=\"board{}\" data-sensor=\"{}\" data-state=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td style=\"text-align:left;white-space:normal\">{why}</td></tr>",

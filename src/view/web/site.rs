@@ -244,14 +244,22 @@ fn binned(data: &PlotData, points: usize) -> PlotData {
         _ => return data.clone(),
     };
     let step = (hi / lo).ln() / points as f64;
-    // Each row's bin: rows below the first positive frequency drop out.
-    let bin_of = |f: f64| (f > 0.0).then(|| (((f / lo).ln() / step) as usize).min(points - 1));
+    // Each row's bin, once for every curve: rows below the first positive
+    // frequency drop out.
+    let bin_of: Vec<Option<usize>> = freqs
+        .iter()
+        .map(|&f| (f > 0.0).then(|| (((f / lo).ln() / step) as usize).min(points - 1)))
+        .collect();
+    let mut keep = vec![false; points];
+    for b in bin_of.iter().flatten() {
+        keep[*b] = true;
+    }
     let mean = |v: &[f64]| -> Vec<f64> {
         let mut sums = vec![(0.0, 0usize); points];
-        for (&f, &x) in freqs.iter().zip(v) {
-            if let (Some(b), true) = (bin_of(f), x.is_finite()) {
-                sums[b].0 += x;
-                sums[b].1 += 1;
+        for (b, &x) in bin_of.iter().zip(v) {
+            if let (Some(b), true) = (b, x.is_finite()) {
+                sums[*b].0 += x;
+                sums[*b].1 += 1;
             }
         }
         sums.into_iter()
@@ -264,13 +272,6 @@ fn binned(data: &PlotData, points: usize) -> PlotData {
             })
             .collect()
     };
-    let mut counts = vec![0usize; points];
-    for &f in freqs {
-        if let Some(b) = bin_of(f) {
-            counts[b] += 1;
-        }
-    }
-    let keep: Vec<bool> = counts.iter().map(|&n| n > 0).collect();
     let pick = |v: Vec<f64>| -> Vec<f64> {
         v.into_iter()
             .zip(&keep)
@@ -279,24 +280,23 @@ fn binned(data: &PlotData, points: usize) -> PlotData {
             .collect()
     };
     let centre = |b: usize| lo * ((b as f64 + 0.5) * step).exp();
-    let curve = |v: &Option<Vec<f64>>| v.as_ref().map(|v| pick(mean(v)));
+    let curve = |v: &[f64]| pick(mean(v));
     PlotData {
         freqs: pick((0..points).map(centre).collect()),
         channels: data
             .channels
             .iter()
             .map(|c| crate::view::plot::Curves {
-                psd: pick(mean(&c.psd)),
-                three_channel: curve(&c.three_channel),
-                three_channel_rotated: curve(&c.three_channel_rotated),
-                multi_axis: curve(&c.multi_axis),
-                two_sensor: curve(&c.two_sensor),
-                multi_axis_ci: c
-                    .multi_axis_ci
-                    .as_ref()
-                    .map(|(l, h)| (pick(mean(l)), pick(mean(h)))),
-                truth: curve(&c.truth),
-                ..c.clone()
+                id: c.id.clone(),
+                sensor: c.sensor.clone(),
+                channel: c.channel.clone(),
+                psd: curve(&c.psd),
+                three_channel: c.three_channel.as_deref().map(curve),
+                three_channel_rotated: c.three_channel_rotated.as_deref().map(curve),
+                multi_axis: c.multi_axis.as_deref().map(curve),
+                two_sensor: c.two_sensor.as_deref().map(curve),
+                multi_axis_ci: c.multi_axis_ci.as_ref().map(|(l, h)| (curve(l), curve(h))),
+                truth: c.truth.as_deref().map(curve),
             })
             .collect(),
         unit: data.unit.clone(),
