@@ -206,7 +206,36 @@ pub struct SpectraConfig {
     /// The precision of the rolling window's copies of its transforms.
     #[serde(skip_serializing_if = "WindowPrecision::is_default")]
     pub window_precision: WindowPrecision,
+    /// Where the rolling window keeps what it needs to take a segment out.
+    #[serde(skip_serializing_if = "WindowStore::is_default")]
+    pub window_store: WindowStore,
 }
+
+/// Where the rolling window keeps what it takes a leaving segment out by:
+/// copies of the segments' transforms in memory, or the segments' samples
+/// in a file in the output directory, transformed again when they leave
+/// (the same bits, so the same outputs, in a tenth of the memory at long
+/// segments; see `pipeline::spill`). `Auto` chooses the file when the
+/// copies would take more than [`AUTO_DISK_WINDOW_BYTES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WindowStore {
+    #[default]
+    Auto,
+    Memory,
+    Disk,
+}
+
+impl WindowStore {
+    fn is_default(&self) -> bool {
+        *self == WindowStore::Auto
+    }
+}
+
+/// Copies larger than this put an `auto` window's samples on disk: at the
+/// default segments they are a few MB and stay in memory; a one-hour window
+/// of nine channels at 1 kHz, 65536 and bands to 100 Hz is 104 MB.
+pub const AUTO_DISK_WINDOW_BYTES: f64 = 64e6;
 
 /// The precision the rolling window holds its transforms in: f64, or f32
 /// (half the memory; see `pipeline::rolling::Copy32`). With f32 the
@@ -333,6 +362,7 @@ impl Default for SpectraConfig {
             window: Window::Hann,
             detrend: Detrend::Mean,
             window_precision: WindowPrecision::F64,
+            window_store: WindowStore::Auto,
             average_segments: 180,
             update_every_s: 60.0,
             bias_correction: true,

@@ -89,6 +89,7 @@ pub(super) struct RawSpectra {
     pub(super) window: Option<Window>,
     pub(super) detrend: Option<Detrend>,
     pub(super) window_precision: Option<WindowPrecision>,
+    pub(super) window_store: Option<WindowStore>,
     pub(super) average_segments: Option<Spanned<usize>>,
     pub(super) update_every_s: Option<Spanned<f64>>,
     pub(super) bias_correction: Option<bool>,

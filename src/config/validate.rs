@@ -373,6 +373,7 @@ impl RawSpectra {
         out.window = self.window.unwrap_or_default();
         out.detrend = self.detrend.unwrap_or_default();
         out.window_precision = self.window_precision.unwrap_or_default();
+        out.window_store = self.window_store.unwrap_or_default();
         if let Some(v) = self.average_segments {
             if *v.get_ref() == 0 {
                 return Err(at.error(

@@ -76,7 +76,8 @@ impl Wiring {
     ) -> Self {
         let ended = vec![false; sources.len()];
         Self {
-            pipeline: Pipeline::with_responses(config, responses, spectra),
+            // A window kept on disk is kept beside the outputs.
+            pipeline: Pipeline::writing_in(config, responses, spectra, Some(outputs.dir())),
             outputs,
             sources,
             ended,

@@ -14,9 +14,11 @@ pub mod plan;
 pub mod rolling;
 pub mod segment;
 pub mod spectra;
+pub mod spill;
 pub mod transient;
 
 use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, SyncSender, TrySendError, sync_channel};
@@ -31,6 +33,7 @@ use crate::pipeline::estimate::{Estimates, Layout, estimate};
 use crate::pipeline::rolling::Rolling;
 use crate::pipeline::segment::Segmenter;
 use crate::pipeline::spectra::{CsdMatrix, CsdSum, Spectrum, Transformer};
+use crate::pipeline::spill::{Recompute, SpillAt, SpillWriter};
 use crate::pipeline::transient::TransientGate;
 
 /// An estimate and the stretch of data it covers.
@@ -77,11 +80,19 @@ impl Snapshot {
 /// What the worker is asked to do, in order.
 enum Work {
     /// A segment's transforms.
-    Segment(Spectrum),
+    Segment(Spectrum, Placed),
     /// A segment detrended and windowed, for the worker to transform: every
     /// other segment, so that both cores share the transforms.
-    Prepared(Vec<f64>),
+    Prepared(Vec<f64>, Placed),
     Snapshot(Request),
+}
+
+/// Where a segment is: its first position, and its samples' place on
+/// disk for a window there.
+#[derive(Debug, Clone, Copy)]
+struct Placed {
+    start: i64,
+    spilled: Option<SpillAt>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -171,13 +182,13 @@ impl Worker {
     /// Does one work item; false once the pipeline is gone.
     fn handle(&mut self, item: Work, links: &WorkerLinks) -> bool {
         match item {
-            Work::Segment(spectrum) => self.push(spectrum, &links.spare),
-            Work::Prepared(mut prepared) => {
+            Work::Segment(spectrum, placed) => self.push(spectrum, placed, &links.spare),
+            Work::Prepared(mut prepared, placed) => {
                 let mut spectrum = self.spectra.pop().unwrap_or_default();
                 self.transformer
                     .transform_prepared(&mut prepared, &mut spectrum);
                 let _ = links.spare_prepared.try_send(prepared);
-                self.push(spectrum, &links.spare);
+                self.push(spectrum, placed, &links.spare);
             }
             Work::Snapshot(r) => {
                 let (estimates, spectra) = match r.kind {
@@ -201,10 +212,16 @@ impl Worker {
                         )
                     }
                 };
+                // The window's own oldest segment: the same as asked, unless
+                // a window on disk had to start again.
+                let start = match r.kind {
+                    SnapshotKind::Rolling => self.rolling.oldest_start().unwrap_or(r.start),
+                    _ => r.start,
+                };
                 let snap = Snapshot {
                     estimates,
                     spectra,
-                    start: r.start,
+                    start,
                     end: r.end,
                     kind: r.kind,
                     segments_dropped: r.segments_dropped,
@@ -220,8 +237,8 @@ impl Worker {
 
     /// Adds a segment to the sums; the transforms given back are kept for
     /// the worker's own, or sent back for reuse.
-    fn push(&mut self, spectrum: Spectrum, spare: &SyncSender<Spectrum>) {
-        if let Some(old) = self.rolling.push(spectrum) {
+    fn push(&mut self, spectrum: Spectrum, placed: Placed, spare: &SyncSender<Spectrum>) {
+        if let Some(old) = self.rolling.push_at(spectrum, placed.start, placed.spilled) {
             if self.spectra.len() < self.keep_spectra {
                 self.spectra.push(old);
             } else {
@@ -372,6 +389,11 @@ pub struct Pipeline {
     excluded: Vec<Excluded>,
     all_responses: Option<ChannelResponses>,
     spectra: SpectraEvery,
+    /// Where a window on disk keeps its samples (the output directory).
+    window_dir: Option<PathBuf>,
+    /// The window's samples, written as segments are accepted, when they
+    /// are kept on disk (see [`spill`]).
+    spill: Option<SpillWriter>,
 }
 
 /// A sensor left out of the estimates, and why.
@@ -395,13 +417,31 @@ impl Pipeline {
         responses: Option<ChannelResponses>,
         spectra: SpectraEvery,
     ) -> Self {
-        let mut p = Self::build(config, responses.clone(), spectra);
+        Self::writing_in(config, responses, spectra, None)
+    }
+
+    /// As [`Self::with_responses`]; a window whose samples go on disk
+    /// (`spectra.window_store`, see [`plan::window_on_disk`]) keeps them
+    /// in `window_dir`, else it stays in memory.
+    pub fn writing_in(
+        config: &Config,
+        responses: Option<ChannelResponses>,
+        spectra: SpectraEvery,
+        window_dir: Option<&Path>,
+    ) -> Self {
+        let window_dir = window_dir.map(Path::to_path_buf);
+        let mut p = Self::build(config, responses.clone(), spectra, window_dir);
         p.all_responses = responses;
         p
     }
 
     /// The pipeline for `config`'s sensors, all of them active.
-    fn build(config: &Config, responses: Option<ChannelResponses>, spectra: SpectraEvery) -> Self {
+    fn build(
+        config: &Config,
+        responses: Option<ChannelResponses>,
+        spectra: SpectraEvery,
+        window_dir: Option<PathBuf>,
+    ) -> Self {
         let mut layout = Layout::new(config);
         if let Some(r) = &responses {
             for s in &mut layout.sensors {
@@ -424,16 +464,42 @@ impl Pipeline {
             unit: r.unit,
         });
         let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
-        let worker = Worker {
+        let (window_bins, capacity) = (plan::record_bins(config), s.average_segments);
+        let spilled = match (&window_dir, plan::window_on_disk(config)) {
+            (Some(dir), true) => match spill::create(dir, channels, s.segment_len, capacity) {
+                Ok(made) => Some(made),
+                Err(e) => {
+                    tracing::warn!(
+                        "the rolling window's samples cannot be kept in {}: {e}; the window holds {:.0} MB of copies in memory instead",
+                        dir.display(),
+                        plan::window_bytes(config).0 / 1e6
+                    );
+                    None
+                }
+            },
+            _ => None,
+        };
+        let (spill, rolling) = match spilled {
+            Some((writer, reader)) => {
+                let recompute = Recompute::new(reader, transformer.clone());
+                let rolling = Rolling::on_disk(capacity, window_bins, bins, channels, recompute);
+                (Some(writer), rolling)
+            }
             // The window at the bins records and history lines read: a
             // grid dense throughout need not make it so.
-            rolling: Rolling::with_precision(
-                s.average_segments,
-                plan::record_bins(config),
-                bins,
-                channels,
-                plan::window_in_f32(config),
+            None => (
+                None,
+                Rolling::with_precision(
+                    capacity,
+                    window_bins,
+                    bins,
+                    channels,
+                    plan::window_in_f32(config),
+                ),
             ),
+        };
+        let worker = Worker {
+            rolling,
             layout: layout.clone(),
             wanted: plan::band_bins(config),
             history_wanted: plan::history_bins(config),
@@ -502,6 +568,8 @@ impl Pipeline {
             excluded: Vec::new(),
             all_responses: None,
             spectra,
+            window_dir,
+            spill,
         }
     }
 
@@ -534,7 +602,7 @@ impl Pipeline {
                 unit: r.unit,
             }
         });
-        let mut fresh = Self::build(&reduced, responses, self.spectra);
+        let mut fresh = Self::build(&reduced, responses, self.spectra, self.window_dir.clone());
         fresh.full = std::mem::replace(&mut self.full, reduced);
         fresh.active = active;
         fresh.all_responses = self.all_responses.take();
@@ -674,43 +742,22 @@ impl Pipeline {
         }
         let mut chunk = std::mem::take(&mut self.chunk);
         while self.aligner.pop_into(&mut chunk) {
-            let capacity = self.config.spectra.average_segments;
-            let mut segments = Vec::new();
-            let (transformer, spare, spare_prepared) =
-                (&mut self.transformer, &self.spare, &self.spare_prepared);
-            // The transient gate needs every transform here, in order.
-            let shared = self.transients.is_none()
-                && self.config.spectra.segment_len * self.layout.channels() * 8
-                    <= MAX_PREPARED_BYTES;
-            let backlog = &self.backlog;
-            self.segmenter.push(&chunk, |seg| {
-                if shared && backlog.load(Ordering::Relaxed) < HAND_OVER_BELOW {
-                    let mut prepared = spare_prepared.try_recv().unwrap_or_default();
-                    transformer.prepare(&seg, &mut prepared);
-                    segments.push((seg.start, Work::Prepared(prepared), None));
-                } else {
-                    let mut spectrum = spare.try_recv().unwrap_or_default();
-                    transformer.transform(&seg, &mut spectrum);
-                    let energy = transformer.energy().map(<[f64]>::to_vec);
-                    segments.push((seg.start, Work::Segment(spectrum), energy));
+            // A window on disk is given each segment as it is cut, so that
+            // the pipeline never runs more than a few segments ahead of it
+            // (see `spill::LEAD_SEGMENTS`); the rows of a chunk in pieces
+            // give the same segments.
+            let piece = match self.spill {
+                Some(_) => self.segmenter.hop(),
+                None => chunk.len,
+            };
+            let mut from = 0;
+            loop {
+                let to = (from + piece).min(chunk.len);
+                self.segment_rows(&chunk, from..to);
+                from = to;
+                if from >= chunk.len {
+                    break;
                 }
-            });
-            let len = self.config.spectra.segment_len as i64;
-            for (start, work, energy) in segments {
-                if let (Some(gate), Some(energy)) = (&mut self.transients, energy) {
-                    if gate.is_transient(energy) {
-                        continue;
-                    }
-                }
-                self.send(work);
-                let interval = self.interval.get_or_insert((start, start + len));
-                interval.1 = start + len;
-                self.rolling_starts.push_back(start);
-                if self.rolling_starts.len() > capacity {
-                    self.rolling_starts.pop_front();
-                }
-                self.first_segment.get_or_insert(start);
-                self.last_segment = Some(start);
             }
             let end = chunk.start + chunk.len as i64;
             self.aligned_end = Some(end);
@@ -730,6 +777,76 @@ impl Pipeline {
         }
         self.chunk = chunk;
         Ok(())
+    }
+
+    /// Cuts, transforms and hands over the segments rows `rows` of
+    /// `chunk` complete.
+    fn segment_rows(&mut self, chunk: &AlignedChunk, rows: std::ops::Range<usize>) {
+        let capacity = self.config.spectra.average_segments;
+        let mut segments = Vec::new();
+        let (transformer, spare, spare_prepared) =
+            (&mut self.transformer, &self.spare, &self.spare_prepared);
+        let (transients, spill) = (&mut self.transients, &mut self.spill);
+        // The transient gate needs every transform here, in order.
+        let shared = transients.is_none()
+            && self.config.spectra.segment_len * self.layout.channels() * 8 <= MAX_PREPARED_BYTES;
+        let backlog = &self.backlog;
+        let mut spill_failed = None;
+        self.segmenter.push_rows(chunk, rows, |seg| {
+            let mut make = |placed| {
+                if shared && backlog.load(Ordering::Relaxed) < HAND_OVER_BELOW {
+                    let mut prepared = spare_prepared.try_recv().unwrap_or_default();
+                    transformer.prepare(&seg, &mut prepared);
+                    return Some(Work::Prepared(prepared, placed));
+                }
+                let mut spectrum = spare.try_recv().unwrap_or_default();
+                transformer.transform(&seg, &mut spectrum);
+                if let (Some(gate), Some(energy)) = (transients.as_mut(), transformer.energy()) {
+                    if gate.is_transient(energy.to_vec()) {
+                        return None;
+                    }
+                }
+                Some(Work::Segment(spectrum, placed))
+            };
+            let placed = Placed {
+                start: seg.start,
+                spilled: None,
+            };
+            let Some(mut work) = make(placed) else {
+                return;
+            };
+            // Only an accepted segment's samples are kept.
+            if let Some(writer) = spill.as_mut() {
+                match writer.write(&seg) {
+                    Ok(at) => match &mut work {
+                        Work::Segment(_, p) | Work::Prepared(_, p) => p.spilled = Some(at),
+                        Work::Snapshot(_) => {}
+                    },
+                    Err(e) => {
+                        spill_failed = Some(e);
+                        *spill = None;
+                    }
+                }
+            }
+            segments.push((seg.start, work));
+        });
+        if let Some(e) = spill_failed {
+            tracing::warn!(
+                "the rolling window's samples cannot be written: {e}; the window starts again, in memory"
+            );
+        }
+        let len = self.config.spectra.segment_len as i64;
+        for (start, work) in segments {
+            self.send(work);
+            let interval = self.interval.get_or_insert((start, start + len));
+            interval.1 = start + len;
+            self.rolling_starts.push_back(start);
+            if self.rolling_starts.len() > capacity {
+                self.rolling_starts.pop_front();
+            }
+            self.first_segment.get_or_insert(start);
+            self.last_segment = Some(start);
+        }
     }
 
     /// Segments left out as transients so far.

@@ -3,9 +3,10 @@
 //! and spectra.csv use, and the memory the spectra will take. `check-config`
 //! asks these, as the pipeline itself does.
 
-use crate::config::Config;
+use crate::config::{AUTO_DISK_WINDOW_BYTES, Config, WindowStore};
 use crate::pipeline::rolling::Rolling;
 use crate::pipeline::spectra::SpectraGrid;
+use crate::pipeline::spill;
 
 /// FFT bins inside any configured band (DC excluded): what records report.
 pub fn band_bins(config: &Config) -> Vec<usize> {
@@ -78,6 +79,12 @@ pub fn spectra_grid(config: &Config) -> SpectraGrid {
 /// Bytes the rolling window's transforms of the records' bins take, and
 /// bytes of the whole record's sums (at the bins of [`spectra_grid`]).
 pub fn window_bytes(config: &Config) -> (f64, f64) {
+    let (window, total) = window_bytes_in_memory(config);
+    (if window_on_disk(config) { 0.0 } else { window }, total)
+}
+
+/// [`window_bytes`] for the window held in memory.
+fn window_bytes_in_memory(config: &Config) -> (f64, f64) {
     let channels: usize = config.sensor.iter().map(|s| s.channels.len()).sum();
     let grid = spectra_grid(config);
     let (window, total) = Rolling::footprint(
@@ -88,6 +95,30 @@ pub fn window_bytes(config: &Config) -> (f64, f64) {
         window_in_f32(config),
     );
     (window as f64, total as f64)
+}
+
+/// Whether the rolling window keeps its segments' samples on disk, in the
+/// output directory, rather than copies of their transforms in memory
+/// (`spectra.window_store`): asked, or, by default, when the copies
+/// would take more than [`AUTO_DISK_WINDOW_BYTES`] in f64.
+pub fn window_on_disk(config: &Config) -> bool {
+    match config.spectra.window_store {
+        WindowStore::Memory => false,
+        WindowStore::Disk => true,
+        WindowStore::Auto => {
+            !window_in_f32(config) && window_bytes_in_memory(config).0 > AUTO_DISK_WINDOW_BYTES
+        }
+    }
+}
+
+/// Bytes a window on disk takes there, at most (see [`spill::ring_bytes`]).
+pub fn window_disk_bytes(config: &Config) -> f64 {
+    let channels: usize = config.sensor.iter().map(|s| s.channels.len()).sum();
+    spill::ring_bytes(
+        config.spectra.average_segments,
+        config.spectra.segment_len,
+        channels,
+    ) as f64
 }
 
 /// Whether the rolling window holds its copies in f32.
@@ -140,7 +171,7 @@ pub fn memory_warnings(config: &Config) -> Vec<String> {
         let mut f32 = config.clone();
         f32.spectra.window_precision = crate::config::WindowPrecision::F32;
         out.push(format!(
-            "the rolling window holds {:.0} MB; spectra.window_precision = \"f32\" halves it, to {:.0} MB, and moves the rolling records' multi-axis floors by about 1e-5 of themselves at SNRs near 60 dB and 6e-4 near 90 dB, their 90 % bounds more (see docs/performance.md; spectra.csv is unchanged)",
+            "the rolling window holds {:.0} MB; spectra.window_store = \"disk\" keeps its samples on disk instead, with the same outputs; spectra.window_precision = \"f32\" halves it, to {:.0} MB, and moves the rolling records' multi-axis floors by about 1e-5 of themselves at SNRs near 60 dB and 6e-4 near 90 dB, their 90 % bounds more (see docs/performance.md; spectra.csv is unchanged)",
             window / 1e6,
             window_bytes(&f32).0 / 1e6
         ));

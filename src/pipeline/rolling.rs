@@ -8,6 +8,7 @@ use std::collections::VecDeque;
 use super::spectra::{
     CsdSum, Spectrum, add_products, channel_bins, fold_products, pair_bins, pair_index,
 };
+use super::spill::{Recompute, SpillAt};
 
 /// The sums a pipeline keeps over its segments:
 /// - the rolling window over the newest `capacity` segments, at the
@@ -43,8 +44,18 @@ pub struct Rolling {
     held32: VecDeque<Copy32>,
     spare32: Option<Copy32>,
     f32_copies: bool,
+    /// With the window's samples on disk (`spectra.window_store`): where
+    /// its segments are (and `held` empty), and how to transform them
+    /// again.
+    on_disk: Option<Recompute>,
+    spilled: VecDeque<SpillAt>,
+    /// The window's segments' starts, oldest first.
+    starts: VecDeque<i64>,
     /// Times the window was summed afresh.
     pub resums: u64,
+    /// Times the window started again, empty, in memory: its samples on
+    /// disk could not be written or read.
+    pub restarts: u64,
 }
 
 /// A copy of a segment's transforms at the window's bins in f32: half the
@@ -127,6 +138,17 @@ fn fold_copies(
 /// the window be summed afresh.
 pub const RESUM_RATIO: f64 = 1e5;
 
+/// Whether a leaving segment's power in some bin of some channel
+/// (`power(a, k)`) exceeds `window`'s by [`RESUM_RATIO`].
+fn outweighs(window: &CsdSum, power: impl Fn(usize, usize) -> f64) -> bool {
+    let (c, bins) = (window.channels, window.bins);
+    (0..c).any(|a| {
+        let p = pair_index(c, a, a) * bins;
+        let w = &window.re[p..p + bins];
+        (0..bins).any(|k| power(a, k) > RESUM_RATIO * w[k].abs())
+    })
+}
+
 impl Rolling {
     /// A window (and interval) over `window_bins` (at most `kept`) of
     /// transforms of `kept` bins.
@@ -155,8 +177,27 @@ impl Rolling {
             interval: CsdSum::new(window_bins, channels),
             total: CsdSum::new(kept, channels),
             spare_copy: None,
+            on_disk: None,
+            spilled: VecDeque::new(),
+            starts: VecDeque::with_capacity(capacity + 1),
             resums: 0,
+            restarts: 0,
         }
+    }
+
+    /// As [`Rolling::new`], holding no transforms: a leaving segment's is
+    /// made again from its samples on disk, by `recompute`.
+    pub fn on_disk(
+        capacity: usize,
+        window_bins: usize,
+        kept: usize,
+        channels: usize,
+        recompute: Recompute,
+    ) -> Self {
+        let mut rolling = Self::new(capacity, window_bins, kept, channels);
+        rolling.on_disk = Some(recompute);
+        rolling.held = VecDeque::new();
+        rolling
     }
 
     /// The bins a window asked for `wanted` of `kept` covers: those asked,
@@ -183,6 +224,117 @@ impl Rolling {
         let window = capacity * channels * bins * per_value;
         let total = channels * (channels + 1) / 2 * kept * 16;
         (window, total)
+    }
+
+    /// Adds the segment at `start` (its samples at `spilled`, for a window
+    /// on disk); returns the transforms done with, for reuse. A window on
+    /// disk given a segment that is not there (it could not be written)
+    /// starts again in memory.
+    pub fn push_at(
+        &mut self,
+        spectrum: Spectrum,
+        start: i64,
+        spilled: Option<SpillAt>,
+    ) -> Option<Spectrum> {
+        let given_back = match (self.on_disk.is_some(), spilled) {
+            (true, Some(at)) => match self.push_disk(spectrum, at) {
+                Ok(given_back) => given_back,
+                Err((spectrum, e)) => {
+                    self.restart_in_memory(&e);
+                    self.push(spectrum)
+                }
+            },
+            (true, None) => {
+                let e = std::io::Error::other("the newest segment's could not be written");
+                self.restart_in_memory(&e);
+                self.push(spectrum)
+            }
+            (false, _) => self.push(spectrum),
+        };
+        self.starts.push_back(start);
+        while self.starts.len() as u64 > self.window.count {
+            self.starts.pop_front();
+        }
+        given_back
+    }
+
+    /// The first position of the window's oldest segment (as given to
+    /// [`Self::push_at`]).
+    pub fn oldest_start(&self) -> Option<i64> {
+        self.starts.front().copied()
+    }
+
+    /// [`Rolling::push_at`] for a window on disk: the leaving segment's
+    /// transform made again. On an error, the segment is given back
+    /// unused, and the window as it was before.
+    fn push_disk(
+        &mut self,
+        spectrum: Spectrum,
+        at: SpillAt,
+    ) -> Result<Option<Spectrum>, (Spectrum, std::io::Error)> {
+        let (bins, every_bin) = (self.window.bins, self.window.bins == self.total.bins);
+        let full = self.spilled.len() == self.capacity;
+        let disk = self.on_disk.as_mut().expect("a window on disk");
+        let old = if full {
+            match disk.transform(self.spilled[0]) {
+                Ok(old) => Some(old),
+                Err(e) => return Err((spectrum, e)),
+            }
+        } else {
+            None
+        };
+        let (w, i, t) = (&mut self.window, &mut self.interval, &mut self.total);
+        fold_products(&spectrum, old, w, i, t);
+        if !every_bin {
+            add_products(t, &spectrum, bins);
+        }
+        let outweighs = old.is_some_and(|old| {
+            let stride = old.re.len() / self.window.channels;
+            outweighs(&self.window, |a, k| {
+                let (re, im) = (old.re[a * stride + k], old.im[a * stride + k]);
+                re * re + im * im
+            })
+        });
+        if full {
+            self.spilled.pop_front();
+        } else {
+            self.window.count += 1;
+        }
+        self.spilled.push_back(at);
+        self.interval.count += 1;
+        self.total.count += 1;
+        if outweighs {
+            if let Err(e) = self.resum_disk() {
+                self.restart_in_memory(&e);
+            }
+        }
+        Ok(Some(spectrum))
+    }
+
+    /// Sums a window on disk afresh from its segments' samples.
+    fn resum_disk(&mut self) -> std::io::Result<()> {
+        let disk = self.on_disk.as_mut().expect("a window on disk");
+        let mut fresh = CsdSum::new(self.window.bins, self.window.channels);
+        for &at in &self.spilled {
+            fresh.add(disk.transform(at)?);
+        }
+        fresh.count = self.window.count;
+        self.window = fresh;
+        self.resums += 1;
+        Ok(())
+    }
+
+    /// Lets a window on disk go: it starts again, empty, holding copies in
+    /// memory (the whole record's sums and the interval's go on).
+    fn restart_in_memory(&mut self, why: &std::io::Error) {
+        tracing::warn!(
+            "the rolling window's samples on disk: {why}; the window starts again, empty, in memory"
+        );
+        self.on_disk = None;
+        self.spilled.clear();
+        self.window = CsdSum::new(self.window.bins, self.window.channels);
+        self.starts.clear();
+        self.restarts += 1;
     }
 
     /// Adds a segment; returns the transforms done with, for reuse.
@@ -236,12 +388,7 @@ impl Rolling {
     /// (`power(a, k)`, from its transform or its copy) exceeds the
     /// window's by [`RESUM_RATIO`].
     fn outweighs_window(&self, power: impl Fn(usize, usize) -> f64) -> bool {
-        let (c, bins) = (self.window.channels, self.window.bins);
-        (0..c).any(|a| {
-            let p = pair_index(c, a, a) * bins;
-            let w = &self.window.re[p..p + bins];
-            (0..bins).any(|k| power(a, k) > RESUM_RATIO * w[k].abs())
-        })
+        outweighs(&self.window, power)
     }
 
     /// [`Rolling::push`] with f32 copies: the window and interval from the

@@ -14,7 +14,25 @@ pub struct Segment<'a> {
     ring: &'a [f64],
 }
 
-impl Segment<'_> {
+impl<'a> Segment<'a> {
+    /// The segment at `start` in `ring`, laid out as the segmenter's ring
+    /// holds it: channel-major, position p at `p mod len`. The same samples
+    /// in the same two slices give the same transform, bit for bit (the
+    /// mean is summed over each slice).
+    pub fn in_ring(start: i64, len: usize, ring: &'a [f64]) -> Self {
+        Segment {
+            start,
+            len,
+            split: start.rem_euclid(len as i64) as usize,
+            ring,
+        }
+    }
+
+    /// Positions in the segment (never none).
+    pub fn positions(&self) -> usize {
+        self.len
+    }
+
     /// Channel `ch` in time order, as two slices (older part first).
     pub fn channel(&self, ch: usize) -> (&[f64], &[f64]) {
         let ring = &self.ring[ch * self.len..(ch + 1) * self.len];
@@ -81,19 +99,38 @@ impl Segmenter {
         self.expected(self.next) - self.emitted
     }
 
+    /// The positions from one segment's start to the next's.
+    pub fn hop(&self) -> usize {
+        self.hop
+    }
+
     /// Feeds a chunk; calls `on_segment` for every complete grid segment.
-    pub fn push(&mut self, chunk: &AlignedChunk, mut on_segment: impl FnMut(Segment)) {
-        let origin = *self.origin.get_or_insert(chunk.start);
-        if chunk.start != self.next {
+    pub fn push(&mut self, chunk: &AlignedChunk, on_segment: impl FnMut(Segment)) {
+        self.push_rows(chunk, 0..chunk.len, on_segment);
+    }
+
+    /// Feeds rows `rows` of a chunk, as if they were a chunk of their own:
+    /// the rows of a chunk fed in pieces, in order, give the segments the
+    /// whole chunk gives.
+    pub fn push_rows(
+        &mut self,
+        chunk: &AlignedChunk,
+        rows: std::ops::Range<usize>,
+        mut on_segment: impl FnMut(Segment),
+    ) {
+        let first = rows.start;
+        let chunk_start = chunk.start + first as i64;
+        let origin = *self.origin.get_or_insert(chunk_start);
+        if chunk_start != self.next {
             self.filled = 0;
         }
         let (c, len, hop) = (self.channels, self.len, self.hop as i64);
         // The ring slot and the grid phase move on by one per sample: two
         // divisions per sample were most of this loop's time.
-        let mut slot = chunk.start.rem_euclid(len as i64) as usize;
+        let mut slot = chunk_start.rem_euclid(len as i64) as usize;
         // (segment start - origin) mod hop, for the segment ending here.
-        let mut phase = (chunk.start + 1 - len as i64 - origin).rem_euclid(hop);
-        let rows = chunk.len;
+        let mut phase = (chunk_start + 1 - len as i64 - origin).rem_euclid(hop);
+        let rows = rows.len();
         let mut s = 0;
         while s < rows {
             // A span of samples up to the ring's end or the next sample
@@ -102,7 +139,7 @@ impl Segmenter {
             let span = (len - slot).min(to_phase + 1).min(rows - s);
             for ch in 0..c {
                 let dst = &mut self.ring[ch * len + slot..ch * len + slot + span];
-                dst.copy_from_slice(&chunk.channel(ch)[s..s + span]);
+                dst.copy_from_slice(&chunk.channel(ch)[first + s..first + s + span]);
             }
             s += span;
             slot += span;
@@ -113,7 +150,7 @@ impl Segmenter {
             phase = (phase + span as i64) % hop;
             // The span's last sample ends a grid segment when it was at
             // phase 0 (the phase has moved on by one since).
-            let start = chunk.start + s as i64 - len as i64;
+            let start = chunk_start + s as i64 - len as i64;
             if span == to_phase + 1 && self.filled == len && start >= origin {
                 // The oldest sample sits at the next slot.
                 self.emitted += 1;
@@ -125,6 +162,6 @@ impl Segmenter {
                 });
             }
         }
-        self.next = chunk.start + chunk.len as i64;
+        self.next = chunk_start + rows as i64;
     }
 }

@@ -224,6 +224,11 @@ impl Outputs {
         })
     }
 
+    /// The output directory.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
     /// Keeps `latest.json` too: the newest record, replaced atomically.
     pub fn with_latest(mut self) -> Self {
         self.latest = true;
