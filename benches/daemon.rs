@@ -2,7 +2,7 @@
 //! through pseudo-terminals, in real time, for ten minutes (or the minutes
 //! given); prints the daemon's CPU use and RSS minute by minute.
 //!
-//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N [--every-bin | --to-50]] [--web]]
+//!     cargo build --release && cargo bench --bench daemon [-- MINUTES [--speed X] [--segment N [--every-bin | --to-50 | --to-100 [--in-memory]]] [--web]]
 //!
 //! `--web` runs two daemons side by side on the same data, paired on a
 //! drifting host: one without the web view, one with `daemon.http` and a
@@ -15,7 +15,9 @@
 //! one-hour window and bands up to 50 Hz, the footprint case of a small
 //! logger, with spectra.csv on its default grid; `--every-bin` keeps every
 //! bin (`output.spectra_step = 1`), `--to-50` only those to the bands' top
-//! (`output.spectra_max_hz = 50`).
+//! (`output.spectra_max_hz = 50`); `--to-100` takes the bands to 100 Hz,
+//! where the window keeps its samples on disk (`--in-memory`: copies of
+//! its transforms in memory, `spectra.window_store = "memory"`).
 
 mod common;
 
@@ -85,6 +87,14 @@ fn main() {
         }
         if args.iter().any(|a| a == "--to-50") {
             config.output.spectra_max_hz = Some(50.0);
+        }
+        // Issue #25's case: bands to 100 Hz, where the window's copies
+        // would be 104 MB; by default its samples go on disk.
+        if args.iter().any(|a| a == "--to-100") {
+            config.output.bands_hz[2] = [10.0, 100.0];
+        }
+        if args.iter().any(|a| a == "--in-memory") {
+            config.spectra.window_store = huddle::config::WindowStore::Memory;
         }
     }
     let web = args.iter().any(|a| a == "--web");

@@ -12,7 +12,7 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-use huddle::config::{Config, WindowPrecision};
+use huddle::config::{Config, WindowPrecision, WindowStore};
 use huddle::sim::scenario::Scenario;
 
 /// Peak RSS (kB) and wall time of `huddle replay` on `fixture`. The child
@@ -114,10 +114,15 @@ fn main() {
             );
         }
     }
-    // Issue #25: bands to 100 Hz at 65536, the window's copies in f64 and
-    // in f32.
+    // Issue #25: bands to 100 Hz at 65536: the window's samples on disk
+    // (the default there), its copies in memory in f64 and in f32.
     println!("segment 65536, bands to 100 Hz, default grid:");
-    for precision in [WindowPrecision::F64, WindowPrecision::F32] {
+    let cases = [
+        (WindowPrecision::F64, WindowStore::Auto),
+        (WindowPrecision::F64, WindowStore::Memory),
+        (WindowPrecision::F32, WindowStore::Memory),
+    ];
+    for (precision, store) in cases {
         let mut config = base.clone();
         config.spectra.segment_len = 65536;
         config.spectra.average_segments = (3600.0 / 32.768f64).round() as usize;
@@ -125,12 +130,23 @@ fn main() {
             top[1] = 100.0;
         }
         config.spectra.window_precision = precision;
+        config.spectra.window_store = store;
         std::fs::write(fixture.join("huddle.toml"), config.to_toml()).unwrap();
         let (rss_kb, secs) = replay(&fixture, &tmp.join("out"));
+        let window = if huddle::pipeline::plan::window_on_disk(&config) {
+            format!(
+                "its samples on disk, up to {:.0} MB",
+                huddle::pipeline::plan::window_disk_bytes(&config) / 1e6
+            )
+        } else {
+            format!(
+                "{:.1} MB of copies in {precision:?}",
+                huddle::pipeline::plan::window_bytes(&config).0 / 1e6
+            )
+        };
         println!(
-            "  window in {precision:?}: {secs:.2} s, peak RSS {:.1} MB (the window {:.1} MB)",
+            "  window {store:?}: {secs:.2} s, peak RSS {:.1} MB (the window: {window})",
             rss_kb as f64 / 1024.0,
-            huddle::pipeline::plan::window_bytes(&config).0 / 1e6
         );
     }
     let _ = std::fs::remove_dir_all(&tmp);

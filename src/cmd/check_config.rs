@@ -92,11 +92,19 @@ pub fn run(path: &Path) -> Result<()> {
         grid.len(),
         (grid.kept - 1) as f64 * df
     );
-    println!(
-        "  the rolling window holds {:.1} MB of transforms (the records' bins), the whole record's sums {:.1} MB (spectra.csv's bins)",
-        window / 1e6,
-        total / 1e6
-    );
+    if huddle::pipeline::plan::window_on_disk(&c) {
+        println!(
+            "  the rolling window keeps its segments' samples on disk, up to {:.0} MB in the output directory (spectra.window_store; a leaving segment is transformed again, with the same outputs), the whole record's sums {:.1} MB (spectra.csv's bins)",
+            huddle::pipeline::plan::window_disk_bytes(&c) / 1e6,
+            total / 1e6
+        );
+    } else {
+        println!(
+            "  the rolling window holds {:.1} MB of transforms (the records' bins), the whole record's sums {:.1} MB (spectra.csv's bins)",
+            window / 1e6,
+            total / 1e6
+        );
+    }
     for w in huddle::pipeline::plan::memory_warnings(&c)
         .into_iter()
         .chain(c.warnings())

@@ -24,5 +24,6 @@ mod replay;
 mod ringserver;
 mod simulate;
 mod tail;
+mod window_store;
 mod wire_props;
 mod wire_vectors;
