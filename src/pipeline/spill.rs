@@ -44,7 +44,39 @@ pub struct SpillAt {
 /// `channels` takes on disk, at most (every segment apart from the one
 /// before, as after gaps; overlapping ones take less).
 pub fn ring_bytes(segments: usize, len: usize, channels: usize) -> u64 {
-    ((segments + LEAD_SEGMENTS) * len * channels * 8) as u64
+    (segments as u64)
+        .saturating_add(LEAD_SEGMENTS as u64)
+        .saturating_mul(len as u64)
+        .saturating_mul(channels as u64 * 8)
+}
+
+/// Bytes free for us in the file system of `dir`, if it says.
+fn free_bytes(dir: &Path) -> Option<u64> {
+    use std::os::unix::ffi::OsStrExt;
+    let path = std::ffi::CString::new(dir.as_os_str().as_bytes()).ok()?;
+    // SAFETY: an all-zero statvfs is a valid value, and statvfs only
+    // writes into it, given a NUL-terminated path that outlives the call.
+    let (r, st) = unsafe {
+        let mut st: libc::statvfs = std::mem::zeroed();
+        (libc::statvfs(path.as_ptr(), &mut st), st)
+    };
+    // fsblkcnt_t and c_ulong are narrower than u64 on some targets.
+    #[allow(clippy::unnecessary_cast)]
+    (r == 0).then(|| (st.f_bavail as u64).saturating_mul(st.f_frsize as u64))
+}
+
+/// Why a ring of `needed` bytes should not go where `free` are left: it
+/// would fill the disk the outputs are written to.
+fn too_little_room(needed: u64, free: Option<u64>) -> Option<String> {
+    let free = free?;
+    // The ring, and as much again for the outputs and everything else.
+    (free < needed.saturating_mul(2)).then(|| {
+        format!(
+            "{:.0} MB free, and the window's samples take up to {:.0} MB",
+            free as f64 / 1e6,
+            needed as f64 / 1e6
+        )
+    })
 }
 
 /// The pipeline's end: writes each accepted segment's new samples.
@@ -81,6 +113,9 @@ pub fn create(
 ) -> io::Result<(SpillWriter, SpillReader)> {
     static MADE: AtomicU64 = AtomicU64::new(0);
     std::fs::create_dir_all(dir)?;
+    if let Some(why) = too_little_room(ring_bytes(segments, len, channels), free_bytes(dir)) {
+        return Err(io::Error::new(io::ErrorKind::StorageFull, why));
+    }
     let n = MADE.fetch_add(1, Ordering::Relaxed);
     let path = dir.join(format!(".huddle-window-{}-{n}.samples", std::process::id()));
     let file = OpenOptions::new()
@@ -301,6 +336,21 @@ mod tests {
         let err = reader.read(written[0].0, &mut out).unwrap_err();
         assert!(err.to_string().contains("not in the ring"), "{err}");
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// A ring goes on disk only where it leaves as much room again.
+    #[test]
+    fn a_ring_goes_where_there_is_room_for_it_twice() {
+        assert!(free_bytes(&std::env::temp_dir()).is_some_and(|b| b > 0));
+        assert_eq!(free_bytes(Path::new("/no/such/dir")), None);
+        assert_eq!(too_little_room(100, Some(200)), None);
+        assert_eq!(too_little_room(100, None), None);
+        let why = too_little_room(600e6 as u64, Some(900e6 as u64)).unwrap();
+        assert_eq!(
+            why,
+            "900 MB free, and the window's samples take up to 600 MB"
+        );
+        assert_eq!(ring_bytes(usize::MAX, usize::MAX, 9), u64::MAX);
     }
 
     /// A window on disk sums what a window of copies sums, bit for bit,
