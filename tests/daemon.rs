@@ -61,6 +61,85 @@ fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
     drop(boards);
 }
 
+/// Issue #25: a daemon whose rolling window keeps its segments' samples
+/// on disk (`spectra.window_store = "disk"`) writes every rolling record a
+/// window of copies in memory gives for the same data: each of its
+/// records equals, number for number, the record of the same window in a
+/// replay of its recording with the window in memory, and segments did
+/// leave the window. Nothing is left in the output directory.
+#[test]
+fn a_daemon_with_its_window_on_disk_writes_the_records_of_one_in_memory() {
+    let tmp = tempfile::tempdir().unwrap();
+    let head = SCENARIO.replace(
+        "average_segments = 20",
+        "average_segments = 20\nwindow_store = \"disk\"",
+    );
+    let t = Test::with_scenario(tmp.path(), &head, &three_binary_sensors(), 10.0);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 20);
+    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
+    wait_until("all bytes read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    t.stop(daemon);
+    let records = t.records();
+    // The recording, replayed with the window in memory.
+    let rec = t.recording();
+    let config = std::fs::read_to_string(rec.join("huddle.toml")).unwrap();
+    assert!(config.contains("window_store = \"disk\""), "{config}");
+    let memory = tmp.path().join("memory.toml");
+    std::fs::write(
+        &memory,
+        config.replace("window_store = \"disk\"", "window_store = \"memory\""),
+    )
+    .unwrap();
+    let out = tmp.path().join("replayed");
+    let o = huddle(&[
+        "replay",
+        rec.to_str().unwrap(),
+        "--config",
+        memory.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let replayed: Vec<Value> = std::fs::read_to_string(out.join("estimates.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let window = |r: &Value| {
+        (
+            r["window_start_s"].to_string(),
+            r["window_end_s"].to_string(),
+        )
+    };
+    let mut full = 0;
+    for r in records.iter().filter(|r| r["final"] == false) {
+        let Some(m) = replayed.iter().find(|m| window(m) == window(r)) else {
+            continue;
+        };
+        for key in ["segments", "channels", "relative_response"] {
+            assert_eq!(r[key], m[key], "{key} at {:?}", window(r));
+        }
+        full += usize::from(r["segments"] == 20);
+    }
+    // A minute of data in segments of 2.56 s: 46 segments, 26 of which
+    // left the 20-segment window.
+    assert!(full >= 5, "{full} records of a full window compared");
+    let left: Vec<_> = std::fs::read_dir(tmp.path().join("out"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+    assert!(!t.log().contains("window starts again"), "{}", t.log());
+    drop(boards);
+}
+
 /// Issue #24, item 1: a board that is missing from the start (a wrong
 /// port name) shows as down, with why and when it is tried again, in
 /// latest.json and `huddle tail --once` within 2 s of start, before any
