@@ -30,11 +30,7 @@ fn estimates_while_data_flow_and_the_recording_replays_to_the_same_spectra() {
     });
     feed(&t, &mut boards, PIECES - 5..PIECES, 20);
     // Every byte read (and recorded) before the signal.
-    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
-    wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
-    });
+    t.wait_until_all_read();
     std::thread::sleep(Duration::from_millis(300));
     t.stop(daemon);
 
@@ -78,11 +74,7 @@ fn a_daemon_with_its_window_on_disk_writes_the_records_of_one_in_memory() {
     let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
     let daemon = t.start();
     feed(&t, &mut boards, 0..PIECES, 20);
-    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
-    wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
-    });
+    t.wait_until_all_read();
     std::thread::sleep(Duration::from_millis(300));
     t.stop(daemon);
     let records = t.records();

@@ -430,11 +430,7 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
         }
     }
     feed_all(35..PIECES, &mut boards);
-    let total: Vec<u64> = t.captures.iter().map(|c| c.len() as u64).collect();
-    wait_until("all bytes read", Duration::from_secs(10), || {
-        t.latest()
-            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) + 5000 >= total[i]))
-    });
+    t.wait_until_all_read();
     std::thread::sleep(Duration::from_millis(500));
     // Unplugged: down on the page within 2 s.
     unplug(boards[1].take().unwrap(), &t.link(1));

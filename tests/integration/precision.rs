@@ -8,7 +8,7 @@
 //! record's sums, kept in f64) not at all. That is short of issue #25's
 //! 1e-4 for every number, so f32 is asked for, never the default.
 
-use crate::common::{huddle, simulate, stderr};
+use crate::common::{bundled_scenario, huddle, simulate, stderr};
 
 fn records(out: &std::path::Path) -> Vec<serde_json::Value> {
     std::fs::read_to_string(out.join("estimates.jsonl"))
@@ -80,26 +80,13 @@ fn compare(a: &serde_json::Value, b: &serde_json::Value, key: &str, w: &mut Wors
 #[test]
 fn an_f32_window_moves_the_rolling_records_by_at_most_1e_4() {
     let tmp = tempfile::tempdir().unwrap();
-    let scenario = std::fs::read_to_string(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("config/scenario.toml"),
-    )
-    .unwrap()
-    .lines()
-    .map(|l| {
-        if l.starts_with("duration_s =") {
-            "duration_s = 1200.0".to_string()
-        } else if l.starts_with("noise_psd =") {
-            // 61 dB below the background motion (4e-11 .. 2e-11).
-            "noise_psd = 1.0e-16".to_string()
-        } else if l.starts_with("average_segments =") {
-            // Segments leave the window, so that taking out is tried too.
-            "average_segments = 30".to_string()
-        } else {
-            l.to_string()
-        }
-    })
-    .collect::<Vec<_>>()
-    .join("\n");
+    let scenario = bundled_scenario(&[
+        ("duration_s =", "duration_s = 1200.0"),
+        // 61 dB below the background motion (4e-11 .. 2e-11).
+        ("noise_psd =", "noise_psd = 1.0e-16"),
+        // Segments leave the window, so that taking out is tried too.
+        ("average_segments =", "average_segments = 30"),
+    ]);
     let fixture = simulate(tmp.path(), &scenario);
     let config = std::fs::read_to_string(fixture.join("huddle.toml")).unwrap();
     let mut outs = Vec::new();

@@ -9,30 +9,22 @@
 
 use std::path::Path;
 
-use crate::common::{huddle, simulate, stderr, stdout};
+use crate::common::{bundled_scenario, huddle, simulate, stderr, stdout};
 
 const OUTPUTS: [&str; 3] = ["estimates.jsonl", "spectra.csv", "noise-history.jsonl"];
 
 /// The bundled scenario for 20 minutes, with a 30-segment window (segments
 /// leave) and a burst of motion far above the background.
 fn scenario() -> String {
-    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("config/scenario.toml"))
-        .unwrap()
-        .lines()
-        .map(|l| {
-            if l.starts_with("duration_s =") {
-                "duration_s = 1200.0".to_string()
-            } else if l.starts_with("average_segments =") {
-                "average_segments = 30".to_string()
-            } else if l.starts_with("[motion]") {
-                // 3e-3 peak against a background of 4e-11 unit^2/Hz.
-                "[[transient]]\nat_s = 300.0\nduration_s = 20.0\nfreq_hz = 3.0\namplitude = 3.0e-3\n\n[motion]".to_string()
-            } else {
-                l.to_string()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
+    bundled_scenario(&[
+        ("duration_s =", "duration_s = 1200.0"),
+        ("average_segments =", "average_segments = 30"),
+        // 3e-3 peak against a background of 4e-11 unit^2/Hz.
+        (
+            "[motion]",
+            "[[transient]]\nat_s = 300.0\nduration_s = 20.0\nfreq_hz = 3.0\namplitude = 3.0e-3\n\n[motion]",
+        ),
+    ])
 }
 
 /// Replays `fixture` with the window in `store`, transients left out if

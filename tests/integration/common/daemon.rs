@@ -193,6 +193,16 @@ impl Test {
         serde_json::from_str(&std::fs::read_to_string(self.dir.join("out/latest.json")).ok()?).ok()
     }
 
+    /// Waits (10 s at most) until latest.json shows every byte of every
+    /// board's capture read, to within a frame or so.
+    pub fn wait_until_all_read(&self) {
+        let total: Vec<u64> = self.captures.iter().map(|c| c.len() as u64).collect();
+        wait_until("all bytes read", Duration::from_secs(10), || {
+            self.latest()
+                .is_some_and(|l| (0..total.len()).all(|i| consumed(&l, i) + 5000 >= total[i]))
+        });
+    }
+
     /// Stops the daemon with SIGTERM: exit 0 within 2 s.
     pub fn stop(&self, mut daemon: Daemon) {
         let t = Instant::now();

@@ -31,6 +31,20 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// The bundled scenario (config/scenario.toml) with each line that starts
+/// with one of `with`'s keys replaced by its text.
+pub fn bundled_scenario(with: &[(&str, &str)]) -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("config/scenario.toml"))
+        .unwrap()
+        .lines()
+        .map(|l| match with.iter().find(|(key, _)| l.starts_with(key)) {
+            Some((_, text)) => text.to_string(),
+            None => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 /// Writes `scenario` to a temp dir and simulates it into `<dir>/fixture`.
 pub fn simulate(dir: &Path, scenario: &str) -> PathBuf {
     std::fs::create_dir_all(dir).unwrap();
