@@ -13,6 +13,7 @@ pub mod frame;
 pub mod plan;
 pub mod rolling;
 pub mod segment;
+mod snapshot;
 pub mod spectra;
 pub mod spill;
 pub mod transient;
@@ -30,71 +31,21 @@ use crate::config::{Align, Config};
 use crate::format::response::ChannelResponses;
 use crate::format::wire::Block;
 use crate::pipeline::align::{AlignedChunk, Aligner, LaneHealth, Mismatch};
-use crate::pipeline::estimate::{Estimates, Layout};
+use crate::pipeline::estimate::Layout;
 use crate::pipeline::rolling::Rolling;
 use crate::pipeline::segment::Segmenter;
-use crate::pipeline::spectra::{CsdMatrix, Spectrum, Transformer};
+use crate::pipeline::spectra::{Spectrum, Transformer};
 use crate::pipeline::spill::{Recompute, SpillWriter};
 use crate::pipeline::transient::TransientGate;
 use crate::pipeline::worker::{Placed, Request, Work, Worker, WorkerLinks};
 
-/// An estimate and the stretch of data it covers.
-#[derive(Debug, Clone)]
-pub struct Snapshot {
-    /// Estimated at the bins of the configured bands (see [`plan::band_bins`]).
-    /// `estimates.matrix` holds the records' bins (see [`plan::record_bins`]),
-    /// and every kept bin for the cumulative snapshot.
-    pub estimates: Estimates,
-    /// The whole record so far at every kept bin, for spectra.csv: on the
-    /// cumulative snapshot, and on rolling ones with
-    /// [`SpectraEvery::Update`] (unless the writer still holds the last).
-    pub spectra: Option<Arc<CsdMatrix>>,
-    /// Grid positions [start, end) covered by the averaged segments.
-    pub start: i64,
-    pub end: i64,
-    pub kind: SnapshotKind,
-    /// Segments dropped so far because they touched a gap.
-    pub segments_dropped: u64,
-    /// Segments left out as transients (`spectra.reject_transients`): so
-    /// far, or in the interval for [`SnapshotKind::Interval`].
-    pub segments_transient: u64,
-}
-
-/// What a snapshot averages.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SnapshotKind {
-    /// The rolling window: a line of estimates.jsonl.
-    Rolling,
-    /// The segments of one `output.history_every_s` interval only: a line
-    /// of noise-history.jsonl.
-    Interval,
-    /// Every segment since the start: the final record.
-    Cumulative,
-}
-
-impl Snapshot {
-    /// Since the start of the record.
-    pub fn cumulative(&self) -> bool {
-        self.kind == SnapshotKind::Cumulative
-    }
-}
+pub use snapshot::{Snapshot, SnapshotKind, SpectraEvery};
 
 /// The first of `next`, `next + every`, ... after `end`, in one step: the
 /// data may jump far ahead (a board's index), and a loop would spin.
 fn next_after(next: i64, end: i64, every: i64) -> i64 {
     let steps = (end - next) / every + 1;
     next.saturating_add(steps.saturating_mul(every))
-}
-
-/// Which snapshots carry the spectra at every kept bin (for spectra.csv,
-/// which shows the whole record so far).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SpectraEvery {
-    /// Every update (the daemon, a replay at a set speed).
-    Update,
-    /// The final, cumulative snapshot only: a replay at full speed writes
-    /// spectra.csv once, at the end.
-    End,
 }
 
 /// The largest segment (all channels, in bytes) the worker is handed to

@@ -11,9 +11,9 @@ use std::sync::mpsc::{Receiver, SyncSender};
 use crate::format::response::ChannelResponses;
 use crate::pipeline::estimate::{Layout, estimate};
 use crate::pipeline::rolling::Rolling;
+use crate::pipeline::snapshot::{Snapshot, SnapshotKind, SpectraEvery};
 use crate::pipeline::spectra::{CsdMatrix, CsdSum, Spectrum, Transformer};
 use crate::pipeline::spill::SpillAt;
-use crate::pipeline::{Snapshot, SnapshotKind, SpectraEvery};
 
 /// What the worker is asked to do, in order.
 pub(super) enum Work {
