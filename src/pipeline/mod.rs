@@ -7,6 +7,7 @@
 //! so the two cores share the work. Updates come back in order.
 
 pub mod align;
+mod copy32;
 pub mod estimate;
 mod fastsum;
 pub mod frame;

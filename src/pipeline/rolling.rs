@@ -5,9 +5,8 @@
 
 use std::collections::VecDeque;
 
-use super::spectra::{
-    CsdSum, Spectrum, add_products, channel_bins, fold_products, pair_bins, pair_index,
-};
+use super::copy32::{Copy32, fold_copies};
+use super::spectra::{CsdSum, Spectrum, add_products, fold_products, pair_index};
 use super::spill::{Recompute, SpillAt};
 
 /// The sums a pipeline keeps over its segments:
@@ -56,82 +55,6 @@ pub struct Rolling {
     /// Times the window started again, empty, in memory: its samples on
     /// disk could not be written or read.
     pub restarts: u64,
-}
-
-/// A copy of a segment's transforms at the window's bins in f32: half the
-/// memory of f64. Its products are summed in f64, and the window takes
-/// out the very products it put in, so the window is the exact sum over
-/// its segments of slightly rounded transforms. Rounding each to f32 moves
-/// it by 2^-24 of itself, and a noise floor far below the motion by more:
-/// at 61 dB SNR the multi-axis floors by 1e-5 of themselves, their 90 %
-/// bounds by 4e-4 (`tests/integration/precision.rs`; more at higher SNRs,
-/// see `docs/performance.md`). So it is asked for, never the default.
-#[derive(Debug, Clone, Default)]
-pub struct Copy32 {
-    re: Vec<f32>,
-    im: Vec<f32>,
-}
-
-impl Copy32 {
-    fn narrow_from(&mut self, x: &Spectrum, channels: usize, bins: usize) {
-        let stride = x.re.len() / channels;
-        self.re.clear();
-        self.im.clear();
-        self.re.reserve_exact(channels * bins);
-        self.im.reserve_exact(channels * bins);
-        for a in 0..channels {
-            let (re, im) = channel_bins(x, a, stride, 0, bins);
-            self.re.extend(re.iter().map(|&v| v as f32));
-            self.im.extend(im.iter().map(|&v| v as f32));
-        }
-    }
-}
-
-/// `window += P(new) - P(old)` (only `+ P(new)` while it fills) and
-/// `interval += P(new)` if given, P the outer products of f32 copies, in
-/// f64.
-fn fold_copies(
-    new: &Copy32,
-    old: Option<&Copy32>,
-    window: &mut CsdSum,
-    mut interval: Option<&mut CsdSum>,
-) {
-    let (c, bins) = (window.channels, window.bins);
-    let f = |x: &[f32], k: usize| x[k] as f64;
-    let mut p = 0;
-    for a in 0..c {
-        let ra = a * bins..(a + 1) * bins;
-        let (nar, nai) = (&new.re[ra.clone()], &new.im[ra.clone()]);
-        for b in a..c {
-            let rb = b * bins..(b + 1) * bins;
-            let (nbr, nbi) = (&new.re[rb.clone()], &new.im[rb.clone()]);
-            let (wr, wi) = pair_bins(window, p, 0, bins);
-            let mut int = interval.as_deref_mut().map(|i| pair_bins(i, p, 0, bins));
-            let old = old.map(|o| {
-                let (a, b) = (ra.clone(), rb.clone());
-                (&o.re[a.clone()], &o.im[a], &o.re[b.clone()], &o.im[b])
-            });
-            for k in 0..bins {
-                let nr = f(nar, k) * f(nbr, k) + f(nai, k) * f(nbi, k);
-                let ni = f(nai, k) * f(nbr, k) - f(nar, k) * f(nbi, k);
-                if let Some((ir, ii)) = &mut int {
-                    ir[k] += nr;
-                    ii[k] += ni;
-                }
-                match old {
-                    Some((oar, oai, obr, obi)) => {
-                        wr[k] += nr - (f(oar, k) * f(obr, k) + f(oai, k) * f(obi, k));
-                        wi[k] += ni - (f(oai, k) * f(obr, k) - f(oar, k) * f(obi, k));
-                    }
-                    None => {
-                        wr[k] += nr;
-                        wi[k] += ni;
-                    }
-                }
-            }
-            p += 1;
-        }
-    }
 }
 
 /// A leaving segment this much louder than the window, in any bin, makes
@@ -245,7 +168,7 @@ impl Rolling {
                 }
             },
             (true, None) => {
-                let e = std::io::Error::other("the newest segment's could not be written");
+                let e = std::io::Error::other("the newest segment's samples could not be written");
                 self.restart_in_memory(&e);
                 self.push(spectrum)
             }
@@ -413,10 +336,7 @@ impl Rolling {
         self.interval.count += 1;
         self.total.count += 1;
         if let Some(old) = old {
-            if self.outweighs_window(|a, k| {
-                let (re, im) = (old.re[a * bins + k] as f64, old.im[a * bins + k] as f64);
-                re * re + im * im
-            }) {
+            if self.outweighs_window(|a, k| old.power(bins, a, k)) {
                 self.resum();
             }
             self.spare32 = Some(old);
