@@ -89,15 +89,7 @@ fn a_daemon_with_its_window_on_disk_writes_the_records_of_one_in_memory() {
     )
     .unwrap();
     let out = tmp.path().join("replayed");
-    let o = huddle(&[
-        "replay",
-        rec.to_str().unwrap(),
-        "--config",
-        memory.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_with_config(&rec, &memory, &out);
     let replayed: Vec<Value> = std::fs::read_to_string(out.join("estimates.jsonl"))
         .unwrap()
         .lines()

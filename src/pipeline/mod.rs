@@ -68,8 +68,6 @@ pub struct Pipeline {
     chunk: AlignedChunk,
     segmenter: Segmenter,
     transformer: Transformer,
-    /// Start positions of the segments in the rolling window.
-    rolling_starts: VecDeque<i64>,
     first_segment: Option<i64>,
     last_segment: Option<i64>,
     update_every: i64,
@@ -258,7 +256,6 @@ impl Pipeline {
             chunk: AlignedChunk::default(),
             segmenter: Segmenter::new(s.segment_len, s.overlap, channels),
             transformer,
-            rolling_starts: VecDeque::new(),
             first_segment: None,
             last_segment: None,
             update_every: ((s.update_every_s * config.sample_rate_hz).round() as i64).max(1),
@@ -502,7 +499,6 @@ impl Pipeline {
     /// Cuts, transforms and hands over the segments rows `rows` of
     /// `chunk` complete.
     fn segment_rows(&mut self, chunk: &AlignedChunk, rows: std::ops::Range<usize>) {
-        let capacity = self.config.spectra.average_segments;
         let mut segments = Vec::new();
         let (transformer, spare, spare_prepared) =
             (&mut self.transformer, &self.spare, &self.spare_prepared);
@@ -560,10 +556,6 @@ impl Pipeline {
             self.send(work);
             let interval = self.interval.get_or_insert((start, start + len));
             interval.1 = start + len;
-            self.rolling_starts.push_back(start);
-            if self.rolling_starts.len() > capacity {
-                self.rolling_starts.pop_front();
-            }
             self.first_segment.get_or_insert(start);
             self.last_segment = Some(start);
         }
@@ -592,13 +584,13 @@ impl Pipeline {
     }
 
     fn request_rolling(&mut self) {
-        let (Some(&first), Some(&last)) = (self.rolling_starts.front(), self.rolling_starts.back())
-        else {
+        let Some(last) = self.last_segment else {
             return;
         };
         let len = self.config.spectra.segment_len as i64;
         self.send(Work::Snapshot(Request {
-            start: first,
+            // The worker, which holds the window, knows its first segment.
+            start: last,
             end: last + len,
             kind: SnapshotKind::Rolling,
             segments_dropped: self.segmenter.dropped(),

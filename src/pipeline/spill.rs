@@ -168,14 +168,18 @@ impl SpillWriter {
         };
         self.bytes.clear();
         self.bytes.reserve((len - skip) * c * 8);
-        let parts: Vec<(&[f64], &[f64])> = (0..c).map(|ch| seg.channel(ch)).collect();
-        for i in skip..len {
-            for (older, newer) in &parts {
-                let v = match older.get(i) {
-                    Some(v) => *v,
-                    None => newer[i - older.len()],
-                };
-                self.bytes.extend_from_slice(&v.to_le_bytes());
+        // Every channel is split into its older and newer slice at the
+        // same place: the frames from each, in turn.
+        let (older, newer): (Vec<&[f64]>, Vec<&[f64]>) = (0..c).map(|ch| seg.channel(ch)).unzip();
+        let split = older[0].len();
+        for (slices, rows) in [
+            (&older, skip.min(split)..split),
+            (&newer, skip.saturating_sub(split)..len - split),
+        ] {
+            for i in rows {
+                for s in slices.iter() {
+                    self.bytes.extend_from_slice(&s[i].to_le_bytes());
+                }
             }
         }
         let head = self.head + (len - skip) as u64;

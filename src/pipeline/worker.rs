@@ -122,8 +122,9 @@ impl Worker {
                         )
                     }
                 };
-                // The window's own oldest segment: the same as asked, unless
-                // a window on disk had to start again.
+                // The window's own oldest segment (the pipeline does not
+                // keep the window's starts: a window on disk that had to
+                // start again holds fewer than it sent).
                 let start = match r.kind {
                     SnapshotKind::Rolling => self.rolling.oldest_start().unwrap_or(r.start),
                     _ => r.start,

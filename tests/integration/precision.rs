@@ -8,7 +8,7 @@
 //! record's sums, kept in f64) not at all. That is short of issue #25's
 //! 1e-4 for every number, so f32 is asked for, never the default.
 
-use crate::common::{bundled_scenario, huddle, simulate, stderr};
+use crate::common::{bundled_scenario, replay_with_config, simulate};
 
 fn records(out: &std::path::Path) -> Vec<serde_json::Value> {
     std::fs::read_to_string(out.join("estimates.jsonl"))
@@ -99,15 +99,7 @@ fn an_f32_window_moves_the_rolling_records_by_at_most_1e_4() {
         assert_ne!(text, config);
         std::fs::write(&cfg, text).unwrap();
         let out = tmp.path().join(precision);
-        let o = huddle(&[
-            "replay",
-            fixture.to_str().unwrap(),
-            "--config",
-            cfg.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", stderr(&o));
+        replay_with_config(&fixture, &cfg, &out);
         outs.push(out);
     }
     let (a, b) = (records(&outs[0]), records(&outs[1]));

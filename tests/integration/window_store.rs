@@ -9,7 +9,7 @@
 
 use std::path::Path;
 
-use crate::common::{bundled_scenario, huddle, simulate, stderr, stdout};
+use crate::common::{bundled_scenario, huddle, replay_with_config, simulate, stderr, stdout};
 
 const OUTPUTS: [&str; 3] = ["estimates.jsonl", "spectra.csv", "noise-history.jsonl"];
 
@@ -45,15 +45,7 @@ fn replay(fixture: &Path, tmp: &Path, store: &str, gated: bool) -> std::path::Pa
     let cfg = tmp.join(format!("{name}.toml"));
     std::fs::write(&cfg, text).unwrap();
     let out = tmp.join(name);
-    let o = huddle(&[
-        "replay",
-        fixture.to_str().unwrap(),
-        "--config",
-        cfg.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = replay_with_config(fixture, &cfg, &out);
     assert!(!stderr(&o).contains("window"), "{}", stderr(&o));
     out
 }

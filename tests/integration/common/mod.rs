@@ -31,6 +31,20 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// `huddle replay FIXTURE --config CONFIG --out OUT`, checked to succeed.
+pub fn replay_with_config(fixture: &Path, config: &Path, out: &Path) -> Output {
+    let o = huddle(&[
+        "replay",
+        fixture.to_str().unwrap(),
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "replay failed: {}", stderr(&o));
+    o
+}
+
 /// The bundled scenario (config/scenario.toml) with each line that starts
 /// with one of `with`'s keys replaced by its text.
 pub fn bundled_scenario(with: &[(&str, &str)]) -> String {
