@@ -363,7 +363,7 @@ pub struct CsdSum {
 
 /// Whether to run the accumulation kernels compiled for AVX2 and FMA: they
 /// are most of the work and vectorise twice as wide (checked once).
-fn wide_simd() -> bool {
+pub(crate) fn wide_simd() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         static WIDE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
@@ -735,6 +735,19 @@ impl CsdMatrix {
                 }
             }
         }
+    }
+
+    /// S_ab (a <= b) at bins `k .. k + 4`, real and imaginary parts: a
+    /// group of neighbouring bins for the estimators' four-lane kernels.
+    #[inline]
+    pub(crate) fn lanes(&self, k: usize, a: usize, b: usize) -> ([f64; 4], [f64; 4]) {
+        debug_assert!(a <= b);
+        let i = self.offsets[a * self.channels + b] + k;
+        let four = |v: &[f64]| -> [f64; 4] {
+            let v = &v[i..i + 4];
+            [v[0], v[1], v[2], v[3]]
+        };
+        (four(&self.re), four(&self.im))
     }
 
     /// S_ab at bin k, unit^2/Hz.

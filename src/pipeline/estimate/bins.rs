@@ -6,7 +6,9 @@
 use nalgebra::Matrix3;
 use rustfft::num_complex::Complex64;
 
+use super::groups::{Group, groups_serve, pass_one_group};
 use super::kernels::{Bin, PairInverse, noise_with, pair_inverse, sleeman};
+use super::lanes::{L, Tile4};
 use super::response::{ResponsePlan, response_plan, response_terms};
 use super::{ILL_CONDITIONED, Layout};
 use crate::pipeline::spectra::CsdMatrix;
@@ -157,6 +159,7 @@ pub(super) struct PassOne {
     pub(super) good: Vec<Vec<(usize, Matrix3<Complex64>)>>,
 }
 
+#[allow(clippy::too_many_arguments)]
 pub(super) fn pass_one(
     m: &CsdMatrix,
     layout: &Layout,
@@ -165,6 +168,7 @@ pub(super) fn pass_one(
     fit_bins: &[usize],
     chunk: &[usize],
     tile: &mut Vec<Complex64>,
+    groups: bool,
 ) -> PassOne {
     let (channels, sensors) = (layout.channels(), layout.sensors.len());
     let mut out = PassOne {
@@ -177,29 +181,59 @@ pub(super) fn pass_one(
         cond: f64::INFINITY,
     };
     let mut inverses = vec![unset; plan.inverses.len()];
+    // Bin by bin: the bins `bins`, whose rows start at `first`.
+    let mut by_bin =
+        |out: &mut PassOne, bins: &[usize], first: usize, tile: &mut Vec<Complex64>| {
+            let mut at = first;
+            for_each_bin(m, bins, tile, |bin, k| {
+                for (x, &(oj, ok, n)) in inverses.iter_mut().zip(&plan.inverses) {
+                    *x = match n {
+                        2 => pair_inverse::<2>(bin, oj, ok),
+                        _ => pair_inverse::<3>(bin, oj, ok),
+                    };
+                }
+                let row = &mut out.rows[at * channels * ROW..(at + 1) * channels * ROW];
+                let ill = &mut out.ill[at * sensors..(at + 1) * sensors];
+                estimate_bin(bin, layout, plan, &inverses, row, ill);
+                at += 1;
+                if fit_bins.binary_search(&k).is_err() {
+                    return;
+                }
+                for (response, good) in plan.responses.iter().zip(&mut out.good) {
+                    let Some(p) = response else { continue };
+                    let noise = |a: usize| plan.has_multi[a].then(|| row[a * ROW + MULTI]);
+                    if let Some(x) = response_terms(bin, k, p, psd, noise) {
+                        good.push((k, x));
+                    }
+                }
+            });
+        };
+    // Four neighbouring bins at a time where they can be (see groups.rs).
+    let groups = groups && groups_serve(plan);
+    let (mut t4, mut inv4) = (Tile4::new(), Vec::new());
+    let width = channels * ROW;
     let mut at = 0;
-    for_each_bin(m, chunk, tile, |bin, k| {
-        for (x, &(oj, ok, n)) in inverses.iter_mut().zip(&plan.inverses) {
-            *x = match n {
-                2 => pair_inverse::<2>(bin, oj, ok),
-                _ => pair_inverse::<3>(bin, oj, ok),
-            };
+    while at < chunk.len() {
+        let k = chunk[at];
+        if !(groups && at + L <= chunk.len() && chunk[at + L - 1] == k + L - 1) {
+            by_bin(&mut out, &chunk[at..at + 1], at, tile);
+            at += 1;
+            continue;
         }
-        let row = &mut out.rows[at * channels * ROW..(at + 1) * channels * ROW];
-        let ill = &mut out.ill[at * sensors..(at + 1) * sensors];
-        estimate_bin(bin, layout, plan, &inverses, row, ill);
-        at += 1;
-        if fit_bins.binary_search(&k).is_err() {
-            return;
+        t4.load(m, k);
+        let fit = std::array::from_fn(|l| fit_bins.binary_search(&(k + l)).is_ok());
+        let group = Group {
+            rows: &mut out.rows[at * width..(at + L) * width],
+            ill: &mut out.ill[at * sensors..(at + L) * sensors],
+            good: &mut out.good,
+        };
+        if !pass_one_group(&t4, k, layout, plan, &mut inv4, psd, fit, group) {
+            out.rows[at * width..(at + L) * width].fill(f64::NAN);
+            out.ill[at * sensors..(at + L) * sensors].fill(false);
+            by_bin(&mut out, &chunk[at..at + L], at, tile);
         }
-        for (response, good) in plan.responses.iter().zip(&mut out.good) {
-            let Some(p) = response else { continue };
-            let noise = |a: usize| plan.has_multi[a].then(|| row[a * ROW + MULTI]);
-            if let Some(x) = response_terms(bin, k, p, psd, noise) {
-                good.push((k, x));
-            }
-        }
-    });
+        at += L;
+    }
     out
 }
 

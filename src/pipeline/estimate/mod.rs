@@ -11,7 +11,10 @@
 //! same channel count (multi-axis, relative response).
 
 mod bins;
+mod groups;
 mod kernels;
+mod lanes;
+mod quad;
 mod response;
 mod rotated;
 
@@ -340,6 +343,18 @@ pub enum Fit<'a> {
 
 /// As [`estimate`], with the relative responses from `fit`.
 pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: Fit) -> Estimates {
+    estimate_in(m, layout, wanted, fit, true)
+}
+
+/// [`estimate_with`], four neighbouring bins at a time where `groups`
+/// (the same bits either way; the tests compare the two).
+fn estimate_in(
+    m: Arc<CsdMatrix>,
+    layout: &Layout,
+    wanted: &[usize],
+    fit: Fit,
+    groups: bool,
+) -> Estimates {
     let fit_bins: &[usize] = match &fit {
         Fit::Over(bins) => bins,
         Fit::Given(_) => &[],
@@ -370,7 +385,7 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
     let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
         plan.responses.iter().map(|_| Vec::new()).collect();
     let parts = over_chunks(wanted, plan.work(wanted.len()), |chunk, tile| {
-        pass_one(&m, layout, &plan, &psd, fit_bins, chunk, tile)
+        pass_one(&m, layout, &plan, &psd, fit_bins, chunk, tile, groups)
     });
     let sensors = layout.sensors.len();
     for (chunk, part) in parts {
@@ -460,8 +475,15 @@ pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: 
             })
             .collect(),
     };
-    let (three_channel_rotated, three_channel_rotated_var) =
-        rotated_three_channel(&m, layout, wanted, multi_pairs, &relative, k_eff, three_f);
+    let (three_channel_rotated, three_channel_rotated_var) = rotated_three_channel(
+        &m,
+        layout,
+        wanted,
+        multi_pairs,
+        &relative,
+        (k_eff, three_f),
+        groups,
+    );
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,

@@ -8,6 +8,8 @@ use rustfft::num_complex::Complex64;
 
 use super::bins::{for_each_bin, over_chunks};
 use super::kernels::{Bin, sleeman};
+use super::lanes::{C4, F4, L, Tile4};
+use super::quad::sleeman4;
 use super::{Layout, RelativeResponse};
 use crate::pipeline::spectra::CsdMatrix;
 
@@ -20,6 +22,14 @@ pub(super) struct Partners {
     i_x: Vec<Complex64>,
     x_i: Vec<Complex64>,
     x_x: Vec<Complex64>,
+}
+
+/// [`Partners`] for four bins at once.
+#[derive(Default)]
+struct Partners4 {
+    i_x: Vec<C4>,
+    x_i: Vec<C4>,
+    x_x: Vec<C4>,
 }
 
 /// The three-channel estimate of every channel of sensor i with the
@@ -93,6 +103,101 @@ pub(super) fn rotated_bin(
     (est, prod)
 }
 
+/// [`rotated_bin`] at four neighbouring bins (the matrices in `t`), on
+/// the four-lane kernels: the same sums in the same order, so each lane
+/// is its bin's bits.
+#[inline(always)]
+fn rotated_group(
+    t: &Tile4,
+    layout: &Layout,
+    (i, pairs, partners): (usize, &[(usize, usize)], &[usize]),
+    turn: &[Matrix3<f64>],
+    scratch: &mut Partners4,
+) -> ([F4; 3], [F4; 3]) {
+    let n = layout.sensors[i].channels.len();
+    let offset = |x: usize| layout.sensors[x].offset;
+    let oi = offset(i);
+    let zero = C4::default();
+    let size = layout.sensors.len() * 3;
+    for v in [&mut scratch.i_x, &mut scratch.x_i, &mut scratch.x_x] {
+        v.resize(size, zero);
+    }
+    let len = F4::splat(pairs.len() as f64);
+    let (mut est, mut prod) = ([F4::default(); 3], [F4::default(); 3]);
+    for c in 0..n {
+        for &x in partners {
+            let (ox, tx) = (offset(x), turn[x].row(c));
+            let (mut i_x, mut x_i, mut x_x) = (zero, zero, zero);
+            for q in 0..n {
+                let w = F4::splat(tx[q]);
+                i_x = i_x + t.get(oi + c, ox + q).scale(w);
+                x_i = x_i + t.get(ox + q, oi + c).scale(w);
+                for r in 0..n {
+                    x_x = x_x + t.get(ox + q, ox + r).scale(F4::splat(tx[q] * tx[r]));
+                }
+            }
+            scratch.i_x[x * 3 + c] = i_x;
+            scratch.x_i[x * 3 + c] = x_i;
+            scratch.x_x[x * 3 + c] = x_x;
+        }
+        let a_a = t.get(oi + c, oi + c);
+        for &(j, k) in pairs {
+            let (oj, ok) = (offset(j), offset(k));
+            let (tj, tk) = (turn[j].row(c), turn[k].row(c));
+            let mut d_b = zero;
+            for q in 0..n {
+                for r in 0..n {
+                    d_b = d_b + t.get(ok + q, oj + r).scale(F4::splat(tk[q] * tj[r]));
+                }
+            }
+            let a_b = scratch.i_x[j * 3 + c];
+            let d_a = scratch.x_i[k * 3 + c];
+            let (b_b, d_d) = (scratch.x_x[j * 3 + c], scratch.x_x[k * 3 + c]);
+            let get = |x: usize, y: usize| match (x, y) {
+                (0, 0) => a_a,
+                (0, 1) => a_b,
+                (1, 0) => a_b.conj(),
+                (2, 0) => d_a,
+                (0, 2) => d_a.conj(),
+                (2, 1) => d_b,
+                (1, 2) => d_b.conj(),
+                (2, 2) => d_d,
+                _ => b_b,
+            };
+            let (v, p) = sleeman4(get, 0, 1, 2);
+            est[c] = est[c] + v / len;
+            prod[c] = prod[c] + p / len;
+        }
+    }
+    (est, prod)
+}
+
+/// [`rotated_group`] compiled for AVX2 where the CPU has it.
+fn rotated_group_best(
+    t: &Tile4,
+    layout: &Layout,
+    sensor: (usize, &[(usize, usize)], &[usize]),
+    turn: &[Matrix3<f64>],
+    scratch: &mut Partners4,
+) -> ([F4; 3], [F4; 3]) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::pipeline::spectra::wide_simd() {
+        #[target_feature(enable = "avx2,fma")]
+        fn wide(
+            t: &Tile4,
+            layout: &Layout,
+            sensor: (usize, &[(usize, usize)], &[usize]),
+            turn: &[Matrix3<f64>],
+            scratch: &mut Partners4,
+        ) -> ([F4; 3], [F4; 3]) {
+            rotated_group(t, layout, sensor, turn, scratch)
+        }
+        // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
+        return unsafe { wide(t, layout, sensor, turn, scratch) };
+    }
+    rotated_group(t, layout, sensor, turn, scratch)
+}
+
 /// The de-rotated three-channel estimate at the bins `wanted`, for every
 /// sensor whose multi-axis partners all have a relative response (the
 /// first sensor's is the identity), bias-corrected by `factor` like the
@@ -104,8 +209,8 @@ pub(super) fn rotated_three_channel(
     wanted: &[usize],
     multi_pairs: &[Vec<(usize, usize)>],
     relative: &[Option<RelativeResponse>],
-    k_eff: f64,
-    factor: f64,
+    (k_eff, factor): (f64, f64),
+    groups: bool,
 ) -> (Vec<Option<Vec<f64>>>, Vec<Option<Vec<f64>>>) {
     let channels = layout.channels();
     let bins = m.bins().min(wanted.iter().max().map_or(0, |k| k + 1));
@@ -178,26 +283,49 @@ pub(super) fn rotated_three_channel(
     let parts = over_chunks(wanted, work, |chunk, tile| {
         let mut rows = vec![f64::NAN; chunk.len() * 2 * width];
         let mut scratch = Partners::default();
+        let (mut t4, mut scratch4) = (Tile4::new(), Partners4::default());
         let mut at = 0;
-        for_each_bin(m, chunk, tile, |bin, _| {
-            let row = &mut rows[at * 2 * width..(at + 1) * 2 * width];
-            let mut x = 0;
-            for r in &sensors {
-                let (v, q) = rotated_bin(
-                    bin,
-                    layout,
-                    (r.i, &multi_pairs[r.i], &r.partners),
-                    &r.t,
-                    &mut scratch,
-                );
-                for c in 0..r.e.len() {
-                    row[x] = v[c];
-                    row[width + x] = q[c];
-                    x += 1;
+        while at < chunk.len() {
+            let k = chunk[at];
+            if groups && at + L <= chunk.len() && chunk[at + L - 1] == k + L - 1 {
+                // Four neighbouring bins at once.
+                t4.load(m, k);
+                let mut x = 0;
+                for r in &sensors {
+                    let sensor = (r.i, &multi_pairs[r.i][..], &r.partners[..]);
+                    let (v, q) = rotated_group_best(&t4, layout, sensor, &r.t, &mut scratch4);
+                    for c in 0..r.e.len() {
+                        for l in 0..L {
+                            let row = &mut rows[(at + l) * 2 * width..(at + l + 1) * 2 * width];
+                            row[x] = v[c].0[l];
+                            row[width + x] = q[c].0[l];
+                        }
+                        x += 1;
+                    }
                 }
+                at += L;
+                continue;
             }
+            for_each_bin(m, &chunk[at..at + 1], tile, |bin, _| {
+                let row = &mut rows[at * 2 * width..(at + 1) * 2 * width];
+                let mut x = 0;
+                for r in &sensors {
+                    let (v, q) = rotated_bin(
+                        bin,
+                        layout,
+                        (r.i, &multi_pairs[r.i], &r.partners),
+                        &r.t,
+                        &mut scratch,
+                    );
+                    for c in 0..r.e.len() {
+                        row[x] = v[c];
+                        row[width + x] = q[c];
+                        x += 1;
+                    }
+                }
+            });
             at += 1;
-        });
+        }
         rows
     });
     for (chunk, rows) in parts {
