@@ -8,7 +8,7 @@
 use nalgebra::Matrix3;
 use rustfft::num_complex::Complex64;
 
-use super::bins::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
+use super::bin_plan::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
 use super::lanes::{C4, F4, L, Tile4};
 use super::quad::{Inverse4, noise4, pair_inverse4, response4, sleeman4};
 use super::response::ResponsePlan;

@@ -10,6 +10,7 @@
 //! (j, k) of the other sensors that have the channel (three-channel) or the
 //! same channel count (multi-axis, relative response).
 
+mod bin_plan;
 mod bins;
 mod groups;
 mod kernels;
@@ -28,7 +29,8 @@ use crate::config::Config;
 use crate::format::wire::WireFormat;
 use crate::pipeline::frame::Frame;
 use crate::pipeline::spectra::CsdMatrix;
-use bins::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO, over_chunks, pass_one};
+use bin_plan::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
+use bins::{over_chunks, pass_one};
 use response::fit_response;
 use rotated::rotated_three_channel;
 

@@ -286,8 +286,8 @@ pub(super) fn sleeman4(s: impl Fn(usize, usize) -> C4, a: usize, b: usize, d: us
 mod tests {
     use super::super::kernels::{Bin, noise_with, pair_inverse, response_bin, sleeman};
     use super::*;
-    use rustfft::num_complex::Complex64;
     use rand::{RngExt, SeedableRng};
+    use rustfft::num_complex::Complex64;
 
     fn bits(v: f64) -> u64 {
         if v.is_nan() {
