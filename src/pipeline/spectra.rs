@@ -233,8 +233,24 @@ impl Transformer {
         }
     }
 
-    /// Detrends and windows channel `ch` of a segment into `input`.
+    /// Detrends and windows channel `ch` of a segment into `input`
+    /// (compiled for AVX2 where the CPU has it: the same operations on
+    /// each sample, twice as wide).
     fn prepare_channel(&self, seg: &Segment, ch: usize, input: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if wide_simd() {
+            #[target_feature(enable = "avx2,fma")]
+            fn wide(t: &Transformer, seg: &Segment, ch: usize, input: &mut [f64]) {
+                t.prepare_channel_kernel(seg, ch, input)
+            }
+            // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
+            return unsafe { wide(self, seg, ch, input) };
+        }
+        self.prepare_channel_kernel(seg, ch, input)
+    }
+
+    #[inline(always)]
+    fn prepare_channel_kernel(&self, seg: &Segment, ch: usize, input: &mut [f64]) {
         let len = self.window.len();
         let (older, newer) = seg.channel(ch);
         debug_assert_eq!(older.len() + newer.len(), len);
@@ -286,32 +302,49 @@ impl Transformer {
             .expect("buffers are sized by the plan");
         let re = &mut out.re[ch * bins..(ch + 1) * bins];
         let im = &mut out.im[ch * bins..(ch + 1) * bins];
-        let SpectraGrid { dense, step, kept } = self.grid;
-        let kept_bins = &self.output[..kept];
-        // Contiguous bins in a loop that vectorises: a chained or
-        // `step_by` iterator was a branch or a division per bin.
-        let contiguous = if step == 1 { kept } else { dense };
-        let (re_dense, re_stepped) = re.split_at_mut(contiguous);
-        let (im_dense, im_stepped) = im.split_at_mut(contiguous);
-        for ((r, i), x) in re_dense
-            .iter_mut()
-            .zip(im_dense)
-            .zip(&kept_bins[..contiguous])
-        {
-            *r = x.re;
-            *i = x.im;
+        let energy = self.energy.as_mut().map(|e| &mut e[ch]);
+        #[cfg(target_arch = "x86_64")]
+        if wide_simd() {
+            #[target_feature(enable = "avx2,fma")]
+            fn wide(grid: SpectraGrid, x: &[Complex64], re: &mut [f64], im: &mut [f64], e: Option<&mut f64>) {
+                keep_bins(grid, x, re, im, e)
+            }
+            // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
+            return unsafe { wide(self.grid, &self.output, re, im, energy) };
         }
-        let stepped = kept_bins[contiguous..].iter().step_by(step);
-        for ((r, i), x) in re_stepped.iter_mut().zip(im_stepped).zip(stepped) {
-            *r = x.re;
-            *i = x.im;
-        }
-        if let Some(energy) = &mut self.energy {
-            energy[ch] = kept_bins[1..]
-                .iter()
-                .map(|x| x.re * x.re + x.im * x.im)
-                .sum();
-        }
+        keep_bins(self.grid, &self.output, re, im, energy)
+    }
+}
+
+/// The grid's bins of a transform `x`, split into their real and
+/// imaginary parts; and its energy over every kept bin but DC, if asked.
+#[inline(always)]
+fn keep_bins(grid: SpectraGrid, x: &[Complex64], re: &mut [f64], im: &mut [f64], energy: Option<&mut f64>) {
+    let SpectraGrid { dense, step, kept } = grid;
+    let kept_bins = &x[..kept];
+    // Contiguous bins in a loop that vectorises: a chained or
+    // `step_by` iterator was a branch or a division per bin.
+    let contiguous = if step == 1 { kept } else { dense };
+    let (re_dense, re_stepped) = re.split_at_mut(contiguous);
+    let (im_dense, im_stepped) = im.split_at_mut(contiguous);
+    for ((r, i), x) in re_dense
+        .iter_mut()
+        .zip(im_dense)
+        .zip(&kept_bins[..contiguous])
+    {
+        *r = x.re;
+        *i = x.im;
+    }
+    let stepped = kept_bins[contiguous..].iter().step_by(step);
+    for ((r, i), x) in re_stepped.iter_mut().zip(im_stepped).zip(stepped) {
+        *r = x.re;
+        *i = x.im;
+    }
+    if let Some(energy) = energy {
+        *energy = kept_bins[1..]
+            .iter()
+            .map(|x| x.re * x.re + x.im * x.im)
+            .sum();
     }
 }
 
@@ -739,7 +772,7 @@ impl CsdMatrix {
 
     /// S_ab (a <= b) at bins `k .. k + 4`, real and imaginary parts: a
     /// group of neighbouring bins for the estimators' four-lane kernels.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn lanes(&self, k: usize, a: usize, b: usize) -> ([f64; 4], [f64; 4]) {
         debug_assert!(a <= b);
         let i = self.offsets[a * self.channels + b] + k;

@@ -630,7 +630,15 @@ fn spectra_rows(layout: &Layout, e: &Estimates) -> String {
     // Shortest round-trip digits, several times faster than `{:e}`, which
     // matters when the file is rewritten at every update.
     let rows = |bins: std::ops::Range<usize>| {
-        let mut out = String::with_capacity(bins.len() * (cols.len() + 1) * 24);
+        // Up to 24 bytes a field (a comma, a sign and 17 digits with an
+        // exponent): grown by doubling, the text was copied three times.
+        let fields: usize = (cols.iter())
+            .map(|(_, c)| match c {
+                Column::Plain(_) => 1,
+                Column::Estimate(..) => 3,
+            })
+            .sum();
+        let mut out = String::with_capacity(bins.len() * (fields + 1) * 24);
         let mut digits = zmij::Buffer::new();
         let mut field = |out: &mut String, x: Option<f64>| {
             out.push(',');

@@ -78,7 +78,13 @@ pub(super) fn pass_one(
     let mut out = PassOne {
         rows: vec![f64::NAN; chunk.len() * channels * ROW],
         ill: vec![false; chunk.len() * sensors],
-        good: plan.responses.iter().map(|_| Vec::new()).collect(),
+        // Every bin may give a term: reserved, not grown by copying.
+        good: (plan.responses.iter())
+            .map(|p| match p {
+                Some(_) if !fit_bins.is_empty() => Vec::with_capacity(chunk.len()),
+                _ => Vec::new(),
+            })
+            .collect(),
     };
     let unset = PairInverse {
         inv: None,

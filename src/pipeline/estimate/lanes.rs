@@ -271,12 +271,28 @@ impl Tile4 {
         }
     }
 
-    /// Bins `k .. k + 4` of `m`.
+    /// Bins `k .. k + 4` of `m` (compiled for AVX2 where the CPU has it).
     pub(super) fn load(&mut self, m: &CsdMatrix, k: usize) {
+        #[cfg(target_arch = "x86_64")]
+        if crate::pipeline::spectra::wide_simd() {
+            #[target_feature(enable = "avx2,fma")]
+            fn wide(t: &mut Tile4, m: &CsdMatrix, k: usize) {
+                t.load_kernel(m, k)
+            }
+            // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
+            return unsafe { wide(self, m, k) };
+        }
+        self.load_kernel(m, k)
+    }
+
+    #[inline(always)]
+    fn load_kernel(&mut self, m: &CsdMatrix, k: usize) {
         let c = m.channels();
-        self.c = c;
-        self.s.clear();
-        self.s.resize(c * c, C4::default());
+        if self.c != c || self.s.len() != c * c {
+            self.c = c;
+            self.s = vec![C4::default(); c * c];
+        }
+        // Every entry is written below, the upper triangle and its mirror.
         for a in 0..c {
             for b in a..c {
                 let (re, im) = m.lanes(k, a, b);
