@@ -306,7 +306,13 @@ impl Transformer {
         #[cfg(target_arch = "x86_64")]
         if wide_simd() {
             #[target_feature(enable = "avx2,fma")]
-            fn wide(grid: SpectraGrid, x: &[Complex64], re: &mut [f64], im: &mut [f64], e: Option<&mut f64>) {
+            fn wide(
+                grid: SpectraGrid,
+                x: &[Complex64],
+                re: &mut [f64],
+                im: &mut [f64],
+                e: Option<&mut f64>,
+            ) {
                 keep_bins(grid, x, re, im, e)
             }
             // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
@@ -319,7 +325,13 @@ impl Transformer {
 /// The grid's bins of a transform `x`, split into their real and
 /// imaginary parts; and its energy over every kept bin but DC, if asked.
 #[inline(always)]
-fn keep_bins(grid: SpectraGrid, x: &[Complex64], re: &mut [f64], im: &mut [f64], energy: Option<&mut f64>) {
+fn keep_bins(
+    grid: SpectraGrid,
+    x: &[Complex64],
+    re: &mut [f64],
+    im: &mut [f64],
+    energy: Option<&mut f64>,
+) {
     let SpectraGrid { dense, step, kept } = grid;
     let kept_bins = &x[..kept];
     // Contiguous bins in a loop that vectorises: a chained or

@@ -10,7 +10,7 @@ use rustfft::num_complex::Complex64;
 
 use super::bin_plan::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
 use super::lanes::{C4, F4, L, Tile4};
-use super::quad::{Inverse4, noise4, pair_inverse4, response4, sleeman4};
+use super::quad::{Inverse4, add_response4, noise4, pair_inverse4, sleeman4};
 use super::response::ResponsePlan;
 use super::{ILL_CONDITIONED, Layout, RESPONSE_MIN_SNR};
 
@@ -84,15 +84,14 @@ fn pass_one_group_kernel(
 ) -> bool {
     let channels = layout.channels();
     let sensors = layout.sensors.len();
-    inverses.clear();
-    for &(oj, ok, n) in &plan.inverses {
-        let inv = match n {
-            2 => pair_inverse4::<2>(t, oj, ok),
-            _ => pair_inverse4::<3>(t, oj, ok),
+    inverses.resize(plan.inverses.len(), Inverse4::default());
+    for (&(oj, ok, n), inv) in plan.inverses.iter().zip(inverses.iter_mut()) {
+        let found = match n {
+            2 => pair_inverse4::<2>(t, oj, ok, inv),
+            _ => pair_inverse4::<3>(t, oj, ok, inv),
         };
-        match inv {
-            Some(inv) => inverses.push(inv),
-            None => return false,
+        if !found {
+            return false;
         }
     }
     let put = |rows: &mut [f64], a: usize, what: usize, v: F4| {
@@ -206,23 +205,12 @@ fn dominated(
 fn response_sum(t: &Tile4, p: &ResponsePlan) -> Option<[[C4; 3]; 3]> {
     let mut sum = [[C4::default(); 3]; 3];
     for &ot in &p.thirds {
-        match p.n {
-            2 => {
-                let x = response4::<2>(t, p.oi, p.oj, ot)?;
-                for r in 0..2 {
-                    for c in 0..2 {
-                        sum[r][c] = sum[r][c] + x[r][c];
-                    }
-                }
-            }
-            _ => {
-                let x = response4::<3>(t, p.oi, p.oj, ot)?;
-                for r in 0..3 {
-                    for c in 0..3 {
-                        sum[r][c] = sum[r][c] + x[r][c];
-                    }
-                }
-            }
+        let found = match p.n {
+            2 => add_response4::<2>(t, (p.oi, p.oj, ot), &mut sum),
+            _ => add_response4::<3>(t, (p.oi, p.oj, ot), &mut sum),
+        };
+        if !found {
+            return None;
         }
     }
     let len = C4::splat(Complex64::new(p.thirds.len() as f64, 0.0));

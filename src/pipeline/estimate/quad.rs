@@ -13,12 +13,8 @@
 
 use super::lanes::{C4, F4, L, Mask, Tile4, and, any};
 
-/// An LU factorisation of four N x N matrices (nalgebra's `LU`): the
-/// factors in one array, and the row each step swapped in, per lane.
-pub(super) struct Lu4<const N: usize> {
-    lu: [[C4; N]; N],
-    piv: [[usize; L]; N],
-}
+/// The row each step of an LU factorisation swapped in, per lane.
+pub(super) type Pivots<const N: usize> = [[usize; L]; N];
 
 /// Swaps rows `i` and `r` of `m` in the lanes of `swap`.
 #[inline(always)]
@@ -36,17 +32,19 @@ fn is_row(piv: [usize; L], r: usize) -> Mask {
     [piv[0] == r, piv[1] == r, piv[2] == r, piv[3] == r]
 }
 
-/// nalgebra's `LU::new`, with the step of `gauss_step_swap`: the pivot is
-/// the first entry of largest `norm1` at or below the diagonal. None where
-/// a lane's column has no non-zero entry (nalgebra skips the step).
+/// nalgebra's `LU::new` of four N x N matrices, in place, with the step
+/// of `gauss_step_swap`: the pivot is the first entry of largest `norm1`
+/// at or below the diagonal. False where a lane's column has no non-zero
+/// entry (nalgebra skips the step). In place, with no arrays built or
+/// returned: moving them was a tenth of the estimates' time.
 #[inline(always)]
-pub(super) fn lu4<const N: usize>(mut a: [[C4; N]; N]) -> Option<Lu4<N>> {
-    let mut piv = [[0usize; L]; N];
+pub(super) fn lu4<const N: usize>(a: &mut [[C4; N]; N], piv: &mut Pivots<N>) -> bool {
+    let one = C4::one();
     for i in 0..N {
         let mut the_max = a[i][i].norm1();
         let mut the_i = [i; L];
-        for (r, row) in a.iter().enumerate().skip(i + 1) {
-            let val = row[i].norm1();
+        for r in i + 1..N {
+            let val = a[r][i].norm1();
             let m = val.gt(the_max);
             the_max = F4::select(m, val, the_max);
             for l in 0..L {
@@ -59,123 +57,149 @@ pub(super) fn lu4<const N: usize>(mut a: [[C4; N]; N]) -> Option<Lu4<N>> {
         for r in i + 1..N {
             let m = is_row(the_i, r);
             if any(m) {
-                swap_rows(&mut a, i, r, m);
+                swap_rows(a, i, r, m);
             }
         }
         let diag = a[i][i];
         if any(diag.is_zero()) {
-            return None;
+            return false;
         }
-        let inv_diag = C4::one() / diag;
-        for row in a.iter_mut().skip(i + 1) {
-            row[i] = row[i] * inv_diag;
+        let inv_diag = one / diag;
+        for r in i + 1..N {
+            a[r][i] = a[r][i] * inv_diag;
         }
         for c in i + 1..N {
             let minus = -a[i][c];
             for r in i + 1..N {
-                a[r][c] = minus * a[r][i] * C4::one() + C4::one() * a[r][c];
+                a[r][c] = minus * a[r][i] * one + one * a[r][c];
             }
         }
     }
-    Some(Lu4 { lu: a, piv })
+    true
 }
 
-impl<const N: usize> Lu4<N> {
-    /// nalgebra's `LU::solve` for M right-hand sides: the rows permuted,
-    /// then the unit lower and the upper triangular solves. None where a
-    /// lane's U has a zero on its diagonal.
-    #[inline(always)]
-    pub(super) fn solve<const M: usize>(&self, mut b: [[C4; M]; N]) -> Option<[[C4; M]; N]> {
-        let one = C4::one();
-        for i in 0..N {
+/// nalgebra's `LU::solve` for M right-hand sides, in place: the rows
+/// permuted, then the unit lower and the upper triangular solves. False
+/// where a lane's U has a zero on its diagonal.
+#[inline(always)]
+pub(super) fn solve4<const N: usize, const M: usize>(
+    lu: &[[C4; N]; N],
+    piv: &Pivots<N>,
+    b: &mut [[C4; M]; N],
+) -> bool {
+    let one = C4::one();
+    for i in 0..N {
+        for r in i + 1..N {
+            let m = is_row(piv[i], r);
+            if any(m) {
+                swap_rows(b, i, r, m);
+            }
+        }
+    }
+    for k in 0..M {
+        for i in 0..N - 1 {
+            let minus = -(b[i][k] / one);
             for r in i + 1..N {
-                let m = is_row(self.piv[i], r);
-                if any(m) {
-                    swap_rows(&mut b, i, r, m);
-                }
+                b[r][k] = minus * lu[r][i] * one + one * b[r][k];
             }
         }
-        for k in 0..M {
-            for i in 0..N - 1 {
-                let minus = -(b[i][k] / one);
-                for r in i + 1..N {
-                    b[r][k] = minus * self.lu[r][i] * one + one * b[r][k];
-                }
-            }
-        }
-        for k in 0..M {
-            for i in (0..N).rev() {
-                let diag = self.lu[i][i];
-                if any(diag.is_zero()) {
-                    return None;
-                }
-                let coeff = b[i][k] / diag;
-                b[i][k] = coeff;
-                let minus = -coeff;
-                for r in 0..i {
-                    b[r][k] = minus * self.lu[r][i] * one + one * b[r][k];
-                }
-            }
-        }
-        Some(b)
     }
-
-    /// The pivot-ratio estimate of the condition number, per lane, as
-    /// `kernels::pair_inverse` takes it from U's diagonal.
-    pub(super) fn cond(&self) -> [f64; L] {
-        std::array::from_fn(|l| {
-            let (mut max, mut min) = (0.0, f64::INFINITY);
-            for d in 0..N {
-                let p = self.lu[d][d].lane(l).norm();
-                max = f64::max(max, p);
-                min = f64::min(min, p);
+    for k in 0..M {
+        for i in (0..N).rev() {
+            let diag = lu[i][i];
+            if any(diag.is_zero()) {
+                return false;
             }
-            if min > 0.0 { max / min } else { f64::INFINITY }
-        })
+            let coeff = b[i][k] / diag;
+            b[i][k] = coeff;
+            let minus = -coeff;
+            for r in 0..i {
+                b[r][k] = minus * lu[r][i] * one + one * b[r][k];
+            }
+        }
     }
+    true
 }
 
-/// `S_kj^-1` of the sensors at offsets `oj`, `ok` at the group's bins,
-/// padded to 3 x 3 with zeros, and the condition estimate
-/// (`kernels::pair_inverse`); None where a lane's is singular.
-#[derive(Clone, Copy)]
+/// The pivot-ratio estimate of the condition number, per lane, as
+/// `kernels::pair_inverse` takes it from U's diagonal.
+fn cond4<const N: usize>(lu: &[[C4; N]; N]) -> [f64; L] {
+    let mut cond = [0.0; L];
+    for (l, out) in cond.iter_mut().enumerate() {
+        let (mut max, mut min) = (0.0, f64::INFINITY);
+        for d in 0..N {
+            let p = lu[d][d].lane(l).norm();
+            max = f64::max(max, p);
+            min = f64::min(min, p);
+        }
+        *out = if min > 0.0 { max / min } else { f64::INFINITY };
+    }
+    cond
+}
+
+/// `S_kj^-1` of a pair of sensors at the group's bins, padded to 3 x 3
+/// with zeros, and the condition estimate (`kernels::pair_inverse`).
+#[derive(Clone, Copy, Default)]
 pub(super) struct Inverse4 {
     pub(super) inv: [[C4; 3]; 3],
     pub(super) cond: [f64; L],
 }
 
+/// [`Inverse4`] of the sensors at offsets `oj`, `ok`, into `out`; false
+/// where a lane's `S_kj` is singular.
 #[inline(always)]
-pub(super) fn pair_inverse4<const N: usize>(t: &Tile4, oj: usize, ok: usize) -> Option<Inverse4> {
-    let skj: [[C4; N]; N] = std::array::from_fn(|r| std::array::from_fn(|c| t.get(ok + r, oj + c)));
-    let lu = lu4(skj)?;
-    let mut identity = [[C4::default(); N]; N];
-    for (d, row) in identity.iter_mut().enumerate() {
-        row[d] = C4::one();
+pub(super) fn pair_inverse4<const N: usize>(
+    t: &Tile4,
+    oj: usize,
+    ok: usize,
+    out: &mut Inverse4,
+) -> bool {
+    let mut skj = [[C4::default(); N]; N];
+    let mut inv = [[C4::default(); N]; N];
+    for r in 0..N {
+        for c in 0..N {
+            skj[r][c] = t.get(ok + r, oj + c);
+        }
+        inv[r][r] = C4::one();
     }
-    let inv = lu.solve(identity)?;
-    let mut out = Inverse4 {
-        inv: [[C4::default(); 3]; 3],
-        cond: lu.cond(),
-    };
+    let mut piv = [[0; L]; N];
+    if !(lu4(&mut skj, &mut piv) && solve4(&skj, &piv, &mut inv)) {
+        return false;
+    }
+    out.cond = cond4(&skj);
+    out.inv = [[C4::default(); 3]; 3];
     for r in 0..N {
         out.inv[r][..N].copy_from_slice(&inv[r]);
     }
-    Some(out)
+    true
 }
 
 /// `kernels::response_bin`: `A_i A_j^-1` from `S_ik S_jk^-1`, solved as
-/// `S_jk^T X = S_ik^T`; None where a lane's `S_jk` is singular.
+/// `S_jk^T X = S_ik^T`, added to `sum` (as `X^T`); false where a lane's
+/// `S_jk` is singular.
 #[inline(always)]
-pub(super) fn response4<const N: usize>(
+pub(super) fn add_response4<const N: usize>(
     t: &Tile4,
-    oi: usize,
-    oj: usize,
-    ok: usize,
-) -> Option<[[C4; N]; N]> {
-    let a: [[C4; N]; N] = std::array::from_fn(|r| std::array::from_fn(|c| t.get(oj + c, ok + r)));
-    let b: [[C4; N]; N] = std::array::from_fn(|r| std::array::from_fn(|c| t.get(oi + c, ok + r)));
-    let x = lu4(a)?.solve(b)?;
-    Some(std::array::from_fn(|r| std::array::from_fn(|c| x[c][r])))
+    (oi, oj, ok): (usize, usize, usize),
+    sum: &mut [[C4; 3]; 3],
+) -> bool {
+    let (mut a, mut x) = ([[C4::default(); N]; N], [[C4::default(); N]; N]);
+    for r in 0..N {
+        for c in 0..N {
+            a[r][c] = t.get(oj + c, ok + r);
+            x[r][c] = t.get(oi + c, ok + r);
+        }
+    }
+    let mut piv = [[0; L]; N];
+    if !(lu4(&mut a, &mut piv) && solve4(&a, &piv, &mut x)) {
+        return false;
+    }
+    for r in 0..N {
+        for c in 0..N {
+            sum[r][c] = sum[r][c] + x[c][r];
+        }
+    }
+    true
 }
 
 /// `sum_x a(x) b(x)` in `kernels::dot`'s order, without the products by
@@ -367,7 +391,8 @@ mod tests {
                     "sleeman, trial {trial}"
                 );
             }
-            if let Some(inv4) = pair_inverse4::<N>(&t, oj, ok) {
+            let mut inv4 = Inverse4::default();
+            if pair_inverse4::<N>(&t, oj, ok, &mut inv4) {
                 served[0] += 1;
                 for l in 0..L {
                     let pair = pair_inverse::<N>(bin(l), oj, ok);
@@ -394,13 +419,16 @@ mod tests {
                     }
                 }
             }
-            if let Some(r4) = response4::<N>(&t, oi, oj, ok) {
+            let mut r4 = [[C4::default(); 3]; 3];
+            if add_response4::<N>(&t, (oi, oj, ok), &mut r4) {
                 served[2] += 1;
                 for l in 0..L {
                     let r = response_bin::<N>(bin(l), oi, oj, ok).expect("the lanes solved it");
                     for x in 0..N {
                         for c in 0..N {
-                            assert!(same(r[(x, c)], r4[x][c].lane(l)), "response, trial {trial}");
+                            // 0 + x: the sum's first term, as response_terms adds it.
+                            let want = Complex64::default() + r[(x, c)];
+                            assert!(same(want, r4[x][c].lane(l)), "response, trial {trial}");
                         }
                     }
                 }
