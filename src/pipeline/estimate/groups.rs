@@ -12,7 +12,7 @@ use super::bin_plan::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
 use super::lanes::{C4, F4, L, Tile4};
 use super::quad::{Inverse4, add_response4, noise4, pair_inverse4, sleeman4};
 use super::response::ResponsePlan;
-use super::{ILL_CONDITIONED, Layout, RESPONSE_MIN_SNR};
+use super::{Layout, RESPONSE_MIN_SNR};
 
 /// Whether groups can serve this plan: a two-sensor huddle's responses
 /// come from another formula, left to the bin-by-bin code.
@@ -143,8 +143,8 @@ fn pass_one_group_kernel(
                     None => return false,
                 },
             };
-            for (lane, cond) in inv.cond.iter().enumerate() {
-                out.ill[lane * sensors + i] |= cond.is_nan() || *cond > ILL_CONDITIONED;
+            for (lane, ill) in inv.ill.iter().enumerate() {
+                out.ill[lane * sensors + i] |= ill;
             }
             for c in 0..n {
                 est[c] = est[c] + noise[c] / len;

@@ -11,6 +11,7 @@
 // the order of every operation is what keeps the bits.
 #![allow(clippy::needless_range_loop)]
 
+use super::ILL_CONDITIONED;
 use super::lanes::{C4, F4, L, Mask, Tile4, and, any};
 
 /// The row each step of an LU factorisation swapped in, per lane.
@@ -121,28 +122,59 @@ pub(super) fn solve4<const N: usize, const M: usize>(
     true
 }
 
-/// The pivot-ratio estimate of the condition number, per lane, as
+/// The pivot-ratio estimate of the condition number of one lane, as
 /// `kernels::pair_inverse` takes it from U's diagonal.
-fn cond4<const N: usize>(lu: &[[C4; N]; N]) -> [f64; L] {
-    let mut cond = [0.0; L];
-    for (l, out) in cond.iter_mut().enumerate() {
-        let (mut max, mut min) = (0.0, f64::INFINITY);
-        for d in 0..N {
-            let p = lu[d][d].lane(l).norm();
-            max = f64::max(max, p);
-            min = f64::min(min, p);
-        }
-        *out = if min > 0.0 { max / min } else { f64::INFINITY };
+fn cond_of<const N: usize>(lu: &[[C4; N]; N], l: usize) -> f64 {
+    let (mut max, mut min) = (0.0, f64::INFINITY);
+    for d in 0..N {
+        let p = lu[d][d].lane(l).norm();
+        max = f64::max(max, p);
+        min = f64::min(min, p);
     }
-    cond
+    if min > 0.0 { max / min } else { f64::INFINITY }
+}
+
+/// Per lane, whether that estimate is NaN or above [`ILL_CONDITIONED`]:
+/// all the multi-axis noise takes from it. Decided from the pivots'
+/// squared moduli (no `hypot`, which took a sixth of a group's time)
+/// where their ratio is more than 1e-6 away from the bound's square,
+/// which no rounding of the moduli can cross; from `cond_of` itself where
+/// it is nearer, or a square could overflow or underflow.
+fn ill4<const N: usize>(lu: &[[C4; N]; N]) -> Mask {
+    const BOUND: f64 = ILL_CONDITIONED * ILL_CONDITIONED;
+    std::array::from_fn(|l| {
+        let (mut max, mut min, mut plain) = (0.0f64, f64::INFINITY, true);
+        for d in 0..N {
+            let z = lu[d][d].lane(l);
+            for x in [z.re.abs(), z.im.abs()] {
+                plain &= x == 0.0 || (1e-150..1e150).contains(&x);
+            }
+            let sq = z.re * z.re + z.im * z.im;
+            max = max.max(sq);
+            min = min.min(sq);
+        }
+        if plain && min > 0.0 {
+            let ratio = max / min;
+            if ratio > BOUND * (1.0 + 1e-6) {
+                return true;
+            }
+            if ratio < BOUND * (1.0 - 1e-6) {
+                return false;
+            }
+        }
+        let cond = cond_of(lu, l);
+        cond.is_nan() || cond > ILL_CONDITIONED
+    })
 }
 
 /// `S_kj^-1` of a pair of sensors at the group's bins, padded to 3 x 3
-/// with zeros, and the condition estimate (`kernels::pair_inverse`).
+/// with zeros, and whether `S_kj` is ill-conditioned
+/// (`kernels::pair_inverse`'s estimate against [`ILL_CONDITIONED`]).
 #[derive(Clone, Copy, Default)]
 pub(super) struct Inverse4 {
     pub(super) inv: [[C4; 3]; 3],
-    pub(super) cond: [f64; L],
+    /// Per lane, `S_kj` ill-conditioned (see [`ill4`]).
+    pub(super) ill: Mask,
 }
 
 /// [`Inverse4`] of the sensors at offsets `oj`, `ok`, into `out`; false
@@ -166,7 +198,7 @@ pub(super) fn pair_inverse4<const N: usize>(
     if !(lu4(&mut skj, &mut piv) && solve4(&skj, &piv, &mut inv)) {
         return false;
     }
-    out.cond = cond4(&skj);
+    out.ill = ill4(&skj);
     out.inv = [[C4::default(); 3]; 3];
     for r in 0..N {
         out.inv[r][..N].copy_from_slice(&inv[r]);
@@ -397,7 +429,8 @@ mod tests {
                 for l in 0..L {
                     let pair = pair_inverse::<N>(bin(l), oj, ok);
                     let inv = pair.inv.expect("the lanes found it invertible");
-                    assert_eq!(bits(pair.cond), bits(inv4.cond[l]), "cond, trial {trial}");
+                    let ill = pair.cond.is_nan() || pair.cond > ILL_CONDITIONED;
+                    assert_eq!(ill, inv4.ill[l], "ill-conditioned, trial {trial}");
                     for r in 0..3 {
                         for c in 0..3 {
                             assert!(
@@ -435,6 +468,45 @@ mod tests {
             }
         }
         served
+    }
+
+    /// The ill-conditioned flag from squared moduli is the one from the
+    /// moduli themselves: near the bound, past the squares' range, with
+    /// NaN and zero pivots.
+    #[test]
+    fn ill_conditioning_is_decided_as_from_the_moduli() {
+        let b = ILL_CONDITIONED;
+        let cases: [(Complex64, Complex64); 12] = [
+            (Complex64::new(b, 0.0), Complex64::new(1.0, 0.0)),
+            (
+                Complex64::new(b * (1.0 + 1e-15), 0.0),
+                Complex64::new(1.0, 0.0),
+            ),
+            (
+                Complex64::new(b * (1.0 - 1e-15), 0.0),
+                Complex64::new(1.0, 0.0),
+            ),
+            (Complex64::new(b * 0.6, b * 0.8), Complex64::new(0.0, 1.0)),
+            (Complex64::new(b * 1.001, 0.0), Complex64::new(1.0, 0.0)),
+            (Complex64::new(b * 0.999, 0.0), Complex64::new(1.0, 0.0)),
+            (Complex64::new(1e200, 0.0), Complex64::new(1e197, 0.0)),
+            (Complex64::new(1e-160, 1e-160), Complex64::new(1e-165, 0.0)),
+            (Complex64::new(f64::NAN, 0.0), Complex64::new(1.0, 0.0)),
+            (Complex64::new(0.0, 0.0), Complex64::new(1.0, 0.0)),
+            (Complex64::new(3.0, -4.0), Complex64::new(-5e-4, 0.0)),
+            (Complex64::new(f64::INFINITY, 0.0), Complex64::new(1.0, 0.0)),
+        ];
+        for (x, y) in cases {
+            for swap in [false, true] {
+                let (p, q) = if swap { (y, x) } else { (x, y) };
+                let mut lu = [[C4::default(); 2]; 2];
+                lu[0][0] = C4::splat(p);
+                lu[1][1] = C4::splat(q);
+                let cond = cond_of(&lu, 0);
+                let want = cond.is_nan() || cond > b;
+                assert_eq!(ill4(&lu), [want; L], "{p} {q}: cond {cond}");
+            }
+        }
     }
 
     #[test]
