@@ -420,19 +420,24 @@ pub(crate) fn wide_simd() -> bool {
     false
 }
 
-/// Defines `$name`, which runs the `#[inline(always)]` kernel `$kernel`
-/// compiled for AVX2+FMA when the CPU has them, else for the baseline.
+/// Defines `$name` (with the doc comments given), which runs the
+/// `#[inline(always)]` kernel `$kernel` compiled for AVX2+FMA when the CPU
+/// has them, else for the baseline: the same operations either way, so
+/// the same bits. Used here and by the estimators' four-lane kernels.
 macro_rules! dispatch {
-    ($name:ident, $wide:ident, $kernel:ident, ($($arg:ident: $ty:ty),*)) => {
+    ($(#[$doc:meta])* $name:ident, $wide:ident, $kernel:ident, ($($arg:ident: $ty:ty),*) $(-> $ret:ty)?) => {
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
-        fn $wide($($arg: $ty),*) {
+        #[allow(clippy::too_many_arguments)]
+        fn $wide($($arg: $ty),*) $(-> $ret)? {
             $kernel($($arg),*)
         }
 
-        pub(super) fn $name($($arg: $ty),*) {
+        $(#[$doc])*
+        #[allow(clippy::too_many_arguments)]
+        pub(super) fn $name($($arg: $ty),*) $(-> $ret)? {
             #[cfg(target_arch = "x86_64")]
-            if wide_simd() {
+            if $crate::pipeline::spectra::wide_simd() {
                 // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
                 return unsafe { $wide($($arg),*) };
             }
@@ -440,6 +445,7 @@ macro_rules! dispatch {
         }
     };
 }
+pub(crate) use dispatch;
 
 dispatch!(add_products, add_products_wide, add_products_kernel, (sum: &mut CsdSum, x: &Spectrum, from: usize));
 dispatch!(fold_products, fold_products_wide, fold_products_kernel, (new: &Spectrum, old: Option<&Spectrum>, window: &mut CsdSum, interval: &mut CsdSum, total: &mut CsdSum));

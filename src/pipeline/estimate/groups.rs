@@ -31,44 +31,25 @@ pub(super) struct Group<'a> {
     pub(super) good: &'a mut [Vec<(usize, Matrix3<Complex64>)>],
 }
 
-/// Pass one at bins `k .. k + 4` (the matrices in `t`); `fit` says which
-/// of them the responses are fit over. False, with `rows` and `ill` in an
-/// unknown state and `good` untouched, where a bin takes a rarer path.
-#[allow(clippy::too_many_arguments)]
-pub(super) fn pass_one_group(
-    t: &Tile4,
-    k: usize,
-    layout: &Layout,
-    plan: &BinPlan,
-    inverses: &mut Vec<Inverse4>,
-    psd: &[Vec<f64>],
-    fit: [bool; L],
-    out: Group,
-) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    if crate::pipeline::spectra::wide_simd() {
-        // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
-        return unsafe { pass_one_group_wide(t, k, layout, plan, inverses, psd, fit, out) };
-    }
-    pass_one_group_kernel(t, k, layout, plan, inverses, psd, fit, out)
-}
-
-/// [`pass_one_group`] compiled for AVX2: four lanes in one register.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-fn pass_one_group_wide(
-    t: &Tile4,
-    k: usize,
-    layout: &Layout,
-    plan: &BinPlan,
-    inverses: &mut Vec<Inverse4>,
-    psd: &[Vec<f64>],
-    fit: [bool; L],
-    out: Group,
-) -> bool {
-    pass_one_group_kernel(t, k, layout, plan, inverses, psd, fit, out)
-}
+crate::pipeline::spectra::dispatch!(
+    /// Pass one at bins `k .. k + 4` (the matrices in `t`); `fit` says
+    /// which of them the responses are fit over. False, with `rows` and
+    /// `ill` in an unknown state and `good` untouched, where a bin takes a
+    /// rarer path. Compiled for AVX2 where the CPU has it.
+    pass_one_group,
+    pass_one_group_wide,
+    pass_one_group_kernel,
+    (
+        t: &Tile4,
+        k: usize,
+        layout: &Layout,
+        plan: &BinPlan,
+        inverses: &mut Vec<Inverse4>,
+        psd: &[Vec<f64>],
+        fit: [bool; L],
+        out: Group
+    ) -> bool
+);
 
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
@@ -223,7 +204,7 @@ fn response_sum(t: &Tile4, p: &ResponsePlan) -> Option<[[C4; 3]; 3]> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use std::sync::Arc;
 
     use rand::{RngExt, SeedableRng};
@@ -234,7 +215,7 @@ mod tests {
 
     /// A huddle of sensors with these channel counts, at 200 Hz with
     /// segments of 256.
-    fn layout(counts: &[usize]) -> Layout {
+    pub(in crate::pipeline::estimate) fn layout(counts: &[usize]) -> Layout {
         let mut text = String::from("name = \"t\"\nsample_rate_hz = 200.0\n");
         for (i, n) in counts.iter().enumerate() {
             let channels = ["\"x\"", "\"y\"", "\"z\""][..*n].join(", ");
@@ -354,6 +335,28 @@ mod tests {
                     if snr > 0.0 && counts.len() < 5 {
                         // The responses were fit (from the groups' terms).
                         assert!(fast.relative[1].is_some(), "{counts:?}");
+                    }
+                }
+                // With the same responses, a bin's estimates (the
+                // de-rotated one too) do not depend on its neighbours:
+                // every bin, in runs, alone or in a last short group.
+                let given = estimate_in(Arc::clone(&m), &layout, &runs, Fit::Over(&runs), true);
+                let at = |wanted: &[usize]| {
+                    let fit = Fit::Given(given.relative.clone());
+                    estimate_in(Arc::clone(&m), &layout, wanted, fit, true)
+                };
+                let all = at(&runs);
+                for wanted in [&scattered[..], &[5], &[7, 9, 30, 31, 90]] {
+                    let part = at(wanted);
+                    for &k in wanted {
+                        let v = |e: &Estimates| -> Vec<u64> {
+                            (e.three_channel_rotated.iter().flatten())
+                                .chain(e.multi_axis.iter().flatten())
+                                .chain(&e.three_channel)
+                                .map(|x| x[k].to_bits())
+                                .collect()
+                        };
+                        assert_eq!(v(&part), v(&all), "{counts:?}, bin {k}");
                     }
                 }
             }

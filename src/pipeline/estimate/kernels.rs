@@ -249,7 +249,7 @@ pub(super) fn sleeman(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use rand::{RngExt, SeedableRng};
 
@@ -307,7 +307,10 @@ mod tests {
     /// A random matrix of `c` channels, its entries of one magnitude from
     /// 1e-30 to 1e30; in a third of them some exact zeros of either sign,
     /// in a tenth one huge entry (past the fast kernel's bound).
-    fn matrix(rng: &mut rand_chacha::ChaCha8Rng, c: usize) -> Vec<Complex64> {
+    pub(in crate::pipeline::estimate) fn matrix(
+        rng: &mut rand_chacha::ChaCha8Rng,
+        c: usize,
+    ) -> Vec<Complex64> {
         let scale = 10f64.powi(rng.random_range(-30..30));
         let zeros = rng.random_range(0..3) == 0;
         let mut s: Vec<Complex64> = (0..c * c)

@@ -285,6 +285,42 @@ impl Tile4 {
         self.load_kernel(m, k)
     }
 
+    /// A tile of `c` channels from four full matrices (row-major), one a
+    /// lane: for the tests, which compare each lane with the scalar code.
+    #[cfg(test)]
+    pub(super) fn from_lanes(mats: &[Vec<Complex64>], c: usize) -> Tile4 {
+        Tile4 {
+            c,
+            s: (0..c * c)
+                .map(|x| C4 {
+                    re: F4(std::array::from_fn(|l| mats[l][x].re)),
+                    im: F4(std::array::from_fn(|l| mats[l][x].im)),
+                })
+                .collect(),
+        }
+    }
+
+    /// The bins `bins` of `m`, one a lane, neighbours or not.
+    pub(super) fn load_bins(&mut self, m: &CsdMatrix, bins: [usize; L]) {
+        if (1..L).all(|l| bins[l] == bins[0] + l) {
+            return self.load(m, bins[0]);
+        }
+        let c = m.channels();
+        self.c = c;
+        self.s.resize(c * c, C4::default());
+        for a in 0..c {
+            for b in a..c {
+                let z: [Complex64; L] = std::array::from_fn(|l| m.get(bins[l], a, b));
+                let z = C4 {
+                    re: F4(z.map(|z| z.re)),
+                    im: F4(z.map(|z| z.im)),
+                };
+                self.s[a * c + b] = z;
+                self.s[b * c + a] = z.conj();
+            }
+        }
+    }
+
     #[inline(always)]
     fn load_kernel(&mut self, m: &CsdMatrix, k: usize) {
         let c = m.channels();

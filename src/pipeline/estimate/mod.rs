@@ -477,15 +477,8 @@ fn estimate_in(
             })
             .collect(),
     };
-    let (three_channel_rotated, three_channel_rotated_var) = rotated_three_channel(
-        &m,
-        layout,
-        wanted,
-        multi_pairs,
-        &relative,
-        (k_eff, three_f),
-        groups,
-    );
+    let (three_channel_rotated, three_channel_rotated_var) =
+        rotated_three_channel(&m, layout, wanted, multi_pairs, &relative, (k_eff, three_f));
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,

@@ -357,29 +357,14 @@ mod tests {
         bits(a.re) == bits(b.re) && bits(a.im) == bits(b.im)
     }
 
-    /// Four random 9 x 9 matrices, one per lane, of one magnitude each
-    /// (1e-30 to 1e30): in a third of them exact zeros of either sign, in
-    /// a tenth one huge entry, in a tenth two rows alike.
+    /// Four random 9 x 9 matrices, one per lane, as the scalar kernels'
+    /// tests make them (zeros of either sign, huge entries), and in a
+    /// tenth two rows alike.
     fn lanes(rng: &mut rand_chacha::ChaCha8Rng) -> (Tile4, Vec<Vec<Complex64>>) {
         let c = 9;
         let mats: Vec<Vec<Complex64>> = (0..L)
             .map(|_| {
-                let scale = 10f64.powi(rng.random_range(-30..30));
-                let zeros = rng.random_range(0..3) == 0;
-                let mut s: Vec<Complex64> = (0..c * c)
-                    .map(|_| {
-                        let mut part = || match rng.random_range(0..20) {
-                            0 if zeros => 0.0,
-                            1 if zeros => -0.0,
-                            _ => scale * rng.random_range(-1.0..1.0),
-                        };
-                        Complex64::new(part(), part())
-                    })
-                    .collect();
-                if rng.random_range(0..10) == 0 {
-                    let at = rng.random_range(0..c * c);
-                    s[at].re = 1e200;
-                }
+                let mut s = super::super::kernels::tests::matrix(rng, c);
                 if rng.random_range(0..10) == 0 {
                     // Two rows alike: every block that holds both is singular.
                     let (r1, r2) = (rng.random_range(0..c), rng.random_range(0..c));
@@ -390,14 +375,7 @@ mod tests {
                 s
             })
             .collect();
-        let mut t = Tile4::new();
-        t.c = c;
-        t.s = (0..c * c)
-            .map(|x| C4 {
-                re: F4(std::array::from_fn(|l| mats[l][x].re)),
-                im: F4(std::array::from_fn(|l| mats[l][x].im)),
-            })
-            .collect();
+        let t = Tile4::from_lanes(&mats, c);
         (t, mats)
     }
 
