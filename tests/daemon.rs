@@ -511,15 +511,7 @@ fn the_daemon_removes_stationxml_responses() {
     let counts_cfg = tmp.path().join("counts.toml");
     std::fs::write(&counts_cfg, counts.to_toml()).unwrap();
     let out = tmp.path().join("counts-out");
-    let o = huddle(&[
-        "replay",
-        rec.to_str().unwrap(),
-        "--config",
-        counts_cfg.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_with_config(&rec, &counts_cfg, &out);
     let physical = read_csv(&tmp.path().join("out/spectra.csv"));
     let raw = read_csv(&out.join("spectra.csv"));
     let freqs = column(&raw, "freq_hz");

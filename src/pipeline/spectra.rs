@@ -303,29 +303,28 @@ impl Transformer {
         let re = &mut out.re[ch * bins..(ch + 1) * bins];
         let im = &mut out.im[ch * bins..(ch + 1) * bins];
         let energy = self.energy.as_mut().map(|e| &mut e[ch]);
-        #[cfg(target_arch = "x86_64")]
-        if wide_simd() {
-            #[target_feature(enable = "avx2,fma")]
-            fn wide(
-                grid: SpectraGrid,
-                x: &[Complex64],
-                re: &mut [f64],
-                im: &mut [f64],
-                e: Option<&mut f64>,
-            ) {
-                keep_bins(grid, x, re, im, e)
-            }
-            // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
-            return unsafe { wide(self.grid, &self.output, re, im, energy) };
-        }
         keep_bins(self.grid, &self.output, re, im, energy)
     }
 }
 
+dispatch!(
+    /// [`keep_bins_kernel`], compiled for AVX2 where the CPU has it.
+    keep_bins,
+    keep_bins_wide,
+    keep_bins_kernel,
+    (
+        grid: SpectraGrid,
+        x: &[Complex64],
+        re: &mut [f64],
+        im: &mut [f64],
+        energy: Option<&mut f64>
+    )
+);
+
 /// The grid's bins of a transform `x`, split into their real and
 /// imaginary parts; and its energy over every kept bin but DC, if asked.
 #[inline(always)]
-fn keep_bins(
+fn keep_bins_kernel(
     grid: SpectraGrid,
     x: &[Complex64],
     re: &mut [f64],

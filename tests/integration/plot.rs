@@ -203,15 +203,7 @@ fn the_history_plot_has_one_key_and_a_colour_bar() {
     let path = tmp.path().join("hourly.toml");
     std::fs::write(&path, config).unwrap();
     let out = tmp.path().join("out");
-    let o = huddle(&[
-        "replay",
-        demo.to_str().unwrap(),
-        "--config",
-        path.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_with_config(&demo, &path, &out);
     let svg = tmp.path().join("history.svg");
     let o = huddle(&[
         "plot",

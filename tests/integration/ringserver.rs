@@ -168,7 +168,7 @@ fn replay_file(
     config: &huddle::config::Config,
     dir: &std::path::Path,
 ) -> (usize, serde_json::Value) {
-    use crate::common::{huddle, stderr};
+    use crate::common::replay_with_config;
     let mut file = config.clone();
     for s in &mut file.sensor {
         s.format = huddle::format::wire::WireFormat::Mseed;
@@ -178,15 +178,7 @@ fn replay_file(
     let replay_config = dir.join("replay.toml");
     std::fs::write(&replay_config, file.to_toml()).unwrap();
     let out = dir.join("file-out");
-    let o = huddle(&[
-        "replay",
-        sds.to_str().unwrap(),
-        "--config",
-        replay_config.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    replay_with_config(sds, &replay_config, &out);
     let estimates = out.join("estimates.jsonl");
     let records = std::fs::read_to_string(&estimates).unwrap().lines().count();
     (records, last_record(&estimates))

@@ -16,7 +16,7 @@ use crate::pipeline::spectra::CsdMatrix;
 /// `[T_x S_xx T_x^T]_cc`, indexed `x * 3 + c`. Each is the same sum in the
 /// same order as when it was taken per pair, so the bits are the same.
 #[derive(Default)]
-struct Partners4 {
+pub(super) struct Partners4 {
     i_x: Vec<C4>,
     x_i: Vec<C4>,
     x_x: Vec<C4>,
@@ -93,31 +93,19 @@ fn rotated_group(
     (est, prod)
 }
 
-/// [`rotated_group`] compiled for AVX2 where the CPU has it.
-fn rotated_group_best(
-    t: &Tile4,
-    layout: &Layout,
-    sensor: (usize, &[(usize, usize)], &[usize]),
-    turn: &[Matrix3<f64>],
-    scratch: &mut Partners4,
-) -> ([F4; 3], [F4; 3]) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::pipeline::spectra::wide_simd() {
-        #[target_feature(enable = "avx2,fma")]
-        fn wide(
-            t: &Tile4,
-            layout: &Layout,
-            sensor: (usize, &[(usize, usize)], &[usize]),
-            turn: &[Matrix3<f64>],
-            scratch: &mut Partners4,
-        ) -> ([F4; 3], [F4; 3]) {
-            rotated_group(t, layout, sensor, turn, scratch)
-        }
-        // SAFETY: wide_simd() checked that the CPU has AVX2 and FMA.
-        return unsafe { wide(t, layout, sensor, turn, scratch) };
-    }
-    rotated_group(t, layout, sensor, turn, scratch)
-}
+crate::pipeline::spectra::dispatch!(
+    /// [`rotated_group`] compiled for AVX2 where the CPU has it.
+    rotated_group_best,
+    rotated_group_wide,
+    rotated_group,
+    (
+        t: &Tile4,
+        layout: &Layout,
+        sensor: (usize, &[(usize, usize)], &[usize]),
+        turn: &[Matrix3<f64>],
+        scratch: &mut Partners4
+    ) -> ([F4; 3], [F4; 3])
+);
 
 /// The de-rotated three-channel estimate at the bins `wanted`, for every
 /// sensor whose multi-axis partners all have a relative response (the
