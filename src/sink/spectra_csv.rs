@@ -61,34 +61,93 @@ pub(crate) fn write_spectra_csv(
     // The columns depend on the layout alone: an estimate of no bins names them.
     let named = estimate_with(Arc::clone(m), layout, &[], Fit::Given(relative.clone()));
     out.write_all(spectra_header(layout, &named).as_bytes())?;
-    // Each chunk's halves are estimated and formatted on the two cores: the
-    // final spectra of a replay are written while everything else waits.
-    // A chunk's estimates and text are what each live rewrite adds to the
-    // daemon's memory (some 10 MB at 2048 rows of nine channels).
-    const CHUNK_ROWS: usize = 1024;
-    let rows = |from: usize, to: usize| {
+    let n = m.bins();
+    let rows = |piece: usize, text: String| {
+        let (from, to) = (piece * PIECE_ROWS, ((piece + 1) * PIECE_ROWS).min(n));
         let part = Arc::new(m.slice(from, to));
         let all: Vec<usize> = (0..to - from).collect();
         let e = estimate_with(part, layout, &all, Fit::Given(relative.clone()));
-        spectra_rows(layout, &e)
+        spectra_rows(layout, &e, text)
     };
-    let n = m.bins();
-    for at in (0..n).step_by(CHUNK_ROWS) {
-        let end = (at + CHUNK_ROWS).min(n);
-        if end - at < 512 {
-            out.write_all(rows(at, end).as_bytes())?;
-            continue;
-        }
-        let mid = at + (end - at) / 2;
-        let (first, second) = std::thread::scope(|s| {
-            let second = s.spawn(|| rows(mid, end));
-            let first = rows(at, mid);
-            (first, second.join().expect("formatting rows cannot fail"))
+    in_order_on_two_cores(n.div_ceil(PIECE_ROWS), rows, |text| {
+        out.write_all(text.as_bytes())
+    })
+}
+
+/// Rows a piece of spectra.csv: small enough that the two cores end
+/// within a piece of each other (a piece at low bins, where more bins go
+/// the slow way, took six times one at high bins), large enough that a
+/// piece's matrix and estimates are worth a hand-off.
+const PIECE_ROWS: usize = 64;
+
+/// Pieces made and not yet written, at most (besides the two being
+/// made): what a live rewrite adds to the daemon's memory is this many
+/// pieces' text and estimates (about 5 MB at nine channels).
+const AHEAD: usize = 8;
+
+/// Makes `pieces` texts with `make(piece, buffer)` on this thread and one
+/// other, each taking the next piece not yet taken, and hands them to
+/// `write` in order (the buffers written are reused). The final spectra
+/// of a replay are written while everything else waits: the two cores
+/// share them piece by piece, not half and half.
+fn in_order_on_two_cores<E>(
+    pieces: usize,
+    make: impl Fn(usize, String) -> String + Sync,
+    mut write: impl FnMut(&str) -> Result<(), E>,
+) -> Result<(), E> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let next = AtomicUsize::new(0);
+    let take = || {
+        let p = next.fetch_add(1, Ordering::Relaxed);
+        (p < pieces).then_some(p)
+    };
+    std::thread::scope(|s| {
+        // The other core's texts; bounded, so that it waits for a slow
+        // writer rather than run ahead of it. Dropped on an error, which
+        // ends it.
+        let (done, made) = std::sync::mpsc::sync_channel::<(usize, String)>(AHEAD);
+        let (spare_tx, spare) = std::sync::mpsc::channel::<String>();
+        let (make, take) = (&make, &take);
+        s.spawn(move || {
+            while let Some(p) = take() {
+                let text = make(p, spare.try_recv().unwrap_or_default());
+                if done.send((p, text)).is_err() {
+                    return;
+                }
+            }
         });
-        out.write_all(first.as_bytes())?;
-        out.write_all(second.as_bytes())?;
-    }
-    Ok(())
+        let mut ready = std::collections::BTreeMap::new();
+        let mut mine: Vec<String> = Vec::new();
+        let mut written = 0;
+        while written < pieces {
+            // Make the next piece here while few wait to be written; else
+            // (or when none is left to take) wait for the other core's.
+            match (ready.len() < AHEAD).then(take).flatten() {
+                Some(p) => {
+                    ready.insert(p, make(p, mine.pop().unwrap_or_default()));
+                }
+                None => {
+                    let (p, text) = made
+                        .recv()
+                        .expect("the other core sends each piece it takes");
+                    ready.insert(p, text);
+                }
+            }
+            while let Ok((p, text)) = made.try_recv() {
+                ready.insert(p, text);
+            }
+            while let Some(text) = ready.remove(&written) {
+                write(&text)?;
+                written += 1;
+                if mine.is_empty() {
+                    mine.push(text);
+                } else {
+                    let _ = spare_tx.send(text);
+                }
+            }
+        }
+        Ok(())
+    })
 }
 
 /// spectra.csv's columns for the estimates `e`, in order.
@@ -154,63 +213,65 @@ fn spectra_header(layout: &Layout, e: &Estimates) -> String {
 /// spectra.csv stays byte for byte what it was.
 fn push_shortest(out: &mut String, digits: &mut zmij::Buffer, x: f64) {
     let text = digits.format_finite(x);
-    // A '+' is only ever an exponent's sign.
-    match text.bytes().position(|c| c == b'+') {
+    // A '+' is only ever an exponent's sign, before its one to three
+    // digits: only the last four bytes are looked at (scanning every
+    // byte was three quarters of this function's time).
+    let tail = text.len().saturating_sub(4);
+    match text.as_bytes()[tail..].iter().position(|&c| c == b'+') {
         Some(at) => {
-            out.push_str(&text[..at]);
-            out.push_str(&text[at + 1..]);
+            out.push_str(&text[..tail + at]);
+            out.push_str(&text[tail + at + 1..]);
         }
         None => out.push_str(text),
     }
 }
 
-/// spectra.csv's rows for every bin of `e`.
-fn spectra_rows(layout: &Layout, e: &Estimates) -> String {
+/// spectra.csv's rows for every bin of `e`, in `out` (cleared first: a
+/// buffer given back, so that its memory is reused).
+fn spectra_rows(layout: &Layout, e: &Estimates, mut out: String) -> String {
     let cols = spectra_columns(layout, e);
+    let bins = e.psd.first().map_or(0, Vec::len);
+    // Up to 24 bytes a field (a comma, a sign and 17 digits with an
+    // exponent): grown by doubling, the text was copied three times.
+    let fields: usize = (cols.iter())
+        .map(|(_, c)| match c {
+            Column::Plain(_) => 1,
+            Column::Estimate(..) => 3,
+        })
+        .sum();
+    out.clear();
+    out.reserve(bins * (fields + 1) * 24);
     // Shortest round-trip digits, several times faster than `{:e}`, which
     // matters when the file is rewritten at every update.
-    let rows = |bins: std::ops::Range<usize>| {
-        // Up to 24 bytes a field (a comma, a sign and 17 digits with an
-        // exponent): grown by doubling, the text was copied three times.
-        let fields: usize = (cols.iter())
-            .map(|(_, c)| match c {
-                Column::Plain(_) => 1,
-                Column::Estimate(..) => 3,
-            })
-            .sum();
-        let mut out = String::with_capacity(bins.len() * (fields + 1) * 24);
-        let mut digits = zmij::Buffer::new();
-        let mut field = |out: &mut String, x: Option<f64>| {
-            out.push(',');
-            if let Some(x) = x.filter(|x| x.is_finite()) {
-                push_shortest(out, &mut digits, x);
-            }
-        };
-        for k in bins {
-            push_shortest(&mut out, &mut zmij::Buffer::new(), e.freqs[k]);
-            for (_, col) in &cols {
-                match *col {
-                    Column::Plain(v) => field(&mut out, v.get(k).copied()),
-                    Column::Estimate(v, var) => {
-                        let x = v.get(k).copied();
-                        let bounds =
-                            x.and_then(|x| crate::pipeline::estimate::ci90(x, var.at(x, k)));
-                        field(&mut out, x);
-                        field(&mut out, bounds.map(|b| b[0]));
-                        field(&mut out, bounds.map(|b| b[1]));
-                    }
+    let mut digits = zmij::Buffer::new();
+    let mut field = |out: &mut String, x: Option<f64>| {
+        out.push(',');
+        if let Some(x) = x.filter(|x| x.is_finite()) {
+            push_shortest(out, &mut digits, x);
+        }
+    };
+    for k in 0..bins {
+        push_shortest(&mut out, &mut zmij::Buffer::new(), e.freqs[k]);
+        for (_, col) in &cols {
+            match *col {
+                Column::Plain(v) => field(&mut out, v.get(k).copied()),
+                Column::Estimate(v, var) => {
+                    let x = v.get(k).copied();
+                    let bounds = x.and_then(|x| crate::pipeline::estimate::ci90(x, var.at(x, k)));
+                    field(&mut out, x);
+                    field(&mut out, bounds.map(|b| b[0]));
+                    field(&mut out, bounds.map(|b| b[1]));
                 }
             }
-            out.push('\n');
         }
-        out
-    };
-    rows(0..e.psd.first().map_or(0, Vec::len))
+        out.push('\n');
+    }
+    out
 }
 
 #[cfg(test)]
 mod tests {
-    use super::push_shortest;
+    use super::{AHEAD, in_order_on_two_cores, push_shortest};
 
     /// spectra.csv's numbers are the ones ryu wrote before (these are its
     /// outputs), and read back exactly.
@@ -237,5 +298,66 @@ mod tests {
             assert_eq!(out, want);
             assert_eq!(out.parse::<f64>().unwrap(), x);
         }
+    }
+
+    /// Looking for the exponent's '+' in the last bytes alone drops every
+    /// '+' there is, at any magnitude (random bit patterns, so every
+    /// exponent from 1e-308 to 1e308 comes up), and the text reads back.
+    #[test]
+    fn only_the_exponents_plus_is_dropped() {
+        let mut digits = zmij::Buffer::new();
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut checked = 0;
+        while checked < 200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let x = f64::from_bits(state);
+            if !x.is_finite() {
+                continue;
+            }
+            let mut out = String::new();
+            push_shortest(&mut out, &mut digits, x);
+            let whole: String = digits
+                .format_finite(x)
+                .chars()
+                .filter(|&c| c != '+')
+                .collect();
+            assert_eq!(out, whole, "{x:e}");
+            assert_eq!(out.parse::<f64>().unwrap(), x);
+            checked += 1;
+        }
+    }
+
+    /// The pieces come out in order however long each takes, each once,
+    /// and a failing write ends the work at once, with its error.
+    #[test]
+    fn pieces_are_written_in_order_and_a_failed_write_stops_them() {
+        let make = |p: usize, mut text: String| {
+            // Pieces of uneven length, so the cores overtake each other.
+            std::thread::sleep(std::time::Duration::from_micros(
+                (p * 7919 % 13) as u64 * 50,
+            ));
+            text.clear();
+            text.push_str(&format!("{p};"));
+            text
+        };
+        for pieces in [0, 1, 2, AHEAD, 3 * AHEAD + 1] {
+            let mut all = String::new();
+            let r: Result<(), ()> = in_order_on_two_cores(pieces, make, |t| {
+                all.push_str(t);
+                Ok(())
+            });
+            assert!(r.is_ok());
+            let want: String = (0..pieces).map(|p| format!("{p};")).collect();
+            assert_eq!(all, want);
+        }
+        let mut seen = 0;
+        let r = in_order_on_two_cores(100, make, |t| {
+            seen += 1;
+            if t == "5;" { Err("disk full") } else { Ok(()) }
+        });
+        assert_eq!(r, Err("disk full"));
+        assert_eq!(seen, 6, "nothing is written after the failure");
     }
 }
