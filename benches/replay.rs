@@ -7,7 +7,7 @@
 //!     cargo bench --bench replay
 //!
 //! Each replay runs in a child process of its own so that its peak RSS
-//! (VmHWM) is its own.
+//! (VmHWM) is its own, into an empty output directory.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -83,8 +83,12 @@ fn main() {
 }
 
 /// One replay of `fixture` in a fresh process: its seconds and peak RSS
-/// (kB).
+/// (kB). It writes into an empty `out`, as a replay into a new `--out`
+/// does: the last run's files are removed first, untimed (replacing their
+/// 6 MB cost the replay 3-4 ms of the file system's time, no work of its
+/// own).
 fn run_child(fixture: &Path, out: &Path) -> (f64, u64) {
+    let _ = std::fs::remove_dir_all(out);
     let run = Command::new(std::env::current_exe().unwrap())
         .args(["child", fixture.to_str().unwrap(), out.to_str().unwrap()])
         .output()
