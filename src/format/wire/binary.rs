@@ -235,11 +235,7 @@ pub fn decode_payload(header: &FrameHeader, payload: &[u8]) -> Vec<f64> {
     let n = header.samples_per_channel as usize * header.channels as usize;
     let mut out = Vec::with_capacity(n);
     match header.format {
-        SampleFormat::I24 => out.extend(
-            payload
-                .chunks_exact(3)
-                .map(|c| (i32::from_le_bytes([0, c[0], c[1], c[2]]) >> 8) as f64),
-        ),
+        SampleFormat::I24 => decode_i24(payload, &mut out),
         SampleFormat::I32 => out.extend(
             payload
                 .chunks_exact(4)
@@ -252,6 +248,50 @@ pub fn decode_payload(header: &FrameHeader, payload: &[u8]) -> Vec<f64> {
         ),
     }
     out
+}
+
+/// Appends the 24-bit little-endian samples of `payload` to `out`, as
+/// f64 (exactly: every i24 is an f64). Four at a time with AVX2 where the
+/// CPU has it (the scalar loop was a tenth of a replay's main thread), the
+/// rest one by one.
+fn decode_i24(payload: &[u8], out: &mut Vec<f64>) {
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        done = unsafe { decode_i24_avx2(payload, out) };
+    }
+    out.extend(
+        payload[done..]
+            .chunks_exact(3)
+            .map(|c| (i32::from_le_bytes([0, c[0], c[1], c[2]]) >> 8) as f64),
+    );
+}
+
+/// [`decode_i24`]'s samples four at a time: each 3-byte sample moved to
+/// the top of a 32-bit lane, shifted down with its sign, and converted.
+/// Returns the bytes decoded: a whole number of samples, and never a load
+/// past the payload's end (each reads 16 bytes to use 12).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn decode_i24_avx2(payload: &[u8], out: &mut Vec<f64>) -> usize {
+    use std::arch::x86_64::*;
+    // Byte i of a lane from payload byte `m`, 0x80 for a zero byte.
+    let spread = _mm_setr_epi8(-128, 0, 1, 2, -128, 3, 4, 5, -128, 6, 7, 8, -128, 9, 10, 11);
+    let mut at = 0;
+    let mut four = [0.0f64; 4];
+    while at + 16 <= payload.len() {
+        // SAFETY: `at + 16 <= payload.len()`, so the 16 bytes read are the
+        // payload's; `four` holds the four f64 written.
+        unsafe {
+            let bytes = _mm_loadu_si128(payload.as_ptr().add(at) as *const __m128i);
+            let lanes = _mm_srai_epi32::<8>(_mm_shuffle_epi8(bytes, spread));
+            _mm256_storeu_pd(four.as_mut_ptr(), _mm256_cvtepi32_pd(lanes));
+        }
+        out.extend_from_slice(&four);
+        at += 12;
+    }
+    at
 }
 
 /// Appends the encoded frame to `out`. Integer formats round and saturate to
@@ -286,4 +326,36 @@ pub fn encode(frame: &Frame, out: &mut Vec<u8>) {
     }
     let crc = frame_crc(&out[start..]);
     out.extend_from_slice(&crc.to_le_bytes());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decode_i24;
+
+    /// Four at a time or one by one, every sample is its i24 value: the
+    /// extremes, zero, and pseudo-random ones, at every payload length
+    /// from 0 to 40 samples (so that every tail comes up).
+    #[test]
+    fn i24_samples_decode_to_their_values() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut values: Vec<i32> = vec![-8_388_608, 8_388_607, 0, -1, 1];
+        while values.len() < 40 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            values.push((state as i32) >> 8);
+        }
+        for n in 0..=values.len() {
+            let payload: Vec<u8> = values[..n]
+                .iter()
+                .flat_map(|v| v.to_le_bytes()[..3].to_vec())
+                .collect();
+            let mut out = vec![7.0];
+            decode_i24(&payload, &mut out);
+            let want: Vec<f64> = std::iter::once(7.0)
+                .chain(values[..n].iter().map(|&v| v as f64))
+                .collect();
+            assert_eq!(out, want, "{n} samples");
+        }
+    }
 }
