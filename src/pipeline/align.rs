@@ -102,6 +102,38 @@ struct Lane {
     pending: Vec<(i64, Vec<f64>)>,
     /// Index alignment: added to the board's index (moved on a restart).
     offset: i64,
+    /// Runs' buffers emptied, for the next runs: a run is a block or a
+    /// few, and one allocated and freed a block was a twentieth of the
+    /// main thread.
+    spare: Vec<Vec<f64>>,
+}
+
+/// Buffers kept for reuse per lane, and the largest (values) kept: a long
+/// run's megabytes are given back.
+const SPARE_RUNS: usize = 4;
+const SPARE_RUN_VALUES: usize = 1 << 16;
+
+impl Lane {
+    /// Drops the oldest run, keeping its buffer for a later one.
+    fn retire_front(&mut self) {
+        if let Some(run) = self.runs.pop_front() {
+            if self.spare.len() < SPARE_RUNS && run.data.capacity() <= SPARE_RUN_VALUES {
+                self.spare.push(run.data);
+            }
+        }
+    }
+
+    /// An empty buffer for a run of `values` values.
+    fn buffer(&mut self, values: usize) -> Vec<f64> {
+        match self.spare.pop() {
+            Some(mut v) => {
+                v.clear();
+                v.reserve(values);
+                v
+            }
+            None => Vec::with_capacity(values),
+        }
+    }
 }
 
 /// The highest grid position taken: far beyond any real index or time
@@ -154,6 +186,7 @@ impl Aligner {
                 expected: None,
                 pending: Vec::new(),
                 offset: 0,
+                spare: Vec::new(),
             })
             .collect();
         Self {
@@ -370,9 +403,10 @@ impl Aligner {
             let run = match lane.runs.back_mut() {
                 Some(run) if run.end(c) == run_start => run,
                 _ => {
+                    let data = lane.buffer((i - first) * c);
                     lane.runs.push_back(Run {
                         start: run_start,
-                        data: Vec::with_capacity((i - first) * c),
+                        data,
                         consumed: 0,
                     });
                     lane.runs.back_mut().unwrap()
@@ -442,7 +476,7 @@ impl Aligner {
                 let cut = end.min(floor);
                 lane.health.stall_dropped_samples += (cut - first) as u64;
                 if end <= floor {
-                    lane.runs.pop_front();
+                    lane.retire_front();
                 } else {
                     run.consumed = (floor - run.start) as usize;
                     break;
@@ -480,7 +514,7 @@ impl Aligner {
             for lane in &mut self.lanes {
                 while let Some(run) = lane.runs.front_mut() {
                     if run.end(lane.channels) <= cursor {
-                        lane.runs.pop_front();
+                        lane.retire_front();
                     } else {
                         if run.first() < cursor {
                             run.consumed = (cursor - run.start) as usize;
@@ -518,7 +552,7 @@ impl Aligner {
                 }
                 run.consumed += len;
                 if run.consumed * c == run.data.len() {
-                    lane.runs.pop_front();
+                    lane.retire_front();
                 } else if run.consumed > 4096 && run.consumed * c * 2 > run.data.len() {
                     // A long contiguous run: free what has been emitted.
                     run.data.drain(..run.consumed * c);
