@@ -108,10 +108,11 @@ struct Lane {
     spare: Vec<Vec<f64>>,
 }
 
-/// Buffers kept for reuse per lane, and the largest (values) kept: a long
-/// run's megabytes are given back.
+/// Buffers kept for reuse per lane, and the largest (values) kept: 256 kB
+/// a lane at most, whatever runs a catch-up made (a frame of 100 rows of
+/// three channels is 300 values).
 const SPARE_RUNS: usize = 4;
-const SPARE_RUN_VALUES: usize = 1 << 16;
+const SPARE_RUN_VALUES: usize = 1 << 13;
 
 impl Lane {
     /// Drops the oldest run, keeping its buffer for a later one.
