@@ -103,8 +103,8 @@ struct Lane {
     /// Index alignment: added to the board's index (moved on a restart).
     offset: i64,
     /// Runs' buffers emptied, for the next runs: a run is a block or a
-    /// few, and one allocated and freed a block was a twentieth of the
-    /// main thread.
+    /// few, and each was allocated and freed again (the main thread's
+    /// allocations are a twentieth of its time).
     spare: Vec<Vec<f64>>,
 }
 

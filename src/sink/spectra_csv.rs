@@ -80,9 +80,10 @@ pub(crate) fn write_spectra_csv(
 /// piece's matrix and estimates are worth a hand-off.
 const PIECE_ROWS: usize = 64;
 
-/// Pieces made and not yet written, at most (besides the two being
-/// made): what a live rewrite adds to the daemon's memory is this many
-/// pieces' text and estimates (about 5 MB at nine channels).
+/// Pieces made and not yet written, at most, on each side (the other
+/// core's channel, this one's out of order), besides the two being made:
+/// what a live rewrite adds to the daemon's memory is twice this many
+/// pieces' text (some 3 MB at nine channels), and two pieces' estimates.
 const AHEAD: usize = 8;
 
 /// Makes `pieces` texts with `make(piece, buffer)` on this thread and one
@@ -106,7 +107,9 @@ fn in_order_on_two_cores<E>(
         // writer rather than run ahead of it. Dropped on an error, which
         // ends it.
         let (done, made) = std::sync::mpsc::sync_channel::<(usize, String)>(AHEAD);
-        let (spare_tx, spare) = std::sync::mpsc::channel::<String>();
+        // Buffers written, for the other core's next pieces; as many as
+        // can wait for it, the rest freed.
+        let (spare_tx, spare) = std::sync::mpsc::sync_channel::<String>(AHEAD);
         let (make, take) = (&make, &take);
         s.spawn(move || {
             while let Some(p) = take() {
@@ -142,7 +145,7 @@ fn in_order_on_two_cores<E>(
                 if mine.is_empty() {
                     mine.push(text);
                 } else {
-                    let _ = spare_tx.send(text);
+                    let _ = spare_tx.try_send(text);
                 }
             }
         }
