@@ -547,10 +547,7 @@ impl Aligner {
                 let run = &mut lane.runs[0];
                 let c = lane.channels;
                 let src = &run.data[run.consumed * c..(run.consumed + len) * c];
-                // Each channel in turn, gathered from the run's rows.
-                for ch in 0..c {
-                    chunk.data.extend(src.chunks_exact(c).map(|row| row[ch]));
-                }
+                gather_channels(src, c, &mut chunk.data);
                 run.consumed += len;
                 if run.consumed * c == run.data.len() {
                     lane.retire_front();
@@ -565,6 +562,51 @@ impl Aligner {
             chunk.start = start;
             chunk.len = len;
             return true;
+        }
+    }
+}
+
+/// Appends each channel of `rows` (`c` values a row) in turn to `out`. A
+/// triaxial sensor's rows go in one pass that writes the three channels
+/// side by side (a pass per channel, through `extend`, stored the
+/// vector's length at every value: a tenth of the main thread); other
+/// counts channel by channel.
+fn gather_channels(rows: &[f64], c: usize, out: &mut Vec<f64>) {
+    if c != 3 {
+        for ch in 0..c {
+            out.extend(rows.chunks_exact(c).map(|row| row[ch]));
+        }
+        return;
+    }
+    let len = rows.len() / 3;
+    let from = out.len();
+    out.resize(from + 3 * len, 0.0);
+    let (x, rest) = out[from..].split_at_mut(len);
+    let (y, z) = rest.split_at_mut(len);
+    for (((row, x), y), z) in rows.chunks_exact(3).zip(x).zip(y).zip(z) {
+        *x = row[0];
+        *y = row[1];
+        *z = row[2];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::gather_channels;
+
+    /// Every channel count gives each channel's values in turn, appended
+    /// after what the chunk held.
+    #[test]
+    fn channels_are_gathered_in_turn() {
+        for c in 1..=5 {
+            let rows: Vec<f64> = (0..7 * c).map(|v| v as f64).collect();
+            let mut out = vec![-1.0];
+            gather_channels(&rows, c, &mut out);
+            let mut want = vec![-1.0];
+            for ch in 0..c {
+                want.extend((0..7).map(|r| (r * c + ch) as f64));
+            }
+            assert_eq!(out, want, "{c} channels");
         }
     }
 }
