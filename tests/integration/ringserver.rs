@@ -1017,10 +1017,18 @@ fn ringserver_a_station_whose_channels_come_one_after_another_costs_no_segment()
     let hidden = hidden_huddle(tmp.path());
     let server = Ringserver::start(&tmp.path().join("rs"));
     let live = follow_to_the_end(&hidden, &server, || {
+        // Every station's links, not the first station's alone: the feed
+        // starts with the first station's channels, and a station still
+        // connecting would start after its first records (a live link
+        // takes what comes after it: 3 runs of 13 lost a first record).
+        let stations = hidden.records.iter().map(|r| r.0.station.clone());
+        let stations = stations.collect::<std::collections::BTreeSet<_>>().len();
         let t = Instant::now();
-        while !std::fs::read_to_string(hidden.dir.join("daemon-0.log"))
+        while std::fs::read_to_string(hidden.dir.join("daemon-0.log"))
             .unwrap_or_default()
-            .contains("SeedLink connected")
+            .matches("SeedLink connected")
+            .count()
+            < stations
         {
             assert!(t.elapsed() < Duration::from_secs(20));
             std::thread::sleep(Duration::from_millis(50));
