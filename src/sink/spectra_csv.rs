@@ -120,14 +120,15 @@ fn in_order_on_two_cores<E>(
             }
         });
         let mut ready = std::collections::BTreeMap::new();
-        let mut mine: Vec<String> = Vec::new();
+        // One buffer kept for this core's next piece.
+        let mut mine: Option<String> = None;
         let mut written = 0;
         while written < pieces {
             // Make the next piece here while few wait to be written; else
             // (or when none is left to take) wait for the other core's.
             match (ready.len() < AHEAD).then(take).flatten() {
                 Some(p) => {
-                    ready.insert(p, make(p, mine.pop().unwrap_or_default()));
+                    ready.insert(p, make(p, mine.take().unwrap_or_default()));
                 }
                 None => {
                     let (p, text) = made
@@ -142,10 +143,11 @@ fn in_order_on_two_cores<E>(
             while let Some(text) = ready.remove(&written) {
                 write(&text)?;
                 written += 1;
-                if mine.is_empty() {
-                    mine.push(text);
-                } else {
-                    let _ = spare_tx.try_send(text);
+                match mine {
+                    None => mine = Some(text),
+                    Some(_) => {
+                        let _ = spare_tx.try_send(text);
+                    }
                 }
             }
         }
@@ -275,6 +277,7 @@ fn spectra_rows(layout: &Layout, e: &Estimates, mut out: String) -> String {
 #[cfg(test)]
 mod tests {
     use super::{AHEAD, in_order_on_two_cores, push_shortest};
+    use rand::{RngExt, SeedableRng};
 
     /// spectra.csv's numbers are the ones ryu wrote before (these are its
     /// outputs), and read back exactly.
@@ -309,13 +312,10 @@ mod tests {
     #[test]
     fn only_the_exponents_plus_is_dropped() {
         let mut digits = zmij::Buffer::new();
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(25);
         let mut checked = 0;
         while checked < 200_000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let x = f64::from_bits(state);
+            let x = f64::from_bits(rng.random::<u64>());
             if !x.is_finite() {
                 continue;
             }

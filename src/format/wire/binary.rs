@@ -331,19 +331,17 @@ pub fn encode(frame: &Frame, out: &mut Vec<u8>) {
 #[cfg(test)]
 mod tests {
     use super::decode_i24;
+    use rand::{RngExt, SeedableRng};
 
     /// Four at a time or one by one, every sample is its i24 value: the
     /// extremes, zero, and pseudo-random ones, at every payload length
     /// from 0 to 40 samples (so that every tail comes up).
     #[test]
     fn i24_samples_decode_to_their_values() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(24);
         let mut values: Vec<i32> = vec![-8_388_608, 8_388_607, 0, -1, 1];
         while values.len() < 40 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            values.push((state as i32) >> 8);
+            values.push(rng.random_range(-8_388_608..=8_388_607));
         }
         for n in 0..=values.len() {
             let payload: Vec<u8> = values[..n]
