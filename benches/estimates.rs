@@ -15,12 +15,13 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use huddle::config::Config;
+use huddle::pipeline::csd::CsdSum;
 use huddle::pipeline::estimate::{Layout, estimate};
-use huddle::pipeline::spectra::{CsdSum, Spectrum};
+use huddle::pipeline::spectra::Spectrum;
 use rand::{RngExt, SeedableRng};
 
 /// The averaged matrix of `segments` random segments of the model above.
-fn matrix(config: &Config, segments: usize) -> huddle::pipeline::spectra::CsdMatrix {
+fn matrix(config: &Config, segments: usize) -> huddle::pipeline::csd::CsdMatrix {
     let bins = config.spectra.segment_len / 2 + 1;
     let channels: usize = config.sensor.iter().map(|s| s.channels.len()).sum();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(25);
@@ -64,7 +65,7 @@ fn matrix(config: &Config, segments: usize) -> huddle::pipeline::spectra::CsdMat
 
 /// The median ns per bin of `runs` estimates at `wanted`.
 fn per_bin(
-    m: &Arc<huddle::pipeline::spectra::CsdMatrix>,
+    m: &Arc<huddle::pipeline::csd::CsdMatrix>,
     layout: &Layout,
     wanted: &[usize],
     runs: usize,

@@ -4,7 +4,8 @@
 //! from the window, which holds them, because their arithmetic is their
 //! own.
 
-use super::spectra::{CsdSum, Spectrum, channel_bins, pair_bins};
+use super::csd::{CsdSum, pair_bins};
+use super::spectra::{Spectrum, channel_bins};
 
 /// A copy of a segment's transforms at the window's bins in f32: half the
 /// memory of f64. Its products are summed in f64, and the window takes

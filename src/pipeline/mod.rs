@@ -8,6 +8,7 @@
 
 pub mod align;
 mod copy32;
+pub mod csd;
 pub mod estimate;
 mod fastsum;
 pub mod frame;

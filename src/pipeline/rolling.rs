@@ -6,7 +6,8 @@
 use std::collections::VecDeque;
 
 use super::copy32::{Copy32, fold_copies};
-use super::spectra::{CsdSum, Spectrum, add_products, fold_products, pair_index};
+use super::csd::{CsdSum, add_products, fold_products, pair_index};
+use super::spectra::Spectrum;
 use super::spill::{Recompute, SpillAt};
 
 /// The sums a pipeline keeps over its segments:

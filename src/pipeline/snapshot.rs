@@ -5,8 +5,8 @@
 
 use std::sync::Arc;
 
+use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::estimate::Estimates;
-use crate::pipeline::spectra::CsdMatrix;
 
 /// An estimate and the stretch of data it covers.
 #[derive(Debug, Clone)]

@@ -364,8 +364,9 @@ mod tests {
     #[test]
     fn a_window_on_disk_gives_the_sums_of_one_in_memory_and_survives_its_file() {
         use crate::config::SpectraConfig;
+        use crate::pipeline::csd::CsdSum;
         use crate::pipeline::rolling::Rolling;
-        use crate::pipeline::spectra::{CsdSum, SpectraGrid};
+        use crate::pipeline::spectra::SpectraGrid;
         let (len, channels, capacity) = (32, 3, 6);
         let spectra = SpectraConfig {
             segment_len: len,

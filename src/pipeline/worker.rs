@@ -9,10 +9,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender};
 
 use crate::format::response::ChannelResponses;
+use crate::pipeline::csd::{CsdMatrix, CsdSum};
 use crate::pipeline::estimate::{Layout, estimate};
 use crate::pipeline::rolling::Rolling;
 use crate::pipeline::snapshot::{Snapshot, SnapshotKind, SpectraEvery};
-use crate::pipeline::spectra::{CsdMatrix, CsdSum, Spectrum, Transformer};
+use crate::pipeline::spectra::{Spectrum, Transformer};
 use crate::pipeline::spill::SpillAt;
 
 /// What the worker is asked to do, in order.

@@ -12,8 +12,8 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::error::{IoContext, Result};
+use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::estimate::{Estimates, Layout, RelativeResponse};
-use crate::pipeline::spectra::CsdMatrix;
 use crate::report::Record;
 use crate::report::history::{HISTORY_FILE, HistoryRecord};
 use crate::sink::spectra_csv::write_spectra_csv;

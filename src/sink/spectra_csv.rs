@@ -7,10 +7,10 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::sync::Arc;
 
+use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::estimate::{
     Estimates, Fit, Layout, RelativeResponse, estimate_fitting, estimate_with,
 };
-use crate::pipeline::spectra::CsdMatrix;
 
 /// `freq_hz`, then per channel `.psd`, `.noise_three_channel` and (sensors
 /// with 2-3 channels) `.noise_three_channel_rotated` and

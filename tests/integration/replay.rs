@@ -10,7 +10,7 @@ use crate::common::*;
 use huddle::config::{Config, Detrend, Window};
 use huddle::format::wire::BoardDecoder;
 use huddle::pipeline::Pipeline;
-use huddle::pipeline::spectra::CsdMatrix;
+use huddle::pipeline::csd::CsdMatrix;
 use huddle::source::Source;
 use huddle::source::capture::CaptureFile;
 use rustfft::num_complex::Complex64;

@@ -12,7 +12,7 @@ use super::kernels::{Bin, PairInverse, noise_with, pair_inverse, sleeman};
 use super::lanes::{L, Tile4};
 use super::response::response_terms;
 use super::{ILL_CONDITIONED, Layout};
-use crate::pipeline::spectra::CsdMatrix;
+use crate::pipeline::csd::CsdMatrix;
 
 /// Bins gathered at a time: a tile of 9 channels fits in L2.
 pub(super) const TILE_BINS: usize = 128;

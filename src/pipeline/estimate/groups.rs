@@ -211,7 +211,8 @@ pub(super) mod tests {
 
     use super::super::{Estimates, Fit, Layout, estimate_in};
     use crate::config::Config;
-    use crate::pipeline::spectra::{CsdMatrix, CsdSum, Spectrum};
+    use crate::pipeline::csd::{CsdMatrix, CsdSum};
+    use crate::pipeline::spectra::Spectrum;
 
     /// A huddle of sensors with these channel counts, at 200 Hz with
     /// segments of 256.

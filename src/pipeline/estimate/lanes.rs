@@ -13,7 +13,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use rustfft::num_complex::Complex64;
 
-use crate::pipeline::spectra::CsdMatrix;
+use crate::pipeline::csd::CsdMatrix;
 
 /// Bins per group.
 pub(super) const L: usize = 4;

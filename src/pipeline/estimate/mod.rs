@@ -27,8 +27,8 @@ use serde::Serialize;
 
 use crate::config::Config;
 use crate::format::wire::WireFormat;
+use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::frame::Frame;
-use crate::pipeline::spectra::CsdMatrix;
 use bin_plan::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
 use bins::{over_chunks, pass_one};
 use response::fit_response;

@@ -8,8 +8,8 @@ use rustfft::num_complex::Complex64;
 
 use super::kernels::{Bin, multi_axis_bin, response_bin};
 use super::{Layout, RESPONSE_MIN_SNR, RelativeResponse, SensorSlot};
+use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::frame::Frame;
-use crate::pipeline::spectra::CsdMatrix;
 
 /// What the relative response of sensor i against the first needs.
 pub(super) struct ResponsePlan {

@@ -9,7 +9,7 @@ use super::bins::over_chunks;
 use super::lanes::{C4, F4, L, Tile4};
 use super::quad::sleeman4;
 use super::{Layout, RelativeResponse};
-use crate::pipeline::spectra::CsdMatrix;
+use crate::pipeline::csd::CsdMatrix;
 
 /// What `rotated_group` computes once per partner sensor x and channel
 /// c, not once per pair: `[S_ix T_x^T]_cc`, `[T_x S_xi]_cc` and
