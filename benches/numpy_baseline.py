@@ -18,7 +18,11 @@ CSVs (not timed) and prints the seconds the rest took.
     python3 benches/numpy_baseline.py FIXTURE_DIR [--huddle target/release/huddle]
 
 `cargo bench --bench replay` runs it beside huddle's own replay when
-numpy is importable, and prints both.
+numpy is importable, with `--serve`: after its first run it prints
+`ready SECONDS`, then runs once more for each `run` line on its standard
+input and prints that run's seconds, so that each of huddle's replays is
+paired with a warm run next to it in time; at the end of its input it
+checks and prints as without.
 """
 import argparse
 import os
@@ -148,10 +152,25 @@ def main():
     p.add_argument("--runs", type=int, default=5,
                    help="timed runs: the first, in a fresh process as each of huddle's, "
                         "and the median of the rest, which reuse what numpy set up")
+    p.add_argument("--serve", action="store_true",
+                   help="after the first run, one run per `run` line of standard input")
     a = p.parse_args()
     config, x = load(a.fixture, a.huddle)
     times = []
-    for _ in range(max(2, a.runs)):
+    if a.serve:
+        seconds, segments, final = run(config, x)
+        times.append(seconds)
+        print(f"ready {seconds}", flush=True)
+        for line in sys.stdin:
+            if line.strip() != "run":
+                continue
+            seconds, segments, final = run(config, x)
+            times.append(seconds)
+            print(seconds, flush=True)
+        if len(times) < 2:
+            print("numpy baseline: no warm run was asked for", file=sys.stderr)
+            return 1
+    for _ in range(0 if a.serve else max(2, a.runs)):
         seconds, segments, final = run(config, x)
         times.append(seconds)
     # The same numbers as huddle's: the largest relative difference of the

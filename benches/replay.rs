@@ -9,8 +9,9 @@
 //! Each replay runs in a child process of its own so that its peak RSS
 //! (VmHWM) is its own, into an empty output directory.
 
+use std::io::{BufRead, BufReader, Lines, Write};
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::time::Instant;
 
 use huddle::driver::replay::{Speed, replay};
@@ -57,12 +58,23 @@ fn main() {
         scenario.output = None;
         let fixture: PathBuf = tmp.join(format!("{hours}h"));
         huddle::sim::simulate_scenario(&scenario, &scenario_path, &fixture).expect("simulate");
+        // Beside the 1-h replays, the numpy baseline: a warm run of it
+        // after each of them.
+        let mut numpy = if hours == 1.0 {
+            Numpy::start(&fixture)
+        } else {
+            None
+        };
         let mut times = Vec::new();
         let mut rss = 0;
+        let mut pairs = Vec::new();
         for _ in 0..runs {
             let (secs, kb) = run_child(&fixture, &tmp.join("out"));
             times.push(secs);
             rss = rss.max(kb);
+            if let Some(warm) = numpy.as_mut().and_then(Numpy::run) {
+                pairs.push(warm / secs);
+            }
         }
         times.sort_by(|a, b| a.partial_cmp(b).unwrap());
         let (min, median) = (times[0], times[runs / 2]);
@@ -74,8 +86,8 @@ fn main() {
             hours * 3600.0 / median,
             rss as f64 / 1024.0
         );
-        if hours == 1.0 {
-            numpy_beside(&fixture, median);
+        if let Some(numpy) = numpy {
+            numpy.finish(median, pairs);
         }
     }
     sensors_at_scale(&scenario_path, &tmp);
@@ -143,36 +155,93 @@ fn sensors_at_scale(scenario_path: &Path, tmp: &Path) {
 
 /// The batched numpy baseline (benches/numpy_baseline.py) on the same
 /// fixture, in the same run, when python3 has numpy: the same work as the
-/// replay, its final estimates checked against huddle's spectra.csv.
-fn numpy_beside(fixture: &Path, huddle_s: f64) {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/numpy_baseline.py");
-    let out = Command::new("python3")
-        .arg(&script)
-        .arg(fixture)
-        .args(["--huddle", env!("CARGO_BIN_EXE_huddle")])
-        .output();
-    match out {
-        Ok(o) if o.status.success() => {
-            let text = String::from_utf8_lossy(&o.stdout);
-            // The seconds after `key` in the script's line.
-            let after = |key: &str| {
-                let at = text.find(key)? + key.len();
-                text[at..].split_whitespace().next()?.parse::<f64>().ok()
-            };
-            print!("  {}", text);
-            if let (Some(first), Some(warm)) = (after("first run "), after("then ")) {
-                println!(
-                    "  huddle's whole replay (a fresh process each run) is {:.1}x the numpy baseline's core in its first run, {:.1}x in its later ones",
-                    first / huddle_s,
-                    warm / huddle_s
-                );
+/// replay, its final estimates checked against huddle's spectra.csv. It
+/// runs in a process of its own (`--serve`), a warm run after each of
+/// huddle's replays, so that a host whose other tenants come and go moves
+/// the two alike (run after all of huddle's, numpy's runs met another
+/// host: the ratio went from 3.5x to 6.0x between runs of the bench).
+struct Numpy {
+    child: Child,
+    stdin: Option<ChildStdin>,
+    lines: Lines<BufReader<ChildStdout>>,
+    first: f64,
+}
+
+impl Numpy {
+    /// Started, its data read and its first (cold) run done; None, said
+    /// why, without python3 and numpy.
+    fn start(fixture: &Path) -> Option<Self> {
+        let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/numpy_baseline.py");
+        let spawned = Command::new("python3")
+            .arg(&script)
+            .arg(fixture)
+            .args(["--huddle", env!("CARGO_BIN_EXE_huddle"), "--serve"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn();
+        let Ok(mut child) = spawned else {
+            println!(
+                "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
+            );
+            return None;
+        };
+        let mut lines = BufReader::new(child.stdout.take()?).lines();
+        let ready = lines.next().and_then(Result::ok);
+        let first = ready
+            .as_deref()
+            .and_then(|l| l.strip_prefix("ready "))
+            .and_then(|v| v.trim().parse().ok());
+        let Some(first) = first else {
+            let _ = child.kill();
+            let out = child.wait_with_output().ok();
+            let err = out.map(|o| String::from_utf8_lossy(&o.stderr).into_owned());
+            match err.filter(|e| e.contains("numpy baseline:")) {
+                Some(e) => print!("  {e}"),
+                None => println!(
+                    "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
+                ),
+            }
+            return None;
+        };
+        let stdin = child.stdin.take();
+        Some(Self {
+            child,
+            stdin,
+            lines,
+            first,
+        })
+    }
+
+    /// One more warm run: its seconds.
+    fn run(&mut self) -> Option<f64> {
+        writeln!(self.stdin.as_mut()?, "run").ok()?;
+        self.lines.next()?.ok()?.trim().parse().ok()
+    }
+
+    /// Ends it, and prints its line and the ratios: huddle's median
+    /// against numpy's first run, and each replay against the warm run
+    /// after it (their median and range).
+    fn finish(mut self, huddle_s: f64, mut pairs: Vec<f64>) {
+        drop(self.stdin.take());
+        let text: Vec<String> = self.lines.by_ref().map_while(Result::ok).collect();
+        let out = self.child.wait_with_output();
+        for line in &text {
+            println!("  {line}");
+        }
+        if let Ok(o) = &out {
+            if !o.status.success() {
+                print!("  {}", String::from_utf8_lossy(&o.stderr));
             }
         }
-        Ok(o) if String::from_utf8_lossy(&o.stderr).contains("numpy baseline:") => {
-            print!("  {}", String::from_utf8_lossy(&o.stderr))
+        pairs.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        if let (Some(lo), Some(hi)) = (pairs.first(), pairs.last()) {
+            println!(
+                "  huddle's whole replay (a fresh process each run) is {:.1}x the numpy baseline's core in its first run; paired, each replay against the warm run after it, {:.1}x (median of {}; {lo:.1}x-{hi:.1}x)",
+                self.first / huddle_s,
+                pairs[pairs.len() / 2],
+                pairs.len()
+            );
         }
-        _ => println!(
-            "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
-        ),
     }
 }
