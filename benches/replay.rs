@@ -167,6 +167,10 @@ struct Numpy {
     first: f64,
 }
 
+/// What the bench says when it cannot run the baseline.
+const NO_NUMPY: &str =
+    "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)";
+
 impl Numpy {
     /// Started, its data read and its first (cold) run done; None, said
     /// why, without python3 and numpy.
@@ -181,9 +185,7 @@ impl Numpy {
             .stderr(Stdio::piped())
             .spawn();
         let Ok(mut child) = spawned else {
-            println!(
-                "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
-            );
+            println!("{NO_NUMPY}");
             return None;
         };
         let mut lines = BufReader::new(child.stdout.take()?).lines();
@@ -198,9 +200,7 @@ impl Numpy {
             let err = out.map(|o| String::from_utf8_lossy(&o.stderr).into_owned());
             match err.filter(|e| e.contains("numpy baseline:")) {
                 Some(e) => print!("  {e}"),
-                None => println!(
-                    "  (no numpy baseline: python3 with numpy is needed for benches/numpy_baseline.py)"
-                ),
+                None => println!("{NO_NUMPY}"),
             }
             return None;
         };
