@@ -312,7 +312,7 @@ fn serialize(
             serde_json::to_string(&huddle::report::history::HistoryRecord::new(pipeline, snap))
         } else {
             let r = huddle::report::Record::new(pipeline, snap, &counters, false);
-            let _ = huddle::report::table(&r, None);
+            let _ = huddle::report::table::table(&r, None);
             serde_json::to_string(&r)
         };
         std::hint::black_box(text.expect("records serialize"));

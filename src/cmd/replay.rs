@@ -109,11 +109,13 @@ pub fn run(
         println!("output: {}", out_dir.display());
         let sources = replay::open_sources(fixture, &cfg)?;
         let r = replay::run(&cfg, sources, &out_dir, speed, fixture)?;
-        let truth =
-            huddle::report::Truth::read(&fixture.join(huddle::source::fixture::TRUTH_CSV), r.bins);
+        let truth = huddle::report::table::Truth::read(
+            &fixture.join(huddle::source::fixture::TRUTH_CSV),
+            r.bins,
+        );
         print!(
             "{}",
-            huddle::report::table_for(&r.final_record, truth.as_ref(), table_width(wide))
+            huddle::report::table::table_for(&r.final_record, truth.as_ref(), table_width(wide))
         );
         return finish(&r);
     }
@@ -193,7 +195,7 @@ pub fn run(
     let r = replay::replay_mseed(plan, &out_dir, speed)?;
     print!(
         "{}",
-        huddle::report::table_for(&r.final_record, None, table_width(wide))
+        huddle::report::table::table_for(&r.final_record, None, table_width(wide))
     );
     finish(&r)
 }

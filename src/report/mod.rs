@@ -3,6 +3,8 @@
 //! stream health. One `Record` is one line of `estimates.jsonl`.
 
 pub mod history;
+mod motion;
+pub mod table;
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
@@ -16,6 +18,7 @@ use crate::pipeline::estimate::{Estimates, Layout, RelativeResponse, coherence};
 use crate::pipeline::{Pipeline, Snapshot};
 pub use crate::source::link::{LinkHealth, LinkState};
 use crate::time::utc;
+use motion::{MOTION_LIMIT_MIN_SNR, motion_groups, motion_limit};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Record {
@@ -194,7 +197,7 @@ pub struct SensorHealth {
     pub ill_conditioned_bins: usize,
 }
 
-fn db(x: f64) -> Option<f64> {
+pub(crate) fn db(x: f64) -> Option<f64> {
     (x > 0.0 && x.is_finite()).then(|| 10.0 * x.log10())
 }
 
@@ -270,105 +273,6 @@ fn method_band(
     }
 }
 
-/// Only a floor this far below the PSD (10 dB) can be told to follow the
-/// motion: nearer, the PSD is mostly the sensor's own noise, which then
-/// follows the PSD trivially.
-const MOTION_LIMIT_MIN_SNR: f64 = 10.0;
-
-/// Whether a floor follows the motion across a band, and if so how far
-/// below the PSD it sits (dB).
-///
-/// Motion that is not fully coherent between the sensors (a wavefield that
-/// changes over the pier, tilt, a loose sensor) leaves each sensor a floor
-/// of `(1 - coherence)` times the motion it feels: a fixed fraction of the
-/// PSD, with the PSD's shape. A sensor's own noise does not know the
-/// motion's shape. So the band is cut into up to eight groups, equal in
-/// log frequency, and the log of each group's mean floor is regressed on
-/// the log of its mean PSD, weighted by the floor's sampling variance (and
-/// a 0.4 dB model error). The floor follows the motion when the slope is
-/// 0.5 or more and above 0 at 95 % confidence. It needs the PSD to vary by
-/// 3 dB or more across the band, and four groups with a positive floor;
-/// without them nothing can be told. A sensor noise whose shape is the
-/// motion's cannot be told from it either.
-fn motion_limit(
-    psd: &[f64],
-    noise: &[f64],
-    var: &[f64],
-    bins: &[usize],
-    groups: &[Range<usize>],
-    layout: &Layout,
-) -> Option<f64> {
-    if var.len() != noise.len() || groups.is_empty() {
-        return None;
-    }
-    // (ln S, ln N, weight) per group with a positive floor.
-    let points: Vec<(f64, f64, f64)> = groups
-        .iter()
-        .map(|g| &bins[g.clone()])
-        .filter_map(|m| {
-            let s = m.iter().map(|&k| psd[k]).sum::<f64>() / m.len() as f64;
-            let n = m.iter().map(|&k| noise[k]).sum::<f64>() / m.len() as f64;
-            let v = layout.sampling.band_mean_variance(m, var);
-            (n > 0.0 && s > 0.0 && v.is_finite())
-                .then(|| (s.ln(), n.ln(), 1.0 / (v / (n * n) + 0.01)))
-        })
-        .collect();
-    if points.len() < 4 {
-        return None;
-    }
-    let (x_min, x_max) = points
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.0), b.max(p.0))
-        });
-    if x_max - x_min < 0.3 * std::f64::consts::LN_10 {
-        return None;
-    }
-    let w: f64 = points.iter().map(|p| p.2).sum();
-    let x_bar = points.iter().map(|p| p.2 * p.0).sum::<f64>() / w;
-    let y_bar = points.iter().map(|p| p.2 * p.1).sum::<f64>() / w;
-    let sxx: f64 = points.iter().map(|p| p.2 * (p.0 - x_bar).powi(2)).sum();
-    let sxy: f64 = points
-        .iter()
-        .map(|p| p.2 * (p.0 - x_bar) * (p.1 - y_bar))
-        .sum();
-    let slope = sxy / sxx;
-    let se = sxx.sqrt().recip();
-    (slope >= 0.5 && slope - 1.645 * se > 0.0).then(|| {
-        let ratio = points.iter().map(|p| p.2 * (p.1 - p.0)).sum::<f64>() / w;
-        10.0 * ratio / std::f64::consts::LN_10
-    })
-}
-
-/// [`motion_limit`]'s groups of a band's bins (ascending): up to eight,
-/// equal in log frequency, as ranges of `bins`; none for fewer than 16
-/// bins. The bins ascend, so each group is a run of them.
-fn motion_groups(bins: &[usize], freqs: &[f64]) -> Vec<Range<usize>> {
-    let (Some(&first), Some(&last)) = (bins.first(), bins.last()) else {
-        return Vec::new();
-    };
-    let (lo, hi) = (freqs[first], freqs[last]);
-    if bins.len() < 16 || lo <= 0.0 || hi <= lo {
-        return Vec::new();
-    }
-    let groups = (bins.len() / 4).min(8);
-    let group = |k: usize| {
-        let g = (groups as f64 * (freqs[k] / lo).ln() / (hi / lo).ln()) as usize;
-        g.min(groups - 1)
-    };
-    let mut runs = Vec::with_capacity(groups);
-    let (mut start, mut current) = (0, group(first));
-    for (at, &k) in bins.iter().enumerate().skip(1) {
-        let g = group(k);
-        if g != current {
-            runs.push(start..at);
-            (start, current) = (at, g);
-        }
-    }
-    runs.push(start..bins.len());
-    runs
-}
-
 /// A band's bins, and their groups for [`motion_limit`]: the same for
 /// every channel and method whose estimate is defined at all of them.
 struct BandBins {
@@ -383,18 +287,6 @@ impl BandBins {
             .collect();
         let groups = motion_groups(&bins, freqs);
         Self { bins, groups }
-    }
-}
-
-/// "-140.5..-139.9": a 90 % interval in dB for tables ('-' for a bound
-/// <= 0 in linear units).
-pub fn ci_text(ci: Option<[Option<f64>; 2]>) -> String {
-    match ci {
-        Some([lo, hi]) => {
-            let b = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.1}"));
-            format!("{}..{}", b(lo), b(hi))
-        }
-        None => "-".into(),
     }
 }
 
@@ -426,19 +318,6 @@ fn withheld_because(
 /// A 90 % interval in dB: bounds <= 0 in linear units are null.
 pub fn interval_db(mean: f64, var: f64) -> Option<[Option<f64>; 2]> {
     crate::pipeline::estimate::ci90(mean, var).map(|[lo, hi]| [db(lo), db(hi)])
-}
-
-/// "3-chan: 692 of 820 bins <= 0" for each method whose band mean is
-/// missing because of such bins.
-pub fn missing_note(labels: [(&str, Option<&MethodBand>); 2], bins: usize) -> String {
-    labels
-        .iter()
-        .filter_map(|(label, m)| {
-            let m = (*m)?;
-            (m.noise_db.is_none() && m.nonpositive_bins > 0)
-                .then(|| format!("  {label}: {} of {bins} bins <= 0", m.nonpositive_bins))
-        })
-        .collect()
 }
 
 impl Record {
@@ -620,333 +499,6 @@ pub(crate) fn channel_records(
                 unit: s.unit.clone(),
                 bands,
             });
-        }
-    }
-    out
-}
-
-/// A simulated fixture's truth.csv: each channel's true noise PSD.
-pub struct Truth {
-    pub freqs: Vec<f64>,
-    pub columns: BTreeMap<String, Vec<f64>>,
-}
-
-impl Truth {
-    /// Reads truth.csv, its first `freqs` bins; None when it is missing or
-    /// has fewer.
-    pub fn read(path: &std::path::Path, freqs: usize) -> Option<Truth> {
-        let mut t = Self::read_all(path)?;
-        // The spectra may keep only the first bins (`spectra_max_hz`).
-        if t.freqs.len() < freqs {
-            return None;
-        }
-        t.freqs.truncate(freqs);
-        for c in t.columns.values_mut() {
-            c.truncate(freqs);
-        }
-        Some(t)
-    }
-
-    /// Every row of a truth.csv.
-    fn read_all(path: &std::path::Path) -> Option<Truth> {
-        let text = std::fs::read_to_string(path).ok()?;
-        let mut lines = text.lines();
-        let names: Vec<&str> = lines.next()?.split(',').collect();
-        let mut cols = vec![Vec::new(); names.len()];
-        for line in lines {
-            for (c, v) in line.split(',').enumerate() {
-                cols.get_mut(c)?.push(v.parse::<f64>().ok()?);
-            }
-        }
-        let freqs = cols.remove(0);
-        Some(Truth {
-            freqs,
-            columns: names[1..].iter().map(|n| n.to_string()).zip(cols).collect(),
-        })
-    }
-
-    /// The truth at each of `freqs` (a spectra.csv's, which may skip bins
-    /// above the bands, see [`crate::pipeline::spectra::SpectraGrid`]): None unless
-    /// every one is a bin of the truth's.
-    pub fn read_at(path: &std::path::Path, freqs: &[f64]) -> Option<Truth> {
-        let all = Self::read_all(path)?;
-        let df = all.freqs.get(1)? - all.freqs[0];
-        let rows: Vec<usize> = freqs
-            .iter()
-            .map(|&f| {
-                let k = (f / df).round() as usize;
-                let t = *all.freqs.get(k)?;
-                ((t - f).abs() <= 1e-6 * df).then_some(k)
-            })
-            .collect::<Option<_>>()?;
-        Some(Truth {
-            freqs: rows.iter().map(|&k| all.freqs[k]).collect(),
-            columns: all
-                .columns
-                .into_iter()
-                .map(|(n, c)| (n, rows.iter().map(|&k| c[k]).collect()))
-                .collect(),
-        })
-    }
-
-    /// A channel's true noise per bin.
-    pub fn column(&self, id: &str) -> Option<&[f64]> {
-        self.columns.get(id).map(Vec::as_slice)
-    }
-
-    /// 10 log10 of the true noise's band mean.
-    pub fn band_db(&self, id: &str, [lo, hi]: [f64; 2]) -> Option<f64> {
-        let col = self.columns.get(id)?;
-        let vals: Vec<f64> = (1..self.freqs.len())
-            .filter(|&k| self.freqs[k] >= lo && self.freqs[k] <= hi)
-            .map(|k| col[k])
-            .collect();
-        db(vals.iter().sum::<f64>() / vals.len().max(1) as f64)
-    }
-}
-
-/// The table `replay` prints at the end, narrowed to `width` columns when
-/// the full one (about 150) would not fit: the PSD, both noise floors, the
-/// multi-axis interval and SNR, and the truth, without the three-channel
-/// interval and SNR or the de-rotated floor.
-pub fn table_for(record: &Record, truth: Option<&Truth>, width: Option<usize>) -> String {
-    let full = table(record, truth);
-    let widest = full.lines().map(|l| l.chars().count()).max().unwrap_or(0);
-    match width {
-        Some(w) if widest > w => narrow_table(record, truth, &full, w),
-        _ => full,
-    }
-}
-
-/// A unit squared as the PSDs' "dB re 1 ...^2/Hz" says it: `(m/s^2)^2`,
-/// but `Pa^2`.
-pub fn unit_squared(unit: &str) -> String {
-    if unit.contains('/') {
-        format!("({unit})^2")
-    } else {
-        format!("{unit}^2")
-    }
-}
-
-/// Words of `text` in lines of at most `width` characters (a longer word
-/// on a line of its own): wrapped, never cut.
-pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line += word;
-    }
-    if !line.is_empty() {
-        lines.push(line);
-    }
-    lines
-}
-
-/// [`table_for`]'s narrow form, within `width` (80 at least) columns for
-/// SEED ids: the table, then the full table's relative responses and
-/// coherence notes, each wrapped.
-fn narrow_table(record: &Record, truth: Option<&Truth>, full: &str, width: usize) -> String {
-    let mut out = narrow_rows(record, truth);
-    let sections = ["\nrelative to the first sensor:", "\ncoherence-limited"];
-    if let Some(at) = sections.iter().filter_map(|s| full.find(s)).min() {
-        for line in full[at..].lines() {
-            for (i, part) in wrap(line, width.max(80) - 4).iter().enumerate() {
-                out += &if i == 0 {
-                    part.clone()
-                } else {
-                    format!("    {part}")
-                };
-                out.push('\n');
-            }
-            if line.is_empty() {
-                out.push('\n');
-            }
-        }
-    }
-    out
-}
-
-/// The narrow table's rows and footnote.
-fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
-    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
-    let id_w = (record.channels.iter())
-        .map(|c| c.id.chars().count())
-        .max()
-        .unwrap_or(7)
-        .max(7);
-    let mut out = format!(
-        "{} segments ({} dropped), {:.0} s of data\n\n",
-        record.segments,
-        record.segments_dropped,
-        record.window_end_s - record.window_start_s,
-    );
-    out += &format!(
-        "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
-        "channel",
-        "band Hz",
-        "PSD",
-        "3-chan",
-        "multi",
-        "90 % CI",
-        "SNR",
-        if truth.is_some() { "   true" } else { "" }
-    );
-    for c in &record.channels {
-        for b in &c.bands {
-            let three = b.three_channel.as_ref();
-            let multi = b.multi_axis.as_ref();
-            let snr = multi
-                .and_then(|m| m.snr_db)
-                .or(three.and_then(|m| m.snr_db));
-            out += &format!(
-                "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
-                c.id,
-                format!("{}-{}", b.band_hz[0], b.band_hz[1]),
-                f(b.psd_db),
-                match (three, &b.two_sensor_upper_bound) {
-                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<={v:.1}")),
-                    _ => f(three.and_then(|m| m.noise_db)),
-                },
-                f(multi.and_then(|m| m.noise_db)),
-                ci_text(multi.and_then(|m| m.ci90_db)),
-                snr.map_or("-".into(), |x| format!("{x:.0}")),
-                truth.map_or(String::new(), |t| format!(
-                    " {:>6}",
-                    f(t.band_db(&c.id, b.band_hz))
-                )),
-            );
-        }
-    }
-    let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
-    out += &format!(
-        "\n(dB re 1 ({unit})^2/Hz, band means; the 90 % CI and SNR are the multi-axis\nfloor's, or the three-channel one's without it; '-' where a mean is <= 0;\nnarrowed to the terminal: --wide for every column)\n"
-    );
-    out
-}
-
-/// The short table `replay` prints at the end (with the true noise where
-/// the fixture is simulated).
-pub fn table(record: &Record, truth: Option<&Truth>) -> String {
-    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
-    let mut out = format!(
-        "{} segments ({} dropped), {:.0} s of data{}\n\n",
-        record.segments,
-        record.segments_dropped,
-        record.window_end_s - record.window_start_s,
-        record
-            .window_start
-            .as_ref()
-            .map(|s| format!(" from {s}"))
-            .unwrap_or_default()
-    );
-    out.push_str(&format!(
-        "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}\n",
-        "channel",
-        "band Hz",
-        "PSD dB",
-        "3-chan dB",
-        "90 % CI",
-        "SNR dB",
-        "rotated dB",
-        "multi dB",
-        "90 % CI",
-        "SNR dB",
-        if truth.is_some() { "   truth dB" } else { "" }
-    ));
-    for c in &record.channels {
-        for b in &c.bands {
-            let three = b.three_channel.as_ref();
-            let multi = b.multi_axis.as_ref();
-            let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
-            out.push_str(&format!(
-                "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}{}\n",
-                c.id,
-                format!("{}-{}", b.band_hz[0], b.band_hz[1]),
-                f(b.psd_db),
-                match (three, &b.two_sensor_upper_bound) {
-                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<= {v:.1}")),
-                    _ => f(three.and_then(|m| m.noise_db)),
-                },
-                ci_text(three.and_then(|m| m.ci90_db)),
-                f(three.and_then(|m| m.snr_db)),
-                f(b.three_channel_rotated.as_ref().and_then(|m| m.noise_db)),
-                f(multi.and_then(|m| m.noise_db)),
-                ci_text(multi.and_then(|m| m.ci90_db)),
-                f(multi.and_then(|m| m.snr_db)),
-                true_db.unwrap_or_default(),
-                missing_note([("3-chan", three), ("multi", multi)], b.bins),
-            ));
-        }
-    }
-    let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
-    let squared = unit_squared(unit);
-    out.push_str(&format!(
-        "\n(noise floors in dB re 1 {squared}/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
-    ));
-    if !record.relative_response.is_empty() {
-        out.push_str("\nrelative to the first sensor:\n");
-    }
-    for r in &record.relative_response {
-        match &r.response {
-            Some(x) => out.push_str(&format!(
-                "{:<10} rotation {:.3} deg ({}: yaw {:.3}, pitch {}, roll {}{}), gain [{}], time offset {:.6} s over {} bins{}\n",
-                r.sensor,
-                x.rotation_deg,
-                x.frame,
-                x.yaw_deg,
-                x.pitch_deg.map_or("-".into(), |v| format!("{v:.3}")),
-                x.roll_deg.map_or("-".into(), |v| format!("{v:.3}")),
-                x.azimuth_deg
-                    .map_or(String::new(), |v| format!("; azimuth {v:.3}")),
-                x.gain.iter().map(|g| format!("{g:.4}")).collect::<Vec<_>>().join(", "),
-                x.time_offset_s,
-                x.bins,
-                x.reversed_channel
-                    .as_ref()
-                    .map_or(String::new(), |c| format!("; {}.{c} reversed", r.sensor))
-            )),
-            None => out.push_str(&format!(
-                "{:<10} withheld: {}\n",
-                r.sensor,
-                r.withheld.as_deref().unwrap_or("not estimated")
-            )),
-        }
-    }
-    let limited = coherence_notes(record);
-    if !limited.is_empty() {
-        out.push_str("\ncoherence-limited (the floor follows the motion: the sensor's own noise is at most the value shown):\n");
-        out.push_str(&limited);
-    }
-    out
-}
-
-/// One line per channel, band and method whose floor follows the motion.
-fn coherence_notes(record: &Record) -> String {
-    let mut out = String::new();
-    for ch in &record.channels {
-        for b in &ch.bands {
-            let methods = [
-                ("multi-axis", &b.multi_axis),
-                ("3-chan", &b.three_channel),
-                ("3-chan rotated", &b.three_channel_rotated),
-            ];
-            for (label, m) in methods {
-                let Some(m) = m else { continue };
-                if let (true, Some(x), Some(n)) =
-                    (m.coherence_limited, m.motion_incoherence_db, m.noise_db)
-                {
-                    out.push_str(&format!(
-                        "{:<20} {:>6}-{:<6} {label}: <= {n:.1} dB, {:.1} dB below the PSD throughout\n",
-                        ch.id, b.band_hz[0], b.band_hz[1], -x
-                    ));
-                }
-            }
         }
     }
     out

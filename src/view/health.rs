@@ -6,7 +6,7 @@
 use serde_json::Value;
 
 use super::style::{Style, clip_to};
-use crate::report::wrap;
+use crate::report::table::wrap;
 
 /// A daemon's latest.json before its first estimate: how far the data
 /// have come, and every board's link, with why it is not up.

@@ -134,7 +134,7 @@ fn rms(v: Option<f64>) -> String {
 use super::health::{health_lines, render_waiting};
 pub use super::style::Style;
 use super::style::clip_to;
-pub use crate::report::wrap;
+pub use crate::report::table::wrap;
 
 /// A note's sensor, method and channel id.
 type NoteKey = (String, &'static str, String);
@@ -320,7 +320,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
                 band,
                 db(num(&b["psd_db"])),
                 db(multi),
-                crate::report::ci_text(ci),
+                crate::report::table::ci_text(ci),
                 snr.map_or_else(|| "-".into(), |x| format!("{x:.0}")),
                 bound.map_or_else(|| db(three), |x| format!("<={x:.1}")),
             );
@@ -418,7 +418,7 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
     let unit = record["channels"][0]["unit"].as_str().unwrap_or("-");
     out += &format!(
         "unit: {unit} (dB re 1 {}/Hz)\n",
-        crate::report::unit_squared(unit)
+        crate::report::table::unit_squared(unit)
     );
     out += &health_lines(record, style, &clip);
     // Fit the terminal's rows: drop table rows from the end, and say so.

@@ -677,7 +677,8 @@ fn bias_correction_by_monte_carlo() {
             assert_eq!(rec.segments as usize, k);
             assert_eq!(rec.bias_corrected, correct);
             k_eff = rec.k_eff;
-            let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
+            let truth =
+                huddle::report::table::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
             for c in &rec.channels {
                 let t = truth.band_db(&c.id, band).unwrap();
                 let b = &c.bands[0];
@@ -754,7 +755,7 @@ fn coverage(k: usize, orientations: [[f64; 3]; 3], rotated: bool, realizations: 
         let dir = tmp.path().join(format!("cov-{k}-{r}"));
         huddle::sim::simulate_scenario(&scenario, &path, &dir).unwrap();
         let out = replay(&dir, None, &dir.join("out"), Speed::Max).unwrap();
-        let truth = huddle::report::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
+        let truth = huddle::report::table::Truth::read(&dir.join("truth.csv"), out.bins).unwrap();
         for c in &out.final_record.channels {
             let t = truth.band_db(&c.id, band).unwrap();
             let b = &c.bands[0];

@@ -292,9 +292,9 @@ fn the_replay_table_narrows_to_80_columns() {
     let tmp = tempfile::tempdir().unwrap();
     let demo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
     let r = replay(&demo, None, &tmp.path().join("out"), Speed::Max).unwrap();
-    let full = huddle::report::table_for(&r.final_record, None, None);
+    let full = huddle::report::table::table_for(&r.final_record, None, None);
     assert!(full.lines().any(|l| l.chars().count() > 120), "{full}");
-    let narrow = huddle::report::table_for(&r.final_record, None, Some(80));
+    let narrow = huddle::report::table::table_for(&r.final_record, None, Some(80));
     for l in narrow.lines() {
         assert!(
             l.chars().count() <= 80,
@@ -323,7 +323,7 @@ fn the_replay_table_narrows_to_80_columns() {
     );
     let widest = full.lines().map(|l| l.chars().count()).max().unwrap();
     assert_eq!(
-        huddle::report::table_for(&r.final_record, None, Some(widest)),
+        huddle::report::table::table_for(&r.final_record, None, Some(widest)),
         full
     );
 }

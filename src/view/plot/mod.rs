@@ -211,9 +211,10 @@ impl PlotData {
         };
         let unit = record.and_then(|r| r["channels"][0]["unit"].as_str().map(String::from));
         // A truth.csv beside the spectra (a simulated fixture's), if any.
-        if let Some(t) =
-            crate::report::Truth::read_at(&dir.join(crate::source::fixture::TRUTH_CSV), &cols[0])
-        {
+        if let Some(t) = crate::report::table::Truth::read_at(
+            &dir.join(crate::source::fixture::TRUTH_CSV),
+            &cols[0],
+        ) {
             for c in &mut channels {
                 c.truth = t.column(&c.id).map(<[f64]>::to_vec);
             }
@@ -235,7 +236,7 @@ impl PlotData {
         } else {
             path.to_owned()
         };
-        let t = crate::report::Truth::read_at(&file, &self.freqs).ok_or_else(|| {
+        let t = crate::report::table::Truth::read_at(&file, &self.freqs).ok_or_else(|| {
             Error::Invalid(format!(
                 "{}: not a truth.csv on the spectra's {} bins (a simulated fixture's, made with the same segment_len)",
                 file.display(),

@@ -1,0 +1,361 @@
+//! The record as text: the table a replay prints at its end (and its
+//! narrow form for a terminal), with a simulated fixture's true noise
+//! beside it, and the pieces of text the terminal views share. Apart from
+//! what a record holds (`mod.rs`), since how it reads on a screen is a
+//! concern of its own.
+
+use std::collections::BTreeMap;
+
+use super::{MethodBand, Record, db};
+
+/// "-140.5..-139.9": a 90 % interval in dB for tables ('-' for a bound
+/// <= 0 in linear units).
+pub fn ci_text(ci: Option<[Option<f64>; 2]>) -> String {
+    match ci {
+        Some([lo, hi]) => {
+            let b = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.1}"));
+            format!("{}..{}", b(lo), b(hi))
+        }
+        None => "-".into(),
+    }
+}
+
+/// "3-chan: 692 of 820 bins <= 0" for each method whose band mean is
+/// missing because of such bins.
+pub fn missing_note(labels: [(&str, Option<&MethodBand>); 2], bins: usize) -> String {
+    labels
+        .iter()
+        .filter_map(|(label, m)| {
+            let m = (*m)?;
+            (m.noise_db.is_none() && m.nonpositive_bins > 0)
+                .then(|| format!("  {label}: {} of {bins} bins <= 0", m.nonpositive_bins))
+        })
+        .collect()
+}
+
+/// A simulated fixture's truth.csv: each channel's true noise PSD.
+pub struct Truth {
+    pub freqs: Vec<f64>,
+    pub columns: BTreeMap<String, Vec<f64>>,
+}
+
+impl Truth {
+    /// Reads truth.csv, its first `freqs` bins; None when it is missing or
+    /// has fewer.
+    pub fn read(path: &std::path::Path, freqs: usize) -> Option<Truth> {
+        let mut t = Self::read_all(path)?;
+        // The spectra may keep only the first bins (`spectra_max_hz`).
+        if t.freqs.len() < freqs {
+            return None;
+        }
+        t.freqs.truncate(freqs);
+        for c in t.columns.values_mut() {
+            c.truncate(freqs);
+        }
+        Some(t)
+    }
+
+    /// Every row of a truth.csv.
+    fn read_all(path: &std::path::Path) -> Option<Truth> {
+        let text = std::fs::read_to_string(path).ok()?;
+        let mut lines = text.lines();
+        let names: Vec<&str> = lines.next()?.split(',').collect();
+        let mut cols = vec![Vec::new(); names.len()];
+        for line in lines {
+            for (c, v) in line.split(',').enumerate() {
+                cols.get_mut(c)?.push(v.parse::<f64>().ok()?);
+            }
+        }
+        let freqs = cols.remove(0);
+        Some(Truth {
+            freqs,
+            columns: names[1..].iter().map(|n| n.to_string()).zip(cols).collect(),
+        })
+    }
+
+    /// The truth at each of `freqs` (a spectra.csv's, which may skip bins
+    /// above the bands, see [`crate::pipeline::spectra::SpectraGrid`]): None unless
+    /// every one is a bin of the truth's.
+    pub fn read_at(path: &std::path::Path, freqs: &[f64]) -> Option<Truth> {
+        let all = Self::read_all(path)?;
+        let df = all.freqs.get(1)? - all.freqs[0];
+        let rows: Vec<usize> = freqs
+            .iter()
+            .map(|&f| {
+                let k = (f / df).round() as usize;
+                let t = *all.freqs.get(k)?;
+                ((t - f).abs() <= 1e-6 * df).then_some(k)
+            })
+            .collect::<Option<_>>()?;
+        Some(Truth {
+            freqs: rows.iter().map(|&k| all.freqs[k]).collect(),
+            columns: all
+                .columns
+                .into_iter()
+                .map(|(n, c)| (n, rows.iter().map(|&k| c[k]).collect()))
+                .collect(),
+        })
+    }
+
+    /// A channel's true noise per bin.
+    pub fn column(&self, id: &str) -> Option<&[f64]> {
+        self.columns.get(id).map(Vec::as_slice)
+    }
+
+    /// 10 log10 of the true noise's band mean.
+    pub fn band_db(&self, id: &str, [lo, hi]: [f64; 2]) -> Option<f64> {
+        let col = self.columns.get(id)?;
+        let vals: Vec<f64> = (1..self.freqs.len())
+            .filter(|&k| self.freqs[k] >= lo && self.freqs[k] <= hi)
+            .map(|k| col[k])
+            .collect();
+        db(vals.iter().sum::<f64>() / vals.len().max(1) as f64)
+    }
+}
+
+/// The table `replay` prints at the end, narrowed to `width` columns when
+/// the full one (about 150) would not fit: the PSD, both noise floors, the
+/// multi-axis interval and SNR, and the truth, without the three-channel
+/// interval and SNR or the de-rotated floor.
+pub fn table_for(record: &Record, truth: Option<&Truth>, width: Option<usize>) -> String {
+    let full = table(record, truth);
+    let widest = full.lines().map(|l| l.chars().count()).max().unwrap_or(0);
+    match width {
+        Some(w) if widest > w => narrow_table(record, truth, &full, w),
+        _ => full,
+    }
+}
+
+/// A unit squared as the PSDs' "dB re 1 ...^2/Hz" says it: `(m/s^2)^2`,
+/// but `Pa^2`.
+pub fn unit_squared(unit: &str) -> String {
+    if unit.contains('/') {
+        format!("({unit})^2")
+    } else {
+        format!("{unit}^2")
+    }
+}
+
+/// Words of `text` in lines of at most `width` characters (a longer word
+/// on a line of its own): wrapped, never cut.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line += word;
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// [`table_for`]'s narrow form, within `width` (80 at least) columns for
+/// SEED ids: the table, then the full table's relative responses and
+/// coherence notes, each wrapped.
+fn narrow_table(record: &Record, truth: Option<&Truth>, full: &str, width: usize) -> String {
+    let mut out = narrow_rows(record, truth);
+    let sections = ["\nrelative to the first sensor:", "\ncoherence-limited"];
+    if let Some(at) = sections.iter().filter_map(|s| full.find(s)).min() {
+        for line in full[at..].lines() {
+            for (i, part) in wrap(line, width.max(80) - 4).iter().enumerate() {
+                out += &if i == 0 {
+                    part.clone()
+                } else {
+                    format!("    {part}")
+                };
+                out.push('\n');
+            }
+            if line.is_empty() {
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+/// The narrow table's rows and footnote.
+fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
+    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
+    let id_w = (record.channels.iter())
+        .map(|c| c.id.chars().count())
+        .max()
+        .unwrap_or(7)
+        .max(7);
+    let mut out = format!(
+        "{} segments ({} dropped), {:.0} s of data\n\n",
+        record.segments,
+        record.segments_dropped,
+        record.window_end_s - record.window_start_s,
+    );
+    out += &format!(
+        "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
+        "channel",
+        "band Hz",
+        "PSD",
+        "3-chan",
+        "multi",
+        "90 % CI",
+        "SNR",
+        if truth.is_some() { "   true" } else { "" }
+    );
+    for c in &record.channels {
+        for b in &c.bands {
+            let three = b.three_channel.as_ref();
+            let multi = b.multi_axis.as_ref();
+            let snr = multi
+                .and_then(|m| m.snr_db)
+                .or(three.and_then(|m| m.snr_db));
+            out += &format!(
+                "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
+                c.id,
+                format!("{}-{}", b.band_hz[0], b.band_hz[1]),
+                f(b.psd_db),
+                match (three, &b.two_sensor_upper_bound) {
+                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<={v:.1}")),
+                    _ => f(three.and_then(|m| m.noise_db)),
+                },
+                f(multi.and_then(|m| m.noise_db)),
+                ci_text(multi.and_then(|m| m.ci90_db)),
+                snr.map_or("-".into(), |x| format!("{x:.0}")),
+                truth.map_or(String::new(), |t| format!(
+                    " {:>6}",
+                    f(t.band_db(&c.id, b.band_hz))
+                )),
+            );
+        }
+    }
+    let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
+    out += &format!(
+        "\n(dB re 1 ({unit})^2/Hz, band means; the 90 % CI and SNR are the multi-axis\nfloor's, or the three-channel one's without it; '-' where a mean is <= 0;\nnarrowed to the terminal: --wide for every column)\n"
+    );
+    out
+}
+
+/// The short table `replay` prints at the end (with the true noise where
+/// the fixture is simulated).
+pub fn table(record: &Record, truth: Option<&Truth>) -> String {
+    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
+    let mut out = format!(
+        "{} segments ({} dropped), {:.0} s of data{}\n\n",
+        record.segments,
+        record.segments_dropped,
+        record.window_end_s - record.window_start_s,
+        record
+            .window_start
+            .as_ref()
+            .map(|s| format!(" from {s}"))
+            .unwrap_or_default()
+    );
+    out.push_str(&format!(
+        "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}\n",
+        "channel",
+        "band Hz",
+        "PSD dB",
+        "3-chan dB",
+        "90 % CI",
+        "SNR dB",
+        "rotated dB",
+        "multi dB",
+        "90 % CI",
+        "SNR dB",
+        if truth.is_some() { "   truth dB" } else { "" }
+    ));
+    for c in &record.channels {
+        for b in &c.bands {
+            let three = b.three_channel.as_ref();
+            let multi = b.multi_axis.as_ref();
+            let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
+            out.push_str(&format!(
+                "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}{}\n",
+                c.id,
+                format!("{}-{}", b.band_hz[0], b.band_hz[1]),
+                f(b.psd_db),
+                match (three, &b.two_sensor_upper_bound) {
+                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<= {v:.1}")),
+                    _ => f(three.and_then(|m| m.noise_db)),
+                },
+                ci_text(three.and_then(|m| m.ci90_db)),
+                f(three.and_then(|m| m.snr_db)),
+                f(b.three_channel_rotated.as_ref().and_then(|m| m.noise_db)),
+                f(multi.and_then(|m| m.noise_db)),
+                ci_text(multi.and_then(|m| m.ci90_db)),
+                f(multi.and_then(|m| m.snr_db)),
+                true_db.unwrap_or_default(),
+                missing_note([("3-chan", three), ("multi", multi)], b.bins),
+            ));
+        }
+    }
+    let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
+    let squared = unit_squared(unit);
+    out.push_str(&format!(
+        "\n(noise floors in dB re 1 {squared}/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
+    ));
+    if !record.relative_response.is_empty() {
+        out.push_str("\nrelative to the first sensor:\n");
+    }
+    for r in &record.relative_response {
+        match &r.response {
+            Some(x) => out.push_str(&format!(
+                "{:<10} rotation {:.3} deg ({}: yaw {:.3}, pitch {}, roll {}{}), gain [{}], time offset {:.6} s over {} bins{}\n",
+                r.sensor,
+                x.rotation_deg,
+                x.frame,
+                x.yaw_deg,
+                x.pitch_deg.map_or("-".into(), |v| format!("{v:.3}")),
+                x.roll_deg.map_or("-".into(), |v| format!("{v:.3}")),
+                x.azimuth_deg
+                    .map_or(String::new(), |v| format!("; azimuth {v:.3}")),
+                x.gain.iter().map(|g| format!("{g:.4}")).collect::<Vec<_>>().join(", "),
+                x.time_offset_s,
+                x.bins,
+                x.reversed_channel
+                    .as_ref()
+                    .map_or(String::new(), |c| format!("; {}.{c} reversed", r.sensor))
+            )),
+            None => out.push_str(&format!(
+                "{:<10} withheld: {}\n",
+                r.sensor,
+                r.withheld.as_deref().unwrap_or("not estimated")
+            )),
+        }
+    }
+    let limited = coherence_notes(record);
+    if !limited.is_empty() {
+        out.push_str("\ncoherence-limited (the floor follows the motion: the sensor's own noise is at most the value shown):\n");
+        out.push_str(&limited);
+    }
+    out
+}
+
+/// One line per channel, band and method whose floor follows the motion.
+fn coherence_notes(record: &Record) -> String {
+    let mut out = String::new();
+    for ch in &record.channels {
+        for b in &ch.bands {
+            let methods = [
+                ("multi-axis", &b.multi_axis),
+                ("3-chan", &b.three_channel),
+                ("3-chan rotated", &b.three_channel_rotated),
+            ];
+            for (label, m) in methods {
+                let Some(m) = m else { continue };
+                if let (true, Some(x), Some(n)) =
+                    (m.coherence_limited, m.motion_incoherence_db, m.noise_db)
+                {
+                    out.push_str(&format!(
+                        "{:<20} {:>6}-{:<6} {label}: <= {n:.1} dB, {:.1} dB below the PSD throughout\n",
+                        ch.id, b.band_hz[0], b.band_hz[1], -x
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
