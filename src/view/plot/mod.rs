@@ -6,8 +6,10 @@
 pub mod history;
 mod legend;
 pub mod noise_models;
+mod smooth;
 
 use legend::{Dash, LegendEntry, draw_legend, draw_line, legend_height, shared_legend, style_of};
+use smooth::{smooth, smooth_median};
 
 use std::path::{Path, PathBuf};
 use std::sync::Once;
@@ -279,51 +281,6 @@ fn interval_runs(
     }
     flush(&mut run);
     out
-}
-
-/// The median of the finite values within f / 2^(w/2) .. f 2^(w/2).
-pub fn smooth_median(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f64> {
-    let half = 2f64.powf(width_octaves / 2.0);
-    freqs
-        .iter()
-        .map(|&f| {
-            let (lo, hi) = (f / half, f * half);
-            let mut inside: Vec<f64> = freqs
-                .iter()
-                .zip(values)
-                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite())
-                .map(|(_, &v)| v)
-                .collect();
-            if inside.is_empty() {
-                return f64::NAN;
-            }
-            inside.sort_by(f64::total_cmp);
-            inside[inside.len() / 2]
-        })
-        .collect()
-}
-
-/// Fractional-octave smoothing: the mean power within f / 2^(w/2) .. f 2^(w/2).
-pub fn smooth(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f64> {
-    let half = 2f64.powf(width_octaves / 2.0);
-    freqs
-        .iter()
-        .map(|&f| {
-            let (lo, hi) = (f / half, f * half);
-            // Linear mean of every bin (negative ones too), then the log
-            // is taken by the caller: a mean <= 0 is not drawn.
-            let (sum, n) = freqs
-                .iter()
-                .zip(values)
-                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite())
-                .fold((0.0, 0), |(s, n), (_, v)| (s + v, n + 1));
-            if n > 0 && sum > 0.0 {
-                sum / n as f64
-            } else {
-                f64::NAN
-            }
-        })
-        .collect()
 }
 
 const COLORS: [RGBColor; 9] = [
