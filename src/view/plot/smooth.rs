@@ -9,13 +9,7 @@ pub(super) fn smooth_median(freqs: &[f64], values: &[f64], width_octaves: f64) -
     freqs
         .iter()
         .map(|&f| {
-            let (lo, hi) = (f / half, f * half);
-            let mut inside: Vec<f64> = freqs
-                .iter()
-                .zip(values)
-                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite())
-                .map(|(_, &v)| v)
-                .collect();
+            let mut inside: Vec<f64> = within(freqs, values, f, half).collect();
             if inside.is_empty() {
                 return f64::NAN;
             }
@@ -31,14 +25,10 @@ pub(super) fn smooth(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f
     freqs
         .iter()
         .map(|&f| {
-            let (lo, hi) = (f / half, f * half);
             // Linear mean of every bin (negative ones too), then the log
             // is taken by the caller: a mean <= 0 is not drawn.
-            let (sum, n) = freqs
-                .iter()
-                .zip(values)
-                .filter(|&(&g, v)| g >= lo && g <= hi && v.is_finite())
-                .fold((0.0, 0), |(s, n), (_, v)| (s + v, n + 1));
+            let (sum, n) =
+                within(freqs, values, f, half).fold((0.0, 0), |(s, n), v| (s + v, n + 1));
             if n > 0 && sum > 0.0 {
                 sum / n as f64
             } else {
@@ -46,6 +36,22 @@ pub(super) fn smooth(freqs: &[f64], values: &[f64], width_octaves: f64) -> Vec<f
             }
         })
         .collect()
+}
+
+/// The finite values at the frequencies within f / half .. f half, in
+/// order.
+fn within<'a>(
+    freqs: &'a [f64],
+    values: &'a [f64],
+    f: f64,
+    half: f64,
+) -> impl Iterator<Item = f64> + 'a {
+    let (lo, hi) = (f / half, f * half);
+    freqs
+        .iter()
+        .zip(values)
+        .filter(move |&(&g, v)| g >= lo && g <= hi && v.is_finite())
+        .map(|(_, &v)| v)
 }
 
 #[cfg(test)]
