@@ -170,9 +170,10 @@ def main():
         if len(times) < 2:
             print("numpy baseline: no warm run was asked for", file=sys.stderr)
             return 1
-    for _ in range(0 if a.serve else max(2, a.runs)):
-        seconds, segments, final = run(config, x)
-        times.append(seconds)
+    else:
+        for _ in range(max(2, a.runs)):
+            seconds, segments, final = run(config, x)
+            times.append(seconds)
     # The same numbers as huddle's: the largest relative difference of the
     # final estimates from spectra.csv, over every bin but DC.
     theirs = huddle_spectra(a.fixture, a.huddle)
