@@ -353,8 +353,11 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
         .filter_map(|_| TcpStream::connect(&addr).ok())
         .collect();
     let stop = Arc::new(AtomicBool::new(false));
+    // Header lines the slow-loris has sent so far.
+    let loris_sent = Arc::new(std::sync::atomic::AtomicUsize::new(0));
     let loris = {
         let (stop, addr) = (Arc::clone(&stop), addr.clone());
+        let counted = Arc::clone(&loris_sent);
         std::thread::spawn(move || {
             let mut sent = 0;
             while !stop.load(Ordering::Relaxed) {
@@ -368,6 +371,7 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
                         break;
                     }
                     sent += 1;
+                    counted.store(sent, Ordering::Relaxed);
                 }
             }
             sent
@@ -458,6 +462,12 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
              && document.documentElement.scrollWidth <= window.innerWidth \
              && document.querySelector('section.sensor svg').getBoundingClientRect().width <= window.innerWidth",
         );
+    }
+    // A quick run of the rest can end before the slow-loris has sent its
+    // eleventh line (one each 250 ms): it is given the time to.
+    let t0 = Instant::now();
+    while loris_sent.load(Ordering::Relaxed) <= 10 && t0.elapsed() < Duration::from_secs(10) {
+        std::thread::sleep(Duration::from_millis(50));
     }
     stop.store(true, Ordering::Relaxed);
     assert!(loris.join().unwrap() > 10, "the slow-loris ran");
