@@ -7,7 +7,8 @@
 //!     cargo bench --bench replay
 //!
 //! Each replay runs in a child process of its own so that its peak RSS
-//! (VmHWM) is its own, into an empty output directory.
+//! (VmHWM) is its own, into an empty output directory; its time is the
+//! whole process's, from its spawn to its exit, as issue #25 compares.
 
 use std::io::{BufRead, BufReader, Lines, Write};
 use std::path::{Path, PathBuf};
@@ -30,9 +31,8 @@ fn peak_rss_kb() -> u64 {
 }
 
 fn child(fixture: &Path, out: &Path) {
-    let t = Instant::now();
     replay(fixture, None, out, Speed::Max).expect("replay");
-    println!("{} {}", t.elapsed().as_secs_f64(), peak_rss_kb());
+    println!("{}", peak_rss_kb());
 }
 
 fn main() {
@@ -94,21 +94,24 @@ fn main() {
     let _ = std::fs::remove_dir_all(&tmp);
 }
 
-/// One replay of `fixture` in a fresh process: its seconds and peak RSS
-/// (kB). It writes into an empty `out`, as a replay into a new `--out`
-/// does: the last run's files are removed first, untimed (replacing their
-/// 6 MB cost the replay 3-4 ms of the file system's time, no work of its
-/// own).
+/// One replay of `fixture` in a fresh process: its seconds, from the
+/// spawn to the exit (the start-up and the exit are about 5 % of a 1-h
+/// replay: until 2026-12-18 the child timed its replay alone), and its
+/// peak RSS (kB). It writes into an empty `out`, as a replay into a new
+/// `--out` does: the last run's files are removed first, untimed
+/// (replacing their 6 MB cost the replay 3-4 ms of the file system's time,
+/// no work of its own).
 fn run_child(fixture: &Path, out: &Path) -> (f64, u64) {
     let _ = std::fs::remove_dir_all(out);
+    let t = Instant::now();
     let run = Command::new(std::env::current_exe().unwrap())
         .args(["child", fixture.to_str().unwrap(), out.to_str().unwrap()])
         .output()
         .expect("child runs");
+    let secs = t.elapsed().as_secs_f64();
+    assert!(run.status.success(), "the replay failed");
     let text = String::from_utf8_lossy(&run.stdout);
-    let mut it = text.split_whitespace();
-    let secs = it.next().and_then(|v| v.parse().ok()).expect("child time");
-    (secs, it.next().and_then(|v| v.parse().ok()).unwrap_or(0))
+    (secs, text.trim().parse().unwrap_or(0))
 }
 
 /// 3 and 8 triaxial sensors, 1 h each, replayed in turn (paired: one
