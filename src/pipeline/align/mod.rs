@@ -5,10 +5,13 @@
 
 use std::collections::VecDeque;
 
-use serde::Serialize;
-
 use crate::config::{Align, Config};
 use crate::format::wire::Block;
+
+mod lane;
+
+pub use lane::LaneHealth;
+use lane::{Lane, Run};
 
 /// A stretch of consecutive grid positions with every channel of every
 /// sensor, in units, channel-major (channel `c`'s `len` values at
@@ -35,106 +38,6 @@ pub enum Mismatch {
     Channels { expected: usize, found: usize },
     #[error("a frame says {found} Hz, the config's sample_rate_hz is {expected} Hz")]
     SampleRate { expected: f64, found: f64 },
-}
-
-/// Per-sensor alignment figures, part of the stream health.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct LaneHealth {
-    /// Samples that arrived for positions already passed (overlaps, late data).
-    pub late_samples: u64,
-    /// Samples without a valid time stamp under `align = "time"`.
-    pub untimed_samples: u64,
-    /// Samples of this board given up because another board stalled for
-    /// longer than `max_stall_s` (live runs only): the others' fault.
-    pub stall_dropped_samples: u64,
-    /// Times this board was the one that stalled (had nothing when a gap
-    /// was declared).
-    pub stalls: u64,
-    /// Mean and largest offset of the board's time stamps from the sample
-    /// grid, in samples (time alignment only).
-    pub mean_time_offset_samples: f64,
-    pub max_time_offset_samples: f64,
-    /// Times the board's stamps (or index) jumped by more than a frame
-    /// with no lost frames to explain it.
-    pub time_jumps: u64,
-    /// New timelines taken up: after `reanchor_frames` frames agreed on
-    /// the jumped times, or (index alignment) after a restart.
-    pub reanchors: u64,
-    /// Samples of mis-stamped frames, put where their sample count says.
-    pub misstamped_samples: u64,
-    /// Samples of frames that agreed with no timeline, given up.
-    pub unplaced_samples: u64,
-    /// Samples with a NaN or infinite value: a gap.
-    pub nonfinite_samples: u64,
-    #[serde(skip)]
-    offset_sum: f64,
-    #[serde(skip)]
-    offset_count: u64,
-}
-
-#[derive(Debug)]
-struct Run {
-    start: i64,
-    /// Sample-major values of this sensor's channels, from `start + consumed`.
-    data: Vec<f64>,
-    consumed: usize,
-}
-
-impl Run {
-    fn end(&self, channels: usize) -> i64 {
-        self.start + (self.data.len() / channels) as i64
-    }
-    fn first(&self) -> i64 {
-        self.start + self.consumed as i64
-    }
-}
-
-#[derive(Debug)]
-struct Lane {
-    channels: usize,
-    /// Units per count, per channel.
-    scale: Vec<f64>,
-    runs: VecDeque<Run>,
-    health: LaneHealth,
-    /// The position the next block should start at.
-    expected: Option<i64>,
-    /// Frames after a jump, awaiting agreement: (start, samples in counts).
-    pending: Vec<(i64, Vec<f64>)>,
-    /// Index alignment: added to the board's index (moved on a restart).
-    offset: i64,
-    /// Runs' buffers emptied, for the next runs: a run is a block or a
-    /// few, and each was allocated and freed again (the main thread's
-    /// allocations are a twentieth of its time).
-    spare: Vec<Vec<f64>>,
-}
-
-/// Buffers kept for reuse per lane, and the largest (values) kept: 256 kB
-/// a lane at most, whatever runs a catch-up made (a frame of 100 rows of
-/// three channels is 300 values).
-const SPARE_RUNS: usize = 4;
-const SPARE_RUN_VALUES: usize = 1 << 13;
-
-impl Lane {
-    /// Drops the oldest run, keeping its buffer for a later one.
-    fn retire_front(&mut self) {
-        if let Some(run) = self.runs.pop_front() {
-            if self.spare.len() < SPARE_RUNS && run.data.capacity() <= SPARE_RUN_VALUES {
-                self.spare.push(run.data);
-            }
-        }
-    }
-
-    /// An empty buffer for a run of `values` values.
-    fn buffer(&mut self, values: usize) -> Vec<f64> {
-        match self.spare.pop() {
-            Some(mut v) => {
-                v.clear();
-                v.reserve(values);
-                v
-            }
-            None => Vec::with_capacity(values),
-        }
-    }
 }
 
 /// The highest grid position taken: far beyond any real index or time
