@@ -28,6 +28,8 @@ fn peak_rss_kb() -> u64 {
 }
 
 fn child(archive: &Path, out: &Path, segment_len: usize) {
+    // As the binary does, so that the bench measures what a user runs.
+    huddle::driver::fixed_mmap_threshold();
     let t = Instant::now();
     let opts = MseedOptions {
         segment_len: (segment_len > 0).then_some(segment_len),

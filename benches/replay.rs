@@ -31,6 +31,8 @@ fn peak_rss_kb() -> u64 {
 }
 
 fn child(fixture: &Path, out: &Path) {
+    // As the binary does, so that the bench measures what a user runs.
+    huddle::driver::fixed_mmap_threshold();
     replay(fixture, None, out, Speed::Max).expect("replay");
     println!("{}", peak_rss_kb());
 }

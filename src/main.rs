@@ -233,24 +233,8 @@ enum FormatArg {
     Ascii,
 }
 
-/// Large buffers (a segment's transforms, a matrix per update) come and go
-/// all the time. With glibc's adaptive mmap threshold they end up in the
-/// heap's free lists, which keep their pages: at 65536-sample segments that
-/// was 2 to 7 MB of peak RSS, and a spread from run to run (96 to 101 MB,
-/// now 94.2 to 94.5 MB). A fixed threshold maps each one on its own and
-/// gives it back when freed; the cost is the fresh pages' faults, about 5 %
-/// of a 200 Hz replay's time (0.56 s to 0.59 s per hour).
-fn fixed_mmap_threshold() {
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    // SAFETY: mallopt only sets an allocator parameter; called before any
-    // thread starts.
-    unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 64 * 1024);
-    }
-}
-
 fn main() -> ExitCode {
-    fixed_mmap_threshold();
+    huddle::driver::fixed_mmap_threshold();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
