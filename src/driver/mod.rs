@@ -22,8 +22,8 @@ pub mod wiring;
 /// --bench footprint`, 2026-12-18).
 pub fn fixed_mmap_threshold() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    // SAFETY: mallopt only sets an allocator parameter; the binary (and
-    // the replay bench's child) call it before any thread starts.
+    // SAFETY: mallopt only sets an allocator parameter; the binary and the
+    // benches' children call it first, before any thread starts.
     unsafe {
         libc::mallopt(libc::M_MMAP_THRESHOLD, 1024 * 1024);
     }
