@@ -15,17 +15,9 @@ use std::time::Instant;
 use huddle::driver::replay::{MseedOptions, Speed, plan_mseed, replay_mseed};
 use huddle::sim::scenario::Scenario;
 
-const RUNS: usize = 3;
+mod common;
 
-fn peak_rss_kb() -> u64 {
-    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    status
-        .lines()
-        .find(|l| l.starts_with("VmHWM:"))
-        .and_then(|l| l.split_whitespace().nth(1))
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0)
-}
+const RUNS: usize = 3;
 
 fn child(archive: &Path, out: &Path, segment_len: usize) {
     // As the binary does, so that the bench measures what a user runs.
@@ -41,7 +33,7 @@ fn child(archive: &Path, out: &Path, segment_len: usize) {
     println!(
         "{} {} {segment_len}",
         t.elapsed().as_secs_f64(),
-        peak_rss_kb(),
+        common::proc_stat(std::process::id()).2,
     );
 }
 

@@ -18,23 +18,15 @@ use std::time::Instant;
 use huddle::driver::replay::{Speed, replay};
 use huddle::sim::scenario::Scenario;
 
-const RUNS: usize = 5;
+mod common;
 
-fn peak_rss_kb() -> u64 {
-    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    status
-        .lines()
-        .find(|l| l.starts_with("VmHWM:"))
-        .and_then(|l| l.split_whitespace().nth(1))
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0)
-}
+const RUNS: usize = 5;
 
 fn child(fixture: &Path, out: &Path) {
     // As the binary does, so that the bench measures what a user runs.
     huddle::driver::fixed_mmap_threshold();
     replay(fixture, None, out, Speed::Max).expect("replay");
-    println!("{}", peak_rss_kb());
+    println!("{}", common::proc_stat(std::process::id()).2);
 }
 
 fn main() {
