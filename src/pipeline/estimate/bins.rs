@@ -3,6 +3,8 @@
 //! responses' terms at each bin), and the split of a pass's bins over two
 //! threads.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use nalgebra::Matrix3;
 use rustfft::num_complex::Complex64;
 
@@ -152,10 +154,18 @@ pub(super) fn pass_one(
 /// costs more than it saves.
 pub(super) const WORTH_A_THREAD: usize = 4096;
 
-/// Runs `f` over `wanted`, in two halves on two threads where `work` is
-/// worth it, and returns each chunk with what `f` made of it, in order.
-/// Every bin is computed by the same code whichever thread takes it, so
-/// the results are the same bits either way.
+/// Bins a thread of [`over_chunks`] takes at a time: a multiple of the
+/// lanes, and small enough that the faster thread takes more of them.
+const PIECE_BINS: usize = 64;
+
+/// Runs `f` over `wanted`, on two threads where `work` is worth it, and
+/// returns each chunk with what `f` made of it, in order. The two take
+/// pieces of [`PIECE_BINS`] bins in turn from a shared counter, so that
+/// the thread that gets more of a core (the other core also runs the
+/// pipeline's main thread) does more of them: in halves, the first done
+/// waited for the other. Every bin is computed by the same code whichever
+/// thread takes it, and a bin's estimates do not depend on its neighbours,
+/// so the results are the same bits either way.
 pub(super) fn over_chunks<R: Send>(
     wanted: &[usize],
     work: usize,
@@ -168,27 +178,37 @@ pub(super) fn over_chunks<R: Send>(
     let out = if work < WORTH_A_THREAD || wanted.len() < 16 {
         vec![(wanted, f(wanted, &mut tile))]
     } else {
-        let (a, b) = wanted.split_at(wanted.len() / 2);
+        let next = AtomicUsize::new(0);
+        let take = |tile: &mut Vec<Complex64>| {
+            let mut done = Vec::new();
+            loop {
+                let at = next.fetch_add(1, Ordering::Relaxed) * PIECE_BINS;
+                if at >= wanted.len() {
+                    return done;
+                }
+                let piece = &wanted[at..(at + PIECE_BINS).min(wanted.len())];
+                done.push((at, piece, f(piece, tile)));
+            }
+        };
         let mut other_tile = OTHER_TILE.take();
-        let f = &f;
-        let out = std::thread::scope(|scope| {
+        let mut pieces = std::thread::scope(|scope| {
             let other = std::thread::Builder::new()
                 .name("huddle-estimate".into())
-                .spawn_scoped(scope, || f(b, &mut other_tile));
-            match other {
-                Ok(handle) => {
-                    let first = f(a, &mut tile);
-                    let second = handle
+                .spawn_scoped(scope, || take(&mut other_tile));
+            let mut mine = take(&mut tile);
+            // No thread to be had: this one has taken every piece.
+            if let Ok(handle) = other {
+                mine.extend(
+                    handle
                         .join()
-                        .unwrap_or_else(|e| std::panic::resume_unwind(e));
-                    vec![(a, first), (b, second)]
-                }
-                // No thread to be had: all on this one.
-                Err(_) => vec![(wanted, f(wanted, &mut tile))],
+                        .unwrap_or_else(|e| std::panic::resume_unwind(e)),
+                );
             }
+            mine
         });
         OTHER_TILE.set(other_tile);
-        out
+        pieces.sort_unstable_by_key(|&(at, _, _)| at);
+        pieces.into_iter().map(|(_, piece, r)| (piece, r)).collect()
     };
     TILE.set(tile);
     out
@@ -251,6 +271,33 @@ pub(super) fn estimate_bin(
         for c in 0..n {
             row[(s.offset + c) * ROW + MULTI] = est[c];
             row[(s.offset + c) * ROW + MULTI_PROD] = prod[c];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Split over two threads, the chunks are `wanted` in order, each with
+    /// what `f` made of it; below the threshold, one chunk.
+    #[test]
+    fn chunks_come_back_whole_and_in_order() {
+        let wanted: Vec<usize> = (0..1000).map(|k| 3 * k + 1).collect();
+        let f = |chunk: &[usize], _: &mut Vec<Complex64>| {
+            // Uneven work, so that the threads take different shares.
+            let spin: usize = chunk.iter().map(|k| (0..k % 97).sum::<usize>()).sum();
+            (chunk.iter().map(|k| k * k).collect::<Vec<_>>(), spin)
+        };
+        for (work, split) in [(WORTH_A_THREAD, true), (WORTH_A_THREAD - 1, false)] {
+            let parts = over_chunks(&wanted, work, f);
+            assert_eq!(parts.len() > 1, split);
+            let bins: Vec<usize> = parts.iter().flat_map(|(c, _)| c.iter().copied()).collect();
+            assert_eq!(bins, wanted);
+            for (chunk, (squares, _)) in &parts {
+                assert_eq!(*squares, chunk.iter().map(|k| k * k).collect::<Vec<_>>());
+                assert!(chunk.len() <= if split { PIECE_BINS } else { wanted.len() });
+            }
         }
     }
 }
