@@ -175,7 +175,8 @@ pub(super) fn over_chunks<R: Send>(
     // hundred kB, and each fresh one was mapped and page-faulted in (the
     // worker estimates at every update).
     let mut tile = TILE.take();
-    let out = if work < WORTH_A_THREAD || wanted.len() < 16 {
+    // One piece or less: a second thread would find nothing to take.
+    let out = if work < WORTH_A_THREAD || wanted.len() <= PIECE_BINS {
         vec![(wanted, f(wanted, &mut tile))]
     } else {
         let next = AtomicUsize::new(0);
