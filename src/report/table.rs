@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use super::{MethodBand, Record, db};
+use super::{BandRecord, MethodBand, Record, db};
 
 /// "-140.5..-139.9": a 90 % interval in dB for tables ('-' for a bound
 /// <= 0 in linear units).
@@ -182,18 +182,12 @@ fn narrow_table(record: &Record, truth: Option<&Truth>, full: &str, width: usize
 
 /// The narrow table's rows and footnote.
 fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
-    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
     let id_w = (record.channels.iter())
         .map(|c| c.id.chars().count())
         .max()
         .unwrap_or(7)
         .max(7);
-    let mut out = format!(
-        "{} segments ({} dropped), {:.0} s of data\n\n",
-        record.segments,
-        record.segments_dropped,
-        record.window_end_s - record.window_start_s,
-    );
+    let mut out = format!("{}\n\n", data_line(record));
     out += &format!(
         "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
         "channel",
@@ -216,17 +210,14 @@ fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
                 "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
-                f(b.psd_db),
-                match (three, &b.two_sensor_upper_bound) {
-                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<={v:.1}")),
-                    _ => f(three.and_then(|m| m.noise_db)),
-                },
-                f(multi.and_then(|m| m.noise_db)),
+                dec(b.psd_db),
+                three_channel_cell(b, "<="),
+                dec(multi.and_then(|m| m.noise_db)),
                 ci_text(multi.and_then(|m| m.ci90_db)),
                 snr.map_or("-".into(), |x| format!("{x:.0}")),
                 truth.map_or(String::new(), |t| format!(
                     " {:>6}",
-                    f(t.band_db(&c.id, b.band_hz))
+                    dec(t.band_db(&c.id, b.band_hz))
                 )),
             );
         }
@@ -241,12 +232,9 @@ fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
 /// The short table `replay` prints at the end (with the true noise where
 /// the fixture is simulated).
 pub fn table(record: &Record, truth: Option<&Truth>) -> String {
-    let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"));
     let mut out = format!(
-        "{} segments ({} dropped), {:.0} s of data{}\n\n",
-        record.segments,
-        record.segments_dropped,
-        record.window_end_s - record.window_start_s,
+        "{}{}\n\n",
+        data_line(record),
         record
             .window_start
             .as_ref()
@@ -271,22 +259,19 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
         for b in &c.bands {
             let three = b.three_channel.as_ref();
             let multi = b.multi_axis.as_ref();
-            let true_db = truth.map(|t| format!(" {:>10}", f(t.band_db(&c.id, b.band_hz))));
+            let true_db = truth.map(|t| format!(" {:>10}", dec(t.band_db(&c.id, b.band_hz))));
             out.push_str(&format!(
                 "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}{}\n",
                 c.id,
                 format!("{}-{}", b.band_hz[0], b.band_hz[1]),
-                f(b.psd_db),
-                match (three, &b.two_sensor_upper_bound) {
-                    (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("<= {v:.1}")),
-                    _ => f(three.and_then(|m| m.noise_db)),
-                },
+                dec(b.psd_db),
+                three_channel_cell(b, "<= "),
                 ci_text(three.and_then(|m| m.ci90_db)),
-                f(three.and_then(|m| m.snr_db)),
-                f(b.three_channel_rotated.as_ref().and_then(|m| m.noise_db)),
-                f(multi.and_then(|m| m.noise_db)),
+                dec(three.and_then(|m| m.snr_db)),
+                dec(b.three_channel_rotated.as_ref().and_then(|m| m.noise_db)),
+                dec(multi.and_then(|m| m.noise_db)),
                 ci_text(multi.and_then(|m| m.ci90_db)),
-                f(multi.and_then(|m| m.snr_db)),
+                dec(multi.and_then(|m| m.snr_db)),
                 true_db.unwrap_or_default(),
                 missing_note([("3-chan", three), ("multi", multi)], b.bins),
             ));
@@ -332,6 +317,30 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
         out.push_str(&limited);
     }
     out
+}
+
+/// A level in dB to one decimal, '-' where there is none.
+fn dec(x: Option<f64>) -> String {
+    x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"))
+}
+
+/// "N segments (M dropped), S s of data": both tables' first line.
+fn data_line(record: &Record) -> String {
+    format!(
+        "{} segments ({} dropped), {:.0} s of data",
+        record.segments,
+        record.segments_dropped,
+        record.window_end_s - record.window_start_s,
+    )
+}
+
+/// A band's three-channel floor, or where only two sensors have the
+/// channel its two-sensor upper bound after `bound` ("<=").
+fn three_channel_cell(b: &BandRecord, bound: &str) -> String {
+    match (&b.three_channel, &b.two_sensor_upper_bound) {
+        (None, Some(h)) => h.noise_db.map_or("-".into(), |v| format!("{bound}{v:.1}")),
+        (three, _) => dec(three.as_ref().and_then(|m| m.noise_db)),
+    }
 }
 
 /// One line per channel, band and method whose floor follows the motion.
