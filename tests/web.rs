@@ -359,7 +359,6 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
         let (stop, addr) = (Arc::clone(&stop), addr.clone());
         let counted = Arc::clone(&loris_sent);
         std::thread::spawn(move || {
-            let mut sent = 0;
             while !stop.load(Ordering::Relaxed) {
                 let Ok(mut s) = TcpStream::connect(&addr) else {
                     continue;
@@ -370,11 +369,9 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
                     if stop.load(Ordering::Relaxed) || s.write_all(b"X-Slow: y\r\n").is_err() {
                         break;
                     }
-                    sent += 1;
-                    counted.store(sent, Ordering::Relaxed);
+                    counted.fetch_add(1, Ordering::Relaxed);
                 }
             }
-            sent
         })
     };
     let browser = Browser::open();
@@ -470,7 +467,11 @@ fn the_daemons_page_is_live_and_hostile_clients_cost_no_segment() {
         std::thread::sleep(Duration::from_millis(50));
     }
     stop.store(true, Ordering::Relaxed);
-    assert!(loris.join().unwrap() > 10, "the slow-loris ran");
+    loris.join().unwrap();
+    assert!(
+        loris_sent.load(Ordering::Relaxed) > 10,
+        "the slow-loris ran"
+    );
     drop(idle);
     t.stop(daemon);
     // Acquisition did not notice.
