@@ -236,7 +236,17 @@ fn a_board_unplugged_and_plugged_back() {
         s2["stream"]["frames_lost"].as_u64().unwrap() > 0,
         "the gap is counted: {s2}"
     );
-    assert!(last["segments_dropped"].as_u64().unwrap() > 0);
+    // The gap is s2's alone (issue #38): the other two went on together.
+    assert_eq!(last["segments_dropped"], 0, "{last}");
+    assert!(s2["segments_missing"].as_u64().unwrap() > 0, "{s2}");
+    assert!(!s2["gaps"].as_array().unwrap().is_empty(), "{s2}");
+    for i in [0, 2] {
+        assert_eq!(
+            last["health"][i]["segments_missing"], 0,
+            "{}",
+            last["health"][i]
+        );
+    }
     // The stall is the unplugged board's, not the others'.
     assert!(s2["alignment"]["stalls"].as_u64().unwrap() >= 1, "{s2}");
     for i in [0, 2] {

@@ -17,7 +17,7 @@ use crate::format::wire::StreamCounters;
 use crate::pipeline::align::Mismatch;
 use crate::pipeline::{Pipeline, Snapshot, SnapshotKind, SpectraEvery};
 use crate::report::history::HistoryRecord;
-use crate::report::{LinkHealth, Record};
+use crate::report::{LinkHealth, LinkState, Record};
 use crate::sink::outputs::Outputs;
 use crate::source::{Next, Source};
 
@@ -28,8 +28,7 @@ pub enum Pulled {
     Block(usize, Option<Mismatch>),
     /// No source has a block yet (live links only).
     Idle,
-    /// A recording ended: nothing more can be aligned. For live links:
-    /// every one has ended.
+    /// Every recording (every live link) has ended.
     End,
 }
 
@@ -114,7 +113,8 @@ impl Wiring {
                 .filter(|&i| !tried[i] && !self.ended[i] && !self.pipeline.lane_is_excluded(i))
                 .min_by_key(|&i| self.pipeline.buffered_end(i).unwrap_or(i64::MIN));
             let Some(i) = behind else {
-                return Ok(if self.ended.iter().all(|&e| e) || !self.live {
+                let all_ended = (0..n).all(|i| self.ended[i] || self.pipeline.lane_is_excluded(i));
+                return Ok(if all_ended || !self.live {
                     Pulled::End
                 } else {
                     Pulled::Idle
@@ -128,10 +128,10 @@ impl Wiring {
                 }
                 Next::Pending => tried[i] = true,
                 Next::End => {
+                    // The others go on without it (a recording that ends
+                    // before the rest, a link at shutdown).
                     self.ended[i] = true;
-                    if !self.live {
-                        return Ok(Pulled::End);
-                    }
+                    self.pipeline.end_of(i);
                 }
             }
         }
@@ -197,11 +197,16 @@ impl Wiring {
         record
     }
 
-    /// The record of `snap` with what was noted when it was asked for.
+    /// The record of `snap` with what was noted when it was asked for: a
+    /// sensor out while its link is not up is out because of its link.
     fn record(&self, snap: &Snapshot, noted: &Noted, is_final: bool) -> Record {
         let mut record = Record::new(&self.pipeline, snap, &noted.counters, is_final);
         for (h, &s) in record.health.iter_mut().zip(self.pipeline.active()) {
             h.link = noted.links[s].clone();
+            let down = h.link.as_ref().is_some_and(|l| l.state != LinkState::Up);
+            if let (Some(out), true) = (&mut h.out, down) {
+                out.reason = "link down";
+            }
         }
         record
     }
@@ -263,8 +268,10 @@ impl Wiring {
         let Some(snap) = cumulative else {
             return Ok((records, None));
         };
-        self.outputs
-            .post_final_spectra(&snap.estimates, self.pipeline.layout());
+        if let Some(d) = &snap.spectra {
+            self.outputs
+                .post_final_spectra(d, &snap.estimates, self.pipeline.layout());
+        }
         let noted = self.noted_now();
         let mut record = self.record(&snap, &noted, true);
         decorate(&mut record);

@@ -10,8 +10,9 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicUsize;
 use std::sync::mpsc::sync_channel;
 
-use super::align::{AlignedChunk, Aligner};
+use super::align::{AlignedChunk, Aligner, all_present};
 use super::estimate::Layout;
+use super::presence::{PartialSums, max_partial_masks};
 use super::rolling::Rolling;
 use super::segment::Segmenter;
 use super::spectra::Transformer;
@@ -37,6 +38,7 @@ impl Pipeline {
             }
         }
         let channels = layout.channels();
+        let sensor_channels: Vec<usize> = layout.sensors.iter().map(|s| s.channels.len()).collect();
         let s = &config.spectra;
         let grid = plan::spectra_grid(config);
         let mut transformer = Transformer::new(s, config.sample_rate_hz, channels, grid);
@@ -69,7 +71,8 @@ impl Pipeline {
         };
         let (spill, rolling) = match spilled {
             Some((writer, reader)) => {
-                let recompute = Recompute::new(reader, transformer.clone());
+                let recompute =
+                    Recompute::new(reader, transformer.clone(), sensor_channels.clone());
                 let rolling = Rolling::on_disk(capacity, window_bins, bins, channels, recompute);
                 (Some(writer), rolling)
             }
@@ -86,6 +89,7 @@ impl Pipeline {
                 ),
             ),
         };
+        let full = all_present(layout.sensors.len());
         let worker = Worker {
             rolling,
             layout: layout.clone(),
@@ -100,6 +104,8 @@ impl Pipeline {
             transformer: transformer.clone(),
             spectra: Vec::new(),
             keep_spectra: if long { 0 } else { 2 },
+            partial: PartialSums::new(full, window_bins.min(bins), channels),
+            full,
         };
         // A few segments in flight keep both cores busy; more only costs
         // memory. Long segments are each megabytes and all transformed
@@ -124,7 +130,7 @@ impl Pipeline {
         Self {
             aligner: Aligner::new(config),
             chunk: AlignedChunk::default(),
-            segmenter: Segmenter::new(s.segment_len, s.overlap, channels),
+            segmenter: Segmenter::new(s.segment_len, s.overlap, &sensor_channels),
             transformer,
             first_segment: None,
             last_segment: None,
@@ -157,6 +163,12 @@ impl Pipeline {
             spectra,
             window_dir,
             spill,
+            masks_seen: Vec::new(),
+            most_masks: max_partial_masks(sensor_channels.iter().sum::<usize>().pow(2) * bins * 8),
+            full_mask: full,
+            sensor_channels,
+            absent: Vec::new(),
+            segments_unsummed: 0,
         }
     }
 

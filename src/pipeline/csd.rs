@@ -254,6 +254,21 @@ impl CsdMatrix {
         self.bins
     }
 
+    /// Takes the segments `part` averages out of this average (they must
+    /// be among them, at the same bins): `(n S - m P) / (n - m)`.
+    pub fn take_away(&mut self, part: &CsdMatrix) {
+        debug_assert_eq!((self.re.len(), self.bins), (part.re.len(), part.bins));
+        let (n, m) = (self.segments as f64, part.segments as f64);
+        let left = self.segments.saturating_sub(part.segments);
+        let scale = if left == 0 { 0.0 } else { 1.0 / left as f64 };
+        for (dst, src) in [(&mut self.re, &part.re), (&mut self.im, &part.im)] {
+            for (d, s) in dst.iter_mut().zip(src) {
+                *d = (n * *d - m * s) * scale;
+            }
+        }
+        self.segments = left;
+    }
+
     /// Bins `from..to` alone, as a matrix of their own (bin 0 is `from`).
     pub fn slice(&self, from: usize, to: usize) -> CsdMatrix {
         let c = self.channels;

@@ -14,6 +14,7 @@ pub mod estimate;
 mod fastsum;
 pub mod frame;
 pub mod plan;
+pub mod presence;
 pub mod rolling;
 pub mod segment;
 mod snapshot;
@@ -41,7 +42,7 @@ use crate::pipeline::spill::SpillWriter;
 use crate::pipeline::transient::TransientGate;
 use crate::pipeline::worker::{Placed, Request, Work};
 
-pub use snapshot::{Snapshot, SnapshotKind, SpectraEvery};
+pub use snapshot::{OutReason, SensorPresence, Snapshot, SnapshotKind, SpectraEvery};
 
 /// The first of `next`, `next + every`, ... after `end`, in one step: the
 /// data may jump far ahead (a board's index), and a loop would spin.
@@ -113,6 +114,18 @@ pub struct Pipeline {
     /// The window's samples, written as segments are accepted, when they
     /// are kept on disk (see [`spill`]).
     spill: Option<SpillWriter>,
+    /// The masks of segments that lacked a sensor so far, summed apart (at
+    /// most `most_masks`, see [`presence::admit`]), and the mask of all.
+    masks_seen: Vec<u64>,
+    most_masks: usize,
+    full_mask: u64,
+    /// Per sensor its channels; and per channel whether it is out of a
+    /// segment whose mask was narrowed.
+    sensor_channels: Vec<usize>,
+    absent: Vec<bool>,
+    /// Segments that fit none of the masks summed apart: dropped, counted
+    /// with the segments that touched a gap.
+    segments_unsummed: u64,
 }
 
 /// A sensor left out of the estimates, and why.
@@ -278,6 +291,12 @@ impl Pipeline {
             }
             return Err(m);
         }
+        self.align_more();
+        Ok(())
+    }
+
+    /// Cuts and hands on whatever the aligner can give now.
+    fn align_more(&mut self) {
         let mut chunk = std::mem::take(&mut self.chunk);
         while self.aligner.pop_into(&mut chunk) {
             // A window on disk is given each segment as it is cut, so that
@@ -314,7 +333,15 @@ impl Pipeline {
             }
         }
         self.chunk = chunk;
-        Ok(())
+    }
+
+    /// Config sensor `sensor`'s stream has ended (a recording's end): the
+    /// others go on without it.
+    pub fn end_of(&mut self, sensor: usize) {
+        if let Some(lane) = self.lane(sensor) {
+            self.aligner.end(lane);
+            self.align_more();
+        }
     }
 
     /// Cuts, transforms and hands over the segments rows `rows` of
@@ -329,7 +356,25 @@ impl Pipeline {
             && self.config.spectra.segment_len * self.layout.channels() * 8 <= MAX_PREPARED_BYTES;
         let backlog = &self.backlog;
         let mut spill_failed = None;
+        let (seen, full, most) = (&mut self.masks_seen, self.full_mask, self.most_masks);
+        let (sensor_channels, absent) = (&self.sensor_channels, &mut self.absent);
+        let unsummed = &mut self.segments_unsummed;
         self.segmenter.push_rows(chunk, rows, |seg| {
+            // A segment that lacks a sensor is summed apart by the sensors
+            // it holds, as one of a bounded number of masks.
+            let mask = match presence::admit(seen, full, seg.mask, most) {
+                Some(m) => m,
+                None => {
+                    *unsummed += 1;
+                    return;
+                }
+            };
+            let seg = if mask == seg.mask {
+                seg
+            } else {
+                segment::absent_channels(sensor_channels, mask, absent);
+                seg.leaving_out(mask, absent)
+            };
             let mut make = |placed| {
                 if shared && backlog.load(Ordering::Relaxed) < HAND_OVER_BELOW {
                     let mut prepared = spare_prepared.try_recv().unwrap_or_default();
@@ -348,6 +393,7 @@ impl Pipeline {
             let placed = Placed {
                 start: seg.start,
                 spilled: None,
+                mask: if seg.partial() { seg.mask } else { full },
             };
             let Some(mut work) = make(placed) else {
                 return;
@@ -382,6 +428,49 @@ impl Pipeline {
         }
     }
 
+    /// Grid segments that touch positions `[start, end)`.
+    pub fn segments_touching(&self, start: i64, end: i64) -> u64 {
+        self.segmenter.touching(start, end)
+    }
+
+    /// Each sensor of the layout's part in the segments so far.
+    fn presence(&self) -> Vec<SensorPresence> {
+        let expected = self.segmenter.expected(self.aligned_end.unwrap_or(0));
+        (0..self.layout.sensors.len())
+            .map(|l| {
+                let gaps = self.segmenter.gaps(l);
+                let open = gaps
+                    .open
+                    .then(|| gaps.newest.back().map(|g| g.start))
+                    .flatten();
+                let here = self.aligned_end.unwrap_or(0);
+                // Out while the others go on (a stream that ended with the
+                // rest is not out).
+                let (ended, left_out) = (self.aligner.ended(l), self.aligner.left_out(l));
+                let out = match open {
+                    Some(at) if ended => Some((OutReason::Ended, at)),
+                    Some(at) if left_out => Some((OutReason::Stalled, at)),
+                    Some(at) => Some((OutReason::NoData, at)),
+                    None if left_out && !ended => Some((OutReason::Stalled, here)),
+                    None => None,
+                };
+                SensorPresence {
+                    segments_in: self.segmenter.emitted_with(l),
+                    segments_missing: expected.saturating_sub(self.segmenter.emitted_with(l)),
+                    gaps: gaps.newest.iter().copied().collect(),
+                    gaps_earlier: gaps.earlier,
+                    out,
+                }
+            })
+            .collect()
+    }
+
+    /// Segments not formed so far: they touched a gap of all but one
+    /// sensor, or fit no mask summed apart.
+    fn segments_dropped(&self) -> u64 {
+        self.segmenter.dropped() + self.segments_unsummed
+    }
+
     /// Segments left out as transients so far.
     fn transients(&self) -> u64 {
         self.transients.as_ref().map_or(0, |g| g.rejected)
@@ -397,8 +486,9 @@ impl Pipeline {
             start,
             end,
             kind: SnapshotKind::Interval,
-            segments_dropped: self.segmenter.dropped(),
+            segments_dropped: self.segments_dropped(),
             segments_transient: transients - self.transients_before_interval,
+            presence: self.presence(),
         }));
         self.transients_before_interval = transients;
         self.outstanding += 1;
@@ -414,8 +504,9 @@ impl Pipeline {
             start: last,
             end: last + len,
             kind: SnapshotKind::Rolling,
-            segments_dropped: self.segmenter.dropped(),
+            segments_dropped: self.segments_dropped(),
             segments_transient: self.transients(),
+            presence: self.presence(),
         }));
         self.outstanding += 1;
     }
@@ -429,11 +520,25 @@ impl Pipeline {
             .collect()
     }
 
-    /// Lets the other sensors go on when one has stalled for more than
-    /// `max_stall_s` of their data (see [`Aligner::release_stall`]).
-    pub fn release_stall(&mut self, max_stall_s: f64) -> i64 {
-        let max = (max_stall_s * self.config.sample_rate_hz).round() as i64;
-        self.aligner.release_stall(max.max(1))
+    /// Lets the other sensors go on without one that has stalled for
+    /// more than `max_stall_s(config sensor)` of their data (see
+    /// [`Aligner::release_stall`]).
+    pub fn release_stall(&mut self, max_stall_s: impl Fn(usize) -> f64) -> i64 {
+        let fs = self.config.sample_rate_hz;
+        let active = &self.active;
+        let released = self
+            .aligner
+            .release_stall(|l| (max_stall_s(active[l]) * fs).round() as i64);
+        if released > 0 {
+            self.align_more();
+        }
+        released
+    }
+
+    /// Whether config sensor `sensor` is left out now: nothing buffered,
+    /// and stalled past `max_stall_s` or ended.
+    pub fn left_out(&self, sensor: usize) -> bool {
+        self.lane(sensor).is_some_and(|l| self.aligner.left_out(l))
     }
 
     /// Snapshots asked for so far, of every kind, counting the ones
@@ -469,8 +574,9 @@ impl Pipeline {
                     start: first,
                     end: last + len,
                     kind: SnapshotKind::Cumulative,
-                    segments_dropped: self.segmenter.dropped(),
+                    segments_dropped: self.segments_dropped(),
                     segments_transient: self.transients(),
+                    presence: self.presence(),
                 }));
                 true
             }

@@ -3,10 +3,9 @@
 //! spectra. Apart from the pipeline and its worker, which both need them,
 //! so that neither imports the other for them.
 
-use std::sync::Arc;
-
-use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::estimate::Estimates;
+use crate::pipeline::presence::Density;
+use crate::pipeline::segment::Gap;
 
 /// An estimate and the stretch of data it covers.
 #[derive(Debug, Clone)]
@@ -18,7 +17,7 @@ pub struct Snapshot {
     /// The whole record so far at every kept bin, for spectra.csv: on the
     /// cumulative snapshot, and on rolling ones with
     /// [`SpectraEvery::Update`] (unless the writer still holds the last).
-    pub spectra: Option<Arc<CsdMatrix>>,
+    pub spectra: Option<Density>,
     /// Grid positions [start, end) covered by the averaged segments.
     pub start: i64,
     pub end: i64,
@@ -28,6 +27,47 @@ pub struct Snapshot {
     /// Segments left out as transients (`spectra.reject_transients`): so
     /// far, or in the interval for [`SnapshotKind::Interval`].
     pub segments_transient: u64,
+    /// Per sensor of the layout, its segments and gaps so far, and whether
+    /// it is out, as they were when the snapshot was asked for.
+    pub presence: Vec<SensorPresence>,
+}
+
+/// One sensor's part in the segments so far.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SensorPresence {
+    /// Segments cut with this sensor in them.
+    pub segments_in: u64,
+    /// Grid segments it is not in (its own gaps, and gaps of all).
+    pub segments_missing: u64,
+    /// Its newest gaps while others had data (positions), and how many
+    /// older ones there were.
+    pub gaps: Vec<Gap>,
+    pub gaps_earlier: u64,
+    /// Out now: why, and from which position.
+    pub out: Option<(OutReason, i64)>,
+}
+
+/// Why a sensor is out of the newest segments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutReason {
+    /// Its data have a gap here (a recording's, or a board's lost frames).
+    NoData,
+    /// It has sent nothing for `daemon.max_stall_s` while the others did:
+    /// left out, the others go on.
+    Stalled,
+    /// Its stream has ended.
+    Ended,
+}
+
+impl OutReason {
+    /// As records and views say it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            OutReason::NoData => "no data",
+            OutReason::Stalled => "stalled",
+            OutReason::Ended => "ended",
+        }
+    }
 }
 
 /// What a snapshot averages.

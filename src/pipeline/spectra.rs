@@ -236,6 +236,12 @@ impl Transformer {
     /// (compiled for AVX2 where the CPU has it: the same operations on
     /// each sample, twice as wide).
     fn prepare_channel(&self, seg: &Segment, ch: usize, input: &mut [f64]) {
+        // A sensor out of the segment: its channels' transforms are zeros,
+        // which add nothing to any sum.
+        if seg.is_absent(ch) {
+            input.fill(0.0);
+            return;
+        }
         #[cfg(target_arch = "x86_64")]
         if wide_simd() {
             #[target_feature(enable = "avx2,fma")]

@@ -22,7 +22,7 @@ use std::path::Path;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use super::segment::Segment;
+use super::segment::{Segment, absent_channels};
 use super::spectra::{Spectrum, Transformer};
 
 /// Segments the pipeline may run ahead of the spectral worker, beyond its
@@ -38,6 +38,9 @@ pub struct SpillAt {
     pub start: i64,
     /// Frames written before its first one, since the file was made.
     frame: u64,
+    /// The sensors the segment holds (see [`Segment::mask`]): the others'
+    /// channels are left out of its transform again.
+    mask: u64,
 }
 
 /// Bytes the ring of a window of `segments` of `len` positions of
@@ -194,6 +197,7 @@ impl SpillWriter {
         Ok(SpillAt {
             start: seg.start,
             frame,
+            mask: seg.mask,
         })
     }
 }
@@ -259,16 +263,23 @@ pub struct Recompute {
     transformer: Transformer,
     samples: Vec<f64>,
     spectrum: Spectrum,
+    /// Per sensor, its channels; and per channel whether it is out of the
+    /// segment read (see [`Segment::leaving_out`]).
+    sensors: Vec<usize>,
+    absent: Vec<bool>,
 }
 
 impl Recompute {
-    /// `transformer` must be a clone of the one that made the transforms.
-    pub fn new(reader: SpillReader, transformer: Transformer) -> Self {
+    /// `transformer` must be a clone of the one that made the transforms,
+    /// of sensors with these channel counts.
+    pub fn new(reader: SpillReader, transformer: Transformer, sensors: Vec<usize>) -> Self {
         Self {
             reader,
             transformer,
             samples: Vec::new(),
             spectrum: Spectrum::default(),
+            sensors,
+            absent: Vec::new(),
         }
     }
 
@@ -277,7 +288,9 @@ impl Recompute {
     /// same code.
     pub fn transform(&mut self, at: SpillAt) -> io::Result<&Spectrum> {
         self.reader.read(at, &mut self.samples)?;
-        let seg = Segment::in_ring(at.start, self.reader.len, &self.samples);
+        absent_channels(&self.sensors, at.mask, &mut self.absent);
+        let seg = Segment::in_ring(at.start, self.reader.len, &self.samples)
+            .leaving_out(at.mask, &self.absent);
         self.transformer.transform(&seg, &mut self.spectrum);
         Ok(&self.spectrum)
     }
@@ -297,7 +310,7 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("huddle-spill-{}", std::process::id()));
         let (mut writer, mut reader) = create(&dir, channels, len, window).unwrap();
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "unlinked");
-        let mut segmenter = Segmenter::new(len, 0.5, channels);
+        let mut segmenter = Segmenter::new(len, 0.5, &[channels]);
         let value = |ch: usize, p: i64| (p * 10 + ch as i64) as f64 + 0.25;
         let mut written = Vec::new();
         // 40 rows a chunk, then a gap of 13.
@@ -309,6 +322,7 @@ mod tests {
                 data: (0..channels)
                     .flat_map(|ch| (0..rows as i64).map(move |i| value(ch, start + i)))
                     .collect(),
+                present: 1,
             };
             segmenter.push(&chunk, |seg| {
                 let halves: Vec<Vec<f64>> = (0..channels)
@@ -378,10 +392,10 @@ mod tests {
         let mut transformer = Transformer::new(&spectra, 100.0, channels, grid);
         let dir = std::env::temp_dir().join(format!("huddle-spill-w-{}", std::process::id()));
         let (mut writer, reader) = create(&dir, channels, len, capacity).unwrap();
-        let recompute = Recompute::new(reader, transformer.clone());
+        let recompute = Recompute::new(reader, transformer.clone(), vec![channels]);
         let mut memory = Rolling::new(capacity, window_bins, kept, channels);
         let mut disk = Rolling::on_disk(capacity, window_bins, kept, channels, recompute);
-        let mut segmenter = Segmenter::new(len, 0.5, channels);
+        let mut segmenter = Segmenter::new(len, 0.5, &[channels]);
         let value = |ch: usize, p: i64| {
             let x = ((p * 7919 + ch as i64 * 104_729) % 1000) as f64 / 500.0 - 1.0;
             // One spike, a million times the rest in power.
@@ -398,6 +412,7 @@ mod tests {
                 data: (0..channels)
                     .flat_map(|ch| (0..50).map(move |i| value(ch, start + i)))
                     .collect(),
+                present: 1,
             };
             segmenter.push(&chunk, |seg| {
                 let mut spectrum = Spectrum::default();
@@ -421,6 +436,7 @@ mod tests {
             data: (0..channels)
                 .flat_map(|ch| (0..16).map(move |i| value(ch, 600 + i)))
                 .collect(),
+            present: 1,
         };
         segmenter.push(&chunk, |seg| {
             transformer.transform(&seg, &mut last);

@@ -10,9 +10,10 @@ use std::sync::mpsc::{Receiver, SyncSender};
 
 use crate::format::response::ChannelResponses;
 use crate::pipeline::csd::{CsdMatrix, CsdSum};
-use crate::pipeline::estimate::{Layout, estimate};
+use crate::pipeline::estimate::{Fit, Layout, estimate_density};
+use crate::pipeline::presence::{Density, PartialDensity, PartialSums};
 use crate::pipeline::rolling::Rolling;
-use crate::pipeline::snapshot::{Snapshot, SnapshotKind, SpectraEvery};
+use crate::pipeline::snapshot::{SensorPresence, Snapshot, SnapshotKind, SpectraEvery};
 use crate::pipeline::spectra::{Spectrum, Transformer};
 use crate::pipeline::spill::SpillAt;
 
@@ -32,16 +33,19 @@ pub(super) enum Work {
 pub(super) struct Placed {
     pub(super) start: i64,
     pub(super) spilled: Option<SpillAt>,
+    /// The sensors it holds (see `Segment::mask`).
+    pub(super) mask: u64,
 }
 
 /// A snapshot asked for, with what the pipeline knew when it asked.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub(super) struct Request {
     pub(super) start: i64,
     pub(super) end: i64,
     pub(super) kind: SnapshotKind,
     pub(super) segments_dropped: u64,
     pub(super) segments_transient: u64,
+    pub(super) presence: Vec<SensorPresence>,
 }
 
 /// The spectral stage: rolling and cumulative sums, estimates.
@@ -67,6 +71,9 @@ pub(super) struct Worker {
     /// transform).
     pub(super) spectra: Vec<Spectrum>,
     pub(super) keep_spectra: usize,
+    /// The segments that lack a sensor, summed apart besides.
+    pub(super) partial: PartialSums,
+    pub(super) full: u64,
 }
 
 /// The channels between the pipeline and its worker.
@@ -102,27 +109,27 @@ impl Worker {
                 self.push(spectrum, placed, &links.spare);
             }
             Work::Snapshot(r) => {
-                let (estimates, spectra) = match r.kind {
-                    SnapshotKind::Interval => {
-                        let m = self.interval_density();
-                        (estimate(m, &self.layout, &self.history_wanted), None)
-                    }
+                let (d, spectra, history) = match r.kind {
+                    SnapshotKind::Interval => (self.interval_density(), None, true),
                     SnapshotKind::Rolling => {
-                        let m = self.window_density();
+                        let d = self.window_density();
                         let spectra = match self.spectra_every {
                             SpectraEvery::Update => self.total_density(),
                             SpectraEvery::End => None,
                         };
-                        (estimate(m, &self.layout, &self.wanted), spectra)
+                        (d, spectra, false)
                     }
                     SnapshotKind::Cumulative => {
-                        let m = self.final_density();
-                        (
-                            estimate(Arc::clone(&m), &self.layout, &self.wanted),
-                            Some(m),
-                        )
+                        let d = self.final_density();
+                        (d.clone(), Some(d), false)
                     }
                 };
+                let wanted = if history {
+                    &self.history_wanted
+                } else {
+                    &self.wanted
+                };
+                let estimates = estimate_density(&d, &self.layout, wanted, Fit::Over(wanted));
                 // The window's own oldest segment (the pipeline does not
                 // keep the window's starts: a window on disk that had to
                 // start again holds fewer than it sent).
@@ -138,6 +145,7 @@ impl Worker {
                     kind: r.kind,
                     segments_dropped: r.segments_dropped,
                     segments_transient: r.segments_transient,
+                    presence: r.presence,
                 };
                 if links.done.send(snap).is_err() {
                     return false;
@@ -150,7 +158,13 @@ impl Worker {
     /// Adds a segment to the sums; the transforms given back are kept for
     /// the worker's own, or sent back for reuse.
     fn push(&mut self, spectrum: Spectrum, placed: Placed, spare: &SyncSender<Spectrum>) {
-        if let Some(old) = self.rolling.push_at(spectrum, placed.start, placed.spilled) {
+        if placed.mask != self.full {
+            self.partial.add(placed.mask, &spectrum);
+        }
+        let given_back = self.rolling.push_at(spectrum, placed.start, placed.spilled);
+        self.partial
+            .note(placed.mask != self.full, self.rolling.window().count());
+        if let Some(old) = given_back {
             if self.spectra.len() < self.keep_spectra {
                 self.spectra.push(old);
             } else {
@@ -161,29 +175,55 @@ impl Worker {
 
     /// The density of the segments since the last history interval, in
     /// the interval's own sums (at every bin they are tens of MB).
-    fn interval_density(&mut self) -> Arc<CsdMatrix> {
+    fn interval_density(&mut self) -> Density {
         let sum = self.rolling.take_interval();
         let mut m = sum.into_density(&self.scale, &self.freqs);
         in_units(&mut m, &self.responses);
-        Arc::new(m)
+        let partial = self.partial.take_interval();
+        self.with_partial(Arc::new(m), partial.iter().map(|(mask, s)| (*mask, s)))
+    }
+
+    /// `all` with the densities of the partial masks' sums `partial`.
+    fn with_partial<'a>(
+        &self,
+        all: Arc<CsdMatrix>,
+        partial: impl Iterator<Item = (u64, &'a CsdSum)>,
+    ) -> Density {
+        let partial = partial
+            .filter(|(_, sum)| sum.count() > 0)
+            .map(|(mask, sum)| {
+                let mut m = sum.density(&self.scale, &self.freqs);
+                in_units(&mut m, &self.responses);
+                PartialDensity {
+                    mask,
+                    matrix: Arc::new(m),
+                }
+            })
+            .collect();
+        Density { all, partial }
     }
 
     /// The density of the rolling window.
-    fn window_density(&mut self) -> Arc<CsdMatrix> {
+    fn window_density(&mut self) -> Density {
         let sum = self.rolling.window();
-        refill(
+        let all = refill(
             &mut self.matrices,
             3,
             sum,
             &self.scale,
             &self.freqs,
             &self.responses,
-        )
+        );
+        if !self.partial.window_is_partial() {
+            return Density::whole(all);
+        }
+        let partial = self.partial.window();
+        self.with_partial(all, partial.iter().map(|(mask, s)| (*mask, s)))
     }
 
     /// The density of the whole record, at its end (the last thing asked):
     /// made in the total's own memory once everything else is let go.
-    fn final_density(&mut self) -> Arc<CsdMatrix> {
+    fn final_density(&mut self) -> Density {
         let empty = Rolling::new(0, 0, 0, self.layout.channels());
         let total = std::mem::replace(&mut self.rolling, empty).into_total();
         self.matrices.clear();
@@ -191,28 +231,31 @@ impl Worker {
         self.spectra.clear();
         let mut m = total.into_density(&self.scale, &self.freqs);
         in_units(&mut m, &self.responses);
-        Arc::new(m)
+        let totals = self.partial.totals();
+        self.with_partial(Arc::new(m), totals.into_iter())
     }
 
     /// The density of the whole record so far at every kept bin; None when
     /// the spectra writer still holds both of the last two (it is behind,
     /// and would skip this version anyway): at long segments each is tens
     /// of MB.
-    fn total_density(&mut self) -> Option<Arc<CsdMatrix>> {
+    fn total_density(&mut self) -> Option<Density> {
         const MOST: usize = 2;
         let held = |m: &Arc<CsdMatrix>| Arc::strong_count(m) > 1;
         if self.totals.len() >= MOST && self.totals.iter().all(held) {
             return None;
         }
         let sum = self.rolling.total();
-        Some(refill(
+        let all = refill(
             &mut self.totals,
             MOST,
             sum,
             &self.scale,
             &self.freqs,
             &self.responses,
-        ))
+        );
+        let totals = self.partial.totals();
+        Some(self.with_partial(all, totals.into_iter()))
     }
 }
 

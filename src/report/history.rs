@@ -98,7 +98,12 @@ impl HistoryRecord {
         let fs = config.sample_rate_hz;
         let origin = pipeline.origin().unwrap_or(snap.start);
         let points = grid(&e.freqs, &crate::pipeline::plan::history_bins(config));
-        let bands = channel_records(layout, e, &config.output.bands_hz);
+        let bands = channel_records(
+            layout,
+            e,
+            &config.output.bands_hz,
+            config.spectra.min_segments,
+        );
         let mut channels = Vec::new();
         for (s, band_records) in layout
             .sensors

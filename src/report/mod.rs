@@ -15,7 +15,7 @@ use serde::Serialize;
 use crate::format::wire::StreamCounters;
 use crate::pipeline::align::LaneHealth;
 use crate::pipeline::estimate::{Estimates, Layout, RelativeResponse, coherence};
-use crate::pipeline::{Pipeline, Snapshot};
+use crate::pipeline::{Pipeline, SensorPresence, Snapshot};
 pub use crate::source::link::{LinkHealth, LinkState};
 use crate::time::utc;
 use motion::{MOTION_LIMIT_MIN_SNR, motion_groups, motion_limit};
@@ -48,6 +48,9 @@ pub struct Record {
     pub segments_dropped: u64,
     /// Segments left out so far as transients (`spectra.reject_transients`).
     pub segments_transient: u64,
+    /// The sensors this record's estimates rest on: those in at least one
+    /// of its segments (with another sensor).
+    pub sensors_used: Vec<String>,
     pub channels: Vec<ChannelRecord>,
     pub relative_response: Vec<SensorResponse>,
     pub health: Vec<SensorHealth>,
@@ -82,6 +85,12 @@ pub struct ChannelRecord {
     pub sensor: String,
     pub channel: String,
     pub unit: String,
+    /// The segments this channel's noise estimates rest on (its sensor's
+    /// gaps, and its partners', cost it some), and their `k_eff`.
+    pub segments: u64,
+    pub k_eff: f64,
+    /// Fewer than `spectra.min_segments` of them.
+    pub provisional: bool,
     pub bands: Vec<BandRecord>,
 }
 
@@ -195,6 +204,47 @@ pub struct SensorHealth {
     pub alignment: LaneHealth,
     /// Bins where the multi-axis solve was ill-conditioned.
     pub ill_conditioned_bins: usize,
+    /// Segments cut with this sensor in them so far, and grid segments
+    /// without it (its own gaps, and gaps of all).
+    pub segments: u64,
+    pub segments_missing: u64,
+    /// Out of the newest segments: since when, and why.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub out: Option<SensorOut>,
+    /// Its newest gaps while the others had data (at most
+    /// `segment::MAX_GAPS`), and how many older ones there were.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub gaps: Vec<GapRecord>,
+    #[serde(skip_serializing_if = "is_zero")]
+    pub gaps_earlier: u64,
+}
+
+fn is_zero(x: &u64) -> bool {
+    *x == 0
+}
+
+/// A sensor out of the newest segments.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct SensorOut {
+    /// "no data" (a gap in its data), "stalled" (it sent nothing for
+    /// `daemon.max_stall_s` while the others did), "link down" (its
+    /// board or server cannot be reached), "ended" (its stream ended).
+    pub reason: &'static str,
+    /// Its last data (UTC, where the boards' time is known), and seconds
+    /// since the first aligned sample.
+    pub since: Option<String>,
+    pub since_s: f64,
+}
+
+/// A stretch in which one sensor had no data while others had.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct GapRecord {
+    pub start: Option<String>,
+    pub end: Option<String>,
+    pub start_s: f64,
+    pub end_s: f64,
+    /// Grid segments that touch it (this sensor's estimates lack them).
+    pub segments: u64,
 }
 
 pub(crate) fn db(x: f64) -> Option<f64> {
@@ -340,9 +390,10 @@ impl Record {
             provisional: true,
             segments_dropped: 0,
             segments_transient: 0,
+            sensors_used: Vec::new(),
             channels: Vec::new(),
             relative_response: Vec::new(),
-            health: sensor_health(pipeline, streams, None),
+            health: sensor_health(pipeline, streams, None, &[]),
             excluded: pipeline.excluded().to_vec(),
             datalink: None,
             waiting: Some(Waiting {
@@ -377,7 +428,18 @@ impl Record {
             provisional: e.segments < config.spectra.min_segments,
             segments_dropped: snap.segments_dropped,
             segments_transient: snap.segments_transient,
-            channels: channel_records(layout, e, &config.output.bands_hz),
+            sensors_used: (layout.sensors.iter())
+                .filter(|s| {
+                    (s.offset..s.offset + s.channels.len()).any(|a| e.channel_segments[a] > 0)
+                })
+                .map(|s| s.name.clone())
+                .collect(),
+            channels: channel_records(
+                layout,
+                e,
+                &config.output.bands_hz,
+                config.spectra.min_segments,
+            ),
             relative_response: layout
                 .sensors
                 .iter()
@@ -387,8 +449,9 @@ impl Record {
                 // rather than a message about a multi-axis SNR it cannot have.
                 .filter(|(s, _)| s.channels.len() > 1)
                 .map(|(s, r)| {
+                    let segments = e.channel_segments[s.offset];
                     let withheld =
-                        withheld_because(r.as_ref(), e.segments, config.spectra.min_segments);
+                        withheld_because(r.as_ref(), segments, config.spectra.min_segments);
                     SensorResponse {
                         sensor: s.name.clone(),
                         response: if withheld.is_some() { None } else { r.clone() },
@@ -396,7 +459,7 @@ impl Record {
                     }
                 })
                 .collect(),
-            health: sensor_health(pipeline, streams, Some(&e.ill_conditioned)),
+            health: sensor_health(pipeline, streams, Some(&e.ill_conditioned), &snap.presence),
             excluded: pipeline.excluded().to_vec(),
             datalink: None,
             waiting: None,
@@ -404,23 +467,49 @@ impl Record {
     }
 }
 
-/// Each active sensor's health (links are added by the driver).
+/// Each active sensor's health (links are added by the driver), with its
+/// part in the segments as `presence` says (none before the first).
 fn sensor_health(
     pipeline: &Pipeline,
     streams: &[StreamCounters],
     ill_conditioned: Option<&[Vec<bool>]>,
+    presence: &[SensorPresence],
 ) -> Vec<SensorHealth> {
+    let fs = pipeline.config().sample_rate_hz;
+    let origin = pipeline.origin().unwrap_or(0);
+    let seconds = |pos: i64| (pos - origin) as f64 / fs;
+    let at = |pos: i64| pipeline.position_time_ns(pos).map(utc);
     (pipeline.layout().sensors.iter().enumerate())
-        .map(|(i, s)| SensorHealth {
-            sensor: s.name.clone(),
-            link: None,
-            stream: streams
-                .get(pipeline.active()[i])
-                .copied()
-                .unwrap_or_default(),
-            alignment: pipeline.lane_health(pipeline.active()[i]),
-            ill_conditioned_bins: ill_conditioned
-                .map_or(0, |ill| ill[i].iter().filter(|&&b| b).count()),
+        .map(|(i, s)| {
+            let p = presence.get(i).cloned().unwrap_or_default();
+            SensorHealth {
+                sensor: s.name.clone(),
+                link: None,
+                stream: streams
+                    .get(pipeline.active()[i])
+                    .copied()
+                    .unwrap_or_default(),
+                alignment: pipeline.lane_health(pipeline.active()[i]),
+                ill_conditioned_bins: ill_conditioned
+                    .map_or(0, |ill| ill[i].iter().filter(|&&b| b).count()),
+                segments: p.segments_in,
+                segments_missing: p.segments_missing,
+                out: p.out.map(|(why, from)| SensorOut {
+                    reason: why.as_str(),
+                    since: at(from),
+                    since_s: seconds(from),
+                }),
+                gaps: (p.gaps.iter())
+                    .map(|g| GapRecord {
+                        start: at(g.start),
+                        end: at(g.end),
+                        start_s: seconds(g.start),
+                        end_s: seconds(g.end),
+                        segments: pipeline.segments_touching(g.start, g.end),
+                    })
+                    .collect(),
+                gaps_earlier: p.gaps_earlier,
+            }
         })
         .collect()
 }
@@ -429,6 +518,7 @@ pub(crate) fn channel_records(
     layout: &Layout,
     e: &Estimates,
     bands: &[[f64; 2]],
+    min_segments: u64,
 ) -> Vec<ChannelRecord> {
     let df = e.freqs.get(1).copied().unwrap_or(0.0);
     let freqs = &e.freqs;
@@ -439,7 +529,7 @@ pub(crate) fn channel_records(
             let a = s.offset + c;
             let psd = &e.psd[a];
             // The PSD's sampling variance per bin, for every band's interval.
-            let psd_var: Vec<f64> = psd.iter().map(|p| p * p / e.k_eff).collect();
+            let psd_var: Vec<f64> = psd.iter().map(|p| p * p / e.channel_k_eff[a]).collect();
             let bands = bands
                 .iter()
                 .zip(&band_bins)
@@ -450,14 +540,12 @@ pub(crate) fn channel_records(
                         .sensors
                         .iter()
                         .filter(|o| o.offset != s.offset && o.channels.len() > c)
-                        .map(|o| {
+                        .filter_map(|o| {
                             let b = o.offset + c;
-                            let mean = bins
-                                .iter()
-                                .map(|&k| coherence(&e.matrix, k, a, b))
-                                .sum::<f64>()
+                            let m = e.pair_matrix(s.offset, o.offset)?;
+                            let mean = bins.iter().map(|&k| coherence(m, k, a, b)).sum::<f64>()
                                 / bins.len().max(1) as f64;
-                            (o.name.clone(), mean)
+                            Some((o.name.clone(), mean))
                         })
                         .collect();
                     BandRecord {
@@ -497,6 +585,9 @@ pub(crate) fn channel_records(
                 sensor: s.name.clone(),
                 channel: ch.clone(),
                 unit: s.unit.clone(),
+                segments: e.channel_segments[a],
+                k_eff: e.channel_k_eff[a],
+                provisional: e.channel_segments[a] < min_segments,
                 bands,
             });
         }

@@ -187,7 +187,7 @@ fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
         .max()
         .unwrap_or(7)
         .max(7);
-    let mut out = format!("{}\n\n", data_line(record));
+    let mut out = format!("{}\n\n", data_line(record, false));
     out += &format!(
         "{:<id_w$} {:>8} {:>7} {:>7} {:>7} {:>14} {:>4}{}\n",
         "channel",
@@ -232,15 +232,7 @@ fn narrow_rows(record: &Record, truth: Option<&Truth>) -> String {
 /// The short table `replay` prints at the end (with the true noise where
 /// the fixture is simulated).
 pub fn table(record: &Record, truth: Option<&Truth>) -> String {
-    let mut out = format!(
-        "{}{}\n\n",
-        data_line(record),
-        record
-            .window_start
-            .as_ref()
-            .map(|s| format!(" from {s}"))
-            .unwrap_or_default()
-    );
+    let mut out = format!("{}\n\n", data_line(record, true));
     out.push_str(&format!(
         "{:<12} {:>13} {:>9} {:>12} {:>15} {:>9} {:>11} {:>12} {:>15} {:>9}{}\n",
         "channel",
@@ -324,13 +316,106 @@ fn dec(x: Option<f64>) -> String {
     x.map_or_else(|| "-".to_string(), |v| format!("{v:.1}"))
 }
 
-/// "N segments (M dropped), S s of data": both tables' first line.
-fn data_line(record: &Record) -> String {
-    format!(
-        "{} segments ({} dropped), {:.0} s of data",
+/// "N segments (M dropped), S s of data": both tables' first line; then a
+/// line per sensor that is out or had gaps.
+/// `from` adds where the data begin.
+fn data_line(record: &Record, from: bool) -> String {
+    let mut out = format!(
+        "{} segments ({} dropped), {:.0} s of data{}",
         record.segments,
         record.segments_dropped,
         record.window_end_s - record.window_start_s,
+        match (&record.window_start, from) {
+            (Some(s), true) => format!(" from {s}"),
+            _ => String::new(),
+        }
+    );
+    for line in sensor_gap_lines(record) {
+        out.push_str("\n  ");
+        out.push_str(&line);
+    }
+    out
+}
+
+/// Per sensor that is out now or had gaps while the others had data: "s2
+/// is out since 10:02:07 (stalled)", "s2 has no data 10:02:07-10:40:00 (24
+/// segments), ...; its estimates rest on 84 of 108 segments". The views
+/// put these first.
+pub fn sensor_gap_lines(record: &Record) -> Vec<String> {
+    let mut lines = Vec::new();
+    for h in &record.health {
+        let mut parts = Vec::new();
+        if let Some(out) = &h.out {
+            parts.push(format!(
+                "is out since {} ({})",
+                when(out.since.as_deref(), out.since_s),
+                out.reason
+            ));
+        }
+        let closed: Vec<String> = (h.gaps.iter())
+            .filter(|g| h.out.as_ref().is_none_or(|o| o.since_s != g.start_s))
+            .map(|g| {
+                format!(
+                    "{} ({} segments)",
+                    span(g.start.as_deref(), g.end.as_deref(), g.start_s, g.end_s),
+                    g.segments
+                )
+            })
+            .collect();
+        if !closed.is_empty() {
+            let earlier = match h.gaps_earlier {
+                0 => String::new(),
+                n => format!(" and {n} gaps before"),
+            };
+            parts.push(format!("has no data {}{earlier}", closed.join(", ")));
+        }
+        if parts.is_empty() {
+            continue;
+        }
+        let rests = (record.channels.iter())
+            .filter(|c| c.sensor == h.sensor)
+            .map(|c| c.segments)
+            .max();
+        let rests = match rests {
+            Some(n) if n < record.segments => {
+                format!(
+                    "; its estimates rest on {n} of {} segments",
+                    record.segments
+                )
+            }
+            _ => String::new(),
+        };
+        lines.push(format!("{} {}{rests}", h.sensor, parts.join("; ")));
+    }
+    lines
+}
+
+/// A moment as its UTC time of day (with the date where `with_date`),
+/// or seconds from the start where the boards' time is unknown.
+fn clock(utc: Option<&str>, s: f64, with_date: bool) -> String {
+    match utc.and_then(|t| t.get(..19)) {
+        Some(t) if with_date => t.replacen('T', " ", 1),
+        Some(t) => t.get(11..).unwrap_or(t).to_string(),
+        None => format!("{s:.0} s"),
+    }
+}
+
+/// When something began: its time of day, with the date.
+fn when(utc: Option<&str>, s: f64) -> String {
+    clock(utc, s, true)
+}
+
+/// A stretch: "2026-03-01 00:03:25-00:05:28", the date again only where
+/// it changes.
+fn span(start: Option<&str>, end: Option<&str>, start_s: f64, end_s: f64) -> String {
+    let same_day = match (start, end) {
+        (Some(a), Some(b)) => a.get(..10) == b.get(..10),
+        _ => true,
+    };
+    format!(
+        "{}-{}",
+        clock(start, start_s, true),
+        clock(end, end_s, !same_day)
     )
 }
 

@@ -12,8 +12,8 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::error::{IoContext, Result};
-use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::estimate::{Estimates, Layout, RelativeResponse};
+use crate::pipeline::presence::Density;
 use crate::report::Record;
 use crate::report::history::{HISTORY_FILE, HistoryRecord};
 use crate::sink::spectra_csv::write_spectra_csv;
@@ -300,17 +300,16 @@ impl Outputs {
     }
 
     /// Hands the newest spectra to the writer thread (never waits on disk).
-    pub fn post_spectra(&self, m: &Arc<CsdMatrix>, layout: &Layout) {
-        self.spectra.post(Arc::clone(m), layout, None, false);
+    pub fn post_spectra(&self, d: &Density, layout: &Layout) {
+        self.spectra.post(d.clone(), layout, None, false);
     }
 
     /// Hands the whole record's spectra to the writer thread, with the
     /// relative responses its final estimates fit over them: the writer
     /// need not fit them again (while everything else waits for it).
-    pub fn post_final_spectra(&self, last: &Estimates, layout: &Layout) {
+    pub fn post_final_spectra(&self, d: &Density, last: &Estimates, layout: &Layout) {
         let fitted = Some(last.relative.clone());
-        self.spectra
-            .post(Arc::clone(&last.matrix), layout, fitted, true);
+        self.spectra.post(d.clone(), layout, fitted, true);
     }
 
     /// Waits until the last spectra posted are written.
@@ -341,11 +340,7 @@ pub struct SpectraStats {
 
 /// Spectra to write: the matrix, its layout, and the relative responses
 /// fit over its bands if known.
-type Posted = (
-    Arc<CsdMatrix>,
-    Layout,
-    Option<Vec<Option<RelativeResponse>>>,
-);
+type Posted = (Density, Layout, Option<Vec<Option<RelativeResponse>>>);
 
 #[derive(Default)]
 struct Slot {
@@ -423,7 +418,7 @@ impl SpectraWriter {
 
     fn post(
         &self,
-        m: Arc<CsdMatrix>,
+        m: Density,
         layout: &Layout,
         fitted: Option<Vec<Option<RelativeResponse>>>,
         last: bool,

@@ -5,12 +5,9 @@
 
 use std::fmt::Write as _;
 use std::io::Write;
-use std::sync::Arc;
 
-use crate::pipeline::csd::CsdMatrix;
-use crate::pipeline::estimate::{
-    Estimates, Fit, Layout, RelativeResponse, estimate_fitting, estimate_with,
-};
+use crate::pipeline::estimate::{Estimates, Fit, Layout, RelativeResponse, estimate_density};
+use crate::pipeline::presence::Density;
 
 /// `freq_hz`, then per channel `.psd`, `.noise_three_channel` and (sensors
 /// with 2-3 channels) `.noise_three_channel_rotated` and
@@ -51,22 +48,22 @@ impl Var<'_> {
 /// else fit here.
 pub(crate) fn write_spectra_csv(
     layout: &Layout,
-    m: &Arc<CsdMatrix>,
+    m: &Density,
     fitted: Option<Vec<Option<RelativeResponse>>>,
     out: &mut impl Write,
 ) -> std::io::Result<()> {
     let bands = &layout.band_bins;
     let relative =
-        fitted.unwrap_or_else(|| estimate_fitting(Arc::clone(m), layout, bands, bands).relative);
+        fitted.unwrap_or_else(|| estimate_density(m, layout, bands, Fit::Over(bands)).relative);
     // The columns depend on the layout alone: an estimate of no bins names them.
-    let named = estimate_with(Arc::clone(m), layout, &[], Fit::Given(relative.clone()));
+    let named = estimate_density(m, layout, &[], Fit::Given(relative.clone()));
     out.write_all(spectra_header(layout, &named).as_bytes())?;
-    let n = m.bins();
+    let n = m.all.bins();
     let rows = |piece: usize, text: String| {
         let (from, to) = (piece * PIECE_ROWS, ((piece + 1) * PIECE_ROWS).min(n));
-        let part = Arc::new(m.slice(from, to));
+        let part = m.slice(from, to);
         let all: Vec<usize> = (0..to - from).collect();
-        let e = estimate_with(part, layout, &all, Fit::Given(relative.clone()));
+        let e = estimate_density(&part, layout, &all, Fit::Given(relative.clone()));
         spectra_rows(layout, &e, text)
     };
     in_order_on_two_cores(n.div_ceil(PIECE_ROWS), rows, |text| {

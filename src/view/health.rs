@@ -38,9 +38,7 @@ pub(super) fn health_lines(
         let s = &h["stream"];
         let n = |k: &str| s[k].as_u64().unwrap_or(0);
         let state = h["link"]["state"].as_str().unwrap_or("replay");
-        let stalled = h["alignment"]["stall_dropped_samples"]
-            .as_u64()
-            .unwrap_or(0);
+        let out_now = h["out"]["reason"].as_str();
         let figures = format!(
             "frames {} gaps {} crc {} lost {} restarts {} clipped {} overflow {}",
             n("frames"),
@@ -54,10 +52,11 @@ pub(super) fn health_lines(
         let stalls = h["alignment"]["stalls"].as_u64().unwrap_or(0);
         let unmerged = h["link"]["unmerged_samples"].as_u64().unwrap_or(0);
         let mut line = format!("  {:<6} {:<4} {}", text(&h["sensor"]), state, figures);
+        if let Some(why) = out_now {
+            line += &format!(", OUT ({why})");
+        }
         if stalls > 0 {
-            line += &format!(", STALLED {stalls}x");
-        } else if stalled > 0 {
-            line += &format!(", {stalled} samples given up waiting for a stalled board");
+            line += &format!(", stalled {stalls}x");
         }
         let line = clip(line);
         out += &if board_in_trouble(h) {
@@ -105,7 +104,7 @@ pub(super) fn board_in_trouble(h: &Value) -> bool {
     let n = |v: &Value, k: &str| v[k].as_u64().unwrap_or(0);
     let s = &h["stream"];
     matches!(h["link"]["state"].as_str(), Some("down" | "connecting"))
-        || n(&h["alignment"], "stalls") > 0
+        || h["out"].is_object()
         || n(&h["link"], "unmerged_samples") > 0
         || [
             "clipped_frames",

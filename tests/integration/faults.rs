@@ -264,7 +264,15 @@ fn non_finite_samples_are_a_gap_and_poison_nothing() {
             );
         }
     }
-    assert!(run.last()["segments_dropped"].as_u64().unwrap() >= 2);
+    // The gap is the one board's: its segments, not the others'.
+    let missing: u64 = (0..3)
+        .map(|i| {
+            run.last()["health"][i]["segments_missing"]
+                .as_u64()
+                .unwrap()
+        })
+        .sum();
+    assert!(missing >= 2, "{}", run.last()["health"]);
 }
 
 #[test]

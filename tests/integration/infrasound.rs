@@ -124,3 +124,88 @@ fn pressure_responses_give_the_floors_in_pascals() {
     assert!(svg.contains("Pa"), "the axis names the unit");
     assert!(!svg.contains("NLNM"), "no Peterson models for pressure");
 }
+
+/// Issue #38: GEM04 loses two minutes of records (`make_gap.py`). The
+/// other three loggers' floors rest on every segment of the full data,
+/// and equal the documented estimator (each pair's cross-spectra over the
+/// segments its three loggers share, the pairs weighted by their
+/// segments), computed by ObsPy and numpy, within 0.05 dB (within 0.3 dB
+/// of the plain mean over pairs); GEM04's rest on fewer, and the summary
+/// says where its gap is.
+#[test]
+fn one_loggers_gap_costs_only_that_logger() {
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/infrasound");
+    let expected: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(data.join("expected-gap.json")).unwrap())
+            .unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let input = tmp.path().join("mseed");
+    std::fs::create_dir(&input).unwrap();
+    for n in 1..=3 {
+        let name = format!("GEM0{n}.mseed");
+        std::fs::copy(data.join("mseed").join(&name), input.join(&name)).unwrap();
+    }
+    let cut = &expected["records_cut"];
+    let (from, to) = (
+        cut[0].as_u64().unwrap() as usize,
+        cut[1].as_u64().unwrap() as usize,
+    );
+    let raw = std::fs::read(data.join("mseed/GEM04.mseed")).unwrap();
+    let mut gapped = raw[..from * 512].to_vec();
+    gapped.extend_from_slice(&raw[to * 512..]);
+    std::fs::write(input.join("GEM04.mseed"), gapped).unwrap();
+
+    let out = tmp.path().join("out");
+    let o = replay_ok(&input, &out, &[]);
+    let printed = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        printed.contains(".GEM04. has no data 2026-03-01 00:03:25-00:05:28 (26 segments)"),
+        "{printed}"
+    );
+    assert!(printed.contains("116 segments (0 dropped)"), "{printed}");
+    let csv = read_csv(&out.join("spectra.csv"));
+    let text = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
+    let last: serde_json::Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    assert_eq!(last["sensors_used"].as_array().unwrap().len(), 4);
+    let full = expected["segments"].as_u64().unwrap();
+    let mut worst: f64 = 0.0;
+    for (logger, want) in expected["loggers"].as_object().unwrap() {
+        let channel = last["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["sensor"] == logger.as_str())
+            .unwrap();
+        let segments = channel["segments"].as_u64().unwrap();
+        assert_eq!(segments, want["segments"].as_u64().unwrap(), "{logger}");
+        if logger != expected["logger_cut"].as_str().unwrap() {
+            assert!(segments + 2 >= full, "{logger}: {segments} of {full}");
+        } else {
+            assert!(segments + 20 < full, "{logger}: {segments} of {full}");
+        }
+        let noise = column(&csv, &format!("{logger}.HDF.noise_three_channel"));
+        for band in want["bands"].as_array().unwrap() {
+            let (lo, hi) = (
+                band["k"][0].as_u64().unwrap() as usize,
+                band["k"][1].as_u64().unwrap() as usize,
+            );
+            let mine = 10.0 * (noise[lo..=hi].iter().sum::<f64>() / (hi - lo + 1) as f64).log10();
+            let (weighted, plain) = (
+                band["noise_db"].as_f64().unwrap(),
+                band["noise_db_plain"].as_f64().unwrap(),
+            );
+            assert!(
+                (mine - weighted).abs() < 0.05,
+                "{logger}: {mine} dB, numpy {weighted} dB"
+            );
+            assert!(
+                (mine - plain).abs() < 0.3,
+                "{logger}: {mine} dB, plain mean {plain} dB"
+            );
+            worst = worst.max((mine - weighted).abs());
+        }
+    }
+    let gem04 = &last["health"][3];
+    assert_eq!(gem04["gaps"][0]["segments"], 26, "{gem04}");
+    println!("worst difference from numpy: {worst:.2e} dB");
+}

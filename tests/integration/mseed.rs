@@ -396,7 +396,12 @@ fn bad_inputs_name_the_file_and_the_fix() {
     let last = std::fs::read_to_string(out.join("estimates.jsonl")).unwrap();
     let rec: Value = serde_json::from_str(last.lines().last().unwrap()).unwrap();
     assert_eq!(rec["health"][0]["stream"]["crc_failures"], 1);
-    assert!(rec["segments_dropped"].as_u64().unwrap() >= 1);
+    // The bad record is a gap of its sensor's alone.
+    assert!(
+        rec["health"][0]["segments_missing"].as_u64().unwrap() >= 1,
+        "{rec}"
+    );
+    assert_eq!(rec["health"][1]["segments_missing"], 0);
 }
 
 /// `huddle export` writes an SDS archive whose records read back as the

@@ -219,13 +219,29 @@ fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
     let data = flat(data);
     let w = huddle::pipeline::spectra::window(Window::Hann, 512);
     let (direct, count) = direct_csd(&data, 512, 256, &w, Detrend::Mean, 100.0, touches);
+    let (whole_record, _) = direct_csd(&data, 512, 256, &w, Detrend::Mean, 100.0, |_| false);
     let all = (60_000 - 512) / 256 + 1;
     let dropped = (0..all).filter(|m| touches(m * 256)).count();
     let last = records.last().unwrap();
-    assert_eq!(last["segments"].as_u64().unwrap() as usize, count);
-    assert_eq!(last["segments_dropped"].as_u64().unwrap() as usize, dropped);
+    // The gap is s2's (issue #38): the segments that touch it lack s2
+    // alone, and s1's and s3's PSDs keep them; the three-channel
+    // estimates, which need all three, rest on the others.
+    assert_eq!(last["segments"].as_u64().unwrap() as usize, all);
+    assert_eq!(last["segments_dropped"], 0);
     assert_eq!(count + dropped, all);
-    let k_eff = last["k_eff"].as_f64().unwrap();
+    assert_eq!(
+        last["health"][1]["segments_missing"].as_u64().unwrap() as usize,
+        dropped
+    );
+    for c in last["channels"].as_array().unwrap() {
+        assert_eq!(
+            c["segments"].as_u64().unwrap() as usize,
+            count,
+            "{}",
+            c["id"]
+        );
+    }
+    let k_eff = last["channels"][0]["k_eff"].as_f64().unwrap();
     let s2 = &last["health"][1]["stream"];
     assert_eq!(s2["frames_lost"], 3);
     assert_eq!(s2["gap_samples"], 150);
@@ -239,7 +255,12 @@ fn gapped_data_give_the_estimate_of_the_record_without_those_segments() {
         let (j, k) = ((a + 3) % 9, (a + 6) % 9);
         for bin in 1..=256 {
             let want = direct[a][a][bin].re;
-            assert!((psd[bin] / want - 1.0).abs() < 1e-9, "{id} bin {bin}: psd");
+            let own = if (3..6).contains(&a) {
+                want
+            } else {
+                whole_record[a][a][bin].re
+            };
+            assert!((psd[bin] / own - 1.0).abs() < 1e-9, "{id} bin {bin}: psd");
             let s = |p: usize, q: usize| direct[p][q][bin];
             // huddle corrects the finite-sample bias (see estimate::Sampling).
             let n = (s(a, a) - s(a, j) * s(k, a) / s(k, j)).re * k_eff / (k_eff - 1.0);

@@ -46,7 +46,8 @@ struct Processor {
     stop: Arc<AtomicBool>,
     /// Sensors whose blocks disagree with the config (logged once each).
     mismatch_logged: Vec<bool>,
-    stalled: bool,
+    /// Per config sensor: left out of the estimates, as last logged.
+    left_out: Vec<bool>,
     offset_warned: Vec<bool>,
     /// The newest record, and the link states it was last shown with: a
     /// link that changes is in latest.json and STATUS= within a tick.
@@ -124,33 +125,47 @@ impl Processor {
             self.wiring.outputs.reopen()?;
             tracing::info!("output files reopened");
         }
-        let waiting = self.wiring.pipeline.waiting_for();
         // A stall is silence, in wall time, as well as data held back:
         // a SeedLink ring after a reconnect, or boards sending a backlog
         // as fast as their ports take it, come in bursts, unevenly, and a
         // link that still sends is only behind (issue #27).
         let max_stall_s = self.config.daemon.max_stall_s;
-        let silent = waiting
-            .iter()
-            .all(|&i| self.last_block[i].elapsed().as_secs_f64() >= max_stall_s);
-        let released = self.wiring.pipeline.release_stall(if silent {
-            max_stall_s
-        } else {
-            max_stall_s.max(CATCH_UP_LIMIT_S)
+        let last_block = &self.last_block;
+        self.wiring.pipeline.release_stall(|i| {
+            if last_block[i].elapsed().as_secs_f64() >= max_stall_s {
+                max_stall_s
+            } else {
+                max_stall_s.max(CATCH_UP_LIMIT_S)
+            }
         });
-        if released > 0 && !self.stalled {
-            let names: Vec<&str> = waiting
-                .iter()
-                .map(|&i| self.config.sensor[i].name.as_str())
-                .collect();
-            tracing::warn!(stalled = ?names, "no data for {} s: a gap is declared, the other boards go on", self.config.daemon.max_stall_s);
-        }
-        self.stalled = released > 0 || (self.stalled && !waiting.is_empty());
+        self.log_left_out();
         self.write_updates()?;
         self.show_link_changes();
         self.log_alignment_changes();
         notify::watchdog();
         Ok(())
+    }
+
+    /// Logs each sensor left out of the estimates (it sent nothing for
+    /// `max_stall_s` while the others did), and each that rejoins.
+    fn log_left_out(&mut self) {
+        let pipeline = &self.wiring.pipeline;
+        for s in 0..self.config.sensor.len() {
+            let out = pipeline.left_out(s) && !pipeline.lane_is_excluded(s);
+            if out == self.left_out[s] {
+                continue;
+            }
+            self.left_out[s] = out;
+            let name = &self.config.sensor[s].name;
+            if out {
+                let others = (0..self.config.sensor.len())
+                    .filter(|&o| o != s && !pipeline.left_out(o) && !pipeline.lane_is_excluded(o))
+                    .count();
+                tracing::warn!(sensor = %name, "left out of the estimates: no data for {} s; the other {others} sensors go on without it", self.config.daemon.max_stall_s);
+            } else {
+                tracing::info!(sensor = %name, "data again: rejoins the estimates from its first whole segment");
+            }
+        }
     }
 
     /// Logs each board's alignment faults once per change of their counts
@@ -383,7 +398,7 @@ pub fn spawn(
                 reopen: signals.reopen,
                 stop: signals.stop,
                 mismatch_logged: vec![false; n],
-                stalled: false,
+                left_out: vec![false; n],
                 last_record: None,
                 shown_links: Vec::new(),
                 faults_logged: Vec::new(),

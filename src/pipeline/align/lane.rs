@@ -15,11 +15,12 @@ pub struct LaneHealth {
     pub late_samples: u64,
     /// Samples without a valid time stamp under `align = "time"`.
     pub untimed_samples: u64,
-    /// Samples of this board given up because another board stalled for
-    /// longer than `max_stall_s` (live runs only): the others' fault.
+    /// Samples of this board given up because another board stalled (no
+    /// longer done: since issue #38 the others go on without a stalled
+    /// board, and this stays 0; kept for readers of older records).
     pub stall_dropped_samples: u64,
-    /// Times this board was the one that stalled (had nothing when a gap
-    /// was declared).
+    /// Times this board stalled: sent nothing for `max_stall_s` while the
+    /// others did, and was left out until its data came again.
     pub stalls: u64,
     /// Mean and largest offset of the board's time stamps from the sample
     /// grid, in samples (time alignment only).
@@ -81,6 +82,23 @@ pub(super) struct Lane {
     /// few, and each was allocated and freed again (the main thread's
     /// allocations are a twentieth of its time).
     pub(super) spare: Vec<Vec<f64>>,
+    /// Left out after a stall: with nothing buffered, the lane counts as
+    /// having no data before this position instead of being waited for
+    /// (`i64::MIN`: not left out). Any data placed clears it.
+    pub(super) absent_until: i64,
+    /// The stream has ended (a recording's end): no data from here on.
+    pub(super) ended: bool,
+}
+
+/// What a lane has at the aligner's cursor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum AtCursor {
+    /// Data, up to (not including) this position.
+    Data(i64),
+    /// No data, up to this position (`i64::MAX`: for good).
+    Absent(i64),
+    /// Nothing buffered, and not known to be absent: wait for it.
+    Unknown,
 }
 
 /// Buffers kept for reuse per lane, and the largest (values) kept: 256 kB
@@ -90,6 +108,17 @@ const SPARE_RUNS: usize = 4;
 const SPARE_RUN_VALUES: usize = 1 << 13;
 
 impl Lane {
+    /// What the lane holds at `cursor`, its runs before it retired.
+    pub(super) fn at(&self, cursor: i64) -> AtCursor {
+        match self.runs.front() {
+            Some(run) if run.first() <= cursor => AtCursor::Data(run.end(self.channels)),
+            Some(run) => AtCursor::Absent(run.first()),
+            None if self.ended => AtCursor::Absent(i64::MAX),
+            None if self.absent_until > cursor => AtCursor::Absent(self.absent_until),
+            None => AtCursor::Unknown,
+        }
+    }
+
     /// Drops the oldest run, keeping its buffer for a later one.
     pub(super) fn retire_front(&mut self) {
         if let Some(run) = self.runs.pop_front() {

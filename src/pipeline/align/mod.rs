@@ -1,7 +1,11 @@
 //! Alignment: puts the sensors' streams side by side on one sample grid, by
 //! board time stamps or by sample index. Data are pushed per sensor as they
-//! come; aligned chunks come out only for positions every sensor has covered,
-//! so a gap in any stream is a gap of the merged data (never zero-filled).
+//! come; aligned chunks come out for positions every sensor has either
+//! covered or is known to have no data for (a gap in its stream, a stream
+//! that ended, or a board left out after a stall), each chunk saying which
+//! sensors it holds: a gap costs only the sensor that has it, and is never
+//! zero-filled (an absent sensor's channels are zeros the segmenter leaves
+//! out).
 
 use std::collections::VecDeque;
 
@@ -11,17 +15,29 @@ use crate::format::wire::Block;
 mod lane;
 
 pub use lane::LaneHealth;
-use lane::{Lane, Run};
+use lane::{AtCursor, Lane, Run};
 
 /// A stretch of consecutive grid positions with every channel of every
 /// sensor, in units, channel-major (channel `c`'s `len` values at
 /// `data[c * len..]`): the layout the segmenter's ring and the transforms
-/// read, so that a chunk is copied on as whole slices.
+/// read, so that a chunk is copied on as whole slices. The channels of a
+/// sensor not in `present` are zeros.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AlignedChunk {
     pub start: i64,
     pub len: usize,
     pub data: Vec<f64>,
+    /// Bit s: sensor s has data at every position of the chunk.
+    pub present: u64,
+}
+
+/// The most sensors one pipeline takes: which are present is a bit each
+/// of a `u64` (see [`AlignedChunk::present`]).
+pub const MAX_SENSORS: usize = 64;
+
+/// Every sensor of `n` present.
+pub fn all_present(n: usize) -> u64 {
+    if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
 }
 
 impl AlignedChunk {
@@ -91,6 +107,8 @@ impl Aligner {
                 pending: Vec::new(),
                 offset: 0,
                 spare: Vec::new(),
+                absent_until: i64::MIN,
+                ended: false,
             })
             .collect();
         Self {
@@ -269,6 +287,9 @@ impl Aligner {
         let c = lane.channels;
         let len = samples.len() / c;
         lane.expected = Some(start + len as i64);
+        // Data again: no longer left out (what the others sent meanwhile
+        // went on without it; what of this is older is late).
+        lane.absent_until = i64::MIN;
         // Positions already emitted or already held are late: dropped.
         let held = lane
             .runs
@@ -344,14 +365,15 @@ impl Aligner {
     }
 
     /// Bounds what a stalled board costs: when a sensor has nothing
-    /// buffered and another holds data more than `max_samples` past what the
-    /// stalled one could still fill, the oldest data of every sensor is
-    /// given up (a gap of the merged data) so that at most `max_samples`
-    /// stay buffered. Returns the positions given up.
-    pub fn release_stall(&mut self, max_samples: i64) -> i64 {
-        if self.lanes.iter().all(|l| !l.runs.is_empty()) {
-            return 0;
-        }
+    /// buffered and another holds data more than `max_samples` past it,
+    /// the stalled sensor is left out up to `max_samples` before the
+    /// newest data, so that the others go on without it (their data are
+    /// kept, never given up) and at most `max_samples` stay buffered.
+    /// Called again, it moves that mark on; the sensor's own data, when
+    /// they come, rejoin from where they are. `max_samples` says, per
+    /// sensor, how far behind it may be. Returns how far (positions) the
+    /// furthest mark moved.
+    pub fn release_stall(&mut self, max_samples: impl Fn(usize) -> i64) -> i64 {
         let Some(newest) = self
             .lanes
             .iter()
@@ -360,61 +382,75 @@ impl Aligner {
         else {
             return 0;
         };
-        let floor = newest - max_samples;
-        let before = self.cursor.unwrap_or(i64::MIN);
-        if floor <= before {
-            return 0;
-        }
-        for lane in &mut self.lanes {
-            if lane.runs.is_empty() {
+        let cursor = self.cursor.unwrap_or(i64::MIN);
+        let mut moved = 0;
+        for (i, lane) in self.lanes.iter_mut().enumerate() {
+            if !lane.runs.is_empty() || lane.ended {
+                continue;
+            }
+            let floor = newest - max_samples(i).max(1);
+            let from = lane.absent_until.max(cursor);
+            if floor <= from {
+                continue;
+            }
+            if lane.absent_until <= cursor {
                 lane.health.stalls += 1;
             }
+            lane.absent_until = floor;
+            moved = moved.max(if from == i64::MIN { 0 } else { floor - from });
         }
-        for lane in &mut self.lanes {
-            let c = lane.channels;
-            while let Some(run) = lane.runs.front_mut() {
-                let (first, end) = (run.first(), run.end(c));
-                if first >= floor {
-                    break;
-                }
-                let cut = end.min(floor);
-                lane.health.stall_dropped_samples += (cut - first) as u64;
-                if end <= floor {
-                    lane.retire_front();
-                } else {
-                    run.consumed = (floor - run.start) as usize;
-                    break;
-                }
-            }
-        }
-        if self.cursor.is_some() {
-            self.cursor = Some(floor);
-        }
-        if before == i64::MIN {
-            0
-        } else {
-            floor - before
-        }
+        moved
     }
 
-    /// The next aligned chunk, if every sensor has data for it, into
-    /// `chunk` (its memory reused: a chunk is a frame's worth, thousands of
-    /// times an hour). False, and `chunk` untouched, if there is none yet.
+    /// The stream of `sensor` has ended: the others go on without it.
+    pub fn end(&mut self, sensor: usize) {
+        self.lanes[sensor].ended = true;
+    }
+
+    /// Whether the stream of `sensor` has ended.
+    pub fn ended(&self, sensor: usize) -> bool {
+        self.lanes[sensor].ended
+    }
+
+    /// Whether `sensor` has nothing buffered and counts as absent: left
+    /// out after a stall, or ended.
+    pub fn left_out(&self, sensor: usize) -> bool {
+        let lane = &self.lanes[sensor];
+        lane.runs.is_empty() && (lane.ended || lane.absent_until > self.cursor.unwrap_or(i64::MIN))
+    }
+
+    /// The next aligned chunk, if every sensor either has data for it or
+    /// is known to have none, into `chunk` (its memory reused: a chunk is
+    /// a frame's worth, thousands of times an hour). The chunk starts at
+    /// the first position any sensor has (the grid's origin is the first
+    /// data of all) and ends where some sensor's data begin or end. False,
+    /// and `chunk` untouched, if there is none yet.
     pub fn pop_into(&mut self, chunk: &mut AlignedChunk) -> bool {
         loop {
-            if self.lanes.iter().any(|l| l.runs.is_empty()) {
-                return false;
-            }
             let cursor = match self.cursor {
                 Some(c) => c,
                 None => {
-                    let c = self.lanes.iter().map(|l| l.runs[0].first()).max().unwrap();
+                    // The first position: every sensor has data or is out.
+                    if self
+                        .lanes
+                        .iter()
+                        .any(|l| l.at(i64::MIN) == AtCursor::Unknown)
+                    {
+                        return false;
+                    }
+                    let Some(c) = self
+                        .lanes
+                        .iter()
+                        .filter_map(|l| l.runs.front().map(Run::first))
+                        .min()
+                    else {
+                        return false;
+                    };
                     self.cursor = Some(c);
                     c
                 }
             };
-            // Drop what lies before the cursor; a lane left empty must wait.
-            let mut waiting = false;
+            // Drop what lies before the cursor.
             for lane in &mut self.lanes {
                 while let Some(run) = lane.runs.front_mut() {
                     if run.end(lane.channels) <= cursor {
@@ -426,29 +462,42 @@ impl Aligner {
                         break;
                     }
                 }
-                waiting |= lane.runs.is_empty();
             }
-            if waiting {
-                return false;
+            let (mut present, mut end, mut next_data) = (0u64, i64::MAX, i64::MAX);
+            for (i, lane) in self.lanes.iter().enumerate() {
+                match lane.at(cursor) {
+                    AtCursor::Unknown => return false,
+                    AtCursor::Data(e) => {
+                        present |= 1 << i;
+                        end = end.min(e);
+                    }
+                    AtCursor::Absent(until) => {
+                        end = end.min(until);
+                        if !lane.runs.is_empty() {
+                            next_data = next_data.min(until);
+                        }
+                    }
+                }
             }
-            let start = self.lanes.iter().map(|l| l.runs[0].first()).max().unwrap();
-            if start > cursor {
-                // Somebody has a gap here: skip to where all have data.
-                self.cursor = Some(start);
+            if present == 0 {
+                // Nobody has data here: on to where somebody's begin (a
+                // gap of all), or wait.
+                if next_data == i64::MAX {
+                    return false;
+                }
+                self.cursor = Some(next_data);
                 continue;
             }
-            let end = self
-                .lanes
-                .iter()
-                .map(|l| l.runs[0].end(l.channels))
-                .min()
-                .unwrap();
-            let len = (end - start) as usize;
+            let len = (end - cursor) as usize;
             chunk.data.clear();
             chunk.data.reserve(len * self.channels);
-            for lane in &mut self.lanes {
-                let run = &mut lane.runs[0];
+            for (i, lane) in self.lanes.iter_mut().enumerate() {
                 let c = lane.channels;
+                if present & (1 << i) == 0 {
+                    chunk.data.resize(chunk.data.len() + len * c, 0.0);
+                    continue;
+                }
+                let run = &mut lane.runs[0];
                 let src = &run.data[run.consumed * c..(run.consumed + len) * c];
                 gather_channels(src, c, &mut chunk.data);
                 run.consumed += len;
@@ -462,8 +511,9 @@ impl Aligner {
                 }
             }
             self.cursor = Some(end);
-            chunk.start = start;
+            chunk.start = cursor;
             chunk.len = len;
+            chunk.present = present;
             return true;
         }
     }

@@ -33,15 +33,31 @@ pub(super) struct BinPlan {
 
 impl BinPlan {
     pub(super) fn new(layout: &Layout) -> Self {
+        Self::among(layout, None)
+    }
+
+    /// The plan of the sensor triples `(i, j, k)` (j < k the others) that
+    /// `triples` allows, or of every one; with a filter, no two-sensor
+    /// bounds (the caller makes those from the pairs' own segments).
+    pub(super) fn among(
+        layout: &Layout,
+        triples: Option<&dyn Fn(usize, usize, usize) -> bool>,
+    ) -> Self {
+        let keep = |i: usize, pairs: Vec<(usize, usize)>| -> Vec<(usize, usize)> {
+            match triples {
+                Some(ok) => pairs.into_iter().filter(|&(j, k)| ok(i, j, k)).collect(),
+                None => pairs,
+            }
+        };
         let three_pairs = (layout.sensors.iter().enumerate())
             .map(|(i, s)| {
                 (0..s.channels.len())
-                    .map(|c| layout.other_pairs(i, |o| o.channels.len() > c))
+                    .map(|c| keep(i, layout.other_pairs(i, |o| o.channels.len() > c)))
                     .collect()
             })
             .collect();
         let multi_pairs: Vec<Vec<(usize, usize)>> = (0..layout.sensors.len())
-            .map(|i| layout.multi_axis_pairs(i))
+            .map(|i| keep(i, layout.multi_axis_pairs(i)))
             .collect();
         let mut inverses: Vec<(usize, usize, usize)> = Vec::new();
         let inverse_of = (multi_pairs.iter().enumerate())
@@ -70,8 +86,8 @@ impl BinPlan {
                     .map(|c| {
                         let mut with = (0..layout.sensors.len())
                             .filter(|&o| o != i && layout.sensors[o].channels.len() > c);
-                        match (with.next(), with.next()) {
-                            (Some(o), None) => Some(layout.sensors[o].offset + c),
+                        match (with.next(), with.next(), triples) {
+                            (Some(o), None, None) => Some(layout.sensors[o].offset + c),
                             _ => None,
                         }
                     })
@@ -86,7 +102,24 @@ impl BinPlan {
             inverse_of,
             has_multi,
             responses: (0..layout.sensors.len())
-                .map(|i| response_plan(layout, i))
+                .map(|i| {
+                    let p = response_plan(layout, i)?;
+                    let Some(ok) = triples else { return Some(p) };
+                    if p.pair_only {
+                        return None;
+                    }
+                    let sensor_at = |offset: usize| {
+                        layout
+                            .sensors
+                            .iter()
+                            .position(|s| s.offset == offset)
+                            .unwrap()
+                    };
+                    let thirds: Vec<usize> = (p.thirds.iter().copied())
+                        .filter(|&o| ok(i, 0, sensor_at(o)))
+                        .collect();
+                    (!thirds.is_empty()).then_some(ResponsePlan { thirds, ..p })
+                })
                 .collect(),
         }
     }

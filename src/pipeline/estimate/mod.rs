@@ -12,6 +12,7 @@
 
 mod bin_plan;
 mod bins;
+mod gapped;
 mod groups;
 mod kernels;
 mod lanes;
@@ -29,6 +30,7 @@ use crate::config::Config;
 use crate::format::wire::WireFormat;
 use crate::pipeline::csd::CsdMatrix;
 use crate::pipeline::frame::Frame;
+use crate::pipeline::presence::Density;
 use bin_plan::{BinPlan, MULTI, MULTI_PROD, ROW, THREE, THREE_PROD, TWO};
 use bins::{over_chunks, pass_one};
 use response::fit_response;
@@ -244,6 +246,17 @@ pub struct Estimates {
     pub segments: u64,
     /// Welch's equivalent number of independent segments.
     pub k_eff: f64,
+    /// Per channel: the segments its noise estimates rest on (all of them
+    /// but where its sensor, or every sensor it was paired with, was out),
+    /// and their `k_eff`. Its PSD rests on the segments its sensor is in.
+    pub channel_segments: Vec<u64>,
+    pub channel_k_eff: Vec<f64>,
+    /// Where some segments lack a sensor: per pair of sensors (i < j), the
+    /// average over the segments both are in, for their coherence (else
+    /// `matrix` serves every pair).
+    pub pairs: Vec<(usize, usize, Arc<CsdMatrix>)>,
+    /// Each sensor's first channel (for `pairs`).
+    pub sensor_offsets: Vec<usize>,
     /// Both noise estimates were corrected for `k_eff` (see [`Sampling`]).
     pub bias_corrected: bool,
     /// Per channel (all sensors in order), per bin; unit^2/Hz.
@@ -272,6 +285,30 @@ pub struct Estimates {
     pub relative: Vec<Option<RelativeResponse>>,
     /// Shared, not copied: the spectra writer takes it as it is.
     pub matrix: Arc<CsdMatrix>,
+}
+
+impl Estimates {
+    /// The average over the segments both sensors (by their first
+    /// channels' offsets) are in; None where they share none.
+    pub fn pair_matrix(&self, a: usize, b: usize) -> Option<&CsdMatrix> {
+        if self.pairs.is_empty() {
+            return Some(&self.matrix);
+        }
+        self.pairs
+            .iter()
+            .find(|(i, j, _)| {
+                let (oi, oj) = (self.offset_of(*i), self.offset_of(*j));
+                (oi, oj) == (a.min(b), a.max(b))
+            })
+            .map(|(_, _, m)| &**m)
+    }
+
+    fn offset_of(&self, sensor: usize) -> usize {
+        self.sensor_offsets
+            .get(sensor)
+            .copied()
+            .unwrap_or(usize::MAX)
+    }
 }
 
 /// Sensor i against the reference j: `A_i A_j^-1 = D R^T exp(-2 pi i f tau)`.
@@ -343,6 +380,16 @@ pub enum Fit<'a> {
     Given(Vec<Option<RelativeResponse>>),
 }
 
+/// Estimates of a stretch of segments some of which may lack a sensor
+/// (see [`gapped`]): with everyone in every segment, [`estimate_with`]'s.
+pub fn estimate_density(d: &Density, layout: &Layout, wanted: &[usize], fit: Fit) -> Estimates {
+    if d.partial.is_empty() {
+        estimate_with(Arc::clone(&d.all), layout, wanted, fit)
+    } else {
+        gapped::estimate_gapped(d, layout, wanted, fit, true)
+    }
+}
+
 /// As [`estimate`], with the relative responses from `fit`.
 pub fn estimate_with(m: Arc<CsdMatrix>, layout: &Layout, wanted: &[usize], fit: Fit) -> Estimates {
     estimate_in(m, layout, wanted, fit, true)
@@ -361,140 +408,204 @@ fn estimate_in(
         Fit::Over(bins) => bins,
         Fit::Given(_) => &[],
     };
-    // Up to the last bin asked for: the whole record's matrix keeps every
-    // bin, and its records read only the bands'.
-    let asked = wanted.iter().chain(fit_bins).max().map_or(0, |k| k + 1);
-    let bins = m.bins().min(asked);
-    let channels = layout.channels();
-    let psd: Vec<Vec<f64>> = (0..channels)
-        .map(|a| (0..bins).map(|k| m.psd(k, a)).collect())
-        .collect();
-
-    let mut three_channel = vec![vec![f64::NAN; bins]; channels];
-    let mut two_sensor = vec![vec![f64::NAN; bins]; channels];
-    let mut multi_axis: Vec<Option<Vec<f64>>> = vec![None; channels];
-    // `Cov(u) Cov(v)` per channel and bin, for the variances.
-    let mut three_prod = vec![vec![f64::NAN; bins]; channels];
-    let mut multi_prod: Vec<Option<Vec<f64>>> = vec![None; channels];
-    let mut ill_conditioned = vec![vec![false; bins]; layout.sensors.len()];
     let plan = BinPlan::new(layout);
-    for (a, has) in plan.has_multi.iter().enumerate() {
-        if *has {
-            multi_axis[a] = Some(vec![f64::NAN; bins]);
-            multi_prod[a] = Some(vec![f64::NAN; bins]);
-        }
-    }
-    let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
-        plan.responses.iter().map(|_| Vec::new()).collect();
-    let parts = over_chunks(wanted, plan.work(wanted.len()), |chunk, tile| {
-        pass_one(&m, layout, &plan, &psd, fit_bins, chunk, tile, groups)
-    });
-    let sensors = layout.sensors.len();
-    for (chunk, part) in parts {
-        for (at, &k) in chunk.iter().enumerate() {
-            let row = &part.rows[at * channels * ROW..(at + 1) * channels * ROW];
-            for a in 0..channels {
-                let r = &row[a * ROW..(a + 1) * ROW];
-                three_channel[a][k] = r[THREE];
-                two_sensor[a][k] = r[TWO];
-                three_prod[a][k] = r[THREE_PROD];
-                if let (Some(v), Some(p)) = (&mut multi_axis[a], &mut multi_prod[a]) {
-                    v[k] = r[MULTI];
-                    p[k] = r[MULTI_PROD];
-                }
-            }
-            for (i, ill) in ill_conditioned.iter_mut().enumerate() {
-                ill[k] = part.ill[at * sensors + i];
-            }
-        }
-        for (all, found) in good.iter_mut().zip(part.good) {
-            all.extend(found);
-        }
-    }
-    let multi_pairs = &plan.multi_pairs;
-
-    let k_eff = layout.sampling.k_eff(m.segments);
-    let max_n = layout
-        .sensors
-        .iter()
-        .map(|s| s.channels.len())
-        .max()
-        .unwrap_or(1);
-    let bias_corrected = layout.sampling.factor(k_eff, max_n).is_some();
-    // Delta method: per segment the estimate is Re(u_c v_c*), so its
-    // variance is (Cov(u)_cc Cov(v)_cc + N_c^2) / (2 K), with the n degrees
-    // of freedom the estimate uses up taken off K as for a regression's
-    // residual variance: K_eff - n (1 for three-channel). A correction
-    // factor f scales it by f^2.
-    let variance = |n: f64, prod: f64, f: f64, used: usize| {
-        (prod + n * n) * f * f / (2.0 * (k_eff - used as f64).max(1.0))
-    };
-    let three_f = layout
-        .sampling
-        .factor(k_eff, 1)
-        .filter(|_| bias_corrected)
-        .unwrap_or(1.0);
-    let mut three_channel_var = vec![vec![f64::NAN; bins]; channels];
-    for a in 0..channels {
-        for k in 0..bins {
-            let n = three_channel[a][k];
-            three_channel_var[a][k] = variance(n, three_prod[a][k], three_f, 1);
-            three_channel[a][k] = n * three_f;
-        }
-    }
-    let mut multi_axis_var: Vec<Option<Vec<f64>>> = vec![None; channels];
-    for s in &layout.sensors {
-        let f = layout
-            .sampling
-            .factor(k_eff, s.channels.len())
-            .filter(|_| bias_corrected)
-            .unwrap_or(1.0);
-        for c in 0..s.channels.len() {
-            let a = s.offset + c;
-            if let (Some(v), Some(prod)) = (&mut multi_axis[a], &multi_prod[a]) {
-                let used = s.channels.len();
-                multi_axis_var[a] = Some(
-                    v.iter()
-                        .zip(prod)
-                        .map(|(&n, &p)| variance(n, p, f, used))
-                        .collect(),
-                );
-                v.iter_mut().for_each(|x| *x *= f);
-            }
-        }
-    }
-
+    let mut core = Core::new(&m, layout, &plan, wanted, fit_bins, groups);
     let relative: Vec<Option<RelativeResponse>> = match fit {
         Fit::Given(relative) => relative,
-        Fit::Over(_) => plan
-            .responses
-            .iter()
-            .zip(good)
-            .enumerate()
-            .map(|(i, (plan, good))| {
-                let p = plan.as_ref()?;
-                fit_response(&m, &layout.sensors[0].name, &layout.sensors[i], p.n, good)
-            })
-            .collect(),
+        Fit::Over(_) => core.relative(&m, layout, &plan),
     };
-    let (three_channel_rotated, three_channel_rotated_var) =
-        rotated_three_channel(&m, layout, wanted, multi_pairs, &relative, (k_eff, three_f));
+    let (three_channel_rotated, three_channel_rotated_var) = rotated_three_channel(
+        &m,
+        layout,
+        wanted,
+        &plan.multi_pairs,
+        &relative,
+        (core.k_eff, core.three_f),
+    );
+    let channels = layout.channels();
     Estimates {
         freqs: m.freqs.clone(),
         segments: m.segments,
-        k_eff,
-        bias_corrected,
-        psd,
-        three_channel,
-        multi_axis,
-        three_channel_var,
-        multi_axis_var,
+        k_eff: core.k_eff,
+        channel_segments: vec![m.segments; channels],
+        channel_k_eff: vec![core.k_eff; channels],
+        pairs: Vec::new(),
+        sensor_offsets: layout.sensors.iter().map(|s| s.offset).collect(),
+        bias_corrected: core.bias_corrected,
+        psd: core.psd,
+        three_channel: core.three_channel,
+        multi_axis: core.multi_axis,
+        three_channel_var: core.three_channel_var,
+        multi_axis_var: core.multi_axis_var,
         three_channel_rotated,
         three_channel_rotated_var,
-        two_sensor,
-        ill_conditioned,
+        two_sensor: core.two_sensor,
+        ill_conditioned: core.ill_conditioned,
         relative,
         matrix: m,
+    }
+}
+
+/// Both noise estimates, bias-corrected, with their variances, and the
+/// relative responses' terms, from one matrix and the pairs `plan` names.
+struct Core {
+    psd: Vec<Vec<f64>>,
+    three_channel: Vec<Vec<f64>>,
+    two_sensor: Vec<Vec<f64>>,
+    multi_axis: Vec<Option<Vec<f64>>>,
+    three_channel_var: Vec<Vec<f64>>,
+    multi_axis_var: Vec<Option<Vec<f64>>>,
+    ill_conditioned: Vec<Vec<bool>>,
+    /// Per response plan, its motion-dominated bins' terms.
+    good: Vec<Vec<(usize, Matrix3<Complex64>)>>,
+    k_eff: f64,
+    bias_corrected: bool,
+    /// The three-channel estimate's correction factor (1 where none).
+    three_f: f64,
+}
+
+impl Core {
+    fn new(
+        m: &CsdMatrix,
+        layout: &Layout,
+        plan: &BinPlan,
+        wanted: &[usize],
+        fit_bins: &[usize],
+        groups: bool,
+    ) -> Self {
+        // Up to the last bin asked for: the whole record's matrix keeps every
+        // bin, and its records read only the bands'.
+        let asked = wanted.iter().chain(fit_bins).max().map_or(0, |k| k + 1);
+        let bins = m.bins().min(asked);
+        let channels = layout.channels();
+        let psd: Vec<Vec<f64>> = (0..channels)
+            .map(|a| (0..bins).map(|k| m.psd(k, a)).collect())
+            .collect();
+
+        let mut three_channel = vec![vec![f64::NAN; bins]; channels];
+        let mut two_sensor = vec![vec![f64::NAN; bins]; channels];
+        let mut multi_axis: Vec<Option<Vec<f64>>> = vec![None; channels];
+        // `Cov(u) Cov(v)` per channel and bin, for the variances.
+        let mut three_prod = vec![vec![f64::NAN; bins]; channels];
+        let mut multi_prod: Vec<Option<Vec<f64>>> = vec![None; channels];
+        let mut ill_conditioned = vec![vec![false; bins]; layout.sensors.len()];
+        for (a, has) in plan.has_multi.iter().enumerate() {
+            if *has {
+                multi_axis[a] = Some(vec![f64::NAN; bins]);
+                multi_prod[a] = Some(vec![f64::NAN; bins]);
+            }
+        }
+        let mut good: Vec<Vec<(usize, Matrix3<Complex64>)>> =
+            plan.responses.iter().map(|_| Vec::new()).collect();
+        let parts = over_chunks(wanted, plan.work(wanted.len()), |chunk, tile| {
+            pass_one(m, layout, plan, &psd, fit_bins, chunk, tile, groups)
+        });
+        let sensors = layout.sensors.len();
+        for (chunk, part) in parts {
+            for (at, &k) in chunk.iter().enumerate() {
+                let row = &part.rows[at * channels * ROW..(at + 1) * channels * ROW];
+                for a in 0..channels {
+                    let r = &row[a * ROW..(a + 1) * ROW];
+                    three_channel[a][k] = r[THREE];
+                    two_sensor[a][k] = r[TWO];
+                    three_prod[a][k] = r[THREE_PROD];
+                    if let (Some(v), Some(p)) = (&mut multi_axis[a], &mut multi_prod[a]) {
+                        v[k] = r[MULTI];
+                        p[k] = r[MULTI_PROD];
+                    }
+                }
+                for (i, ill) in ill_conditioned.iter_mut().enumerate() {
+                    ill[k] = part.ill[at * sensors + i];
+                }
+            }
+            for (all, found) in good.iter_mut().zip(part.good) {
+                all.extend(found);
+            }
+        }
+
+        let k_eff = layout.sampling.k_eff(m.segments);
+        let max_n = layout
+            .sensors
+            .iter()
+            .map(|s| s.channels.len())
+            .max()
+            .unwrap_or(1);
+        let bias_corrected = layout.sampling.factor(k_eff, max_n).is_some();
+        // Delta method: per segment the estimate is Re(u_c v_c*), so its
+        // variance is (Cov(u)_cc Cov(v)_cc + N_c^2) / (2 K), with the n degrees
+        // of freedom the estimate uses up taken off K as for a regression's
+        // residual variance: K_eff - n (1 for three-channel). A correction
+        // factor f scales it by f^2.
+        let variance = |n: f64, prod: f64, f: f64, used: usize| {
+            (prod + n * n) * f * f / (2.0 * (k_eff - used as f64).max(1.0))
+        };
+        let three_f = layout
+            .sampling
+            .factor(k_eff, 1)
+            .filter(|_| bias_corrected)
+            .unwrap_or(1.0);
+        let mut three_channel_var = vec![vec![f64::NAN; bins]; channels];
+        for a in 0..channels {
+            for k in 0..bins {
+                let n = three_channel[a][k];
+                three_channel_var[a][k] = variance(n, three_prod[a][k], three_f, 1);
+                three_channel[a][k] = n * three_f;
+            }
+        }
+        let mut multi_axis_var: Vec<Option<Vec<f64>>> = vec![None; channels];
+        for s in &layout.sensors {
+            let f = layout
+                .sampling
+                .factor(k_eff, s.channels.len())
+                .filter(|_| bias_corrected)
+                .unwrap_or(1.0);
+            for c in 0..s.channels.len() {
+                let a = s.offset + c;
+                if let (Some(v), Some(prod)) = (&mut multi_axis[a], &multi_prod[a]) {
+                    let used = s.channels.len();
+                    multi_axis_var[a] = Some(
+                        v.iter()
+                            .zip(prod)
+                            .map(|(&n, &p)| variance(n, p, f, used))
+                            .collect(),
+                    );
+                    v.iter_mut().for_each(|x| *x *= f);
+                }
+            }
+        }
+        Core {
+            psd,
+            three_channel,
+            two_sensor,
+            multi_axis,
+            three_channel_var,
+            multi_axis_var,
+            ill_conditioned,
+            good,
+            k_eff,
+            bias_corrected,
+            three_f,
+        }
+    }
+
+    /// Each sensor's response relative to the first, fitted from the terms.
+    /// (The terms are used up.)
+    fn relative(
+        &mut self,
+        m: &CsdMatrix,
+        layout: &Layout,
+        plan: &BinPlan,
+    ) -> Vec<Option<RelativeResponse>> {
+        plan.responses
+            .iter()
+            .zip(&mut self.good)
+            .enumerate()
+            .map(|(i, (plan, good))| {
+                let p = plan.as_ref()?;
+                let good = std::mem::take(good);
+                fit_response(m, &layout.sensors[0].name, &layout.sensors[i], p.n, good)
+            })
+            .collect()
     }
 }
 
