@@ -284,10 +284,13 @@ fn pipeline_case(rng: &mut Rng) -> Vec<u8> {
             Ok(Some(block)) => {
                 let _ = pipeline.push(i, &block);
             }
-            _ => done[i] = true,
+            _ => {
+                done[i] = true;
+                pipeline.end_of(i);
+            }
         }
         if rng.chance(10) {
-            let _ = pipeline.release_stall(0.5);
+            let _ = pipeline.release_stall(|_| 0.5);
         }
         let updates = pipeline.take_updates();
         records += serialize(&pipeline, updates, &readers);
