@@ -1542,3 +1542,84 @@ fn a_server_that_hangs_up_after_every_handshake_does_not_flood_the_log() {
         "{log}"
     );
 }
+
+/// Issue #38: four boards, one silent for 40 s of data (well over
+/// `max_stall_s` of wall time). Records keep coming during the silence
+/// with the other three sensors' floors, and leave the silent one out
+/// (`sensors_used`, its channels without segments, `out`); when it sends
+/// again it rejoins, with a finite floor, and no burst of stale records.
+#[test]
+fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
+    let tmp = tempfile::tempdir().unwrap();
+    let head = SCENARIO.replace("duration_s = 60.0", "duration_s = 120.0");
+    let sensors: Vec<String> = ["s1", "s2", "s3", "s4"]
+        .iter()
+        .map(|n| sensor(n, "binary", ""))
+        .collect();
+    let t = Test::with_scenario(tmp.path(), &head, &sensors, 0.5);
+    let mut boards: Vec<Board> = (0..4).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    let pieces = 120;
+    let silent = 40..80;
+    for k in 0..pieces {
+        for (i, b) in boards.iter_mut().enumerate() {
+            if i != 3 || !silent.contains(&k) {
+                b.send(t.piece(i, k, pieces));
+            }
+        }
+        std::thread::sleep(Duration::from_millis(30));
+    }
+    std::thread::sleep(Duration::from_millis(800));
+    let records = t.records();
+    t.stop(daemon);
+    let used = |r: &Value| -> Vec<String> {
+        r["sensors_used"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap().to_string())
+            .collect()
+    };
+    let floor = |r: &Value, id: &str| -> Option<f64> {
+        let c = r["channels"].as_array()?.iter().find(|c| c["id"] == id)?;
+        c["bands"][0]["multi_axis"]["noise_db"].as_f64()
+    };
+    // Within the silence (the window of 25.6 s wholly in it).
+    let during: Vec<&Value> = records
+        .iter()
+        .filter(|r| {
+            r["window_start_s"].as_f64().unwrap() >= 41.0
+                && r["window_end_s"].as_f64().unwrap() <= 79.0
+        })
+        .collect();
+    assert!(during.len() >= 2, "{} records in all", records.len());
+    for r in &during {
+        assert_eq!(used(r), ["s1", "s2", "s3"], "{}", r["window_end_s"]);
+        assert!(floor(r, "s1.x").is_some(), "{}", r["channels"][0]);
+        assert!(floor(r, "s4.x").is_none(), "no old floor shown as current");
+        let s4 = r["channels"].as_array().unwrap().iter().find(|c| c["id"] == "s4.x").unwrap();
+        assert_eq!(s4["segments"], 0, "{s4}");
+        assert!(r["health"][3]["out"].is_object(), "{}", r["health"][3]);
+    }
+    // Records came through the silence, one an update, none twice.
+    let ends: Vec<f64> = records
+        .iter()
+        .map(|r| r["window_end_s"].as_f64().unwrap())
+        .collect();
+    assert!(ends.windows(2).all(|w| w[1] > w[0]), "{ends:?}");
+    let in_silence = ends.iter().filter(|&&e| (45.0..80.0).contains(&e)).count();
+    assert!(in_silence >= 5, "{ends:?}");
+    // Back: the newest records use it again, with a finite floor.
+    let last = records
+        .iter()
+        .rev()
+        .find(|r| !r["final"].as_bool().unwrap())
+        .unwrap();
+    assert_eq!(used(last), ["s1", "s2", "s3", "s4"], "{}", last["window_end_s"]);
+    assert!(floor(last, "s4.x").is_some_and(f64::is_finite), "{}", last["channels"][9]);
+    assert!(last["health"][3]["out"].is_null(), "{}", last["health"][3]);
+    let log = t.log();
+    assert_eq!(log_lines(&log, &["left out of the estimates", "sensor=s4"]), 1, "{log}");
+    assert_eq!(log_lines(&log, &["rejoins the estimates", "sensor=s4"]), 1, "{log}");
+    assert_eq!(log_lines(&log, &["left out of the estimates", "sensor=s1"]), 0, "{log}");
+}

@@ -86,6 +86,8 @@ pub(super) struct Lane {
     /// having no data before this position instead of being waited for
     /// (`i64::MIN`: not left out). Any data placed clears it.
     pub(super) absent_until: i64,
+    /// Left out after a stall, until its data come again.
+    pub(super) left: bool,
     /// The stream has ended (a recording's end): no data from here on.
     pub(super) ended: bool,
 }

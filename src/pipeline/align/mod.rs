@@ -108,6 +108,7 @@ impl Aligner {
                 offset: 0,
                 spare: Vec::new(),
                 absent_until: i64::MIN,
+                left: false,
                 ended: false,
             })
             .collect();
@@ -287,9 +288,6 @@ impl Aligner {
         let c = lane.channels;
         let len = samples.len() / c;
         lane.expected = Some(start + len as i64);
-        // Data again: no longer left out (what the others sent meanwhile
-        // went on without it; what of this is older is late).
-        lane.absent_until = i64::MIN;
         // Positions already emitted or already held are late: dropped.
         let held = lane
             .runs
@@ -307,6 +305,12 @@ impl Aligner {
             }
         }
         let rows = samples.len() / c;
+        if rows > 0 {
+            // Data again: no longer left out (what the others sent
+            // meanwhile went on without it; what of this was older is late).
+            lane.absent_until = i64::MIN;
+            lane.left = false;
+        }
         let all_finite = all_finite(samples);
         let mut first = 0;
         while first < rows {
@@ -393,9 +397,10 @@ impl Aligner {
             if floor <= from {
                 continue;
             }
-            if lane.absent_until <= cursor {
+            if !lane.left {
                 lane.health.stalls += 1;
             }
+            lane.left = true;
             lane.absent_until = floor;
             moved = moved.max(if from == i64::MIN { 0 } else { floor - from });
         }
@@ -416,7 +421,7 @@ impl Aligner {
     /// out after a stall, or ended.
     pub fn left_out(&self, sensor: usize) -> bool {
         let lane = &self.lanes[sensor];
-        lane.runs.is_empty() && (lane.ended || lane.absent_until > self.cursor.unwrap_or(i64::MIN))
+        lane.runs.is_empty() && (lane.ended || lane.left)
     }
 
     /// The next aligned chunk, if every sensor either has data for it or
