@@ -1597,7 +1597,12 @@ fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
         assert_eq!(used(r), ["s1", "s2", "s3"], "{}", r["window_end_s"]);
         assert!(floor(r, "s1.x").is_some(), "{}", r["channels"][0]);
         assert!(floor(r, "s4.x").is_none(), "no old floor shown as current");
-        let s4 = r["channels"].as_array().unwrap().iter().find(|c| c["id"] == "s4.x").unwrap();
+        let s4 = r["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["id"] == "s4.x")
+            .unwrap();
         assert_eq!(s4["segments"], 0, "{s4}");
         assert!(r["health"][3]["out"].is_object(), "{}", r["health"][3]);
     }
@@ -1615,11 +1620,32 @@ fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
         .rev()
         .find(|r| !r["final"].as_bool().unwrap())
         .unwrap();
-    assert_eq!(used(last), ["s1", "s2", "s3", "s4"], "{}", last["window_end_s"]);
-    assert!(floor(last, "s4.x").is_some_and(f64::is_finite), "{}", last["channels"][9]);
+    assert_eq!(
+        used(last),
+        ["s1", "s2", "s3", "s4"],
+        "{}",
+        last["window_end_s"]
+    );
+    assert!(
+        floor(last, "s4.x").is_some_and(f64::is_finite),
+        "{}",
+        last["channels"][9]
+    );
     assert!(last["health"][3]["out"].is_null(), "{}", last["health"][3]);
     let log = t.log();
-    assert_eq!(log_lines(&log, &["left out of the estimates", "sensor=s4"]), 1, "{log}");
-    assert_eq!(log_lines(&log, &["rejoins the estimates", "sensor=s4"]), 1, "{log}");
-    assert_eq!(log_lines(&log, &["left out of the estimates", "sensor=s1"]), 0, "{log}");
+    assert_eq!(
+        log_lines(&log, &["left out of the estimates", "sensor=s4"]),
+        1,
+        "{log}"
+    );
+    assert_eq!(
+        log_lines(&log, &["rejoins the estimates", "sensor=s4"]),
+        1,
+        "{log}"
+    );
+    assert_eq!(
+        log_lines(&log, &["left out of the estimates", "sensor=s1"]),
+        0,
+        "{log}"
+    );
 }

@@ -27,49 +27,73 @@ struct Group {
     relative: Vec<Option<RelativeResponse>>,
 }
 
-/// A weighted mean per bin: the estimates, their weights, and the
-/// weighted standard deviations (the estimates of one channel from
-/// different triples share its own spectrum: their errors are taken as
-/// fully correlated, so the standard deviations average).
-struct Mean {
-    sum: Vec<f64>,
-    weight: Vec<f64>,
-    sd: Vec<f64>,
+/// A weighted mean per bin of estimates from groups of segments. Their
+/// variance takes two groups' estimates as correlated by the share of
+/// segments they have in common (`n_gh / sqrt(n_g n_h)`, as for sample
+/// means): fully for one group, not at all for disjoint ones.
+struct Mean<'a> {
+    bins: usize,
+    /// Per group: its weight, the masks it leaves out, its estimates and
+    /// their variances.
+    parts: Vec<(f64, MaskSet, &'a [f64], Option<&'a [f64]>)>,
 }
 
-impl Mean {
+impl<'a> Mean<'a> {
     fn new(bins: usize) -> Self {
         Self {
-            sum: vec![0.0; bins],
-            weight: vec![0.0; bins],
-            sd: vec![0.0; bins],
+            bins,
+            parts: Vec::new(),
         }
     }
 
-    fn add(&mut self, est: &[f64], var: Option<&[f64]>, w: f64) {
-        for k in 0..self.sum.len().min(est.len()) {
-            if est[k].is_finite() && w > 0.0 {
-                self.sum[k] += w * est[k];
-                self.weight[k] += w;
-                if let Some(v) = var {
-                    self.sd[k] += w * v[k].max(0.0).sqrt();
-                }
-            }
+    fn add(&mut self, est: &'a [f64], var: Option<&'a [f64]>, w: f64, set: MaskSet) {
+        if w > 0.0 {
+            self.parts.push((w, set, est, var));
         }
     }
 
     fn used(&self) -> bool {
-        self.weight.iter().any(|&w| w > 0.0)
+        !self.parts.is_empty()
     }
 
-    /// The means and variances (NaN where nothing was added).
-    fn finish(self) -> (Vec<f64>, Vec<f64>) {
-        let mean = (self.sum.iter().zip(&self.weight))
-            .map(|(s, &w)| if w > 0.0 { s / w } else { f64::NAN })
+    /// The means and variances (NaN where no group has an estimate), with
+    /// the segments two groups share from `d`.
+    fn finish(&self, d: &Density) -> (Vec<f64>, Vec<f64>) {
+        let n = |set: MaskSet| d.segments_without(set) as f64;
+        let p = &self.parts;
+        let rho: Vec<Vec<f64>> = (p.iter())
+            .map(|g| {
+                (p.iter())
+                    .map(|h| n(g.1 | h.1) / (n(g.1) * n(h.1)).sqrt().max(1.0))
+                    .collect()
+            })
             .collect();
-        let var = (self.sd.iter().zip(&self.weight))
-            .map(|(s, &w)| if w > 0.0 { (s / w).powi(2) } else { f64::NAN })
-            .collect();
+        let (mut mean, mut var) = (vec![f64::NAN; self.bins], vec![f64::NAN; self.bins]);
+        for k in 0..self.bins {
+            let ok = |g: &(f64, MaskSet, &[f64], Option<&[f64]>)| {
+                g.2.get(k).is_some_and(|v| v.is_finite())
+            };
+            let weight: f64 = p.iter().filter(|g| ok(g)).map(|g| g.0).sum();
+            if weight == 0.0 {
+                continue;
+            }
+            mean[k] = p
+                .iter()
+                .filter(|g| ok(g))
+                .map(|g| g.0 * g.2[k])
+                .sum::<f64>()
+                / weight;
+            let sd = |g: &(f64, MaskSet, &[f64], Option<&[f64]>)| {
+                g.3.map_or(f64::NAN, |v| v[k].max(0.0).sqrt())
+            };
+            let mut v = 0.0;
+            for (x, g) in p.iter().enumerate().filter(|(_, g)| ok(g)) {
+                for (y, h) in p.iter().enumerate().filter(|(_, h)| ok(h)) {
+                    v += g.0 * h.0 * rho[x][y] * sd(g) * sd(h);
+                }
+            }
+            var[k] = v / (weight * weight);
+        }
         (mean, var)
     }
 }
@@ -197,15 +221,15 @@ pub(super) fn estimate_gapped(
                 bias_corrected &= g.core.bias_corrected;
                 if three_pairs > 0.0 {
                     let var = &g.core.three_channel_var[a];
-                    t.add(&g.core.three_channel[a], Some(var), k * three_pairs);
+                    t.add(&g.core.three_channel[a], Some(var), k * three_pairs, g.set);
                 }
                 if let (Some(v), Some(var)) = (&g.core.multi_axis[a], &g.core.multi_axis_var[a]) {
                     has_multi = true;
-                    m.add(v, Some(var), k * multi_pairs);
+                    m.add(v, Some(var), k * multi_pairs, g.set);
                 }
                 if let (Some(v), Some(var)) = (&rot[a], &rot_var[a]) {
                     has_rotated = true;
-                    r.add(v, Some(var), k * multi_pairs);
+                    r.add(v, Some(var), k * multi_pairs, g.set);
                 }
                 for (x, ill) in ill_conditioned[i].iter_mut().enumerate() {
                     *ill |= g.core.ill_conditioned[i].get(x).copied().unwrap_or(false);
@@ -213,7 +237,7 @@ pub(super) fn estimate_gapped(
             }
             // No triple with this channel: Holcomb's bound from each other
             // sensor that has it, over the segments the two share.
-            let mut holcomb = Mean::new(bins);
+            let mut bounds: Vec<(f64, MaskSet, Vec<f64>)> = Vec::new();
             if !t.used() {
                 for (o, other) in layout.sensors.iter().enumerate() {
                     if o == i || other.channels.len() <= c {
@@ -229,9 +253,13 @@ pub(super) fn estimate_gapped(
                     let bound: Vec<f64> = (0..bins)
                         .map(|k| pm.psd(k, a) - pm.get(k, a, b).norm())
                         .collect();
-                    holcomb.add(&bound, None, segments as f64);
+                    bounds.push((segments as f64, set, bound));
                     left_out &= set;
                 }
+            }
+            let mut holcomb = Mean::new(bins);
+            for (w, set, bound) in &bounds {
+                holcomb.add(bound, None, *w, *set);
             }
             let own = matrix(d.lacking(bit(i)));
             psd.push((0..bins).map(|k| own.psd(k, a)).collect::<Vec<f64>>());
@@ -240,16 +268,16 @@ pub(super) fn estimate_gapped(
             } else {
                 d.segments_without(left_out)
             });
-            let (v, var) = t.finish();
+            let (v, var) = t.finish(d);
             three.push(v);
             three_var.push(var);
-            let (v, var) = m.finish();
+            let (v, var) = m.finish(d);
             multi.push(has_multi.then_some(v));
             multi_var.push(has_multi.then_some(var));
-            let (v, var) = r.finish();
+            let (v, var) = r.finish(d);
             rotated.push(has_rotated.then_some(v));
             rotated_var.push(has_rotated.then_some(var));
-            two.push(holcomb.finish().0);
+            two.push(holcomb.finish(d).0);
         }
     }
     let pairs = (0..n)
@@ -284,5 +312,148 @@ pub(super) fn estimate_gapped(
         ill_conditioned,
         relative,
         matrix: Arc::clone(&d.all),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+
+    use super::super::groups::tests::layout;
+    use super::super::{Fit, ci90, estimate_density};
+    use crate::pipeline::csd::CsdSum;
+    use crate::pipeline::presence::{Density, PartialDensity};
+    use crate::pipeline::spectra::Spectrum;
+    use std::sync::Arc;
+
+    /// Monte Carlo: four co-aligned triaxial sensors under isotropic
+    /// motion 20 dB above their unequal noises, 40 independent segments,
+    /// the fourth sensor in the last `40 - from` only. Its estimates, from
+    /// 15 segments, keep their bias correction (mean ratio to the truth 1
+    /// within 3 %, where uncorrected it would be 0.80 for the multi-axis
+    /// and 0.93 for the three-channel), and their 90 % band intervals
+    /// cover the truth as often as the same sensors' with no gap (within
+    /// 2.5 points; four sensors' intervals are a little wide either way,
+    /// 94-95 %: the mean over three pairs scatters less than one pair);
+    /// so do the first sensor's, whose pairs rest on 40 and 15 segments.
+    #[test]
+    fn estimates_from_fewer_segments_keep_their_correction_and_coverage() {
+        let gapped = monte_carlo(25);
+        let whole = monte_carlo(0);
+        for ((what, mean, coverage), (_, _, want)) in gapped.iter().zip(&whole) {
+            println!(
+                "{what}: mean ratio {mean:.3}, band coverage {coverage:.3} (no gap: {want:.3})"
+            );
+            assert!((mean - 1.0).abs() < 0.03, "{what}: mean {mean}");
+            assert!(
+                (coverage - want).abs() < 0.025,
+                "{what}: {coverage} against {want}"
+            );
+            assert!((0.86..=0.97).contains(coverage), "{what}: {coverage}");
+        }
+    }
+
+    /// The test above with the fourth sensor out of the first `from`
+    /// segments: per sensor (the first, the fourth) and method, the mean
+    /// ratio of the estimate to the truth and its bands' coverage.
+    fn monte_carlo(from: usize) -> Vec<(String, f64, f64)> {
+        let mut layout = layout(&[3, 3, 3, 3]);
+        layout.sampling.rho2.clear();
+        layout.sampling.bin_corr.clear();
+        layout.sampling.enabled = true;
+        let (bins, channels, segments) = (49, 12, 40);
+        let noise = [1.0, 2.0, 0.5, 1.5];
+        let gain = [1.0, 1.02, 0.97, 1.05];
+        let motion = 100.0;
+        let wanted: Vec<usize> = (1..bins).collect();
+        let bands: Vec<Vec<usize>> = wanted.chunks(16).map(|c| c.to_vec()).collect();
+        let freqs: Vec<f64> = (0..bins).map(|k| k as f64).collect();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(38);
+        let mut normal = |var: f64| -> (f64, f64) {
+            let s = (var / 2.0).sqrt();
+            let (a, b): (f64, f64) = (
+                StandardNormal.sample(&mut rng),
+                StandardNormal.sample(&mut rng),
+            );
+            (a * s, b * s)
+        };
+        let mut ratios = [[0.0f64; 2]; 2];
+        let mut covered = [[0usize; 2]; 2];
+        let (realizations, mut estimates, mut intervals) = (150, 0, 0);
+        for _ in 0..realizations {
+            let mut all = CsdSum::new(bins, channels);
+            let mut partial = CsdSum::new(bins, channels);
+            let mut x = Spectrum {
+                re: vec![0.0; channels * bins],
+                im: vec![0.0; channels * bins],
+            };
+            for m in 0..segments {
+                for k in 0..bins {
+                    let z: [(f64, f64); 3] = std::array::from_fn(|_| normal(motion));
+                    for a in 0..channels {
+                        let (s, c) = (a / 3, a % 3);
+                        let e = normal(noise[s]);
+                        let at = a * bins + k;
+                        x.re[at] = gain[s] * z[c].0 + e.0;
+                        x.im[at] = gain[s] * z[c].1 + e.1;
+                        if s == 3 && m < from {
+                            (x.re[at], x.im[at]) = (0.0, 0.0);
+                        }
+                    }
+                }
+                all.add(&x);
+                if m < from {
+                    partial.add(&x);
+                }
+            }
+            let scale = vec![1.0; bins];
+            let mut d = Density::whole(Arc::new(all.density(&scale, &freqs)));
+            if from > 0 {
+                d.partial.push(PartialDensity {
+                    mask: 0b0111,
+                    matrix: Arc::new(partial.density(&scale, &freqs)),
+                });
+            }
+            let e = estimate_density(&d, &layout, &wanted, Fit::Over(&[]));
+            assert_eq!(e.channel_segments[9], (segments - from) as u64);
+            assert_eq!(e.channel_segments[0], segments as u64);
+            assert!(e.bias_corrected);
+            estimates += 3 * wanted.len();
+            intervals += 3 * bands.len();
+            for (x, s) in [0, 3].into_iter().enumerate() {
+                for c in 0..3 {
+                    let a = 3 * s + c;
+                    let methods = [
+                        (
+                            e.multi_axis[a].as_ref().unwrap(),
+                            e.multi_axis_var[a].as_ref().unwrap(),
+                        ),
+                        (&e.three_channel[a], &e.three_channel_var[a]),
+                    ];
+                    for (y, (est, var)) in methods.into_iter().enumerate() {
+                        ratios[x][y] += wanted.iter().map(|&k| est[k] / noise[s]).sum::<f64>();
+                        for band in &bands {
+                            let n = band.len() as f64;
+                            let mean = band.iter().map(|&k| est[k]).sum::<f64>() / n;
+                            let v = layout.sampling.band_mean_variance(band, var);
+                            let [lo, hi] = ci90(mean, v).unwrap();
+                            covered[x][y] += usize::from(lo <= noise[s] && noise[s] <= hi);
+                        }
+                    }
+                }
+            }
+        }
+        let mut out = Vec::new();
+        for (x, sensor) in ["s0", "s3"].iter().enumerate() {
+            for (y, method) in ["multi-axis", "three-channel"].iter().enumerate() {
+                out.push((
+                    format!("{sensor} {method}"),
+                    ratios[x][y] / estimates as f64,
+                    covered[x][y] as f64 / intervals as f64,
+                ));
+            }
+        }
+        out
     }
 }
