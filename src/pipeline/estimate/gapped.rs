@@ -33,10 +33,12 @@ struct Group {
 /// means): fully for one group, not at all for disjoint ones.
 struct Mean<'a> {
     bins: usize,
-    /// Per group: its weight, the masks it leaves out, its estimates and
-    /// their variances.
-    parts: Vec<(f64, MaskSet, &'a [f64], Option<&'a [f64]>)>,
+    parts: Vec<Part<'a>>,
 }
+
+/// One group's part in a [`Mean`]: its weight, the masks it leaves out,
+/// its estimates and their variances.
+struct Part<'a>(f64, MaskSet, &'a [f64], Option<&'a [f64]>);
 
 impl<'a> Mean<'a> {
     fn new(bins: usize) -> Self {
@@ -48,7 +50,7 @@ impl<'a> Mean<'a> {
 
     fn add(&mut self, est: &'a [f64], var: Option<&'a [f64]>, w: f64, set: MaskSet) {
         if w > 0.0 {
-            self.parts.push((w, set, est, var));
+            self.parts.push(Part(w, set, est, var));
         }
     }
 
@@ -83,9 +85,7 @@ impl<'a> Mean<'a> {
                 .map(|g| g.0 * g.2[k])
                 .sum::<f64>()
                 / weight;
-            let sd = |g: &(f64, MaskSet, &[f64], Option<&[f64]>)| {
-                g.3.map_or(f64::NAN, |v| v[k].max(0.0).sqrt())
-            };
+            let sd = |g: &Part| g.3.map_or(f64::NAN, |v| v[k].max(0.0).sqrt());
             let mut v = 0.0;
             for (x, g) in p.iter().enumerate().filter(|(_, g)| ok(g)) {
                 for (y, h) in p.iter().enumerate().filter(|(_, h)| ok(h)) {
