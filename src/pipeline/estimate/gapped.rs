@@ -72,9 +72,7 @@ impl<'a> Mean<'a> {
             .collect();
         let (mut mean, mut var) = (vec![f64::NAN; self.bins], vec![f64::NAN; self.bins]);
         for k in 0..self.bins {
-            let ok = |g: &(f64, MaskSet, &[f64], Option<&[f64]>)| {
-                g.2.get(k).is_some_and(|v| v.is_finite())
-            };
+            let ok = |g: &Part| g.2.get(k).is_some_and(|v| v.is_finite());
             let weight: f64 = p.iter().filter(|g| ok(g)).map(|g| g.0).sum();
             if weight == 0.0 {
                 continue;
