@@ -1561,6 +1561,7 @@ fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
     let daemon = t.start();
     let pieces = 120;
     let silent = 40..80;
+    let mut tail = String::new();
     for k in 0..pieces {
         for (i, b) in boards.iter_mut().enumerate() {
             if i != 3 || !silent.contains(&k) {
@@ -1568,7 +1569,19 @@ fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
             }
         }
         std::thread::sleep(Duration::from_millis(30));
+        if k == 75 {
+            // The tail says so at its top.
+            wait_until("s4 out in latest.json", Duration::from_secs(5), || {
+                t.latest()
+                    .is_some_and(|l| l["health"][3]["out"].is_object())
+            });
+            let o = huddle(&["tail", "--once", tmp.path().join("out").to_str().unwrap()]);
+            tail = stdout(&o);
+        }
     }
+    let second = tail.lines().nth(1).unwrap_or("");
+    assert!(second.starts_with("s4 OUT since "), "{tail}");
+    assert!(second.contains("(stalled)"), "{tail}");
     std::thread::sleep(Duration::from_millis(800));
     let records = t.records();
     t.stop(daemon);

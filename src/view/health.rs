@@ -100,6 +100,33 @@ pub(super) fn health_lines(
 
 /// Whether a board's or station's health (a record's `health[i]`) shows
 /// trouble worth red: a link not up, a stall, or data lost or damaged.
+/// A line per sensor out of the newest segments, for the top of a view:
+/// "s4 OUT since 2026-06-01 10:02:07 (stalled); its estimates rest on 12
+/// of 57 segments, the others go on".
+pub(super) fn out_lines(record: &Value) -> Vec<String> {
+    let total = record["segments"].as_u64().unwrap_or(0);
+    (record["health"].as_array().into_iter().flatten())
+        .filter(|h| h["out"].is_object())
+        .map(|h| {
+            let sensor = h["sensor"].as_str().unwrap_or("?");
+            let out = &h["out"];
+            let since = match out["since"].as_str().and_then(|t| t.get(..19)) {
+                Some(t) => t.replacen('T', " ", 1),
+                None => format!("{:.0} s", out["since_s"].as_f64().unwrap_or(0.0)),
+            };
+            let rests = (record["channels"].as_array().into_iter().flatten())
+                .filter(|c| c["sensor"] == sensor)
+                .filter_map(|c| c["segments"].as_u64())
+                .max()
+                .unwrap_or(0);
+            format!(
+                "{sensor} OUT since {since} ({}); its estimates rest on {rests} of {total} segments, the others go on",
+                out["reason"].as_str().unwrap_or("?")
+            )
+        })
+        .collect()
+}
+
 pub(super) fn board_in_trouble(h: &Value) -> bool {
     let n = |v: &Value, k: &str| v[k].as_u64().unwrap_or(0);
     let s = &h["stream"];

@@ -131,7 +131,7 @@ fn rms(v: Option<f64>) -> String {
     v.map_or_else(|| "-".into(), |x| format!("{x:.2e}"))
 }
 
-use super::health::{health_lines, render_waiting};
+use super::health::{health_lines, out_lines, render_waiting};
 pub use super::style::Style;
 use super::style::clip_to;
 pub use crate::report::table::wrap;
@@ -175,6 +175,10 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
         },
     )));
     out.push('\n');
+    for line in out_lines(record) {
+        out += &style.red(&clip(line));
+        out.push('\n');
+    }
     if record["provisional"] == true {
         out += &style.yellow(&clip(format!(
             "PROVISIONAL: only {} segments so far; read with care",

@@ -327,3 +327,33 @@ fn the_replay_table_narrows_to_80_columns() {
         full
     );
 }
+
+/// Issue #38: a sensor out of the newest segments is named right under
+/// the header, with since when and why, and what its estimates rest on.
+#[test]
+fn a_sensor_out_is_named_at_the_top() {
+    let mut record = parse_record(data("tail-record.jsonl").trim()).unwrap();
+    record["health"][1]["out"] = serde_json::json!({
+        "reason": "stalled",
+        "since": "2026-06-01T00:07:12.000000000Z",
+        "since_s": 432.0
+    });
+    for c in record["channels"].as_array_mut().unwrap() {
+        let s2 = c["sensor"] == "s2";
+        c["segments"] = serde_json::json!(if s2 { 21 } else { 57 });
+    }
+    let style = Style {
+        color: false,
+        width: 80,
+        rows: Some(24),
+    };
+    let text = render(&record, Some(1.0), 120.0, style);
+    let second = text.lines().nth(1).unwrap();
+    assert!(
+        second.starts_with(
+            "s2 OUT since 2026-06-01 00:07:12 (stalled); its estimates rest on 21 of 57"
+        ),
+        "{text}"
+    );
+    assert!(second.chars().count() <= 80, "{second}");
+}

@@ -43,6 +43,21 @@ const FAMILIES: &[(&str, &str, &str)] = &[
         "gauge",
         "1 while the estimate has too few segments to be trusted.",
     ),
+    (
+        "huddle_sensor_out",
+        "gauge",
+        "1 while the sensor is out of the newest segments (reason: no data, stalled, link down, ended); the others go on.",
+    ),
+    (
+        "huddle_sensor_segments_missing_total",
+        "counter",
+        "Grid segments the sensor is not in: its own gaps, and gaps of all.",
+    ),
+    (
+        "huddle_channel_segments",
+        "gauge",
+        "Segments the channel's noise estimates rest on in the newest estimate.",
+    ),
     ("huddle_waiting", "gauge", "1 before the first estimate."),
     (
         "huddle_segments_dropped_total",
@@ -185,6 +200,11 @@ pub(crate) fn samples(group: &str, r: &Value) -> Vec<Sample> {
                 ]
             };
             put("huddle_band_psd_decibels", labels(), &b["psd_db"]);
+            if b == &c["bands"][0] {
+                let mut l = labels();
+                l.retain(|(k, _)| *k != "band_hz");
+                put("huddle_channel_segments", l, &c["segments"]);
+            }
             for m in METHODS {
                 let x = &b[m];
                 let with = || {
@@ -208,6 +228,17 @@ pub(crate) fn samples(group: &str, r: &Value) -> Vec<Sample> {
         if let Some(state) = h["link"]["state"].as_str() {
             put("huddle_link_up", sensor(), &Value::Bool(state == "up"));
         }
+        let mut out = sensor();
+        out.push((
+            "reason",
+            h["out"]["reason"].as_str().unwrap_or("").to_string(),
+        ));
+        put("huddle_sensor_out", out, &Value::Bool(h["out"].is_object()));
+        put(
+            "huddle_sensor_segments_missing_total",
+            sensor(),
+            &h["segments_missing"],
+        );
         let counters = [
             ("huddle_link_events_total", &h["link"]),
             ("huddle_stream_total", &h["stream"]),
@@ -287,4 +318,44 @@ fn label(v: &str) -> String {
     v.replace('\\', "\\\\")
         .replace('"', "\\\"")
         .replace('\n', "\\n")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sensor out is a gauge of 1 with its reason, the others 0; the
+    /// segments each channel rests on and each sensor misses are there.
+    #[test]
+    fn a_sensor_out_is_a_gauge_with_its_reason() {
+        let r: Value = serde_json::json!({
+            "segments": 57, "k_eff": 54.0, "provisional": false,
+            "segments_dropped": 0, "segments_transient": 0,
+            "channels": [{"id": "s1.x", "sensor": "s1", "channel": "x", "unit": "m/s^2",
+                "segments": 57, "bands": [{"band_hz": [1.0, 10.0], "psd_db": -100.0}]}],
+            "health": [
+                {"sensor": "s1", "segments_missing": 0},
+                {"sensor": "s2", "segments_missing": 36,
+                 "out": {"reason": "stalled", "since": null, "since_s": 30.0}}
+            ]
+        });
+        let text = text(&[&samples("g", &r)], &[]);
+        assert!(
+            text.contains("huddle_sensor_out{group=\"g\",sensor=\"s2\",reason=\"stalled\"} 1"),
+            "{text}"
+        );
+        assert!(
+            text.contains("huddle_sensor_out{group=\"g\",sensor=\"s1\",reason=\"\"} 0"),
+            "{text}"
+        );
+        assert!(
+            text.contains("huddle_sensor_segments_missing_total{group=\"g\",sensor=\"s2\"} 36"),
+            "{text}"
+        );
+        assert!(
+            text.contains("huddle_channel_segments{group=\"g\",id=\"s1.x\""),
+            "{text}"
+        );
+        assert!(text.contains("# TYPE huddle_sensor_out gauge"), "{text}");
+    }
 }

@@ -186,6 +186,10 @@ fn status(v: &View, r: &Value) -> String {
                 _ => String::new(),
             }
         );
+        // A sensor out comes first, in words (issue #38).
+        for line in crate::view::health::out_lines(r) {
+            let _ = write!(out, "<p class=\"bad out\">{}</p>", esc(&line));
+        }
         if r["provisional"] == true {
             out += "<p class=\"warn\" id=\"provisional\">provisional: too few segments yet for the noise floors to be trusted</p>";
         } else if r["final"] == true {
