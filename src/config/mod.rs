@@ -69,7 +69,8 @@ pub struct DaemonConfig {
     #[serde(skip)]
     pub record_rotate_s: f64,
     /// How long (in wall time, and seconds of the others' data) a silent
-    /// board or station holds the others back before its gap is declared.
+    /// board or station holds the others back before it is left out and
+    /// the others' estimates go on without it (until it sends again).
     pub max_stall_s: f64,
     /// tracing filter, e.g. "info" or "huddle=debug"; RUST_LOG overrides it.
     pub log_level: String,
