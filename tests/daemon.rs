@@ -1662,3 +1662,68 @@ fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
         "{log}"
     );
 }
+
+/// Issue #39, defect 1: under `--config-dir`, one SIGHUP reopens every
+/// group's files (all shared one flag, and the first group to look
+/// cleared it: the others kept appending to the renamed file, which
+/// logrotate compresses and deletes).
+#[test]
+fn one_sighup_reopens_every_groups_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (da, db) = (tmp.path().join("a"), tmp.path().join("b"));
+    std::fs::create_dir_all(&da).unwrap();
+    std::fs::create_dir_all(&db).unwrap();
+    let a = Test::new(&da, &three_binary_sensors(), 10.0);
+    let b = Test::new(&db, &three_binary_sensors(), 10.0);
+    let groups = tmp.path().join("groups");
+    std::fs::create_dir_all(&groups).unwrap();
+    for (t, name) in [(&a, "a.toml"), (&b, "b.toml")] {
+        std::fs::copy(t.dir.join("huddle.toml"), groups.join(name)).unwrap();
+    }
+    let mut boards_a: Vec<Board> = (0..3).map(|i| Board::plug(&a.link(i))).collect();
+    let mut boards_b: Vec<Board> = (0..3).map(|i| Board::plug(&b.link(i))).collect();
+    let log = tmp.path().join("daemon.log");
+    let daemon = Daemon(
+        Command::new(env!("CARGO_BIN_EXE_huddle"))
+            .args(["run", "--config-dir", groups.to_str().unwrap()])
+            .stdout(Stdio::null())
+            .stderr(File::create(&log).unwrap())
+            .spawn()
+            .unwrap(),
+    );
+    let half = PIECES / 2;
+    feed(&a, &mut boards_a, 0..half, 5);
+    feed(&b, &mut boards_b, 0..half, 5);
+    wait_until("estimates of both", Duration::from_secs(20), || {
+        a.records().len() >= 2 && b.records().len() >= 2
+    });
+    for t in [&a, &b] {
+        let out = t.dir.join("out");
+        std::fs::rename(out.join("estimates.jsonl"), out.join("estimates.jsonl.1")).unwrap();
+    }
+    kill(Pid::from_raw(daemon.0.id() as i32), Signal::SIGHUP).unwrap();
+    let reopens = || {
+        log_lines(
+            &std::fs::read_to_string(&log).unwrap(),
+            &["output files reopened"],
+        )
+    };
+    wait_until("both groups reopened", Duration::from_secs(5), || {
+        reopens() >= 2
+    });
+    feed(&a, &mut boards_a, half..PIECES, 5);
+    feed(&b, &mut boards_b, half..PIECES, 5);
+    std::thread::sleep(Duration::from_millis(500));
+    a.stop(daemon);
+    assert_eq!(reopens(), 2, "{}", std::fs::read_to_string(&log).unwrap());
+    for t in [&a, &b] {
+        let fresh = t.records();
+        assert!(
+            fresh.len() >= 2,
+            "{}: {} records after the rename",
+            t.dir.display(),
+            fresh.len()
+        );
+        assert!(fresh.last().unwrap()["final"].as_bool().unwrap());
+    }
+}

@@ -10,7 +10,7 @@ mod notify;
 mod processor;
 
 use std::path::Path;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::sync_channel;
 use std::sync::{Arc, Mutex};
 
@@ -346,7 +346,7 @@ struct Running {
 
 fn start(
     group: Group,
-    reopen: &Arc<AtomicBool>,
+    reopen: &Arc<AtomicU64>,
     stop_rx: &watch::Receiver<bool>,
     stop_links: &Arc<AtomicBool>,
 ) -> Running {
@@ -466,7 +466,10 @@ fn start(
 }
 
 async fn serve(groups: Vec<Group>) -> Result<()> {
-    let reopen = Arc::new(AtomicBool::new(false));
+    // SIGHUPs so far: each group reopens once per new one (a flag the
+    // first group to look cleared left the others writing to the renamed
+    // file, issue #39).
+    let reopen = Arc::new(AtomicU64::new(0));
     let (stop_tx, stop_rx) = watch::channel(false);
     let stop_links = Arc::new(AtomicBool::new(false));
     let running: Vec<Running> = groups
@@ -483,7 +486,9 @@ async fn serve(groups: Vec<Group>) -> Result<()> {
         tokio::select! {
             _ = term.recv() => break,
             _ = int.recv() => break,
-            _ = hup.recv() => reopen.store(true, Ordering::Relaxed),
+            _ = hup.recv() => {
+                reopen.fetch_add(1, Ordering::Relaxed);
+            }
         }
     }
     tracing::info!("stopping: draining, then the final estimate");

@@ -5,7 +5,7 @@
 //! final cumulative record at shutdown.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
@@ -41,7 +41,9 @@ const CATCH_UP_LIMIT_S: f64 = 900.0;
 struct Processor {
     config: Config,
     wiring: Wiring,
-    reopen: Arc<AtomicBool>,
+    /// SIGHUPs so far, and how many this group has reopened for.
+    reopen: Arc<AtomicU64>,
+    reopened: u64,
     /// Set at SIGTERM: from then on the drain is bounded by [`DRAIN_LIMIT`].
     stop: Arc<AtomicBool>,
     /// Sensors whose blocks disagree with the config (logged once each).
@@ -121,7 +123,9 @@ impl Processor {
     }
 
     fn tick(&mut self) -> Result<()> {
-        if self.reopen.swap(false, Ordering::Relaxed) {
+        let hups = self.reopen.load(Ordering::Relaxed);
+        if hups != self.reopened {
+            self.reopened = hups;
             self.wiring.outputs.reopen()?;
             tracing::info!("output files reopened");
         }
@@ -368,7 +372,8 @@ pub fn status_line(record: &Record) -> String {
 /// What the main thread tells a group's processor: reopen the outputs
 /// (SIGHUP), stop (SIGTERM, SIGINT).
 pub struct Signals {
-    pub reopen: Arc<AtomicBool>,
+    /// SIGHUPs so far: a new one reopens the outputs.
+    pub reopen: Arc<AtomicU64>,
     pub stop: Arc<AtomicBool>,
 }
 
@@ -396,6 +401,7 @@ pub fn spawn(
                 ),
                 config,
                 reopen: signals.reopen,
+                reopened: 0,
                 stop: signals.stop,
                 mismatch_logged: vec![false; n],
                 left_out: vec![false; n],
