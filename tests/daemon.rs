@@ -1727,3 +1727,36 @@ fn one_sighup_reopens_every_groups_files() {
         assert!(fresh.last().unwrap()["final"].as_bool().unwrap());
     }
 }
+
+/// Issue #39, defect 2: records kept in memory while the disk was full
+/// are written at SIGTERM once there is room, whatever the backoff said
+/// (39 of 83 were written, the final one only in latest.json).
+#[test]
+fn records_held_for_a_full_disk_are_written_at_shutdown() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let out = t.dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    std::os::unix::fs::symlink("/dev/full", out.join("estimates.jsonl")).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..PIECES, 10);
+    wait_until("every piece read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| l["window_end_s"].as_f64().unwrap_or(0.0) > 50.0)
+    });
+    assert!(t.log().contains("No space left on device"), "{}", t.log());
+    // Room again, and SIGTERM before the next try the backoff allows.
+    std::fs::remove_file(out.join("estimates.jsonl")).unwrap();
+    t.stop(daemon);
+    let records = t.records();
+    let ends: Vec<f64> = records
+        .iter()
+        .map(|r| r["window_end_s"].as_f64().unwrap())
+        .collect();
+    assert!(ends[0] < 6.0, "the first update is there: {ends:?}");
+    assert!(ends.windows(2).all(|w| w[0] <= w[1]), "{ends:?}");
+    assert!(records.len() >= 10, "{ends:?}");
+    assert_eq!(records.last().unwrap()["final"], true);
+    assert!(t.log().contains("caught up"), "{}", t.log());
+}

@@ -266,6 +266,7 @@ impl Wiring {
         self.note();
         let records = self.write(rest, &mut decorate)?;
         let Some(snap) = cumulative else {
+            self.outputs.finish()?;
             return Ok((records, None));
         };
         if let Some(d) = &snap.spectra {

@@ -144,6 +144,35 @@ impl JsonLines {
         }
     }
 
+    /// At the end: one last try at the lines that wait, whatever the
+    /// backoff (the disk may have room again since the last try); what
+    /// still cannot be written is logged and counted in `dropped`.
+    fn close(&mut self) {
+        if self.pending.is_empty() {
+            return;
+        }
+        match self.flush_pending() {
+            Ok(()) => {
+                if self.retry_at.take().is_some() {
+                    tracing::info!(
+                        "{}: writable again at the end; caught up",
+                        self.path.display()
+                    );
+                }
+            }
+            Err(e) => {
+                let n = self.pending.len() as u64;
+                self.dropped += n;
+                self.pending.clear();
+                self.pending_bytes = 0;
+                tracing::error!(
+                    "{e}: {n} lines kept in memory could not be written at the end and are lost ({} lost in all)",
+                    self.dropped
+                );
+            }
+        }
+    }
+
     fn flush_pending(&mut self) -> Result<()> {
         if self.file.is_none() {
             self.reopen()?;
@@ -313,7 +342,14 @@ impl Outputs {
     }
 
     /// Waits until the last spectra posted are written.
-    pub fn finish(self) -> Result<SpectraStats> {
+    /// (What the estimate files still keep in memory, after a failing
+    /// disk, gets one last try, whatever the backoff, and what cannot be
+    /// written is logged and counted.)
+    pub fn finish(mut self) -> Result<SpectraStats> {
+        self.estimates.close();
+        if let Some(h) = &mut self.history {
+            h.close();
+        }
         self.spectra.finish()
     }
 }
