@@ -1582,9 +1582,35 @@ fn a_silent_board_costs_only_its_own_estimates_and_rejoins() {
     let second = tail.lines().nth(1).unwrap_or("");
     assert!(second.starts_with("s4 OUT since "), "{tail}");
     assert!(second.contains("(stalled)"), "{tail}");
-    std::thread::sleep(Duration::from_millis(800));
+    // Every byte sent read (s4's less its silence) before the signal.
+    let sent = t.captures[0].len() as u64;
+    wait_until("all sent read", Duration::from_secs(10), || {
+        t.latest()
+            .is_some_and(|l| (0..3).all(|i| consumed(&l, i) == sent))
+    });
+    std::thread::sleep(Duration::from_millis(300));
     let records = t.records();
     t.stop(daemon);
+    // A replay of the recording leaves the silent board out the same way:
+    // the daemon's spectra, and its final record's segments per channel.
+    let (replayed, replay_records) = replay(&t.recording(), &tmp.path().join("replayed"));
+    assert_eq!(
+        replayed,
+        read_csv(&tmp.path().join("out/spectra.csv")),
+        "replaying the recording gives the daemon's spectra"
+    );
+    let (live_final, replay_final) = (
+        t.records().pop().unwrap(),
+        replay_records.last().unwrap().clone(),
+    );
+    for (a, b) in live_final["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(replay_final["channels"].as_array().unwrap())
+    {
+        assert_eq!(a["segments"], b["segments"], "{}", a["id"]);
+    }
     let used = |r: &Value| -> Vec<String> {
         r["sensors_used"]
             .as_array()
