@@ -156,7 +156,13 @@ pub fn render(record: &Value, age_s: Option<f64>, stale_after_s: f64, style: Sty
     let (start, end) = (text(&record["window_start"]), text(&record["window_end"]));
     let short = |t: &str| t.get(11..19).unwrap_or(t).to_string();
     let span = if start.get(..10) == end.get(..10) && start.len() >= 19 {
-        format!("{} {}..{}Z", &start[..10], short(&start), short(&end))
+        // (On character boundaries: a record's text may be anything.)
+        format!(
+            "{} {}..{}Z",
+            start.get(..10).unwrap_or(&start),
+            short(&start),
+            short(&end)
+        )
     } else {
         format!("{start}..{end}")
     };

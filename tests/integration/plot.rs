@@ -227,3 +227,33 @@ fn the_history_plot_has_one_key_and_a_colour_bar() {
         assert_eq!(texts(once), 1, "{once:?} once: one key");
     }
 }
+
+/// Issue #39, defect 13: a record whose `window_start` is not ASCII (a
+/// byte slice cut a character: a panic) is drawn and tailed, not a panic.
+#[test]
+fn a_window_start_that_is_not_ascii_is_no_panic() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/demo");
+    let out = tmp.path().join("out");
+    crate::common::replay_ok(&dir, &out, &[]);
+    let path = out.join("estimates.jsonl");
+    // A character across byte 10 (the tail's date) and byte 19 (the
+    // plot's time to the second).
+    let odd = "2026-06-0\u{e9}T00:00:\u{e9}0Z";
+    let text: String = std::fs::read_to_string(&path)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let mut r: serde_json::Value = serde_json::from_str(l).unwrap();
+            r["window_start"] = odd.into();
+            r["window_end"] = odd.into();
+            format!("{r}\n")
+        })
+        .collect();
+    std::fs::write(&path, text).unwrap();
+    let svg = tmp.path().join("p.svg");
+    let o = crate::common::huddle(&["plot", out.to_str().unwrap(), "-o", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = crate::common::huddle(&["tail", "--once", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}

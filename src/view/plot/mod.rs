@@ -178,8 +178,9 @@ impl PlotData {
             .and_then(|t| t.lines().rev().find_map(parse_record));
         // Times to the second: 2026-06-01T00:00:00Z.
         let when = |v: &serde_json::Value| {
-            v.as_str()
-                .map_or("?".to_string(), |t| format!("{}Z", &t[..t.len().min(19)]))
+            v.as_str().map_or("?".to_string(), |t| {
+                format!("{}Z", t.chars().take(19).collect::<String>())
+            })
         };
         let df = cols[0].get(1).copied().unwrap_or(0.0);
         // Where the rows thin out to every n-th bin (see SpectraGrid).
