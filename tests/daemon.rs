@@ -1786,3 +1786,68 @@ fn records_held_for_a_full_disk_are_written_at_shutdown() {
     assert_eq!(records.last().unwrap()["final"], true);
     assert!(t.log().contains("caught up"), "{}", t.log());
 }
+
+/// Issue #39, defects 3 and 11: under `--config-dir`, a group whose
+/// inventory cannot be read is left out (it stopped every group, exit 65),
+/// and so is a group whose `mseed_dir` is another's (they interleaved one
+/// SDS day file); the good group writes its records.
+#[test]
+fn a_bad_inventory_or_a_shared_archive_costs_only_its_group() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let groups = tmp.path().join("groups");
+    std::fs::create_dir_all(&groups).unwrap();
+    let good = std::fs::read_to_string(tmp.path().join("huddle.toml")).unwrap();
+    let mut a = huddle::config::Config::parse(&good, Path::new("a.toml")).unwrap();
+    a.daemon.mseed_dir = Some(tmp.path().join("sds"));
+    std::fs::write(groups.join("a.toml"), a.to_toml()).unwrap();
+    let mut shared = a.clone();
+    shared.output.dir = tmp.path().join("out-b");
+    shared.daemon.record_dir = tmp.path().join("rec-b");
+    std::fs::write(groups.join("b.toml"), shared.to_toml()).unwrap();
+    let inventory = tmp.path().join("broken.xml");
+    std::fs::write(&inventory, "not an inventory").unwrap();
+    let mut c = a.clone();
+    c.output.dir = tmp.path().join("out-c");
+    c.daemon.record_dir = tmp.path().join("rec-c");
+    c.daemon.mseed_dir = None;
+    for (i, s) in c.sensor.iter_mut().enumerate() {
+        s.id = Some(format!("XX.S{i}.00"));
+        s.channels = ["HNE", "HNN", "HNZ"].map(String::from).to_vec();
+    }
+    let text = format!(
+        "{}\n[response]\ninventory = {:?}\n",
+        c.to_toml(),
+        inventory.to_str().unwrap()
+    );
+    std::fs::write(groups.join("c.toml"), text).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = Daemon(
+        Command::new(env!("CARGO_BIN_EXE_huddle"))
+            .args(["run", "--config-dir", groups.to_str().unwrap()])
+            .stdout(Stdio::null())
+            .stderr(File::create(tmp.path().join("daemon.log")).unwrap())
+            .spawn()
+            .unwrap(),
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    let mut daemon = daemon;
+    assert!(daemon.0.try_wait().unwrap().is_none(), "{}", t.log());
+    feed(&t, &mut boards, 0..PIECES, 10);
+    wait_until("an estimate of group a", Duration::from_secs(20), || {
+        !t.records().is_empty()
+    });
+    let log = t.log();
+    assert_eq!(
+        log_lines(&log, &["a group is left out", "both write to", "sds"]),
+        1,
+        "{log}"
+    );
+    assert_eq!(
+        log_lines(&log, &["a group is left out", "c.toml", "broken.xml"]),
+        1,
+        "{log}"
+    );
+    assert!(!tmp.path().join("out-b").join("estimates.jsonl").exists());
+    t.stop(daemon);
+}

@@ -238,10 +238,10 @@ pub fn run_groups(config_paths: &[std::path::PathBuf]) -> Result<()> {
     let mut groups = Vec::new();
     let mut taken: Vec<(std::path::PathBuf, std::path::PathBuf)> = Vec::new();
     for (path, config) in loaded {
-        let dirs = group_dirs(&config);
+        let dirs = group_dirs(&path, &config);
         if let Some((dir, other)) = dirs.iter().find_map(|d| taken.iter().find(|(t, _)| t == d)) {
             let e = Error::Usage(format!(
-                "{} and {} both write to {}; give each group its own output.dir and record_dir",
+                "{} and {} both write to {}; give each group its own output.dir, record_dir and mseed_dir",
                 other.display(),
                 path.display(),
                 dir.display()
@@ -252,8 +252,21 @@ pub fn run_groups(config_paths: &[std::path::PathBuf]) -> Result<()> {
             tracing::error!("a group is left out: {e}");
             continue;
         }
-        taken.extend(dirs.into_iter().map(|d| (d, path.clone())));
-        groups.push(Group::open(&path, config)?);
+        // A group that cannot open (its inventory, its outputs) is left
+        // out too, when there are others (issue #39).
+        match Group::open(&path, config) {
+            Ok(g) => {
+                taken.extend(dirs.into_iter().map(|d| (d, path.clone())));
+                groups.push(g);
+            }
+            Err(e) if config_paths.len() > 1 => {
+                tracing::error!(
+                    "a group is left out: {}: {e}; the other groups start",
+                    path.display()
+                );
+            }
+            Err(e) => return Err(e),
+        }
     }
     if groups.is_empty() {
         return Err(Error::Usage(
@@ -305,11 +318,20 @@ fn start_web(groups: &[Group]) -> Option<crate::view::web::WebView> {
 }
 
 /// The directories a group writes, as the file system names them (through
-/// every symlink): the output, and the recordings where it has boards.
-fn group_dirs(config: &Config) -> Vec<std::path::PathBuf> {
+/// every symlink): the output, the recordings where it has boards, the
+/// miniSEED archive, and its state.
+fn group_dirs(config_path: &Path, config: &Config) -> Vec<std::path::PathBuf> {
     let has_boards = config.sensor.iter().any(|s| s.port.is_some());
+    // The state a group keeps is under a directory named by its config
+    // file (see `Group::open`): two files of one name share it.
+    let name = config_path
+        .file_stem()
+        .map_or("huddle".into(), |s| s.to_owned());
+    let state = config.daemon.state_dir.join(name);
     std::iter::once(&config.output.dir)
         .chain(has_boards.then_some(&config.daemon.record_dir))
+        .chain(&config.daemon.mseed_dir)
+        .chain(std::iter::once(&state))
         .map(|d| resolved(d))
         .collect()
 }
