@@ -1851,3 +1851,35 @@ fn a_bad_inventory_or_a_shared_archive_costs_only_its_group() {
     assert!(!tmp.path().join("out-b").join("estimates.jsonl").exists());
     t.stop(daemon);
 }
+
+/// Issue #39, defect 6: a SeedLink server that takes the connection and
+/// then says nothing (link_timeout_s = 30) no longer holds up SIGTERM for
+/// a link timeout per wait (28-30 s, past systemd's TimeoutStopSec=10s).
+#[test]
+fn a_silent_seedlink_server_does_not_hold_up_sigterm() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let (addr, taken) = fake_server(|stream| {
+        // Holds the connection, reads nothing and answers nothing.
+        std::thread::sleep(Duration::from_secs(60));
+        drop(stream);
+    });
+    add_seedlink_station(&t, &addr);
+    let config_path = t.dir.join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    cfg.daemon.link_timeout_s = 30.0;
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let _boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    wait_until("the server taken", Duration::from_secs(5), || {
+        taken.load(std::sync::atomic::Ordering::Relaxed) > 0
+    });
+    std::thread::sleep(Duration::from_millis(500));
+    let stopped = Instant::now();
+    t.stop(daemon);
+    assert!(
+        stopped.elapsed() < Duration::from_secs(8),
+        "SIGTERM took {:?}",
+        stopped.elapsed()
+    );
+}

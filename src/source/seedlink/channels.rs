@@ -11,6 +11,8 @@
 //! by the merger and counted.
 
 use std::io;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use super::{Client, Packet, Selection, Start};
@@ -49,15 +51,17 @@ pub(super) enum Read {
 }
 
 impl ChannelLinks {
-    /// Connects one link per `(selection, start)` and subscribes each.
+    /// Connects one link per `(selection, start)` and subscribes each
+    /// (given up when `stop` is set).
     pub(super) fn open(
         server: &str,
         timeout: Duration,
         subscriptions: &[(Selection, Start)],
+        stop: &Arc<AtomicBool>,
     ) -> io::Result<ChannelLinks> {
         let mut lanes = Vec::with_capacity(subscriptions.len());
         for (selection, start) in subscriptions {
-            let mut client = Client::connect(server, timeout)?;
+            let mut client = Client::connect_until(server, timeout, Arc::clone(stop))?;
             client.subscribe(selection, *start)?;
             client.set_wait(WAIT)?;
             lanes.push(Lane {

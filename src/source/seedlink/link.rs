@@ -167,7 +167,12 @@ impl StationLink {
                 .map(|(code, &t)| (self.selection(code), self.start_of(&position, code, t)))
                 .collect();
             by_time.fill(false);
-            let mut links = match ChannelLinks::open(&self.server, self.timeout, &subscriptions) {
+            let mut links = match ChannelLinks::open(
+                &self.server,
+                self.timeout,
+                &subscriptions,
+                &stop,
+            ) {
                 Ok(links) => links,
                 Err(e) => {
                     if life.open_failed(&e.to_string(), backoff) {

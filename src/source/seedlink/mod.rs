@@ -15,6 +15,8 @@ mod position;
 
 use std::io::{self, BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// A SeedLink 3 data packet's record length.
@@ -61,6 +63,8 @@ pub struct Client {
     partial: Vec<u8>,
     /// When the server last sent anything.
     heard: Instant,
+    /// How long a reply may take, and the flag that gives it up.
+    reply_wait: (Duration, Arc<AtomicBool>),
 }
 
 /// The longest reply line taken from a server (HELLO's two lines, OK,
@@ -90,12 +94,25 @@ impl Client {
     /// Connects and says HELLO; `timeout` bounds the connection, every
     /// reply and every wait for data.
     pub fn connect(addr: &str, timeout: Duration) -> io::Result<Client> {
-        let stream = crate::net::connect(addr, timeout)?;
+        Self::connect_until(addr, timeout, Arc::new(AtomicBool::new(false)))
+    }
+
+    /// As [`Self::connect`]; until the data flow every wait looks at
+    /// `stop` each [`crate::net::SLICE`], so a silent server never holds
+    /// up a stopping daemon.
+    pub fn connect_until(
+        addr: &str,
+        timeout: Duration,
+        stop: Arc<AtomicBool>,
+    ) -> io::Result<Client> {
+        let stream = crate::net::connect_until(addr, timeout, &stop)?;
+        stream.set_read_timeout(Some(timeout.min(crate::net::SLICE)))?;
         let mut client = Client {
             reader: BufReader::new(stream),
             server: [String::new(), String::new()],
             partial: Vec::with_capacity(HEADER_LEN + RECORD_LEN),
             heard: Instant::now(),
+            reply_wait: (timeout, stop),
         };
         client.send("HELLO")?;
         client.server = [client.line()?, client.line()?];
@@ -113,9 +130,24 @@ impl Client {
     /// without bound (libslink reads its replies into a fixed buffer too).
     fn line(&mut self) -> io::Result<String> {
         let mut line = Vec::new();
-        let n = (&mut self.reader)
-            .take(MAX_LINE as u64 + 1)
-            .read_until(b'\n', &mut line)?;
+        let started = Instant::now();
+        // Reads in waits of a slice (set at connect): what came of the
+        // line stays in `line` across them.
+        let n = loop {
+            let room = (MAX_LINE as u64 + 1).saturating_sub(line.len() as u64);
+            match (&mut self.reader).take(room).read_until(b'\n', &mut line) {
+                Ok(_) => break line.len(),
+                Err(e) if crate::net::timed_out(&e) => {
+                    if self.reply_wait.1.load(Ordering::Relaxed) {
+                        return Err(crate::net::stopping());
+                    }
+                    if started.elapsed() >= self.reply_wait.0 {
+                        return Err(e);
+                    }
+                }
+                Err(e) => return Err(e),
+            }
+        };
         if n == 0 {
             return Err(io::Error::new(
                 io::ErrorKind::UnexpectedEof,
