@@ -1883,3 +1883,29 @@ fn a_silent_seedlink_server_does_not_hold_up_sigterm() {
         stopped.elapsed()
     );
 }
+
+/// Issue #39, defect 9: an output directory deleted while the daemon runs
+/// is made again at the next record (records went to the unlinked file,
+/// uncounted, until a SIGHUP).
+#[test]
+fn a_deleted_output_directory_is_made_again() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    let half = PIECES / 2;
+    feed(&t, &mut boards, 0..half, 10);
+    wait_until("estimates", Duration::from_secs(10), || {
+        t.records().len() >= 2
+    });
+    std::fs::remove_dir_all(t.dir.join("out")).unwrap();
+    feed(&t, &mut boards, half..PIECES, 10);
+    wait_until("records again", Duration::from_secs(10), || {
+        t.records().len() >= 2
+    });
+    t.stop(daemon);
+    let records = t.records();
+    assert!(records.len() >= 3, "{} records", records.len());
+    assert_eq!(records.last().unwrap()["final"], true);
+    assert!(t.log().contains("was deleted; made again"), "{}", t.log());
+}

@@ -173,7 +173,24 @@ impl JsonLines {
         }
     }
 
+    /// Whether the open file was deleted (itself or its directory): lines
+    /// written to it would be lost. (A file renamed, as logrotate does, is
+    /// still linked: it is reopened at SIGHUP, and logrotate makes the new
+    /// one.)
+    fn gone(&self) -> bool {
+        use std::os::unix::fs::MetadataExt;
+        let Some(file) = &self.file else { return false };
+        file.metadata().map_or(true, |m| m.nlink() == 0)
+    }
+
     fn flush_pending(&mut self) -> Result<()> {
+        if self.gone() {
+            tracing::warn!(
+                "{}: the file or its directory was deleted; made again",
+                self.path.display()
+            );
+            self.file = None;
+        }
         if self.file.is_none() {
             self.reopen()?;
         }
