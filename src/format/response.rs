@@ -220,13 +220,10 @@ fn filter_at(filter: &Filter, input_rate: Option<f64>, f: f64) -> Complex64 {
     }
 }
 
-/// A channel's response as counts per unit of `quantity` at `f` Hz.
-pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
-    let mut h = Complex64::new(1.0, 0.0);
-    let any_gain = r.stages.iter().any(|s| s.gain.is_some());
-    // The frequency every stage is checked against: the sensitivity's, or
-    // without one the last non-zero stage gain frequency (as evalresp).
-    let fs = match (r.sensitivity, r.sensitivity_freq) {
+/// The frequency every stage is checked against: the sensitivity's, or
+/// without one the last non-zero stage gain frequency (as evalresp).
+fn check_freq(r: &Response) -> f64 {
+    match (r.sensitivity, r.sensitivity_freq) {
         (Some(v), Some(fs)) if v != 0.0 => fs,
         _ => r
             .stages
@@ -234,7 +231,31 @@ pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
             .filter_map(|s| s.gain_freq.filter(|&g| g != 0.0))
             .next_back()
             .unwrap_or(0.0),
-    };
+    }
+}
+
+/// The first stage of `r` whose value at `f` Hz is zero, NaN or infinite,
+/// with that value: what makes the whole response so there.
+pub fn bad_stage(r: &Response, f: f64) -> Option<(u32, Complex64)> {
+    let fs = check_freq(r);
+    r.stages
+        .iter()
+        .map(|s| (s.number, stage_at(s, fs, f)))
+        .find(|(_, h)| !(h.is_finite() && h.norm() > 0.0))
+}
+
+/// The most poles, or zeros, a pole-zero stage takes, and the most
+/// coefficients a FIR or coefficients stage takes: far beyond any
+/// instrument's (a few dozen poles, a few thousand taps), and what one
+/// evaluation at every bin of a long segment costs in time.
+pub const MAX_POLES: usize = 256;
+pub const MAX_TAPS: usize = 16_384;
+
+/// A channel's response as counts per unit of `quantity` at `f` Hz.
+pub fn evaluate(r: &Response, quantity: Quantity, f: f64) -> Complex64 {
+    let mut h = Complex64::new(1.0, 0.0);
+    let any_gain = r.stages.iter().any(|s| s.gain.is_some());
+    let fs = check_freq(r);
     for s in &r.stages {
         h *= stage_at(s, fs, f);
     }
@@ -271,6 +292,28 @@ fn check(r: &Response, what: &str) -> Result<()> {
                 "{what}: stage {} has gain {g}; every stage needs a finite, non-zero gain: fix the inventory",
                 s.number
             )));
+        }
+        match &s.filter {
+            Filter::PolesZeros { zeros, poles, .. } if zeros.len().max(poles.len()) > MAX_POLES => {
+                return Err(Error::Invalid(format!(
+                    "{what}: stage {} has {} poles and {} zeros; huddle takes at most {MAX_POLES} of each: fix the inventory",
+                    s.number,
+                    poles.len(),
+                    zeros.len()
+                )));
+            }
+            Filter::Coefficients {
+                numerator,
+                denominator,
+                ..
+            } if numerator.len().max(denominator.len()) > MAX_TAPS => {
+                return Err(Error::Invalid(format!(
+                    "{what}: stage {} has {} coefficients; huddle takes at most {MAX_TAPS}: fix the inventory",
+                    s.number,
+                    numerator.len().max(denominator.len())
+                )));
+            }
+            _ => {}
         }
         if let Filter::Unsupported(kind) = &s.filter {
             return Err(Error::Invalid(format!(

@@ -209,3 +209,48 @@ fn one_loggers_gap_costs_only_that_logger() {
     assert_eq!(gem04["gaps"][0]["segments"], 26, "{gem04}");
     println!("worst difference from numpy: {worst:.2e} dB");
 }
+
+/// Issue #39, defect 10: a response that is zero or not a number in a
+/// band (A0 = 0, a NaN pole) is refused with the channel and the stage,
+/// not replayed into a table of '-' with exit 0.
+#[test]
+fn a_response_of_zero_or_nan_in_a_band_is_refused_with_its_stage() {
+    use crate::common::huddle;
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/infrasound");
+    let good = std::fs::read_to_string(data.join("inventory.xml")).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "a0",
+            good.replacen(
+                "<NormalizationFactor>1.0</NormalizationFactor>",
+                "<NormalizationFactor>0.0</NormalizationFactor>",
+                1,
+            ),
+        ),
+        (
+            "nan",
+            good.replacen("<Real>-0.25132741228718347</Real>", "<Real>NaN</Real>", 1),
+        ),
+    ];
+    for (name, text) in cases {
+        assert_ne!(text, good, "{name}");
+        let inventory = tmp.path().join(format!("{name}.xml"));
+        std::fs::write(&inventory, text).unwrap();
+        let out = tmp.path().join(name);
+        let o = huddle(&[
+            "replay",
+            data.join("mseed").to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--inventory",
+            inventory.to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{name}: {err}");
+        assert!(
+            err.contains(".GEM01..HDF") && err.contains("stage 1"),
+            "{name}: {err}"
+        );
+    }
+}
