@@ -14,6 +14,7 @@ use rustfft::num_complex::Complex64;
 
 use super::stationxml::{ChannelEpoch, Filter, PzKind, Response, Stage};
 use crate::error::{Error, Result};
+use crate::format::response::{MAX_POLES, MAX_TAPS};
 
 /// A stage's parts as its blockettes are met.
 #[derive(Default)]
@@ -343,18 +344,33 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
                             *v.first().ok_or_else(|| bad("no real part"))?,
                             *v.get(1).ok_or_else(|| bad("no imaginary part"))?,
                         );
-                        if field == "10-13" {
-                            p.zeros.push(z);
+                        let to = if field == "10-13" {
+                            &mut p.zeros
                         } else {
-                            p.poles.push(z);
+                            &mut p.poles
+                        };
+                        if to.len() >= MAX_POLES {
+                            return Err(bad(&format!(
+                                "a stage of more than {MAX_POLES} poles or zeros, which huddle does not take"
+                            )));
                         }
+                        to.push(z);
                     }
-                    (54, "08-09") | (61, "09") => p
-                        .numerator
-                        .push(*row(value)?.first().ok_or_else(|| bad("no value"))?),
-                    (54, "11-12") => p
-                        .denominator
-                        .push(*row(value)?.first().ok_or_else(|| bad("no value"))?),
+                    (54, "08-09") | (61, "09") | (54, "11-12") => {
+                        let to = if field == "11-12" {
+                            &mut p.denominator
+                        } else {
+                            &mut p.numerator
+                        };
+                        // Bounded as it is read: a file of one FIR of
+                        // millions of taps took minutes and 450 MB.
+                        if to.len() >= MAX_TAPS {
+                            return Err(bad(&format!(
+                                "a stage of more than {MAX_TAPS} coefficients, which huddle does not take"
+                            )));
+                        }
+                        to.push(*row(value)?.first().ok_or_else(|| bad("no value"))?);
+                    }
                     (61, "05") => p.symmetry = value.trim().chars().next().unwrap_or('A'),
                     (57, "04") => p.input_rate = Some(first(value)?),
                     (58, "04") => p.gain = Some(first(value)?),
@@ -374,4 +390,31 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
         )));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue #39, defect 17: a FIR of more taps than huddle takes is
+    /// refused as it is read, with its line (one of millions of taps was
+    /// read whole: minutes and 450 MB before the daemon was ready).
+    #[test]
+    fn a_fir_of_too_many_taps_is_refused_as_it_is_read() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/responses/resp/RESP.BW.FURT..EHZ");
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(parse(&text, &path).is_ok());
+        let at = text.find("B061F09       1 ").unwrap();
+        let many: String = (0..MAX_TAPS + 10)
+            .map(|i| format!("B061F09   {i:5} -1.000000E-06\n"))
+            .collect();
+        let huge = format!("{}{many}{}", &text[..at], &text[at..]);
+        let e = parse(&huge, &path).unwrap_err().to_string();
+        assert!(
+            e.contains(&format!("more than {MAX_TAPS} coefficients")),
+            "{e}"
+        );
+        assert!(e.contains("line "), "{e}");
+    }
 }
