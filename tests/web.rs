@@ -186,7 +186,7 @@ fn hostile_requests_are_refused() {
     assert_eq!(
         raw(
             &s.addr,
-            b"POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 3\r\n\r\nabc"
+            b"POST / HTTP/1.1\r\nHost: localhost\r\nContent-Length: 3\r\n\r\nabc"
         )
         .status,
         405
@@ -202,7 +202,7 @@ fn hostile_requests_are_refused() {
     ] {
         let a = raw(
             &s.addr,
-            format!("GET {path} HTTP/1.1\r\nHost: x\r\n\r\n").as_bytes(),
+            format!("GET {path} HTTP/1.1\r\nHost: localhost\r\n\r\n").as_bytes(),
         );
         assert_eq!(a.status, 404, "{path}");
         assert!(!a.text().contains("not for the web"), "{path}");
@@ -217,7 +217,8 @@ fn hostile_requests_are_refused() {
     assert_eq!(get_with(&s.addr, "/", &[&huge]).status, 431);
     // A slow-loris: a head that never ends is cut off.
     let mut slow = TcpStream::connect(&s.addr).unwrap();
-    slow.write_all(b"GET / HTTP/1.1\r\nHost: x\r\n").unwrap();
+    slow.write_all(b"GET / HTTP/1.1\r\nHost: localhost\r\n")
+        .unwrap();
     slow.set_read_timeout(Some(Duration::from_secs(15)))
         .unwrap();
     let t = Instant::now();
@@ -530,4 +531,102 @@ fn several_groups_get_an_index_and_a_page_each() {
         m.contains("huddle_segments{group=\"out\"}")
             && m.contains("huddle_segments{group=\"lab\"}")
     );
+}
+
+/// Issue #39, defects 4, 8 and 14: a directory of hostile files (a FIFO
+/// named latest.json, spectra.csv a symlink to /dev/zero, the history a
+/// symlink out of the directory) neither hangs nor aborts the server, and
+/// nothing outside is served; 64 slow sockets from one peer leave an
+/// honest scraper its answer; a Host that is not loopback is refused by a
+/// loopback view without a token.
+#[test]
+fn hostile_files_slow_peers_and_foreign_hosts_cost_the_view_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (out, _) = replayed(tmp.path());
+    let secret = tmp.path().join("secret.txt");
+    std::fs::write(&secret, "not for the web\n").unwrap();
+    std::fs::remove_file(out.join("latest.json")).ok();
+    let fifo = std::ffi::CString::new(out.join("latest.json").to_str().unwrap()).unwrap();
+    // SAFETY: a valid, NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(fifo.as_ptr(), 0o600) }, 0);
+    std::fs::remove_file(out.join("spectra.csv")).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", out.join("spectra.csv")).unwrap();
+    let history = out.join("noise-history.jsonl");
+    std::fs::remove_file(&history).ok();
+    std::os::unix::fs::symlink(&secret, &history).unwrap();
+    let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
+    let started = Instant::now();
+    for path in ["/", "/metrics", "/history"] {
+        assert_eq!(get(&s.addr, path).status, 200, "{path}");
+    }
+    for path in ["/api/spectra.csv", "/api/history.jsonl"] {
+        let a = get(&s.addr, path);
+        assert_eq!(a.status, 404, "{path}");
+        assert!(!String::from_utf8_lossy(&a.body).contains("not for the web"));
+    }
+    assert!(
+        started.elapsed() < Duration::from_secs(5),
+        "{:?}",
+        started.elapsed()
+    );
+    // A foreign Host (DNS rebinding) is refused; loopback names are not.
+    let foreign = raw(
+        &s.addr,
+        b"GET / HTTP/1.1\r\nHost: attacker.example\r\nConnection: close\r\n\r\n",
+    );
+    assert_eq!(foreign.status, 421);
+    let local = raw(
+        &s.addr,
+        format!(
+            "GET /metrics HTTP/1.1\r\nHost: localhost:{}\r\nConnection: close\r\n\r\n",
+            s.addr.rsplit(':').next().unwrap()
+        )
+        .as_bytes(),
+    );
+    assert_eq!(local.status, 200);
+    // 64 slow sockets from 127.0.0.2: the scraper from 127.0.0.1 is answered.
+    let port: u16 = s.addr.rsplit(':').next().unwrap().parse().unwrap();
+    let mut slow = Vec::new();
+    for _ in 0..64 {
+        let sock = socket_from("127.0.0.2", port);
+        if let Some(mut c) = sock {
+            let _ = c.write_all(b"GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n");
+            slow.push(c);
+        }
+    }
+    assert!(slow.len() >= 8, "{} slow sockets", slow.len());
+    let scrape = get(&s.addr, "/metrics");
+    assert_eq!(scrape.status, 200);
+    drop(slow);
+}
+
+/// A TCP connection to 127.0.0.1:`port` from `from` (another loopback
+/// address: another peer).
+fn socket_from(from: &str, port: u16) -> Option<TcpStream> {
+    use std::os::fd::FromRawFd;
+    // SAFETY: plain socket calls on a fresh descriptor, closed on error.
+    unsafe {
+        let fd = libc::socket(libc::AF_INET, libc::SOCK_STREAM, 0);
+        if fd < 0 {
+            return None;
+        }
+        let addr = |ip: &str, port: u16| libc::sockaddr_in {
+            sin_family: libc::AF_INET as libc::sa_family_t,
+            sin_port: port.to_be(),
+            sin_addr: libc::in_addr {
+                s_addr: u32::from(ip.parse::<std::net::Ipv4Addr>().unwrap()).to_be(),
+            },
+            sin_zero: [0; 8],
+        };
+        let len = std::mem::size_of::<libc::sockaddr_in>() as libc::socklen_t;
+        let local = addr(from, 0);
+        let remote = addr("127.0.0.1", port);
+        if libc::bind(fd, &local as *const _ as *const libc::sockaddr, len) != 0
+            || libc::connect(fd, &remote as *const _ as *const libc::sockaddr, len) != 0
+        {
+            libc::close(fd);
+            return None;
+        }
+        Some(TcpStream::from_raw_fd(fd))
+    }
 }

@@ -2,6 +2,7 @@
 //! estimates.jsonl in a terminal, `plot` draws spectra.csv and the noise
 //! history, `web` serves them live to a browser and to Prometheus.
 
+pub(crate) mod files;
 mod health;
 pub mod plot;
 mod style;

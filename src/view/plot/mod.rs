@@ -20,7 +20,6 @@ use plotters::style::FontStyle;
 
 use crate::error::{Error, IoContext, Result};
 use crate::sink::outputs::{ESTIMATES_FILE, SPECTRA_FILE};
-use crate::view::tail::parse_record;
 
 static FONT: &[u8] = include_bytes!("DejaVuSans.ttf");
 
@@ -103,7 +102,7 @@ impl PlotData {
         // Line by line: a long segment's spectra.csv is tens of MB, and the
         // web view reads it again at each update.
         use std::io::BufRead;
-        let mut lines = std::io::BufReader::new(std::fs::File::open(&csv).at(&csv)?)
+        let mut lines = std::io::BufReader::new(crate::view::files::open_regular(&csv).at(&csv)?)
             .lines()
             .map_while(std::result::Result::ok);
         let first = lines.next();
@@ -173,9 +172,9 @@ impl PlotData {
                 truth: None,
             });
         }
-        let record = std::fs::read_to_string(dir.join(ESTIMATES_FILE))
-            .ok()
-            .and_then(|t| t.lines().rev().find_map(parse_record));
+        // From the file's tail: it grows for weeks, and the web view draws
+        // through here at each update (issue #39: 1 GB read each time).
+        let record = crate::view::files::last_record(&dir.join(ESTIMATES_FILE)).map(|(r, _)| r);
         // Times to the second: 2026-06-01T00:00:00Z.
         let when = |v: &serde_json::Value| {
             v.as_str().map_or("?".to_string(), |t| {

@@ -5,7 +5,9 @@
 //! constant time. It answers from the snapshots the followers drew; it
 //! never waits on the daemon, and the daemon never waits on it.
 
+use std::collections::HashMap;
 use std::convert::Infallible;
+use std::net::IpAddr;
 use std::pin::Pin;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -21,9 +23,13 @@ use tokio::sync::{Semaphore, mpsc, watch};
 use super::site::{Site, Snapshot};
 use super::{metrics, page};
 
-/// Connections open at once; more are closed as they come. A browser
-/// holds two (the event stream and a fetch), Prometheus one.
-pub(crate) const MAX_CONNECTIONS: usize = 64;
+/// Connections open at once, and from one peer (address); more are
+/// closed as they come. A browser holds two (the event stream and a
+/// fetch), Prometheus one: a peer that holds its few slots with slow
+/// requests cannot lock out the others (issue #39: 64 slow sockets took
+/// every slot of the view and of /metrics).
+pub(crate) const MAX_CONNECTIONS: usize = 256;
+pub(crate) const MAX_PER_PEER: usize = 8;
 /// Event streams open at once (each holds a connection).
 pub(crate) const MAX_STREAMS: usize = 16;
 /// A request's head must arrive whole within this: a slow client (or a
@@ -46,6 +52,9 @@ const CHUNK: usize = 64 << 10;
 /// What every connection shares: the sites' snapshots and the rules.
 pub(crate) struct Shared {
     pub sites: Vec<(Site, watch::Receiver<Arc<Snapshot>>)>,
+    /// Where the server listens: a loopback view answers for loopback
+    /// names only.
+    pub bound: std::net::SocketAddr,
     /// Ticks whenever any site changes (the index's event stream).
     pub any: watch::Receiver<u64>,
     pub token: Option<String>,
@@ -84,10 +93,11 @@ pub(crate) async fn serve(
     mut stop: watch::Receiver<bool>,
 ) {
     let slots = Arc::new(Semaphore::new(MAX_CONNECTIONS));
+    let peers: Arc<std::sync::Mutex<HashMap<IpAddr, usize>>> = Arc::default();
     loop {
-        let stream = tokio::select! {
+        let (stream, peer) = tokio::select! {
             accepted = listener.accept() => match accepted {
-                Ok((stream, _)) => stream,
+                Ok((stream, peer)) => (stream, peer.ip()),
                 // Out of descriptors and the like: wait, rather than spin.
                 Err(e) => {
                     tracing::warn!("web view: cannot accept a connection: {e}");
@@ -97,6 +107,11 @@ pub(crate) async fn serve(
             },
             _ = stop.changed() => return,
         };
+        let Some(peer_slot) = PeerSlot::take(&peers, peer) else {
+            shared.refused.fetch_add(1, Ordering::Relaxed);
+            drop(stream);
+            continue;
+        };
         let Ok(slot) = Arc::clone(&slots).try_acquire_owned() else {
             shared.refused.fetch_add(1, Ordering::Relaxed);
             drop(stream);
@@ -104,7 +119,7 @@ pub(crate) async fn serve(
         };
         let shared = Arc::clone(&shared);
         tokio::spawn(async move {
-            let _slot = slot;
+            let _slot = (slot, peer_slot);
             let service = hyper::service::service_fn(move |req| {
                 let shared = Arc::clone(&shared);
                 async move { Ok::<_, Infallible>(answer(&shared, &req)) }
@@ -122,8 +137,74 @@ pub(crate) async fn serve(
     }
 }
 
+/// One of a peer's connection slots, given back when dropped.
+struct PeerSlot {
+    peers: Arc<std::sync::Mutex<HashMap<IpAddr, usize>>>,
+    peer: IpAddr,
+}
+
+impl PeerSlot {
+    /// A slot of `peer`'s, if it holds fewer than [`MAX_PER_PEER`].
+    fn take(peers: &Arc<std::sync::Mutex<HashMap<IpAddr, usize>>>, peer: IpAddr) -> Option<Self> {
+        let mut held = peers.lock().unwrap_or_else(|e| e.into_inner());
+        let n = held.entry(peer).or_insert(0);
+        if *n >= MAX_PER_PEER {
+            return None;
+        }
+        *n += 1;
+        Some(Self {
+            peers: Arc::clone(peers),
+            peer,
+        })
+    }
+}
+
+impl Drop for PeerSlot {
+    fn drop(&mut self) {
+        let mut held = self.peers.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(n) = held.get_mut(&self.peer) {
+            *n -= 1;
+            if *n == 0 {
+                held.remove(&self.peer);
+            }
+        }
+    }
+}
+
+/// Whether a request's `Host` names this view: any, where a token guards
+/// it; else, for a view on loopback, a loopback name or the bound address
+/// (a page of another site that a DNS answer points at 127.0.0.1 names
+/// its own host: DNS rebinding).
+fn host_allowed(shared: &Shared, req: &Request<hyper::body::Incoming>) -> bool {
+    if shared.token.is_some() || !shared.bound.ip().is_loopback() {
+        return true;
+    }
+    let Some(host) = req
+        .headers()
+        .get(header::HOST)
+        .and_then(|h| h.to_str().ok())
+    else {
+        return false;
+    };
+    // "name", "name:port", "[v6]", "[v6]:port".
+    let name = match host.strip_prefix('[') {
+        Some(rest) => rest.split(']').next().unwrap_or(""),
+        None => host.rsplit_once(':').map_or(host, |(h, _)| h),
+    };
+    name.eq_ignore_ascii_case("localhost")
+        || name
+            .parse::<IpAddr>()
+            .is_ok_and(|ip| ip.is_loopback() || ip == shared.bound.ip())
+}
+
 /// The answer to one request.
 fn answer(shared: &Shared, req: &Request<hyper::body::Incoming>) -> Response<Body> {
+    if !host_allowed(shared, req) {
+        return plain(
+            StatusCode::MISDIRECTED_REQUEST,
+            "this view answers for localhost only (the Host header names another): give daemon.http_token to serve it by another name\n",
+        );
+    }
     if req.method() != Method::GET && req.method() != Method::HEAD {
         let mut r = plain(StatusCode::METHOD_NOT_ALLOWED, "only GET and HEAD\n");
         r.headers_mut()
@@ -338,7 +419,8 @@ fn events<T: Send + Sync + 'static>(shared: &Shared, mut rx: watch::Receiver<T>)
 /// A file of the site's directory (one of the fixed names), streamed.
 fn file(site: &Site, name: &str, kind: &'static str) -> Response<Body> {
     let path = site.dir.join(name);
-    let Ok(f) = std::fs::File::open(&path) else {
+    // A regular file only, not through a symlink, never waiting on a FIFO.
+    let Ok(f) = crate::view::files::open_regular(&path) else {
         return plain(StatusCode::NOT_FOUND, &format!("no {name} yet\n"));
     };
     let (tx, body) = mpsc::channel(2);

@@ -177,6 +177,7 @@ pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Resul
     let shared = Arc::new(http::Shared {
         sites: served,
         any,
+        bound: addr,
         token,
         started: Instant::now(),
         streams: Arc::new(Semaphore::new(http::MAX_STREAMS)),

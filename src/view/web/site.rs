@@ -14,10 +14,8 @@ use crate::report::history::{HISTORY_FILE, HistoryLine};
 use crate::sink::outputs::{ESTIMATES_FILE, LATEST_FILE, SPECTRA_FILE};
 use crate::view::plot::{GroupBy, PlotData, PlotOptions, XAxis};
 
-/// The most of a file the view reads: the tail of estimates.jsonl for its
-/// last record, and the tail of the history. Beyond it the file is
-/// followed from its end; the page says so.
-pub(crate) const MAX_READ: u64 = 16 << 20;
+pub(crate) use crate::view::files::MAX_READ;
+use crate::view::files::{last_record, read_bounded, read_tail};
 
 /// The largest spectra.csv drawn (a 65536-point segment at 1 kHz with
 /// every bin is 40 MB); a larger one is served at /api but not drawn.
@@ -175,13 +173,8 @@ impl Follower {
                 return (Some(v), text);
             }
         }
-        let Ok(text) = read_tail(&dir.join(ESTIMATES_FILE)) else {
-            return (None, String::new());
-        };
-        text.lines()
-            .rev()
-            .find_map(|l| crate::view::tail::parse_record(l).map(|v| (Some(v), format!("{l}\n"))))
-            .unwrap_or((None, String::new()))
+        last_record(&dir.join(ESTIMATES_FILE))
+            .map_or((None, String::new()), |(v, line)| (Some(v), line))
     }
 
     fn draw_spectra(&mut self, stamp: Stamp) {
@@ -347,26 +340,4 @@ fn sensor_plots(data: &PlotData) -> Vec<page::SensorPlot> {
             }
         })
         .collect()
-}
-
-/// A whole file of at most [`MAX_READ`] bytes.
-fn read_bounded(path: &Path) -> std::io::Result<String> {
-    use std::io::Read;
-    let mut text = String::new();
-    std::fs::File::open(path)?
-        .take(MAX_READ)
-        .read_to_string(&mut text)?;
-    Ok(text)
-}
-
-/// The last [`MAX_READ`] bytes of a file, as text (a cut character at
-/// the start is dropped).
-fn read_tail(path: &Path) -> std::io::Result<String> {
-    use std::io::{Read, Seek, SeekFrom};
-    let mut file = std::fs::File::open(path)?;
-    let len = file.metadata()?.len();
-    file.seek(SeekFrom::Start(len.saturating_sub(MAX_READ)))?;
-    let mut bytes = Vec::new();
-    file.take(MAX_READ).read_to_end(&mut bytes)?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
