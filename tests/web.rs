@@ -554,11 +554,28 @@ fn hostile_files_slow_peers_and_foreign_hosts_cost_the_view_nothing() {
     let history = out.join("noise-history.jsonl");
     std::fs::remove_file(&history).ok();
     std::os::unix::fs::symlink(&secret, &history).unwrap();
+    // Defect 7: a band given as a string of script, in the record the
+    // page is drawn from (latest.json being a FIFO, the last line).
+    let estimates = out.join("estimates.jsonl");
+    let text = std::fs::read_to_string(&estimates).unwrap();
+    let mut last: Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    last["channels"][0]["bands"][0]["band_hz"][0] = "<script>alert(7)</script>".into();
+    std::fs::write(&estimates, format!("{text}{last}\n")).unwrap();
     let s = serve(&[out.to_str().unwrap(), "--http", "127.0.0.1:0"]);
     let started = Instant::now();
-    for path in ["/", "/metrics", "/history"] {
+    for path in ["/", "/metrics", "/history", "/app.js", "/app.css"] {
         assert_eq!(get(&s.addr, path).status, 200, "{path}");
     }
+    let page = get(&s.addr, "/");
+    assert!(!page.text().contains("alert(7)"), "data became script");
+    assert!(!page.text().contains("<style>") && !page.text().contains("<script>("));
+    let csp = page
+        .headers
+        .iter()
+        .find(|(k, _)| k.eq_ignore_ascii_case("content-security-policy"))
+        .map(|(_, v)| v.clone())
+        .unwrap();
+    assert!(!csp.contains("unsafe-inline"), "{csp}");
     for path in ["/api/spectra.csv", "/api/history.jsonl"] {
         let a = get(&s.addr, path);
         assert_eq!(a.status, 404, "{path}");

@@ -215,6 +215,18 @@ fn answer(shared: &Shared, req: &Request<hyper::body::Incoming>) -> Response<Bod
     if uri.to_string().len() > MAX_URI {
         return plain(StatusCode::URI_TOO_LONG, "the URL is too long\n");
     }
+    // The page's script and style: fixed text, no data, so no token (a
+    // browser sends none for them).
+    match uri.path() {
+        "/app.js" => {
+            return typed(
+                page::SCRIPT.to_string().into(),
+                "text/javascript; charset=utf-8",
+            );
+        }
+        "/app.css" => return typed(page::STYLE.to_string().into(), "text/css; charset=utf-8"),
+        _ => {}
+    }
     let query = uri.query().unwrap_or("");
     if let Some(want) = &shared.token {
         if !authorized(req, query, want) {
@@ -478,7 +490,7 @@ fn typed(body: Body, kind: &'static str) -> Response<Body> {
     h.insert(
         "content-security-policy",
         HeaderValue::from_static(
-            "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; connect-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'",
+            "default-src 'none'; script-src 'self'; style-src 'self'; connect-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'",
         ),
     );
     r

@@ -73,10 +73,10 @@ pub(crate) fn frame(title: &str, nav: &str, live: &str) -> String {
 <html lang="en"><head><meta charset="utf-8">
 <meta name="viewport" content="width=device-width,initial-scale=1">
 <title>{title}</title>
-<style>{STYLE}</style></head>
+<link rel="stylesheet" href="/app.css"></head>
 <body><header><b>{title}</b> <nav>{nav}</nav> <span id="conn" class="badge">connecting</span></header>
 <main id="live">{live}</main>
-<script>{SCRIPT}</script></body></html>
+<script src="/app.js"></script></body></html>
 "#,
         title = esc(title),
     )
@@ -89,7 +89,9 @@ const STALE_S: f64 = 60.0;
 const STALE_TEXT: &str = ": STALE, is the daemon running?";
 
 /// Plain CSS: readable at 1280 px and at 360 px, plots as wide as fit.
-const STYLE: &str = "body{font:15px/1.4 system-ui,sans-serif;margin:0;color:#111;background:#fafafa}\
+/// Served at `/app.css`, not inline, so that the policy allows no inline
+/// style or script at all (issue #39).
+pub(crate) const STYLE: &str = "body{font:15px/1.4 system-ui,sans-serif;margin:0;color:#111;background:#fafafa}\
 header{position:sticky;top:0;background:#fff;border-bottom:1px solid #ccc;padding:.5em 1em;z-index:1;display:flex;flex-wrap:wrap;align-items:baseline;gap:.3em 1.5em}\
 nav{display:flex;flex-wrap:wrap;gap:.2em 1em}main{padding:0 1em 2em}\
 section{background:#fff;border:1px solid #ddd;border-radius:6px;margin:1em 0;padding:.5em 1em}\
@@ -99,11 +101,13 @@ td,th{padding:2px 8px;border-bottom:1px solid #eee;text-align:right;white-space:
 th:first-child,td:first-child{text-align:left}.scroll{overflow-x:auto}\
 .bad{color:#b00;font-weight:600}.ok{color:#070}.warn{color:#a60;font-weight:600}\
 .badge{font-size:12px;padding:1px 6px;border-radius:8px;background:#eee;margin-left:1em}\
-.badge.bad{background:#fdd}.badge.ok{background:#dfd}small{color:#555}";
+.badge.bad{background:#fdd}.badge.ok{background:#dfd}small{color:#555}\
+td.why{text-align:left;white-space:normal}";
 
 /// Opens the event stream; on each event fetches the live part again and
 /// swaps it in. The token of the page's URL goes with both requests.
-const SCRIPT: &str = "(function(){var q=location.search,c=document.getElementById('conn');\
+/// Served at `/app.js`.
+pub(crate) const SCRIPT: &str = "(function(){var q=location.search,c=document.getElementById('conn');\
 var base=location.pathname.replace(/\\/(history)?$/,'/');var part=location.pathname.endsWith('/history')?'history/part':'part';\
 function load(){fetch(base+part+q,{cache:'no-store'}).then(function(r){if(r.ok)return r.text();throw r.status}).then(function(t){document.getElementById('live').innerHTML=t;})\
 .catch(function(){});}\
@@ -266,13 +270,19 @@ fn sensor_card(v: &View, r: &Value, sensor: &str) -> String {
     let _ = write!(out, "<th>SNR</th></tr>");
     for c in &channels {
         for b in c["bands"].as_array().into_iter().flatten() {
-            let band = &b["band_hz"];
+            // Numbers only: a record's text may be anything (a band given
+            // as a string was written into the page as it was).
+            let edge = |i: usize| {
+                b["band_hz"][i]
+                    .as_f64()
+                    .map_or("?".to_string(), |x| x.to_string())
+            };
             let _ = write!(
                 out,
                 "<tr><td>{}</td><td>{}–{}</td><td>{}</td>",
                 esc(c["channel"].as_str().unwrap_or("")),
-                band[0],
-                band[1],
+                edge(0),
+                edge(1),
                 db(&b["psd_db"])
             );
             for (m, _) in &used {
@@ -359,7 +369,7 @@ fn boards(r: &Value) -> String {
         let why = link_down_why(h).map_or(String::new(), |w| esc(&w));
         let _ = write!(
             out,
-            "<tr class=\"board{}\" data-sensor=\"{}\" data-state=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td style=\"text-align:left;white-space:normal\">{why}</td></tr>",
+            "<tr class=\"board{}\" data-sensor=\"{}\" data-state=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"why\">{why}</td></tr>",
             if bad { " bad" } else { "" },
             esc(h["sensor"].as_str().unwrap_or("")),
             esc(state),
