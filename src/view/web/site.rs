@@ -53,9 +53,12 @@ fn stamp(path: &Path) -> Stamp {
     Some((m.len(), m.modified().ok()?))
 }
 
-/// How often a snapshot is drawn again with nothing changed: the age of
-/// the files it states is right to this, and the page counts on from it.
-const REDRAW: std::time::Duration = std::time::Duration::from_secs(1);
+/// How often a snapshot is drawn again with nothing changed: the page's
+/// script counts the age of the files on by itself, each second, so this
+/// only keeps the age right for a client without script (and /metrics'
+/// view of it). Each second, it cost 0.72 of a core for 5,000 sensors
+/// (issue #39).
+const REDRAW: std::time::Duration = std::time::Duration::from_secs(60);
 
 /// What a poll found.
 pub(crate) enum Found {
