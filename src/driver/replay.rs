@@ -71,6 +71,7 @@ pub fn run(
     if config.output.history_every_s > 0.0 {
         outputs = outputs.with_history(true)?;
     }
+    let valid_until = responses.as_ref().and_then(|r| r.valid_until.clone());
     let mut wiring = Wiring::new(config, responses, spectra, outputs, sources, false);
     let started = Instant::now();
     let mut updates = 0;
@@ -110,6 +111,19 @@ pub fn run(
         }
     }
     let aligned = wiring.pipeline.aligned_samples();
+    // The responses are those of the epoch at the data's start: say so
+    // where the data go on past its end (issue #39).
+    let data_end =
+        (wiring.pipeline.origin()).and_then(|o| wiring.pipeline.position_time_ns(o + aligned));
+    if let (Some((id, until)), Some(end)) = (&valid_until, data_end) {
+        if end > *until {
+            eprintln!(
+                "warning: {id}'s response epoch ends at {}, inside the data (to {}): the data after it were corrected with that epoch's response all the same; replay the stretches before and after it apart, or give the inventory one epoch for the data",
+                crate::time::utc(*until),
+                crate::time::utc(end)
+            );
+        }
+    }
     let (rest, last) = wiring.finish(|_| {})?;
     updates += rest.len();
     let Some(final_record) = last else {

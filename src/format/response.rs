@@ -341,13 +341,14 @@ fn check(r: &Response, what: &str) -> Result<()> {
     Ok(())
 }
 
-/// Picks the epoch of `id` (`NET.STA.LOC.CHA`) valid at `time_ns`.
+/// Picks the epoch of `id` (`NET.STA.LOC.CHA`) valid at `time_ns`: its
+/// response, and when the epoch ends (None: open).
 pub fn select<'a>(
     epochs: &'a [ChannelEpoch],
     id: &str,
     time_ns: Option<i64>,
     inventory: &Path,
-) -> Result<&'a Response> {
+) -> Result<(&'a Response, Option<i64>)> {
     let parts: Vec<&str> = id.split('.').collect();
     let matching: Vec<&ChannelEpoch> = epochs
         .iter()
@@ -425,7 +426,7 @@ pub fn select<'a>(
         r,
         &format!("{}: line {}: {id}", inventory.display(), epoch.line),
     )?;
-    Ok(r)
+    Ok((r, epoch.end_ns))
 }
 
 /// Per channel (in layout order), 1/H at every FFT bin (made by
@@ -437,6 +438,9 @@ pub struct ChannelResponses {
     pub quantity: Quantity,
     /// The unit the spectra are in ([`unit_of`]), one for every channel.
     pub unit: &'static str,
+    /// The first of the chosen epochs to end (a channel's id, and when):
+    /// data past it were taken through a response no longer valid.
+    pub valid_until: Option<(String, i64)>,
 }
 
 #[cfg(test)]

@@ -52,6 +52,7 @@ impl Pipeline {
             inverse: r.inverse.iter().map(|h| grid.sample(h)).collect(),
             quantity: r.quantity,
             unit: r.unit,
+            valid_until: r.valid_until,
         });
         let long = s.segment_len * channels * 8 > MAX_PREPARED_BYTES;
         let (window_bins, capacity) = (plan::record_bins(config), s.average_segments);
@@ -199,6 +200,7 @@ impl Pipeline {
                 inverse: keep,
                 quantity: r.quantity,
                 unit: r.unit,
+                valid_until: r.valid_until.clone(),
             }
         });
         let mut fresh = Self::build(&reduced, responses, self.spectra, self.window_dir.clone());

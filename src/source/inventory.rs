@@ -28,8 +28,12 @@ pub fn responses_for(
             .iter()
             .find(|[lo, hi]| *lo <= f && f <= *hi)
     };
+    let mut valid_until: Option<(String, i64)> = None;
     for id in config.channel_ids() {
-        let r = select(&epochs, &id, time_ns, &rc.inventory)?;
+        let (r, ends) = select(&epochs, &id, time_ns, &rc.inventory)?;
+        if let Some(end) = ends.filter(|&e| valid_until.as_ref().is_none_or(|(_, v)| e < *v)) {
+            valid_until = Some((id.clone(), end));
+        }
         units.push((id.clone(), unit_of(r, rc.quantity)));
         let mut inv = Vec::with_capacity(bins);
         for k in 0..bins {
@@ -72,5 +76,6 @@ pub fn responses_for(
         inverse,
         quantity: rc.quantity,
         unit,
+        valid_until,
     })
 }

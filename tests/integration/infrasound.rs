@@ -254,3 +254,38 @@ fn a_response_of_zero_or_nan_in_a_band_is_refused_with_its_stage() {
         );
     }
 }
+
+/// Issue #39, defect 16: a response epoch that ends in the middle of the
+/// data is said, not silently used for all of it.
+#[test]
+fn a_response_epoch_that_ends_inside_the_data_is_said() {
+    use crate::common::huddle;
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/infrasound");
+    let good = std::fs::read_to_string(data.join("inventory.xml")).unwrap();
+    let ends = good.replacen(
+        r#"<Channel code="HDF" startDate="2026-02-28T00:00:00.000000Z""#,
+        r#"<Channel code="HDF" startDate="2026-02-28T00:00:00.000000Z" endDate="2026-03-01T00:05:00.000000Z""#,
+        1,
+    );
+    assert_ne!(ends, good);
+    let tmp = tempfile::tempdir().unwrap();
+    for (name, text, warned) in [("good", &good, false), ("ends", &ends, true)] {
+        let inventory = tmp.path().join(format!("{name}.xml"));
+        std::fs::write(&inventory, text).unwrap();
+        let o = huddle(&[
+            "replay",
+            data.join("mseed").to_str().unwrap(),
+            "--out",
+            tmp.path().join(name).to_str().unwrap(),
+            "--inventory",
+            inventory.to_str().unwrap(),
+        ]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success(), "{name}: {err}");
+        assert_eq!(
+            err.contains(".GEM01..HDF's response epoch ends at 2026-03-01T00:05:00"),
+            warned,
+            "{name}: {err}"
+        );
+    }
+}

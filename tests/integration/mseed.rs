@@ -210,7 +210,8 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
             Some(t),
             &inv,
         )
-        .unwrap();
+        .unwrap()
+        .0;
         let freqs = want["freqs"].as_array().unwrap();
         let amps = want["amp"].as_array().unwrap();
         for (f, a) in freqs.iter().zip(amps) {
@@ -228,9 +229,12 @@ fn responses_equal_obspy_evalresp_within_0_01_db() {
     // Another epoch of the same channel has three times the gain: the
     // data's time picks the right one; a time outside every epoch is named.
     let old = huddle::time::parse_time_ns("2015-01-01T00:00:00").unwrap();
-    let new = huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(t), &inv).unwrap();
-    let before =
-        huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(old), &inv).unwrap();
+    let new = huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(t), &inv)
+        .unwrap()
+        .0;
+    let before = huddle::format::response::select(&epochs, "XX.HUD.00.HNZ", Some(old), &inv)
+        .unwrap()
+        .0;
     let ratio = huddle::format::response::evaluate(before, Quantity::Acceleration, 1.0).norm()
         / huddle::format::response::evaluate(new, Quantity::Acceleration, 1.0).norm();
     assert!((ratio - 3.0).abs() < 1e-9, "{ratio}");
@@ -1377,7 +1381,7 @@ fn real_responses_equal_obspy_evalresp_within_0_001_db() {
             let (sid, time) = key.split_once('@').unwrap();
             let t = huddle::time::parse_time_ns(time.trim_end_matches('Z')).unwrap();
             let r = match huddle::format::response::select(&epochs, sid, Some(t), &path) {
-                Ok(r) => r,
+                Ok((r, _)) => r,
                 Err(e) => {
                     assert!(e.to_string().contains(sid), "{file} {sid}: {e}");
                     refused.push(format!("{file} {sid}: {e}"));

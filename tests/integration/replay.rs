@@ -606,6 +606,7 @@ fn a_stepped_grid_removes_each_bins_own_response() {
             .collect(),
         quantity: huddle::config::Quantity::Acceleration,
         unit: "m/s^2",
+        valid_until: None,
     };
     let mut matrix = |step: usize| {
         config.output.spectra_step = Some(step);
