@@ -527,7 +527,7 @@ fn the_daemon_removes_stationxml_responses() {
     let freqs = column(&raw, "freq_hz");
     let epochs = huddle::format::stationxml::read(&inventory).unwrap();
     for id in ["XX.HUD.00.HN1", "XX.HUD.20.HHZ"] {
-        let r = huddle::format::response::select(&epochs, id, None, &inventory).unwrap();
+        let (r, _) = huddle::format::response::select(&epochs, id, None, &inventory).unwrap();
         let (p, c) = (
             column(&physical, &format!("{id}.psd")),
             column(&raw, &format!("{id}.psd")),
