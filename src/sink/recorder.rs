@@ -4,7 +4,7 @@
 //! shutdown. On a thread of its own, so a slow disk never reaches a reader.
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, RecvTimeoutError};
 use std::thread::JoinHandle;
@@ -21,8 +21,16 @@ struct Period {
     dir: PathBuf,
     /// Seconds since 1970 at which the next period starts.
     ends_at: f64,
-    files: Vec<BufWriter<File>>,
+    /// Per sensor, its file and the bytes taken and not yet written: kept
+    /// here, not in a `BufWriter`, so that what a failing write loses is
+    /// known and counted (a `BufWriter`'s 8 KiB per board were neither
+    /// recorded nor counted, issue #39).
+    files: Vec<(File, Vec<u8>)>,
 }
+
+/// Bytes a sensor's buffer takes before it is written out (besides once
+/// a second).
+const BUFFER: usize = 64 << 10;
 
 struct Recorder {
     config: Config,
@@ -74,7 +82,7 @@ impl Recorder {
             self.config
                 .sensor
                 .iter()
-                .map(|s| File::create(fixture::capture_path(&dir, s)).map(BufWriter::new))
+                .map(|s| File::create(fixture::capture_path(&dir, s)).map(|f| (f, Vec::new())))
                 .collect::<std::io::Result<Vec<_>>>()
         });
         let files = match files {
@@ -114,31 +122,53 @@ impl Recorder {
                 }
             };
         }
-        let result = match &mut self.period {
-            Some(p) => p.files[chunk.sensor].write_all(&chunk.bytes),
-            None => Err(std::io::Error::other("no recording directory")),
+        let full = match &mut self.period {
+            Some(p) => {
+                let buf = &mut p.files[chunk.sensor].1;
+                buf.extend_from_slice(&chunk.bytes);
+                buf.len() >= BUFFER
+            }
+            None => {
+                let e = std::io::Error::other("no recording directory");
+                self.fail(&self.config.daemon.record_dir.clone(), &e);
+                self.not_recorded(chunk.sensor, chunk.bytes.len());
+                false
+            }
         };
+        if full {
+            self.write_out(chunk.sensor);
+        }
+    }
+
+    /// Writes sensor `i`'s buffer to its file; what cannot be written is
+    /// counted as not recorded (and dropped: it is never counted twice).
+    fn write_out(&mut self, i: usize) {
+        let Some(p) = &mut self.period else { return };
+        let (file, buf) = &mut p.files[i];
+        if buf.is_empty() {
+            return;
+        }
+        let result = file.write_all(buf);
+        let n = buf.len();
+        buf.clear();
         match result {
             Ok(()) => {
                 if self.failing {
                     tracing::info!("recording again");
                 }
-                self.failing = false
+                self.failing = false;
             }
             Err(e) => {
-                let dir = self
-                    .period
-                    .as_ref()
-                    .map(|p| p.dir.clone())
-                    .unwrap_or_default();
+                let dir = p.dir.clone();
                 self.fail(&dir, &e);
-                self.statuses[chunk.sensor]
-                    .lock()
-                    .unwrap()
-                    .link
-                    .bytes_not_recorded += chunk.bytes.len() as u64;
+                self.not_recorded(i, n);
             }
         }
+    }
+
+    /// Counts `n` bytes of sensor `i` as not recorded.
+    fn not_recorded(&self, i: usize, n: usize) {
+        self.statuses[i].lock().unwrap().link.bytes_not_recorded += n as u64;
     }
 
     /// Logs a failing disk once per episode.
@@ -149,13 +179,12 @@ impl Recorder {
         self.failing = true;
     }
 
+    /// Writes every sensor's buffer out (a failing disk logged once per
+    /// episode, as any failed write).
     fn flush(&mut self) {
-        if let Some(p) = &mut self.period {
-            for f in &mut p.files {
-                if let Err(e) = f.flush() {
-                    tracing::error!(dir = %p.dir.display(), "cannot flush the recording: {e}");
-                }
-            }
+        let n = self.period.as_ref().map_or(0, |p| p.files.len());
+        for i in 0..n {
+            self.write_out(i);
         }
     }
 }
@@ -249,6 +278,50 @@ fn prune(root: &Path, current: &Path, d: &crate::config::DaemonConfig) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue #39, defect 15: every byte taken while the disk is full is
+    /// counted as not recorded, those still buffered included, and the
+    /// failure is one episode.
+    #[test]
+    fn every_byte_a_full_disk_refuses_is_counted() {
+        let statuses: Vec<SharedStatus> = (0..2).map(|_| SharedStatus::default()).collect();
+        let full = || {
+            (
+                File::options().write(true).open("/dev/full").unwrap(),
+                Vec::new(),
+            )
+        };
+        let mut r = Recorder {
+            config: Config::parse(
+                "name = \"t\"\nsample_rate_hz = 100.0\n[[sensor]]\nname = \"a\"\nchannels = [\"x\"]\nformat = \"binary\"\nport = \"/dev/null\"\n[[sensor]]\nname = \"b\"\nchannels = [\"x\"]\nformat = \"binary\"\nport = \"/dev/null\"\n",
+                Path::new("t.toml"),
+            )
+            .unwrap(),
+            statuses: statuses.clone(),
+            period: Some(Period {
+                dir: PathBuf::from("/dev"),
+                ends_at: f64::INFINITY,
+                files: vec![full(), full()],
+            }),
+            failing: false,
+            retry_at: None,
+            backoff: Duration::from_secs(1),
+        };
+        let sizes = [3000usize, 5000, 70_000, 100];
+        for (i, &n) in sizes.iter().enumerate() {
+            r.write(Chunk {
+                sensor: i % 2,
+                bytes: bytes::Bytes::from(vec![7u8; n]),
+            });
+        }
+        r.flush();
+        let lost: Vec<u64> = statuses
+            .iter()
+            .map(|s| s.lock().unwrap().link.bytes_not_recorded)
+            .collect();
+        assert_eq!(lost, [3000 + 70_000, 5000 + 100]);
+        assert!(r.failing);
+    }
 
     #[test]
     fn the_oldest_periods_go_first_and_the_current_one_never() {
