@@ -11,8 +11,8 @@
 //!   cargo run --example fuzz -- [--seconds N] [--seed S] [--target NAME]
 //!
 //! Targets: binary, ascii, mseed, mseed3, stationxml, config, datalink,
-//! seedlink, spool, resp, pipeline (default: all, in turn). `.ci/run` runs it
-//! for two minutes.
+//! seedlink, spool, resp, record, pipeline (default: all, in turn). `.ci/run`
+//! runs it for two minutes.
 
 mod peers;
 
@@ -352,13 +352,48 @@ fn corpus(target: &str) -> Vec<Vec<u8>> {
             .collect(),
         "stationxml" => vec![read("tests/data/mseed/huddle/station.xml")],
         "config" => vec![read("config/huddle.toml")],
+        // Times as records carry them; what the mutations make of them goes
+        // into a record's text fields (see `record_case`).
+        "record" => [
+            "2026-06-01T00:00:00.000000000Z",
+            "2026-06-0\u{e9}T00:00:\u{e9}0Z",
+            "1970",
+        ]
+        .iter()
+        .map(|s| s.as_bytes().to_vec())
+        .collect(),
         other => peers::corpus(other, root),
     }
 }
 
 /// Runs one byte-level input through `target`.
+/// A record whose text fields (its window's times, a gap's and an out
+/// sensor's, a band's edge) are `text`: parsed as times and drawn by the
+/// tail, which slice them (issue #39: a byte slice cut a character).
+fn record_case(text: &str) {
+    std::hint::black_box(huddle::time::parse_time_ns(text));
+    let base = include_str!("../../tests/data/tail-record.jsonl");
+    let Ok(mut r) = serde_json::from_str::<serde_json::Value>(base.trim()) else {
+        return;
+    };
+    for key in ["window_start", "window_end"] {
+        r[key] = text.into();
+    }
+    r["health"][0]["out"] = serde_json::json!({"reason": text, "since": text, "since_s": 1.0});
+    r["channels"][0]["bands"][0]["band_hz"][0] = text.into();
+    for width in [80, 200] {
+        let style = huddle::view::tail::Style {
+            color: false,
+            width,
+            rows: Some(24),
+        };
+        std::hint::black_box(huddle::view::tail::render(&r, Some(5.0), 60.0, style));
+    }
+}
+
 fn run_bytes(target: &str, data: &[u8]) {
     match target {
+        "record" => record_case(&String::from_utf8_lossy(data)),
         "binary" | "ascii" => {
             let decoder = if target == "binary" {
                 BoardDecoder::binary()
@@ -526,6 +561,7 @@ fn main() {
         "seedlink",
         "spool",
         "resp",
+        "record",
         "pipeline",
     ];
     let targets: Vec<&str> = match arg("--target") {
