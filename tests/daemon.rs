@@ -1909,3 +1909,28 @@ fn a_deleted_output_directory_is_made_again() {
     assert_eq!(records.last().unwrap()["final"], true);
     assert!(t.log().contains("was deleted; made again"), "{}", t.log());
 }
+
+/// Issue #39, defect 6, for DataLink: a server that takes the connection
+/// and says nothing (link_timeout_s = 30) does not hold up SIGTERM.
+#[test]
+fn a_silent_datalink_server_does_not_hold_up_sigterm() {
+    let tmp = tempfile::tempdir().unwrap();
+    let t = Test::new(tmp.path(), &three_binary_sensors(), 10.0);
+    let (addr, taken) = fake_server(|stream| {
+        std::thread::sleep(Duration::from_secs(60));
+        drop(stream);
+    });
+    set_datalink(&t, &addr);
+    let config_path = t.dir.join("huddle.toml");
+    let mut cfg = huddle::config::Config::from_file(&config_path).unwrap();
+    cfg.daemon.link_timeout_s = 30.0;
+    std::fs::write(&config_path, cfg.to_toml()).unwrap();
+    let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
+    let daemon = t.start();
+    feed(&t, &mut boards, 0..10, 10);
+    wait_until("the server taken", Duration::from_secs(5), || {
+        taken.load(std::sync::atomic::Ordering::Relaxed) > 0
+    });
+    std::thread::sleep(Duration::from_millis(500));
+    t.stop(daemon);
+}

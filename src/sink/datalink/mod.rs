@@ -9,7 +9,9 @@ pub mod sender;
 
 use std::io::{self, Read, Write};
 use std::net::TcpStream;
-use std::time::Duration;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 use crate::format::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
 use crate::format::mseed::{Samples, SeedId, parse_record};
@@ -47,6 +49,13 @@ impl std::fmt::Display for WriteError {
 
 pub struct DataLink {
     stream: TcpStream,
+    /// How long a reply may take; the flag that gives it up, and for how
+    /// long after it is set a reply is still waited for (0 during the
+    /// handshake: a stopping daemon connects nothing; then the time a
+    /// closing sender goes on sending).
+    timeout: Duration,
+    stop: Arc<AtomicBool>,
+    pub grace: Duration,
     /// The server's ID reply, e.g. "ID DataLink 2018.078 :: DLPROTO:1.0 PACKETSIZE:512 WRITE".
     pub server: String,
     pub packet_size: usize,
@@ -68,9 +77,24 @@ impl DataLink {
     /// Connects and identifies; `timeout` bounds the connection and every
     /// reply.
     pub fn connect(addr: &str, timeout: Duration) -> io::Result<DataLink> {
-        let stream = crate::net::connect(addr, timeout)?;
+        Self::connect_until(addr, timeout, Arc::new(AtomicBool::new(false)))
+    }
+
+    /// As [`Self::connect`]; every wait looks at `stop` each
+    /// [`crate::net::SLICE`], so a silent server never holds up a stopping
+    /// daemon (issue #39: 30 s, a `link_timeout_s`, past systemd's 10 s).
+    pub fn connect_until(
+        addr: &str,
+        timeout: Duration,
+        stop: Arc<AtomicBool>,
+    ) -> io::Result<DataLink> {
+        let stream = crate::net::connect_until(addr, timeout, &stop)?;
+        stream.set_read_timeout(Some(timeout.min(crate::net::SLICE)))?;
         let mut link = DataLink {
             stream,
+            timeout,
+            stop,
+            grace: Duration::ZERO,
             server: String::new(),
             packet_size: DEFAULT_PACKET_SIZE,
         };
@@ -120,10 +144,42 @@ impl DataLink {
         self.stream.write_all(&packet)
     }
 
+    /// Fills `buf` from the server, in waits of a slice: within `timeout`
+    /// in all, and given up `grace` after `stop` is set.
+    fn read_full(&mut self, buf: &mut [u8]) -> io::Result<()> {
+        let started = Instant::now();
+        let mut stop_seen: Option<Instant> = None;
+        let mut at = 0;
+        while at < buf.len() {
+            match self.stream.read(&mut buf[at..]) {
+                Ok(0) => {
+                    return Err(io::Error::new(
+                        io::ErrorKind::UnexpectedEof,
+                        "the server closed the link",
+                    ));
+                }
+                Ok(n) => at += n,
+                Err(e) if crate::net::timed_out(&e) => {
+                    if self.stop.load(Ordering::Relaxed)
+                        && stop_seen.get_or_insert_with(Instant::now).elapsed() >= self.grace
+                    {
+                        return Err(crate::net::stopping());
+                    }
+                    if started.elapsed() >= self.timeout {
+                        return Err(e);
+                    }
+                }
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                Err(e) => return Err(e),
+            }
+        }
+        Ok(())
+    }
+
     /// One packet from the server: its header and data.
     fn reply(&mut self) -> io::Result<(String, Vec<u8>)> {
         let mut pre = [0u8; 3];
-        self.stream.read_exact(&mut pre)?;
+        self.read_full(&mut pre)?;
         if &pre[..2] != b"DL" {
             return Err(protocol_error(format!(
                 "a reply starting {:?}, not \"DL\"",
@@ -131,7 +187,7 @@ impl DataLink {
             )));
         }
         let mut header = vec![0u8; pre[2] as usize];
-        self.stream.read_exact(&mut header)?;
+        self.read_full(&mut header)?;
         let header = String::from_utf8_lossy(&header).into_owned();
         // OK/ERROR replies carry a message of the size they state last.
         let mut data = Vec::new();
@@ -146,7 +202,7 @@ impl DataLink {
                 )));
             }
             data.resize(size, 0);
-            self.stream.read_exact(&mut data)?;
+            self.read_full(&mut data)?;
         }
         Ok((header, data))
     }

@@ -39,7 +39,7 @@ pub fn spawn(
                 spool,
                 health,
             }
-            .run(&closing)
+            .run(closing)
         })
         .expect("the DataLink thread starts")
 }
@@ -59,7 +59,7 @@ impl Sender {
         changed
     }
 
-    fn run(self, closing: &AtomicBool) {
+    fn run(self, closing: Arc<AtomicBool>) {
         let mut link: Option<DataLink> = None;
         let mut backoff = BACKOFF_START;
         let mut ever_up = false;
@@ -122,8 +122,10 @@ impl Sender {
                     std::thread::sleep(Duration::from_millis(100));
                     continue;
                 }
-                match DataLink::connect(&self.server, self.timeout) {
-                    Ok(l) => {
+                match DataLink::connect_until(&self.server, self.timeout, Arc::clone(&closing)) {
+                    Ok(mut l) => {
+                        // Connected: at close it goes on sending for a while.
+                        l.grace = SEND_AT_CLOSE;
                         if ever_up {
                             self.health.lock().unwrap().reconnects += 1;
                         }
