@@ -601,19 +601,27 @@ fn hostile_files_slow_peers_and_foreign_hosts_cost_the_view_nothing() {
         .as_bytes(),
     );
     assert_eq!(local.status, 200);
-    // 64 slow sockets from 127.0.0.2: the scraper from 127.0.0.1 is answered.
+    // 64 slow sockets from another peer, then 64 from the scraper's own
+    // address: the scraper is answered every time.
     let port: u16 = s.addr.rsplit(':').next().unwrap().parse().unwrap();
     let mut slow = Vec::new();
-    for _ in 0..64 {
-        let sock = socket_from("127.0.0.2", port);
-        if let Some(mut c) = sock {
-            let _ = c.write_all(b"GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n");
-            slow.push(c);
+    for from in ["127.0.0.2", "127.0.0.1"] {
+        for _ in 0..64 {
+            if let Some(mut c) = socket_from(from, port) {
+                let _ = c.write_all(b"GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n");
+                slow.push(c);
+            }
+        }
+        std::thread::sleep(Duration::from_millis(100));
+        for _ in 0..5 {
+            assert_eq!(
+                get(&s.addr, "/metrics").status,
+                200,
+                "slow sockets from {from}"
+            );
         }
     }
-    assert!(slow.len() >= 8, "{} slow sockets", slow.len());
-    let scrape = get(&s.addr, "/metrics");
-    assert_eq!(scrape.status, 200);
+    assert!(slow.len() >= 16, "{} slow sockets", slow.len());
     drop(slow);
 }
 

@@ -10,7 +10,7 @@ use std::convert::Infallible;
 use std::net::IpAddr;
 use std::pin::Pin;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::task::{Context, Poll};
 use std::time::{Duration, Instant};
 
@@ -18,16 +18,17 @@ use bytes::Bytes;
 use hyper::body::Frame;
 use hyper::header::{self, HeaderValue};
 use hyper::{Method, Request, Response, StatusCode};
-use tokio::sync::{Semaphore, mpsc, watch};
+use tokio::sync::{Semaphore, mpsc, oneshot, watch};
 
 use super::site::{Site, Snapshot};
 use super::{metrics, page};
 
 /// Connections open at once, and from one peer (address); more are
-/// closed as they come. A browser holds two (the event stream and a
-/// fetch), Prometheus one: a peer that holds its few slots with slow
-/// requests cannot lock out the others (issue #39: 64 slow sockets took
-/// every slot of the view and of /metrics).
+/// closed as they come, but a peer's new connection takes the place of
+/// its oldest still waiting for a request head. A browser holds two (the
+/// event stream and a fetch), Prometheus one: slow requests cannot lock
+/// out the others, nor a request from their own address (issue #39: 64
+/// slow sockets took every slot of the view and of /metrics).
 pub(crate) const MAX_CONNECTIONS: usize = 256;
 pub(crate) const MAX_PER_PEER: usize = 8;
 /// Event streams open at once (each holds a connection).
@@ -93,7 +94,7 @@ pub(crate) async fn serve(
     mut stop: watch::Receiver<bool>,
 ) {
     let slots = Arc::new(Semaphore::new(MAX_CONNECTIONS));
-    let peers: Arc<std::sync::Mutex<HashMap<IpAddr, usize>>> = Arc::default();
+    let peers: Arc<std::sync::Mutex<Peers>> = Arc::default();
     loop {
         let (stream, peer) = tokio::select! {
             accepted = listener.accept() => match accepted {
@@ -107,7 +108,7 @@ pub(crate) async fn serve(
             },
             _ = stop.changed() => return,
         };
-        let Some(peer_slot) = PeerSlot::take(&peers, peer) else {
+        let Some(mut peer_slot) = PeerSlot::take(&peers, peer, &shared.refused) else {
             shared.refused.fetch_add(1, Ordering::Relaxed);
             drop(stream);
             continue;
@@ -119,8 +120,11 @@ pub(crate) async fn serve(
         };
         let shared = Arc::clone(&shared);
         tokio::spawn(async move {
+            let headed = Arc::clone(&peer_slot.headed);
+            let cut = peer_slot.cut.take();
             let _slot = (slot, peer_slot);
             let service = hyper::service::service_fn(move |req| {
+                headed.store(true, Ordering::Relaxed);
                 let shared = Arc::clone(&shared);
                 async move { Ok::<_, Infallible>(answer(&shared, &req)) }
             });
@@ -132,40 +136,88 @@ pub(crate) async fn serve(
                 .max_headers(64)
                 .keep_alive(false)
                 .serve_connection(hyper_util::rt::TokioIo::new(stream), service);
-            let _ = tokio::time::timeout(MAX_LIFE, conn).await;
+            let cut = async move {
+                match cut {
+                    Some(rx) => {
+                        let _ = rx.await;
+                    }
+                    None => std::future::pending().await,
+                }
+            };
+            tokio::select! {
+                _ = tokio::time::timeout(MAX_LIFE, conn) => {}
+                _ = cut => {}
+            }
         });
     }
 }
 
-/// One of a peer's connection slots, given back when dropped.
+/// Each peer's connections, oldest first: an id, whether its request head
+/// has come (a slow-loris's never does), and how to cut it.
+#[derive(Default)]
+pub(crate) struct Peers {
+    next: u64,
+    open: HashMap<IpAddr, Vec<Open>>,
+}
+
+/// A connection of a peer's: its id, whether its head came, its cut.
+type Open = (u64, Arc<AtomicBool>, Option<oneshot::Sender<()>>);
+
+/// One of a peer's connection slots, given back when dropped; `cut`
+/// fires when a newer connection of the peer took its place.
 struct PeerSlot {
-    peers: Arc<std::sync::Mutex<HashMap<IpAddr, usize>>>,
+    peers: Arc<std::sync::Mutex<Peers>>,
     peer: IpAddr,
+    id: u64,
+    headed: Arc<AtomicBool>,
+    cut: Option<oneshot::Receiver<()>>,
 }
 
 impl PeerSlot {
-    /// A slot of `peer`'s, if it holds fewer than [`MAX_PER_PEER`].
-    fn take(peers: &Arc<std::sync::Mutex<HashMap<IpAddr, usize>>>, peer: IpAddr) -> Option<Self> {
-        let mut held = peers.lock().unwrap_or_else(|e| e.into_inner());
-        let n = held.entry(peer).or_insert(0);
-        if *n >= MAX_PER_PEER {
-            return None;
+    /// A slot of `peer`'s: while it holds fewer than [`MAX_PER_PEER`], or
+    /// in place of its oldest connection still waiting for a request head
+    /// (so slow sockets cannot keep a peer's honest request out, even one
+    /// from the same address, which is counted in `refused`); None when
+    /// all of its are answering.
+    fn take(
+        peers: &Arc<std::sync::Mutex<Peers>>,
+        peer: IpAddr,
+        refused: &AtomicU64,
+    ) -> Option<Self> {
+        let mut all = peers.lock().unwrap_or_else(|e| e.into_inner());
+        all.next += 1;
+        let id = all.next;
+        let held = all.open.entry(peer).or_default();
+        if held.len() >= MAX_PER_PEER {
+            let slow = held
+                .iter()
+                .position(|(_, headed, _)| !headed.load(Ordering::Relaxed))?;
+            let (_, _, cut) = held.remove(slow);
+            if let Some(cut) = cut {
+                let _ = cut.send(());
+            }
+            refused.fetch_add(1, Ordering::Relaxed);
         }
-        *n += 1;
+        let (tx, rx) = oneshot::channel();
+        let headed = Arc::new(AtomicBool::new(false));
+        held.push((id, Arc::clone(&headed), Some(tx)));
         Some(Self {
             peers: Arc::clone(peers),
             peer,
+            id,
+            headed,
+            cut: Some(rx),
         })
     }
 }
 
 impl Drop for PeerSlot {
     fn drop(&mut self) {
-        let mut held = self.peers.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(n) = held.get_mut(&self.peer) {
-            *n -= 1;
-            if *n == 0 {
-                held.remove(&self.peer);
+        let mut all = self.peers.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(held) = all.open.get_mut(&self.peer) {
+            held.retain(|(id, _, _)| *id != self.id);
+            if held.is_empty() {
+                all.open.remove(&self.peer);
             }
         }
     }
