@@ -1115,6 +1115,19 @@ fn a_seedlink_hello_without_an_end_of_line_is_refused_in_bounded_memory() {
     t.stop(daemon);
 }
 
+/// `huddle run --config-dir groups`, its log (debug) in `log`.
+fn run_groups(groups: &Path, log: &Path) -> Daemon {
+    Daemon(
+        Command::new(env!("CARGO_BIN_EXE_huddle"))
+            .args(["run", "--config-dir", groups.to_str().unwrap()])
+            .env("RUST_LOG", "huddle=debug")
+            .stdout(Stdio::null())
+            .stderr(File::create(log).unwrap())
+            .spawn()
+            .unwrap(),
+    )
+}
+
 /// Issue #22, finding 13: one broken config in `--config-dir` no longer
 /// stops the others from starting, and a group whose output directory is
 /// another's through a symlink is left out (both wrote one estimates.jsonl).
@@ -1132,15 +1145,7 @@ fn a_broken_config_or_a_symlinked_output_costs_only_its_group() {
     alias.output.dir = tmp.path().join("alias");
     std::fs::write(groups.join("c.toml"), alias.to_toml()).unwrap();
     let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
-    let mut daemon = Daemon(
-        Command::new(env!("CARGO_BIN_EXE_huddle"))
-            .args(["run", "--config-dir", groups.to_str().unwrap()])
-            .env("RUST_LOG", "huddle=debug")
-            .stdout(Stdio::null())
-            .stderr(File::create(tmp.path().join("daemon.log")).unwrap())
-            .spawn()
-            .unwrap(),
-    );
+    let mut daemon = run_groups(&groups, &tmp.path().join("daemon.log"));
     std::thread::sleep(Duration::from_millis(500));
     assert!(daemon.0.try_wait().unwrap().is_none(), "{}", t.log());
     feed(&t, &mut boards, 0..PIECES, 20);
@@ -1709,14 +1714,7 @@ fn one_sighup_reopens_every_groups_files() {
     let mut boards_a: Vec<Board> = (0..3).map(|i| Board::plug(&a.link(i))).collect();
     let mut boards_b: Vec<Board> = (0..3).map(|i| Board::plug(&b.link(i))).collect();
     let log = tmp.path().join("daemon.log");
-    let daemon = Daemon(
-        Command::new(env!("CARGO_BIN_EXE_huddle"))
-            .args(["run", "--config-dir", groups.to_str().unwrap()])
-            .stdout(Stdio::null())
-            .stderr(File::create(&log).unwrap())
-            .spawn()
-            .unwrap(),
-    );
+    let daemon = run_groups(&groups, &log);
     let half = PIECES / 2;
     feed(&a, &mut boards_a, 0..half, 5);
     feed(&b, &mut boards_b, 0..half, 5);
@@ -1822,16 +1820,8 @@ fn a_bad_inventory_or_a_shared_archive_costs_only_its_group() {
     );
     std::fs::write(groups.join("c.toml"), text).unwrap();
     let mut boards: Vec<Board> = (0..3).map(|i| Board::plug(&t.link(i))).collect();
-    let daemon = Daemon(
-        Command::new(env!("CARGO_BIN_EXE_huddle"))
-            .args(["run", "--config-dir", groups.to_str().unwrap()])
-            .stdout(Stdio::null())
-            .stderr(File::create(tmp.path().join("daemon.log")).unwrap())
-            .spawn()
-            .unwrap(),
-    );
+    let mut daemon = run_groups(&groups, &tmp.path().join("daemon.log"));
     std::thread::sleep(Duration::from_millis(500));
-    let mut daemon = daemon;
     assert!(daemon.0.try_wait().unwrap().is_none(), "{}", t.log());
     feed(&t, &mut boards, 0..PIECES, 10);
     wait_until("an estimate of group a", Duration::from_secs(20), || {

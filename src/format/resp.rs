@@ -212,6 +212,22 @@ fn dictionary(blockette: u32, field: &str) -> Option<(u32, &'static str)> {
 }
 
 /// Parses a RESP file's text; `path` names it in messages.
+/// Pushes `v` onto a stage's `to`, which takes at most `most` (of `what`).
+fn bounded_push<T>(
+    to: &mut Vec<T>,
+    v: T,
+    most: usize,
+    what: &str,
+) -> std::result::Result<(), String> {
+    if to.len() >= most {
+        return Err(format!(
+            "a stage of more than {most} {what}, which huddle does not take"
+        ));
+    }
+    to.push(v);
+    Ok(())
+}
+
 pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
     let mut out = Vec::new();
     let mut current: Option<Epoch> = None;
@@ -349,12 +365,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
                         } else {
                             &mut p.poles
                         };
-                        if to.len() >= MAX_POLES {
-                            return Err(bad(&format!(
-                                "a stage of more than {MAX_POLES} poles or zeros, which huddle does not take"
-                            )));
-                        }
-                        to.push(z);
+                        bounded_push(to, z, MAX_POLES, "poles or zeros").map_err(|w| bad(&w))?;
                     }
                     (54, "08-09") | (61, "09") | (54, "11-12") => {
                         let to = if field == "11-12" {
@@ -364,12 +375,8 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<ChannelEpoch>> {
                         };
                         // Bounded as it is read: a file of one FIR of
                         // millions of taps took minutes and 450 MB.
-                        if to.len() >= MAX_TAPS {
-                            return Err(bad(&format!(
-                                "a stage of more than {MAX_TAPS} coefficients, which huddle does not take"
-                            )));
-                        }
-                        to.push(*row(value)?.first().ok_or_else(|| bad("no value"))?);
+                        let v = *row(value)?.first().ok_or_else(|| bad("no value"))?;
+                        bounded_push(to, v, MAX_TAPS, "coefficients").map_err(|w| bad(&w))?;
                     }
                     (61, "05") => p.symmetry = value.trim().chars().next().unwrap_or('A'),
                     (57, "04") => p.input_rate = Some(first(value)?),
