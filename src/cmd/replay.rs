@@ -139,6 +139,16 @@ pub fn run(
     let out_dir = out.map_or_else(|| default_out(paths), Path::to_owned);
     super::refuse_a_full_directory(&out_dir, &REPLAY_OUTPUTS, force, "--out")?;
     let c = &plan.config;
+    // Refused before the summary names it as the responses' source (it said
+    // "responses from nope.xml", then failed; issue #41).
+    if let Some(r) = &c.response {
+        if let Err(e) = std::fs::metadata(&r.inventory) {
+            return Err(Error::Usage(format!(
+                "--inventory {}: {e}; give the StationXML or RESP file (or a directory of them) of the huddle's stations",
+                r.inventory.display()
+            )));
+        }
+    }
     println!(
         "miniSEED: {} file(s), {} sensors, {} Hz, {:.0} s in common",
         plan.catalog.files().len(),

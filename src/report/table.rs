@@ -271,8 +271,14 @@ pub fn table(record: &Record, truth: Option<&Truth>) -> String {
     }
     let unit = record.channels.first().map_or("unit", |c| c.unit.as_str());
     let squared = unit_squared(unit);
+    // What the record says, not what it usually is (issue #41).
+    let corrected = if record.bias_corrected {
+        "bias-corrected"
+    } else {
+        "NOT bias-corrected (too few segments)"
+    };
     out.push_str(&format!(
-        "\n(noise floors in dB re 1 {squared}/Hz, means over every bin of the band, bias-corrected, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
+        "\n(noise floors in dB re 1 {squared}/Hz, means over every bin of the band, {corrected}, with 90 % intervals; '-' where that mean is <= 0; '<=' a two-sensor upper bound where only two sensors have the channel)\n",
     ));
     if !record.relative_response.is_empty() {
         out.push_str("\nrelative to the first sensor:\n");

@@ -289,3 +289,36 @@ fn a_response_epoch_that_ends_inside_the_data_is_said() {
         );
     }
 }
+
+/// Issue #41: the summary says "bias-corrected" only when the record is
+/// (two segments are too few), and an inventory that is not there is
+/// refused before the summary names it as the responses' source.
+#[test]
+fn the_summary_follows_the_record_and_a_missing_inventory_is_refused_first() {
+    use crate::common::huddle;
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/infrasound/mseed");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("two");
+    let o = replay_ok(&data, &out, &["--segment-len", "32768"]);
+    let printed = String::from_utf8_lossy(&o.stdout);
+    assert!(printed.contains("2 segments"), "{printed}");
+    assert!(printed.contains("NOT bias-corrected"), "{printed}");
+    let o = replay_ok(&data, &tmp.path().join("all"), &[]);
+    let printed = String::from_utf8_lossy(&o.stdout);
+    assert!(printed.contains(", bias-corrected,"), "{printed}");
+    let o = huddle(&[
+        "replay",
+        data.to_str().unwrap(),
+        "--out",
+        tmp.path().join("none").to_str().unwrap(),
+        "--inventory",
+        "nope.xml",
+    ]);
+    assert_eq!(o.status.code(), Some(64));
+    assert!(
+        o.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--inventory nope.xml"));
+}
