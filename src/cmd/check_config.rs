@@ -65,9 +65,13 @@ pub fn run(path: &Path) -> Result<()> {
         println!(
             "  web view: `huddle run` serves http://{addr}/ and /metrics{} (docs/web.md; under systemd with http.conf)",
             if c.daemon.http_token.is_some() {
-                ", a token asked for"
+                ", a token asked for".to_string()
             } else {
-                ", loopback only (ssh -L 8181:localhost:8181)"
+                // The configured port, not the default (issue #41).
+                format!(
+                    ", loopback only (ssh -L {p}:localhost:{p})",
+                    p = addr.port()
+                )
             }
         );
     }

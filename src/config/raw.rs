@@ -346,7 +346,7 @@ fn http_address(
             Some(h.span()),
             "daemon.http",
             format!(
-                "{addr} is not loopback, and daemon.http_token is not set: anyone on the network would see the page and the counters; set http_token (`openssl rand -hex 16`), or serve on 127.0.0.1 and reach it through `ssh -L 8181:localhost:8181 logger`"
+                "{addr} is not loopback, and daemon.http_token is not set: anyone on the network would see the page and the counters; set http_token (`openssl rand -hex 16`), or serve on 127.0.0.1 and reach it through `ssh -L {p}:localhost:{p} logger`", p = addr.port()
             ),
         ));
     }

@@ -414,3 +414,24 @@ fn pressure_sensors_take_pascal() {
     let config = parse(&minimal("", &[&a, &b, &c])).unwrap();
     assert!(config.sensor.iter().all(|s| s.unit == "Pa"));
 }
+
+/// Issue #41: check-config's hint for reaching a loopback web view names
+/// the configured port, not the default one.
+#[test]
+fn the_ssh_hint_names_the_configured_port() {
+    let tmp = tempfile::tempdir().unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("config/huddle.toml"))
+        .unwrap()
+        .replace("# http = \"127.0.0.1:8181\"", "http = \"127.0.0.1:9090\"");
+    let path = tmp.path().join("huddle.toml");
+    std::fs::write(&path, text).unwrap();
+    let o = crate::common::huddle(&["check-config", path.to_str().unwrap()]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("ssh -L 9090:localhost:9090"),
+        "{out}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(!out.contains("8181"), "{out}");
+}

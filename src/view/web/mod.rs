@@ -83,7 +83,8 @@ fn url_name(name: &str) -> String {
 pub fn start(addr: SocketAddr, token: Option<String>, sites: Vec<Site>) -> Result<WebView> {
     if needs_token(&addr) && token.is_none() {
         return Err(Error::Usage(format!(
-            "{addr} is not loopback: give a token (daemon.http_token, serve --token), or serve on 127.0.0.1 and reach it through `ssh -L 8181:localhost:8181 logger`"
+            "{addr} is not loopback: give a token (daemon.http_token, serve --token), or serve on 127.0.0.1 and reach it through `ssh -L {p}:localhost:{p} logger`",
+            p = addr.port()
         )));
     }
     if let Some(t) = &token {
