@@ -44,6 +44,46 @@ pub fn stopping() -> io::Error {
     io::Error::new(io::ErrorKind::Interrupted, "stopping")
 }
 
+/// How long one reply may still be waited for, read in waits of
+/// [`SLICE`]: within `timeout` of its start, and for `grace` once `stop`
+/// is set (0: not at all). What the SeedLink and DataLink clients share.
+pub struct Patience<'a> {
+    started: Instant,
+    timeout: Duration,
+    stop: &'a AtomicBool,
+    grace: Duration,
+    stop_seen: Option<Instant>,
+}
+
+impl<'a> Patience<'a> {
+    pub fn new(timeout: Duration, stop: &'a AtomicBool, grace: Duration) -> Self {
+        Self {
+            started: Instant::now(),
+            timeout,
+            stop,
+            grace,
+            stop_seen: None,
+        }
+    }
+
+    /// After a read that failed with `e`: Ok to read again (it timed out,
+    /// and there is time left), else the error to give up with.
+    pub fn again(&mut self, e: io::Error) -> io::Result<()> {
+        if !timed_out(&e) {
+            return Err(e);
+        }
+        if self.stop.load(Ordering::Relaxed)
+            && self.stop_seen.get_or_insert_with(Instant::now).elapsed() >= self.grace
+        {
+            return Err(stopping());
+        }
+        if self.started.elapsed() >= self.timeout {
+            return Err(e);
+        }
+        Ok(())
+    }
+}
+
 /// Whether `e` is a read that timed out (nothing came within its wait).
 pub fn timed_out(e: &io::Error) -> bool {
     matches!(

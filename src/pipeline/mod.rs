@@ -511,15 +511,6 @@ impl Pipeline {
         self.outstanding += 1;
     }
 
-    /// Config sensors alignment is waiting for (nothing buffered).
-    pub fn waiting_for(&self) -> Vec<usize> {
-        self.aligner
-            .waiting_for()
-            .into_iter()
-            .map(|l| self.active[l])
-            .collect()
-    }
-
     /// Lets the other sensors go on without one that has stalled for
     /// more than `max_stall_s(config sensor)` of their data (see
     /// [`Aligner::release_stall`]).

@@ -524,7 +524,7 @@ pub(crate) fn channel_records(
     let freqs = &e.freqs;
     let band_bins: Vec<BandBins> = bands.iter().map(|&b| BandBins::new(freqs, b)).collect();
     let mut out = Vec::new();
-    for s in &layout.sensors {
+    for (i, s) in layout.sensors.iter().enumerate() {
         for (c, ch) in s.channels.iter().enumerate() {
             let a = s.offset + c;
             let psd = &e.psd[a];
@@ -536,13 +536,11 @@ pub(crate) fn channel_records(
                 .map(|(&[lo, hi], band)| {
                     let bins = &band.bins;
                     let p_sum: f64 = bins.iter().map(|&k| psd[k]).sum();
-                    let coh = layout
-                        .sensors
-                        .iter()
-                        .filter(|o| o.offset != s.offset && o.channels.len() > c)
-                        .filter_map(|o| {
+                    let coh = (layout.sensors.iter().enumerate())
+                        .filter(|(j, o)| *j != i && o.channels.len() > c)
+                        .filter_map(|(j, o)| {
                             let b = o.offset + c;
-                            let m = e.pair_matrix(s.offset, o.offset)?;
+                            let m = e.pair_matrix(i, j)?;
                             let mean = bins.iter().map(|&k| coherence(m, k, a, b)).sum::<f64>()
                                 / bins.len().max(1) as f64;
                             Some((o.name.clone(), mean))

@@ -361,13 +361,6 @@ impl Aligner {
         }
     }
 
-    /// Sensors with nothing buffered: what alignment is waiting for.
-    pub fn waiting_for(&self) -> Vec<usize> {
-        (0..self.lanes.len())
-            .filter(|&i| self.lanes[i].runs.is_empty())
-            .collect()
-    }
-
     /// Bounds what a stalled board costs: when a sensor has nothing
     /// buffered and another holds data more than `max_samples` past it,
     /// the stalled sensor is left out up to `max_samples` before the

@@ -286,7 +286,6 @@ pub(super) fn estimate_gapped(
         })
         .collect();
     let sampling = &layout.sampling;
-    drop(found);
     Estimates {
         freqs: d.all.freqs.clone(),
         segments: d.segments(),
@@ -297,7 +296,6 @@ pub(super) fn estimate_gapped(
             .collect(),
         channel_segments,
         pairs,
-        sensor_offsets: layout.sensors.iter().map(|s| s.offset).collect(),
         bias_corrected,
         psd,
         three_channel: three,

@@ -255,8 +255,6 @@ pub struct Estimates {
     /// average over the segments both are in, for their coherence (else
     /// `matrix` serves every pair).
     pub pairs: Vec<(usize, usize, Arc<CsdMatrix>)>,
-    /// Each sensor's first channel (for `pairs`).
-    pub sensor_offsets: Vec<usize>,
     /// Both noise estimates were corrected for `k_eff` (see [`Sampling`]).
     pub bias_corrected: bool,
     /// Per channel (all sensors in order), per bin; unit^2/Hz.
@@ -288,26 +286,16 @@ pub struct Estimates {
 }
 
 impl Estimates {
-    /// The average over the segments both sensors (by their first
-    /// channels' offsets) are in; None where they share none.
-    pub fn pair_matrix(&self, a: usize, b: usize) -> Option<&CsdMatrix> {
+    /// The average over the segments sensors `i` and `j` (of the layout)
+    /// are both in; None where they share none.
+    pub fn pair_matrix(&self, i: usize, j: usize) -> Option<&CsdMatrix> {
         if self.pairs.is_empty() {
             return Some(&self.matrix);
         }
-        self.pairs
-            .iter()
-            .find(|(i, j, _)| {
-                let (oi, oj) = (self.offset_of(*i), self.offset_of(*j));
-                (oi, oj) == (a.min(b), a.max(b))
-            })
+        let key = (i.min(j), i.max(j));
+        (self.pairs.iter())
+            .find(|(a, b, _)| (*a, *b) == key)
             .map(|(_, _, m)| &**m)
-    }
-
-    fn offset_of(&self, sensor: usize) -> usize {
-        self.sensor_offsets
-            .get(sensor)
-            .copied()
-            .unwrap_or(usize::MAX)
     }
 }
 
@@ -430,7 +418,6 @@ fn estimate_in(
         channel_segments: vec![m.segments; channels],
         channel_k_eff: vec![core.k_eff; channels],
         pairs: Vec::new(),
-        sensor_offsets: layout.sensors.iter().map(|s| s.offset).collect(),
         bias_corrected: core.bias_corrected,
         psd: core.psd,
         three_channel: core.three_channel,

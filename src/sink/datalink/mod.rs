@@ -10,8 +10,8 @@ pub mod sender;
 use std::io::{self, Read, Write};
 use std::net::TcpStream;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+use std::sync::atomic::AtomicBool;
+use std::time::Duration;
 
 use crate::format::mseed::pack::{ChannelSpec, SampleSlice, pack_record};
 use crate::format::mseed::{Samples, SeedId, parse_record};
@@ -147,8 +147,7 @@ impl DataLink {
     /// Fills `buf` from the server, in waits of a slice: within `timeout`
     /// in all, and given up `grace` after `stop` is set.
     fn read_full(&mut self, buf: &mut [u8]) -> io::Result<()> {
-        let started = Instant::now();
-        let mut stop_seen: Option<Instant> = None;
+        let mut patience = crate::net::Patience::new(self.timeout, &self.stop, self.grace);
         let mut at = 0;
         while at < buf.len() {
             match self.stream.read(&mut buf[at..]) {
@@ -159,18 +158,8 @@ impl DataLink {
                     ));
                 }
                 Ok(n) => at += n,
-                Err(e) if crate::net::timed_out(&e) => {
-                    if self.stop.load(Ordering::Relaxed)
-                        && stop_seen.get_or_insert_with(Instant::now).elapsed() >= self.grace
-                    {
-                        return Err(crate::net::stopping());
-                    }
-                    if started.elapsed() >= self.timeout {
-                        return Err(e);
-                    }
-                }
                 Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
-                Err(e) => return Err(e),
+                Err(e) => patience.again(e)?,
             }
         }
         Ok(())

@@ -16,7 +16,7 @@ mod position;
 use std::io::{self, BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 /// A SeedLink 3 data packet's record length.
@@ -130,22 +130,15 @@ impl Client {
     /// without bound (libslink reads its replies into a fixed buffer too).
     fn line(&mut self) -> io::Result<String> {
         let mut line = Vec::new();
-        let started = Instant::now();
+        let mut patience =
+            crate::net::Patience::new(self.reply_wait.0, &self.reply_wait.1, Duration::ZERO);
         // Reads in waits of a slice (set at connect): what came of the
         // line stays in `line` across them.
         let n = loop {
             let room = (MAX_LINE as u64 + 1).saturating_sub(line.len() as u64);
             match (&mut self.reader).take(room).read_until(b'\n', &mut line) {
                 Ok(_) => break line.len(),
-                Err(e) if crate::net::timed_out(&e) => {
-                    if self.reply_wait.1.load(Ordering::Relaxed) {
-                        return Err(crate::net::stopping());
-                    }
-                    if started.elapsed() >= self.reply_wait.0 {
-                        return Err(e);
-                    }
-                }
-                Err(e) => return Err(e),
+                Err(e) => patience.again(e)?,
             }
         };
         if n == 0 {
